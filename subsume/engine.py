@@ -1,0 +1,204 @@
+"""The tick engine: one clock of every layer at once, as the hardware does it.
+
+Registers are each layer's state and output message and each S/I node's hold
+counter; the S/I network between them is combinational. One ``step``:
+
+1. the sensor bits for this tick are applied and the network is evaluated on the
+   registers as they stand;
+2. the clock edge: every layer latches ``table[state ‖ inputs]`` (next state and
+   output message), every node loads its counter with ``hold`` if its ``by`` wire
+   carries a valid message, else counts down to zero;
+3. the network is evaluated again on the new registers and the actuator messages
+   are returned.
+
+So a layer's reaction to the sensors of tick t is visible in what step t returns,
+and a node's counter reflects the ``by`` messages of earlier ticks. A suppressor
+passes ``by`` when it is valid, blocks ``in`` while its counter is non-zero, and
+passes ``in`` otherwise; an inhibitor blocks ``in`` while ``by`` is valid or its
+counter is non-zero. An invalid message reads as all-zero data on a layer input.
+
+:class:`Machine` is the plain per-robot reference (also the model the HDL is checked
+against); :class:`BatchMachine` steps B robots with numpy and may give each robot
+its own table for any layer (what the GA does).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Mapping, NamedTuple
+
+import numpy as np
+
+from .layer import unpack_fields
+from .stack import Stack
+
+# who drove a node's output in a tick, for recordings: the dominant/inhibiting side, the
+# subordinate side, or nobody (blocked or both silent)
+WON_BY, WON_IN, WON_NONE = 2, 1, 0
+
+
+class Message(NamedTuple):
+    data: int
+    valid: bool
+
+
+@dataclass
+class BatchMessages:
+    data: np.ndarray   # (B,) int64
+    valid: np.ndarray  # (B,) bool
+
+    def fields(self, stack: Stack, actuator: str) -> dict[str, np.ndarray]:
+        return unpack_fields(stack.actuators[actuator], self.data)
+
+
+def _node_out(kind: str, count: int, inp: Message, by: Message) -> tuple[Message, int]:
+    if kind == "suppress":
+        if by.valid:
+            return by, WON_BY
+        if count > 0:
+            return Message(0, False), WON_NONE
+        return inp, WON_IN if inp.valid else WON_NONE
+    if by.valid or count > 0:
+        return Message(0, False), WON_NONE
+    return inp, WON_IN if inp.valid else WON_NONE
+
+
+class Machine:
+    """One robot's stack, stepped in plain Python: the reference semantics."""
+
+    def __init__(self, stack: Stack):
+        self.stack = stack
+        self._order = stack.node_order()
+        self._drivers = {(w.sink, w.port): w.source for w in stack.wires}
+        self._decoded = {n: tuple(map(np.ndarray.tolist, layer.decoded())) for n, layer in stack.layers.items()}
+        self.reset()
+
+    def reset(self) -> None:
+        self.state = {n: 0 for n in self.stack.layers}
+        self.out = {n: Message(0, False) for n in self.stack.layers}
+        self.count = {n: 0 for n in self.stack.nodes}
+        self.won = {n: WON_NONE for n in self.stack.nodes}
+
+    def _network(self, sensors: Mapping[str, int]) -> dict[str, Message]:
+        msgs: dict[str, Message] = {n: Message(int(sensors[n]), True) for n in self.stack.sensors}
+        msgs.update(self.out)
+        for n in self._order:
+            node = self.stack.nodes[n]
+            msgs[n], self.won[n] = _node_out(node.kind, self.count[n], msgs[self._drivers[(n, "in")]],
+                                             msgs[self._drivers[(n, "by")]])
+        return msgs
+
+    def step(self, sensors: Mapping[str, int]) -> dict[str, Message]:
+        msgs = self._network(sensors)
+        for n, layer in self.stack.layers.items():
+            inputs = 0
+            for port, width in layer.inputs:
+                m = msgs[self._drivers[(n, port)]]
+                inputs = (inputs << width) | (m.data & ((1 << width) - 1) if m.valid else 0)
+            addr = (self.state[n] << layer.n_input_bits) | inputs
+            nxt, data, valid = self._decoded[n]
+            self.state[n] = nxt[addr]
+            self.out[n] = Message(data[addr], valid[addr])
+        for n, node in self.stack.nodes.items():
+            by = msgs[self._drivers[(n, "by")]]
+            self.count[n] = node.hold if by.valid else max(self.count[n] - 1, 0)
+        msgs = self._network(sensors)
+        return {a: msgs[self._drivers[(a, "")]] for a in self.stack.actuators}
+
+
+class BatchMachine:
+    """B robots' stacks stepped together; ``tables`` gives robots their own words per layer.
+
+    ``tables[name]`` is an int array of shape (W,) shared by all robots or (B, W), one
+    table per robot, in the layer's word layout.
+    """
+
+    def __init__(self, stack: Stack, batch: int, tables: Mapping[str, np.ndarray] | None = None):
+        self.stack = stack
+        self.batch = batch
+        self._order = stack.node_order()
+        self._drivers = {(w.sink, w.port): w.source for w in stack.wires}
+        self._rows = np.arange(batch)
+        self._tables: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+        for n, layer in stack.layers.items():
+            self.set_table(n, layer.words)
+        for n, words in (tables or {}).items():
+            self.set_table(n, words)
+        self._hold = {n: node.hold for n, node in stack.nodes.items()}
+        self.reset()
+
+    def set_table(self, layer: str, words: np.ndarray) -> None:
+        words = np.asarray(words, dtype=np.int64)
+        lay = self.stack.layers[layer]
+        if words.shape not in ((lay.n_words,), (self.batch, lay.n_words)):
+            raise ValueError(f"layer {layer}: table shape {words.shape}, expected ({lay.n_words},) or "
+                             f"({self.batch}, {lay.n_words})")
+        self._tables[layer] = lay.decoded(words)
+
+    def reset(self, mask: np.ndarray | None = None) -> None:
+        """Reset every robot, or only those where ``mask`` is true."""
+        if mask is None or not hasattr(self, "state"):
+            b = self.batch
+            self.state = {n: np.zeros(b, np.int64) for n in self.stack.layers}
+            self.data = {n: np.zeros(b, np.int64) for n in self.stack.layers}
+            self.valid = {n: np.zeros(b, bool) for n in self.stack.layers}
+            self.count = {n: np.zeros(b, np.int64) for n in self.stack.nodes}
+            self.won = {n: np.zeros(b, np.int8) for n in self.stack.nodes}
+            if mask is None:
+                return
+        for d in (self.state, self.data, self.count):
+            for arr in d.values():
+                arr[mask] = 0
+        for arr in self.valid.values():
+            arr[mask] = False
+
+    def _sensor_columns(self, sensors: Mapping[str, np.ndarray] | np.ndarray) -> dict[str, np.ndarray]:
+        if isinstance(sensors, np.ndarray):
+            if sensors.ndim != 2 or sensors.shape[1] != len(self.stack.sensors):
+                raise ValueError(f"sensor array must be (B, {len(self.stack.sensors)}) in declared order")
+            return {n: sensors[:, i].astype(np.int64) for i, n in enumerate(self.stack.sensors)}
+        return {n: np.broadcast_to(np.asarray(sensors[n], dtype=np.int64), (self.batch,)) for n in self.stack.sensors}
+
+    def _network(self, cols: dict[str, np.ndarray]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        ones = np.ones(self.batch, bool)
+        msgs: dict[str, tuple[np.ndarray, np.ndarray]] = {n: (v, ones) for n, v in cols.items()}
+        for n in self.stack.layers:
+            msgs[n] = (self.data[n], self.valid[n])
+        for n in self._order:
+            in_d, in_v = msgs[self._drivers[(n, "in")]]
+            by_d, by_v = msgs[self._drivers[(n, "by")]]
+            held = self.count[n] > 0
+            if self.stack.nodes[n].kind == "suppress":
+                pass_in = ~by_v & ~held
+                data = np.where(by_v, by_d, np.where(pass_in, in_d, 0))
+                valid = by_v | (pass_in & in_v)
+                self.won[n] = np.where(by_v, WON_BY, np.where(pass_in & in_v, WON_IN, WON_NONE)).astype(np.int8)
+            else:
+                pass_in = ~by_v & ~held
+                data = np.where(pass_in, in_d, 0)
+                valid = pass_in & in_v
+                self.won[n] = np.where(valid, WON_IN, WON_NONE).astype(np.int8)
+            msgs[n] = (data, valid)
+        return msgs
+
+    def step(self, sensors: Mapping[str, np.ndarray] | np.ndarray) -> dict[str, BatchMessages]:
+        """Apply one tick of sensor values (dict of (B,) arrays or a (B, n_sensors) array)."""
+        cols = self._sensor_columns(sensors)
+        msgs = self._network(cols)
+        for n, layer in self.stack.layers.items():
+            inputs = np.zeros(self.batch, np.int64)
+            for port, width in layer.inputs:
+                d, v = msgs[self._drivers[(n, port)]]
+                inputs = (inputs << width) | np.where(v, d & ((1 << width) - 1), 0)
+            addr = (self.state[n] << layer.n_input_bits) | inputs
+            nxt, data, valid = self._tables[n]
+            if nxt.ndim == 1:
+                self.state[n], self.data[n], self.valid[n] = nxt[addr], data[addr], valid[addr]
+            else:
+                idx = (self._rows, addr)
+                self.state[n], self.data[n], self.valid[n] = nxt[idx], data[idx], valid[idx]
+        for n in self.stack.nodes:
+            by_v = msgs[self._drivers[(n, "by")]][1]
+            self.count[n] = np.where(by_v, self._hold[n], np.maximum(self.count[n] - 1, 0))
+        msgs = self._network(cols)
+        return {a: BatchMessages(*msgs[self._drivers[(a, "")]]) for a in self.stack.actuators}
