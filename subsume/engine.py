@@ -15,7 +15,9 @@ So a layer's reaction to the sensors of tick t is visible in what step t returns
 and a node's counter reflects the ``by`` messages of earlier ticks. A suppressor
 passes ``by`` when it is valid, blocks ``in`` while its counter is non-zero, and
 passes ``in`` otherwise; an inhibitor blocks ``in`` while ``by`` is valid or its
-counter is non-zero. An invalid message reads as all-zero data on a layer input.
+counter is non-zero. An invalid message always carries all-zero data (a layer word
+whose stored valid bit is 0 outputs zero data), so it reads as zeros on a layer input
+and on actuator ports.
 
 :class:`Machine` is the plain per-robot reference (also the model the HDL is checked
 against); :class:`BatchMachine` steps B robots with numpy and may give each robot
@@ -27,6 +29,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Mapping, NamedTuple
 
+import networkx as nx
 import numpy as np
 
 from .layer import unpack_fields
@@ -125,6 +128,13 @@ class BatchMachine:
         for n, words in (tables or {}).items():
             self.set_table(n, words)
         self._hold = {n: node.hold for n, node in stack.nodes.items()}
+        self._suppress = {n: node.kind == "suppress" for n, node in stack.nodes.items()}
+        self._ones = np.ones(batch, bool)
+        reads_sensor = {n for n in stack.nodes if any(stack.kind(p) == "sensor"
+                                                      for p in nx.ancestors(stack.graph.subgraph(
+                                                          set(stack.nodes) | set(stack.sensors)), n))}
+        self._network_is_registered = not reads_sensor
+        self._cached: dict | None = None
         self.reset()
 
     def set_table(self, layer: str, words: np.ndarray) -> None:
@@ -137,13 +147,14 @@ class BatchMachine:
 
     def reset(self, mask: np.ndarray | None = None) -> None:
         """Reset every robot, or only those where ``mask`` is true."""
+        self._cached = None
         if mask is None or not hasattr(self, "state"):
             b = self.batch
             self.state = {n: np.zeros(b, np.int64) for n in self.stack.layers}
             self.data = {n: np.zeros(b, np.int64) for n in self.stack.layers}
             self.valid = {n: np.zeros(b, bool) for n in self.stack.layers}
             self.count = {n: np.zeros(b, np.int64) for n in self.stack.nodes}
-            self.won = {n: np.zeros(b, np.int8) for n in self.stack.nodes}
+            self.won = {n: np.zeros(b, np.int64) for n in self.stack.nodes}
             if mask is None:
                 return
         for d in (self.state, self.data, self.count):
@@ -159,38 +170,41 @@ class BatchMachine:
             return {n: sensors[:, i].astype(np.int64) for i, n in enumerate(self.stack.sensors)}
         return {n: np.broadcast_to(np.asarray(sensors[n], dtype=np.int64), (self.batch,)) for n in self.stack.sensors}
 
-    def _network(self, cols: dict[str, np.ndarray]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-        ones = np.ones(self.batch, bool)
-        msgs: dict[str, tuple[np.ndarray, np.ndarray]] = {n: (v, ones) for n, v in cols.items()}
+    def _network(self, cols: dict[str, np.ndarray], post_edge: bool) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        if not post_edge and self._cached is not None:
+            return {**self._cached, **{n: (v, self._ones) for n, v in cols.items()}}
+        msgs: dict[str, tuple[np.ndarray, np.ndarray]] = {n: (v, self._ones) for n, v in cols.items()}
         for n in self.stack.layers:
             msgs[n] = (self.data[n], self.valid[n])
         for n in self._order:
             in_d, in_v = msgs[self._drivers[(n, "in")]]
             by_d, by_v = msgs[self._drivers[(n, "by")]]
-            held = self.count[n] > 0
-            if self.stack.nodes[n].kind == "suppress":
-                pass_in = ~by_v & ~held
-                data = np.where(by_v, by_d, np.where(pass_in, in_d, 0))
+            pass_in = ~by_v & (self.count[n] == 0)
+            if self._suppress[n]:
                 valid = by_v | (pass_in & in_v)
-                self.won[n] = np.where(by_v, WON_BY, np.where(pass_in & in_v, WON_IN, WON_NONE)).astype(np.int8)
+                data = np.where(by_v, by_d, np.where(pass_in, in_d, 0))
+                if post_edge:
+                    self.won[n] = np.where(by_v, WON_BY, np.where(pass_in & in_v, WON_IN, WON_NONE))
             else:
-                pass_in = ~by_v & ~held
-                data = np.where(pass_in, in_d, 0)
                 valid = pass_in & in_v
-                self.won[n] = np.where(valid, WON_IN, WON_NONE).astype(np.int8)
+                data = np.where(pass_in, in_d, 0)
+                if post_edge:
+                    self.won[n] = np.where(valid, WON_IN, WON_NONE)
             msgs[n] = (data, valid)
+        # with no node reading a sensor, the network only changes at clock edges: the next
+        # step's pre-edge view is this post-edge one
+        self._cached = msgs if post_edge and self._network_is_registered else None
         return msgs
 
     def step(self, sensors: Mapping[str, np.ndarray] | np.ndarray) -> dict[str, BatchMessages]:
         """Apply one tick of sensor values (dict of (B,) arrays or a (B, n_sensors) array)."""
         cols = self._sensor_columns(sensors)
-        msgs = self._network(cols)
+        msgs = self._network(cols, post_edge=False)
         for n, layer in self.stack.layers.items():
-            inputs = np.zeros(self.batch, np.int64)
+            addr = self.state[n]
             for port, width in layer.inputs:
-                d, v = msgs[self._drivers[(n, port)]]
-                inputs = (inputs << width) | np.where(v, d & ((1 << width) - 1), 0)
-            addr = (self.state[n] << layer.n_input_bits) | inputs
+                # invalid messages carry zero data, so data alone is the input value
+                addr = (addr << width) | (msgs[self._drivers[(n, port)]][0] & ((1 << width) - 1))
             nxt, data, valid = self._tables[n]
             if nxt.ndim == 1:
                 self.state[n], self.data[n], self.valid[n] = nxt[addr], data[addr], valid[addr]
@@ -200,5 +214,5 @@ class BatchMachine:
         for n in self.stack.nodes:
             by_v = msgs[self._drivers[(n, "by")]][1]
             self.count[n] = np.where(by_v, self._hold[n], np.maximum(self.count[n] - 1, 0))
-        msgs = self._network(cols)
+        msgs = self._network(cols, post_edge=True)
         return {a: BatchMessages(*msgs[self._drivers[(a, "")]]) for a in self.stack.actuators}

@@ -168,7 +168,9 @@ class TableLayer:
             w = w >> 1
         else:
             valid = np.ones(w.shape, dtype=bool)
-        data = w & ((1 << self.data_bits) - 1)
+        # an invalid message carries zero data everywhere (model, hardware ports), so two
+        # implementations can be compared on every output bit, not just the valid ones
+        data = np.where(valid, w & ((1 << self.data_bits) - 1), 0)
         return w >> self.data_bits, data, valid
 
     def with_words(self, words: np.ndarray) -> "TableLayer":

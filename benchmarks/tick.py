@@ -1,0 +1,62 @@
+"""Robot-ticks per second of the batched tick engine against a plain per-robot Python loop.
+
+Both run the three-layer example (arrive over avoid over seek) on the same random
+sensor stream in the same process; the loop steps one Machine per robot.
+
+    python benchmarks/tick.py [--batch 1000] [--ticks 200] [--quick]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+import numpy as np
+
+from subsume import BatchMachine, Machine, load_stack
+from subsume.randstack import random_sensor_stream
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def measure(batch: int, ticks: int, loop_robots: int, seed: int = 1) -> dict[str, float]:
+    stack = load_stack(ROOT / "examples" / "three_layers.yaml")
+    rng = np.random.default_rng(seed)
+    stream = random_sensor_stream(rng, stack, ticks, batch)
+
+    bm = BatchMachine(stack, batch)
+    t0 = time.perf_counter()
+    for sensors in stream:
+        bm.step(sensors)
+    batched = batch * ticks / (time.perf_counter() - t0)
+
+    # the loop is slow: time it on a slice of the robots, same ticks, same stream
+    machines = [Machine(stack) for _ in range(loop_robots)]
+    per_robot = [[{n: int(v[b]) for n, v in sensors.items()} for sensors in stream] for b in range(loop_robots)]
+    t0 = time.perf_counter()
+    for t in range(ticks):
+        for b, m in enumerate(machines):
+            m.step(per_robot[b][t])
+    loop = loop_robots * ticks / (time.perf_counter() - t0)
+    return {"batched": batched, "loop": loop, "ratio": batched / loop}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--batch", type=int, default=1000)
+    ap.add_argument("--ticks", type=int, default=200)
+    ap.add_argument("--loop-robots", type=int, default=100, help="robots timed in the per-robot loop")
+    ap.add_argument("--quick", action="store_true", help="tiny sizes, for the smoke test")
+    args = ap.parse_args()
+    if args.quick:
+        args.batch, args.ticks, args.loop_robots = 20, 10, 5
+    r = measure(args.batch, args.ticks, args.loop_robots)
+    print(f"three-layer stack, batch {args.batch}, {args.ticks} ticks")
+    print(f"  batched engine  : {r['batched']:>14,.0f} robot-ticks/s")
+    print(f"  per-robot loop  : {r['loop']:>14,.0f} robot-ticks/s")
+    print(f"  ratio           : {r['ratio']:>14.1f} x   (floor 30 x)")
+
+
+if __name__ == "__main__":
+    main()
