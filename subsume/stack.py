@@ -81,7 +81,8 @@ class Stack:
     def node_order(self) -> list[str]:
         """S/I nodes in an order where every node comes after the nodes feeding it."""
         sub = self.graph.subgraph(self.nodes)
-        return list(nx.topological_sort(sub))
+        index = {n: i for i, n in enumerate(self.nodes)}
+        return list(nx.lexicographical_topological_sort(sub, key=index.__getitem__))
 
     def width(self, part: str) -> int:
         """The data width of a source part's output message."""
@@ -383,8 +384,12 @@ def _check_graph(stack: Stack, doc: YMap, errors: list[SpecError]) -> None:
     except nx.NetworkXNoCycle:
         cycle = None
     if cycle:
-        loop = " -> ".join([u for u, _ in cycle] + [cycle[0][0]])
-        first = next(w for w in stack.wires if (w.source, w.sink) == cycle[0][:2])
+        # report from the cycle's first wire in the file, so the message is stable
+        edges = [e[:2] for e in cycle]
+        first = next(w for w in stack.wires if (w.source, w.sink) in edges)
+        k = edges.index((first.source, first.sink))
+        edges = edges[k:] + edges[:k]
+        loop = " -> ".join([u for u, _ in edges] + [edges[0][0]])
         errors.append((first.where or doc.where).error(
             f"combinational cycle through suppress/inhibit nodes only: {loop} (put a registered layer in the loop)",
             "wires"))

@@ -75,7 +75,8 @@ def test_schema_accepts_every_example_and_rejects_a_bad_key(tmp_path, capsys):
 
 
 def test_console_script_is_installed():
-    proc = subprocess.run(["subsume", "--help"], capture_output=True, text=True)
+    exe = Path(sys.executable).parent / "subsume"   # the environment running the tests
+    proc = subprocess.run([str(exe), "--help"], capture_output=True, text=True)
     assert proc.returncode == 0 and "check" in proc.stdout and "graph" in proc.stdout
 
 
