@@ -185,7 +185,8 @@ def parse_stack(doc: Any, file: str | None = None) -> Stack:
     if robot is not None and not isinstance(robot, str):
         errors.append(doc.at("robot").error("robot must be a path to a robot file", "robot"))
         robot = None
-    robot_path = str((base / robot).resolve()) if robot else None
+    # a bare name (``robot: paper``) names a robot preset; anything else is a path from this file
+    robot_path = (robot if robot.isidentifier() else str((base / robot).resolve())) if robot else None
     if errors:
         raise SpecErrors(errors)
 

@@ -1,0 +1,138 @@
+"""Pictures, rerun recordings and the run / scan / plan commands, on real files."""
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import matplotlib.image as mpimg
+import numpy as np
+import pytest
+
+from subsume import load_stack
+from subsume.cli import main
+from subsume.planning import reference_path
+from subsume.plot import plot_episodes
+from subsume.record import record_episodes
+from subsume.robot import load_robot
+from subsume.sim import run_episodes
+from subsume.world import load_world
+
+ROOT = Path(__file__).resolve().parent.parent
+PAPER = ROOT / "examples/paper"
+
+
+def png_shape(path: Path) -> tuple:
+    assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    return mpimg.imread(path).shape
+
+
+def rrd_ok(path: Path) -> str:
+    """Check the file with rerun's own tools; returns its entity listing."""
+    assert path.read_bytes()[:4] == b"RRF2"
+    rerun = shutil.which("rerun") or str(Path(sys.executable).parent / "rerun")
+    res = subprocess.run([rerun, "rrd", "verify", str(path)], capture_output=True, text=True, timeout=120)
+    assert res.returncode == 0, res.stderr
+    res = subprocess.run([rerun, "rrd", "print", str(path)], capture_output=True, text=True, timeout=120)
+    assert res.returncode == 0, res.stderr
+    return res.stdout
+
+
+@pytest.fixture(scope="module")
+def recorded():
+    world, robot = load_world(PAPER / "world.yaml"), load_robot("paper")
+    stack = load_stack(ROOT / "examples/three_layers.yaml")
+    ep = run_episodes(stack, world, robot, np.array(world.starts[:2]), [1, 2], max_steps=30, record=True)
+    return stack, world, robot, ep
+
+
+def test_plot_episodes_png(tmp_path, recorded):
+    stack, world, robot, ep = recorded
+    out = plot_episodes(tmp_path / "ep.png", world, ep, reference=reference_path(world, world.starts[0][:2]),
+                        rays_at=[0, 10], robot=robot)
+    h, w, _ = png_shape(out)
+    assert w > 500 and h > 300
+    # without recorded rays the laser is recast for the poses
+    quiet = run_episodes(stack, world, robot, np.array(world.starts[:1]), [1], max_steps=5)
+    png_shape(plot_episodes(tmp_path / "q.png", world, quiet, rays_at=[2], robot=robot))
+    with pytest.raises(ValueError, match="record=True"):
+        plot_episodes(tmp_path / "x.png", world, quiet, rays_at=[2])
+
+
+def test_record_episodes_rrd(tmp_path, recorded):
+    stack, world, robot, ep = recorded
+    out = record_episodes(tmp_path / "ep.rrd", stack, world, robot, ep,
+                          reference=reference_path(world, world.starts[0][:2]), ray_robots=(0, 1))
+    listing = rrd_ok(out)
+    assert out.stat().st_size > 100_000          # 2 robots x 30 ticks x 682 rays and the scalars
+    for entity in ("/robots/0/pose", "/robots/1/laser", "/robots/0/layers/seek/state", "/robots/0/layers/avoid/data",
+                   "/robots/0/layers/arrive/valid", "/robots/1/nodes/s_avoid/won", "/robots/0/nodes/s_arrive/won",
+                   "/robots/0/inputs/GL", "/robots/0/motor/dir", "/world/obstacles", "/world/reference"):
+        assert entity in listing, entity
+    with pytest.raises(ValueError, match="record=True"):
+        record_episodes(tmp_path / "x.rrd", stack, world, robot,
+                        run_episodes(stack, world, robot, np.array(world.starts[:1]), [1], max_steps=3))
+
+
+def test_run_command(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    rc = main(["run", str(PAPER / "stack.yaml"), "--world", str(PAPER / "world.yaml"), "--trials", "3",
+               "--steps", "40", "--seed", "5", "--json"])
+    assert rc == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["robot"] == "paper" and out["summary"]["trials"] == 3 and len(out["trials"]) == 3
+    row = out["trials"][0]
+    assert set(row) >= {"dist_dest", "n_steps", "n_stuck", "n_back", "reached", "path", "seed", "start"}
+    assert row["seed"] == 5 and 0 < row["path"] <= 1
+    png, rrd = tmp_path / "paper-avoider-paper.png", tmp_path / "paper-avoider-paper.rrd"
+    assert [str(png.name), str(rrd.name)] == [Path(p).name for p in out["files"]]
+    png_shape(png)
+    rrd_ok(rrd)
+    # the table form, other output paths, a lab world given by flag
+    rc = main(["run", str(PAPER / "stack.yaml"), "--world", str(PAPER / "world.yaml"), "--trials", "2",
+               "--steps", "20", "--png", "a/b.png", "--no-rrd", "--no-noise"])
+    assert rc == 0 and (tmp_path / "a/b.png").exists()
+    text = capsys.readouterr().out
+    assert "DistDest" in text and "reached 0/2" in text
+
+
+def test_scan_command(tmp_path, capsys):
+    world = str(PAPER / "world.yaml")
+    assert main(["scan", world, "--pose", "1.1", "1.0", "0", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert len(out["readings"]) == 682 and out["bits"]["LS"] == 1 and out["bits"]["RS"] == 1
+    assert min(out["readings"]) == pytest.approx(0.15, abs=1e-5)     # the face is 0.15 m ahead
+    assert main(["scan", world, "--pose", "0.5", "1.0", "0", "--noise", "--png", str(tmp_path / "s.png")]) == 0
+    text = capsys.readouterr().out
+    assert "LS = 0" in text and "681:" not in text and " 680: " in text
+    png_shape(tmp_path / "s.png")
+
+
+def test_plan_command(tmp_path, capsys):
+    out = tmp_path / "plan.png"
+    assert main(["plan", str(PAPER / "world.yaml"), "-o", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "stuck in a local minimum" in text and "4 nodes" in text
+    h, w, _ = png_shape(out)
+    assert w > 2 * h
+    assert main(["plan", str(PAPER / "world.yaml"), "--start", "0.4", "0.3", "-o", str(out), "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["waypoints"][-1] == [2.6, 1.0] and data["reference"]["length"] > 2.2
+
+
+def test_user_errors_exit_2(tmp_path, capsys):
+    bad = tmp_path / "w.yaml"
+    bad.write_text("arena: [1, 1]\nobstacles: [{name: tri, polygon: [[0.1, 0.1], [0.2, 0.2]]}]\n")
+    assert main(["plan", str(bad)]) == 2
+    assert "tri" in capsys.readouterr().err
+    assert main(["run", str(PAPER / "stack.yaml"), "--world", str(PAPER / "world.yaml"), "--robot", "paper4",
+                 "--no-png", "--no-rrd"]) == 2
+    assert "not an input of robot paper4" in capsys.readouterr().err
+
+
+def test_benchmark_smoke():
+    res = subprocess.run([sys.executable, str(ROOT / "benchmarks/sim.py"), "--quick"], capture_output=True,
+                         text=True, timeout=300)
+    assert res.returncode == 0, res.stderr
+    assert "reference" in res.stdout and "ratio" in res.stdout
