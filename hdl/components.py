@@ -1,0 +1,232 @@
+"""Amaranth components for one behaviour stack: table layers, suppressors, inhibitors.
+
+Each piece is an :class:`amaranth.lib.wiring.Component` with plain, flat ports so its
+Verilog reads like a hand-written module. The cycle behaviour is the one of
+:class:`subsume.engine.Machine`: layer state and output message are registers (reset:
+state 0, data 0, valid 0), a node's hold counter is a register that loads ``hold`` in a
+cycle where ``by`` is valid and otherwise counts down to zero, and the S/I muxes are
+combinational.
+
+Two ROM styles for a layer, chosen on purpose (see docs/hdl.md):
+
+* ``rom="bram"`` (default): a synchronous-read :class:`~amaranth.lib.memory.Memory`
+  port. Its read-data register *is* the layer's registered word (next state ‖ data ‖
+  valid): the address is the word's own state bits ‖ the inputs, so one clock edge reads
+  ``table[state ‖ inputs]`` into the register exactly as the paper's Fig. 5 latches
+  it, and iCE40/ECP5 synthesis maps it onto block RAM with no logic between the RAM's
+  data outputs and its address inputs. A block RAM's output register has no reset, so
+  the reset is done through the address: ``rst`` is the top address bit and the upper
+  half of the memory holds zero words, so a reset edge reads the reset state (state 0,
+  data 0, valid 0) into the register. The hardware word therefore always stores a valid
+  bit (1 in every table word of a ``valid: always`` layer). The paper's 8-state,
+  4-input layer takes 256 x 10 bits: still one iCE40 4-kbit BRAM.
+* ``rom="lut"``: an asynchronous-read port (the ROM becomes LUT logic) feeding ordinary
+  resettable state/data/valid flip-flops.
+"""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+import numpy as np
+from amaranth import Cat, Const, Module, Mux, ResetSignal, Signal
+from amaranth.lib import wiring
+from amaranth.lib.memory import Memory
+from amaranth.lib.wiring import In, Out
+
+from subsume.layer import TableLayer
+
+ROM_STYLES = ("bram", "lut")
+NODE_KINDS = ("suppress", "inhibit")
+
+
+def _bits_for(value: int) -> int:
+    return max(1, int(value).bit_length())
+
+
+def rom_words(layer: TableLayer) -> list[int]:
+    """The ROM image of a layer: its words with the data of invalid entries cleared.
+
+    The model says an invalid message carries zero data. Clearing those bits in the image
+    (instead of masking the data port with the valid bit) costs no logic and leaves every
+    ROM bit observable at the ports, so any one-bit change of the image shows.
+    """
+    w = np.asarray(layer.words, dtype=np.int64)
+    if layer.valid == "stored":
+        data_mask = ((1 << layer.data_bits) - 1) << 1
+        w = np.where(w & 1, w, w & ~data_mask)
+    return [int(x) for x in w]
+
+
+def bram_image(layer: TableLayer, words: Sequence[int]) -> list[int]:
+    """The BRAM-style memory: table words as (next ‖ data ‖ valid), then a zero half read in reset."""
+    if layer.valid == "stored":
+        table = [int(w) for w in words]
+    else:
+        table = [(int(w) << 1) | 1 for w in words]
+    return table + [0] * len(table)
+
+
+def layer_register_values(layer: TableLayer, rom: str, state: int, data: int, valid: bool) -> dict[str, int]:
+    """Values to deposit into a layer's flip-flops so it holds (state, data, valid).
+
+    Keys name registers: ``word`` (the BRAM read register, next ‖ data ‖ valid) or
+    ``state``/``data``/``valid`` (LUT style).
+    """
+    if rom == "bram":
+        return {"word": (((state << layer.data_bits) | data) << 1) | int(bool(valid))}
+    return {"state": state, "data": data, "valid": int(bool(valid))}
+
+
+def node_register_values(hold: int, count: int) -> dict[str, int]:
+    """Values to deposit into a node's flip-flops for hold counter ``count``."""
+    if hold == 0:
+        return {}
+    return {"count": count, "held": int(count != 0)}
+
+
+class TableLayerHW(wiring.Component):
+    """One table layer: ROM addressed by ``state ‖ inputs`` with a registered word.
+
+    Ports: ``in_<input>`` per declared layer input (first input = most significant
+    address bits), ``state`` (N_b bits), ``data`` (the output fields, first field in the
+    most significant bits) and ``valid``. The ROM holds :func:`rom_words`; ``words``
+    replaces that image verbatim (used to build a deliberately wrong design for the
+    mutation test).
+    """
+
+    def __init__(self, layer: TableLayer, *, rom: str = "bram", words: Sequence[int] | np.ndarray | None = None):
+        if rom not in ROM_STYLES:
+            raise ValueError(f"rom must be one of {ROM_STYLES}, got {rom!r}")
+        self.layer = layer
+        self.rom_style = rom
+        table = np.asarray(rom_words(layer) if words is None else words, dtype=np.int64)
+        if table.shape != (layer.n_words,):
+            raise ValueError(f"layer {layer.name}: {table.shape} words, geometry needs ({layer.n_words},)")
+        if int(table.max(initial=0)) >= 1 << layer.word_bits or int(table.min(initial=0)) < 0:
+            raise ValueError(f"layer {layer.name}: a table word does not fit {layer.word_bits} bits")
+        self.words = [int(w) for w in table]
+        members = {f"in_{name}": In(width) for name, width in layer.inputs}
+        members.update(state=Out(layer.n_state_bits), data=Out(layer.data_bits), valid=Out(1))
+        super().__init__(members)
+        # Built here, not in elaborate, so a testbench can reach the registers before elaboration.
+        if rom == "bram":
+            image = bram_image(layer, self.words)
+            self.rom = Memory(shape=layer.n_state_bits + layer.data_bits + 1, depth=len(image), init=image)
+            self.rd = self.rom.read_port(domain="sync")
+        else:
+            # without the attribute Yosys folds the output flip-flops into the read port and
+            # puts the "LUT" ROM into a block RAM after all
+            self.rom = Memory(shape=layer.word_bits, depth=layer.n_words, init=self.words,
+                              attrs={"rom_style": "logic"})
+            self.rd = self.rom.read_port(domain="comb")
+
+    @property
+    def stored_valid(self) -> bool:
+        return self.layer.valid == "stored"
+
+    def input_bits(self) -> list[Signal]:
+        """The address's input part, least significant first (for Cat)."""
+        return [getattr(self, f"in_{name}") for name, _ in reversed(self.layer.inputs)]
+
+    def elaborate(self, platform) -> Module:
+        lay = self.layer
+        m = Module()
+        m.submodules.rom = self.rom
+        v = 1 if self.stored_valid else 0
+        ob = lay.out_bits
+        if self.rom_style == "bram":
+            word = self.rd.data
+            db = lay.data_bits
+            rst = ResetSignal("sync")
+            m.d.comb += [
+                # rst selects the zero half: a reset edge loads the reset state. The state
+                # bits are gated too, so the reset address is one known word even while the
+                # register is still unknown (X in a Verilog simulator at power-up).
+                self.rd.addr.eq(Cat(*self.input_bits(), Mux(rst, 0, word[1 + db:]), rst)),
+                self.state.eq(word[1 + db:]),
+                self.data.eq(word[1:1 + db]),
+                self.valid.eq(word[0]),
+            ]
+        else:
+            m.d.comb += self.rd.addr.eq(Cat(*self.input_bits(), self.state))
+            m.d.sync += [
+                self.state.eq(self.rd.data[ob:]),
+                self.data.eq(self.rd.data[v:ob]),
+                self.valid.eq(self.rd.data[0] if self.stored_valid else 1),
+            ]
+        return m
+
+    # registers as Machine sees them -----------------------------------------------------
+    def register_values(self, state: int, data: int, valid: bool) -> dict[str, int]:
+        return layer_register_values(self.layer, self.rom_style, state, data, valid)
+
+    def register_signals(self) -> dict[str, Signal]:
+        if self.rom_style == "bram":
+            return {"word": self.rd.data}
+        return {"state": self.state, "data": self.data, "valid": self.valid}
+
+
+class NodeHW(wiring.Component):
+    """A suppressor or inhibitor with its registered hold counter.
+
+    Ports: ``in_data``/``in_valid`` (the subordinate/inhibited wire), ``by_valid`` (and
+    ``by_data`` for a suppressor: it replaces the message), ``out_data``/``out_valid``
+    and ``count`` (the hold counter, for observation). ``held`` is a flip-flop mirroring
+    ``count != 0`` so the mux path reads one register instead of comparing a counter.
+
+    Suppressor: out = by if by is valid; nothing while held; else in.
+    Inhibitor:  out = nothing while by is valid or held; else in.
+    "Nothing" is valid 0 with data 0, and the inputs must keep that rule too (an invalid
+    message carries zero data), which every layer, sensor and node here does.
+    """
+
+    def __init__(self, kind: str, width: int, hold: int):
+        if kind not in NODE_KINDS:
+            raise ValueError(f"kind must be one of {NODE_KINDS}")
+        if not 0 <= hold <= 65535:
+            raise ValueError("hold must be 0..65535")
+        self.kind, self.width, self.hold = kind, width, hold
+        members = {"in_data": In(width), "in_valid": In(1), "by_valid": In(1)}
+        if kind == "suppress":
+            members["by_data"] = In(width)
+        members.update(out_data=Out(width), out_valid=Out(1), count=Out(_bits_for(hold)))
+        super().__init__(members)
+        self.held = Signal(init=0)
+
+    def elaborate(self, platform) -> Module:
+        m = Module()
+        if self.hold > 0:
+            # count' = hold if by valid else max(count - 1, 0), held' = count' != 0. Written
+            # without an enable (held is 1 exactly when count is non-zero, so count - held
+            # is the saturating decrement): one LUT level from `by` to each flip-flop.
+            m.d.sync += [
+                self.count.eq(Mux(self.by_valid, self.hold, self.count - self.held)),
+                self.held.eq(self.by_valid | (self.count > 1)),
+            ]
+        held = self.held if self.hold > 0 else Const(0)
+        pass_in = ~self.by_valid & ~held
+        # AND-OR form instead of muxes: an invalid message carries zero data (the model's
+        # invariant, kept by every source), so "by if valid" is just by_data. A chain of
+        # nodes then becomes the generate/propagate shape synthesis balances like a carry
+        # look-ahead, instead of a mux chain as deep as the stack.
+        keep_in = pass_in.replicate(self.width)
+        if self.kind == "suppress":
+            m.d.comb += [
+                self.out_valid.eq(self.by_valid | (~held & self.in_valid)),
+                self.out_data.eq(self.by_data | (self.in_data & keep_in)),
+            ]
+        else:
+            m.d.comb += [
+                self.out_valid.eq(pass_in & self.in_valid),
+                self.out_data.eq(self.in_data & keep_in),
+            ]
+        return m
+
+    def register_values(self, count: int) -> dict[str, int]:
+        return node_register_values(self.hold, count)
+
+    def register_signals(self) -> dict[str, Signal]:
+        if self.hold == 0:
+            return {}
+        return {"count": self.count, "held": self.held}
