@@ -180,7 +180,7 @@ class PacedStackModel:
         a = self.motor_actuator
         tick = self.gap == 0 and not self.driver.busy and not self.pending
         # what the driver sees before the edge: the stack's outputs on its current registers
-        before = self.machine._network(sensors)[self.stack.driver(a)] if self.motor else None
+        before = self.machine.network(sensors)[self.stack.driver(a)] if self.motor else None
         if self.motor:
             cmd = unpack_fields(self.stack.actuators[a], before.data)
             self.driver.step(cmd["dir"], cmd["mag"], bool(before.valid), self.pending)
@@ -190,7 +190,7 @@ class PacedStackModel:
         self.pending = tick
         self.gap = self.period - 1 if tick else max(self.gap - 1, 0)
         out = dict(self.driver.pins()) if self.motor else {"busy": 0}
-        msgs = self.machine._network(sensors)
+        msgs = self.machine.network(sensors)
         for act, fields in self.stack.actuators.items():
             msg = msgs[self.stack.driver(act)]
             for f, v in unpack_fields(fields, msg.data).items():

@@ -112,7 +112,7 @@ class Recorder:
     def reset(self, sensors: dict[str, int]) -> None:
         """A clock edge with rst high: all registers to zero, outputs from the zero registers."""
         self.machine.reset()
-        msgs = self.machine._network(sensors)  # the network on the reset registers, as after a reset edge
+        msgs = self.machine.network(sensors)  # the network on the reset registers, as after a reset edge
         out = {a: msgs[self.stack.driver(a)] for a in self.stack.actuators}
         self._record(sensors, 1, None, out)
         self.vectors.stats["resets"] += 1
@@ -153,7 +153,7 @@ def random_snapshot(stack: Stack, rng: np.random.Generator) -> tuple[dict, dict,
 
 
 def _layer_inputs(stack: Stack, machine: Machine, layer: str, sensors: dict[str, int]) -> int:
-    msgs = machine._network(sensors)
+    msgs = machine.network(sensors)
     value = 0
     for port, width in stack.layers[layer].inputs:
         m = msgs[stack.driver(layer, port)]

@@ -82,7 +82,8 @@ class Machine:
         self.count = {n: 0 for n in self.stack.nodes}
         self.won = {n: WON_NONE for n in self.stack.nodes}
 
-    def _network(self, sensors: Mapping[str, int]) -> dict[str, Message]:
+    def network(self, sensors: Mapping[str, int]) -> dict[str, Message]:
+        """The message on every part's output as the network shows it now, without a clock edge."""
         msgs: dict[str, Message] = {n: Message(int(sensors[n]), True) for n in self.stack.sensors}
         msgs.update(self.out)
         for n in self._order:
@@ -92,7 +93,7 @@ class Machine:
         return msgs
 
     def step(self, sensors: Mapping[str, int]) -> dict[str, Message]:
-        msgs = self._network(sensors)
+        msgs = self.network(sensors)
         for n, layer in self.stack.layers.items():
             inputs = 0
             for port, width in layer.inputs:
@@ -105,7 +106,7 @@ class Machine:
         for n, node in self.stack.nodes.items():
             by = msgs[self._drivers[(n, "by")]]
             self.count[n] = node.hold if by.valid else max(self.count[n] - 1, 0)
-        msgs = self._network(sensors)
+        msgs = self.network(sensors)
         return {a: msgs[self._drivers[(a, "")]] for a in self.stack.actuators}
 
 
