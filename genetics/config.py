@@ -1,0 +1,381 @@
+"""The evolve config (YAML): the evolved layer's geometry and gene constraints, the GA,
+the fitness constants and the curriculum. Every problem is reported at its line.
+
+```yaml
+evolve: paper-avoid              # a name for run directories
+world: world.yaml                # relative to this file
+robot: paper                     # optional: a preset or a robot file (default: the stack's robot)
+layer:                           # optional: the evolved layer's geometry (default: the stack's layer)
+  states: 8
+  inputs: [FL, FR, L, R]         # robot input names, wired from the same-named sensors
+  outputs: motor                 # or {field: width}
+  valid: always                  # or stored
+  directions: [forward, left, right, backward]   # gene constraints (optional)
+  magnitude: [0, 15]
+  fixed: {}                      # {field: value}
+ga: {selection: vasconcelos, population: 100, crossover: 0.8, mutation: 0.01, generations: 20}
+fitness: {K1: 1, K2: 1, K3: 1, K4: 1, K5: 1, max_steps: 120, noise: true, noise_draws: 2}
+curriculum:                      # optional; stages run in order, each seeding the next
+  - {name: straight, generations: 5, starts: [[0.3, 1.0, 0.0]]}
+  - {name: obstacle, generations: 15}
+```
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+from dataclasses import asdict, dataclass, replace
+from pathlib import Path
+from typing import Any
+
+from subsume.layer import MOTOR_FIELDS, Field, TableLayer, parse_fields, parse_ports
+from subsume.yamlio import SpecError, SpecErrors, Where, YList, YMap, load_file
+
+from .encoding import Constraints
+from .ga import CROSSOVERS, MUTATIONS, SELECTIONS, GAParams
+
+TOP_KEYS = {"evolve", "notes", "world", "robot", "layer", "ga", "fitness", "curriculum", "seed"}
+LAYER_KEYS = {"states", "inputs", "outputs", "valid", "fixed", "allowed", "range", "directions", "magnitude",
+              "init"}
+GA_KEYS = {"selection", "population", "generations", "crossover", "mutation", "mutation_mode",
+           "crossover_kind", "tournament", "elitism", "stop"}
+STOP_KEYS = {"epsilon", "patience"}
+WEIGHT_KEYS = ("K1", "K2", "K3", "K4", "K5", "K6")
+FITNESS_KEYS = set(WEIGHT_KEYS) | {"max_steps", "noise", "noise_draws", "path_scale", "chunk"}
+STAGE_KEYS = {"name", "generations", "starts", "goal", "noise_draws", "max_steps", "fitness", "stop", "notes"}
+
+
+@dataclass(frozen=True)
+class Weights:
+    """The paper's K1..K5, plus K6 (ours, default 0): a bonus for ending inside the goal tolerance.
+
+    fitness = K1/(DistDest+1) + K2/nSteps + K3/(nStuck+1) + K4/(nBack+1) + K5·Path + K6·reached
+    """
+
+    K1: float = 1.0
+    K2: float = 1.0
+    K3: float = 1.0
+    K4: float = 1.0
+    K5: float = 1.0
+    K6: float = 0.0
+
+
+@dataclass(frozen=True)
+class Stage:
+    """One curriculum stage: its own scenario set (starts × noise draws) and generation budget."""
+
+    name: str
+    generations: int
+    starts: tuple[tuple[float, float, float], ...] | None = None   # None: the world's start poses
+    goal: tuple[float, ...] | None = None                            # None: the world's goal
+    noise_draws: int = 1
+    max_steps: int = 100
+    weights: Weights = Weights()
+    epsilon: float | None = None
+    patience: int = 5
+
+
+@dataclass(frozen=True)
+class LayerSpec:
+    """The evolved layer's geometry (None: keep the stack's) and its gene constraints."""
+
+    states: int | None = None
+    inputs: tuple[tuple[str, int], ...] | None = None
+    fields: tuple[Field, ...] | None = None
+    valid: str | None = None
+    fixed: tuple[tuple[str, Any], ...] = ()
+    allowed: tuple[tuple[str, tuple[Any, ...]], ...] = ()
+    ranges: tuple[tuple[str, tuple[int, int]], ...] = ()
+    init: str = "random"          # "random" or "stack": start from the stack's own table (same geometry)
+
+    def build(self, current: TableLayer) -> TableLayer:
+        """An empty layer of the declared geometry, defaulting to the stack's layer's."""
+        return TableLayer(current.name, self.states or current.n_states,
+                          self.inputs if self.inputs is not None else current.inputs,
+                          self.fields or current.fields, self.valid or current.valid)
+
+    def constraints(self, layer: TableLayer) -> Constraints:
+        return Constraints.build(layer.fields, layer.valid == "stored", dict(self.fixed),
+                                 {k: list(v) for k, v in self.allowed}, {k: list(v) for k, v in self.ranges})
+
+
+@dataclass(frozen=True)
+class EvolveConfig:
+    name: str
+    world: str                    # absolute path
+    robot: str | None
+    layer: LayerSpec
+    ga: GAParams
+    stages: tuple[Stage, ...]
+    chunk: int = 0                # individuals per simulator batch (0: automatic)
+    noise: bool = True            # sensor and motion noise during evolution
+    seed: int | None = None
+    source: str | None = None
+    text: str = ""
+
+    @property
+    def total_generations(self) -> int:
+        return sum(s.generations for s in self.stages)
+
+    def digest(self) -> str:
+        return hashlib.sha256(self.text.encode()).hexdigest()[:16]
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        d.pop("text")
+        return d
+
+
+# ---------------------------------------------------------------------------------------
+
+
+def load_config(path: str | os.PathLike) -> EvolveConfig:
+    path = Path(path)
+    doc = load_file(path)
+    cfg = parse_config(doc, str(path))
+    return replace(cfg, text=path.read_text(encoding="utf-8"))
+
+
+def parse_config(doc: Any, file: str | None = None) -> EvolveConfig:
+    top = Where(file, 1, 1)
+    if not isinstance(doc, YMap):
+        raise SpecErrors([top.error("an evolve config must be a mapping with keys: " + ", ".join(sorted(TOP_KEYS)))])
+    errors: list[SpecError] = []
+    _unknown(doc, TOP_KEYS, errors)
+    base = Path(file).parent if file else Path.cwd()
+    name = doc.get("evolve", Path(file).stem if file else "evolve")
+    if not isinstance(name, str) or not name or any(c in name for c in "/\\ "):
+        errors.append(doc.at("evolve").error("evolve must be a name without spaces or slashes", "evolve"))
+        name = "evolve"
+    world = doc.get("world")
+    world_path = ""
+    if not isinstance(world, str):
+        errors.append((doc.at("world") if "world" in doc else top).error(
+            "world must be the path of a world file", "world"))
+    else:
+        world_path = str((base / world).resolve())
+        if not Path(world_path).exists():
+            errors.append(doc.at("world").error(f"world file not found: {world}", "world"))
+    robot = doc.get("robot")
+    if robot is not None:
+        if not isinstance(robot, str):
+            errors.append(doc.at("robot").error("robot must be a preset name or a robot file path", "robot"))
+            robot = None
+        elif robot.endswith((".yaml", ".yml")):
+            robot = str((base / robot).resolve())
+    seed = doc.get("seed")
+    if seed is not None and (isinstance(seed, bool) or not isinstance(seed, int) or seed < 0):
+        errors.append(doc.at("seed").error("seed must be a non-negative integer", "seed"))
+        seed = None
+
+    layer = _parse_layer_spec(doc.get("layer"), doc.at("layer"), errors)
+    ga, stop = _parse_ga(doc.get("ga"), doc.at("ga"), errors)
+    weights, fit_opts = _parse_fitness(doc.get("fitness"), doc.at("fitness"), Weights(), errors)
+    stages = _parse_curriculum(doc, ga, stop, weights, fit_opts, errors)
+    if errors:
+        raise SpecErrors(errors)
+    return EvolveConfig(str(name), world_path, robot, layer, ga, tuple(stages), int(fit_opts.get("chunk", 0)),
+                        bool(fit_opts.get("noise", True)), seed, file)
+
+
+def _unknown(m: YMap, keys: set, errors: list[SpecError], what: str = "") -> None:
+    for k in m:
+        if k not in keys:
+            errors.append(m.key_at(k).error(f"unknown key{(' in ' + what) if what else ''} (expected one of "
+                                            f"{', '.join(sorted(keys))})", str(k)))
+
+
+def _num(m: YMap, key: str, errors: list[SpecError], default: Any, kind: type = float, lo: float | None = None,
+         hi: float | None = None, allow_none: bool = False) -> Any:
+    if key not in m:
+        return default
+    v = m[key]
+    if v is None and allow_none:
+        return None
+    ok = not isinstance(v, bool) and isinstance(v, (int, float) if kind is float else int)
+    if ok and lo is not None and v < lo:
+        ok = False
+    if ok and hi is not None and v > hi:
+        ok = False
+    if not ok:
+        rng = f" from {lo} to {hi}" if lo is not None and hi is not None else (f" >= {lo}" if lo is not None else "")
+        errors.append(m.at(key).error(f"{key} must be {'an integer' if kind is int else 'a number'}{rng}", key))
+        return default
+    return kind(v)
+
+
+def _parse_layer_spec(spec: Any, where: Where, errors: list[SpecError]) -> LayerSpec:
+    if spec is None:
+        return LayerSpec()
+    if not isinstance(spec, YMap):
+        errors.append(where.error("layer must be a mapping (states, inputs, outputs, valid, constraints)", "layer"))
+        return LayerSpec()
+    _unknown(spec, LAYER_KEYS, errors, "layer")
+    states = _num(spec, "states", errors, None, int, 1, 4096)
+    inputs = parse_ports(spec["inputs"], spec.at("inputs"), errors, "inputs") if "inputs" in spec else None
+    fields = parse_fields(spec["outputs"], spec.at("outputs"), errors) if "outputs" in spec else None
+    valid = spec.get("valid")
+    if valid is not None and valid not in ("always", "stored"):
+        errors.append(spec.at("valid").error("valid must be always or stored", "valid"))
+        valid = None
+    fixed = spec.get("fixed") or {}
+    if not isinstance(fixed, dict):
+        errors.append(spec.at("fixed").error("fixed must map a field name to its value", "fixed"))
+        fixed = {}
+    allowed = dict(spec.get("allowed") or {}) if isinstance(spec.get("allowed") or {}, dict) else None
+    if allowed is None:
+        errors.append(spec.at("allowed").error("allowed must map a field name to a list of values", "allowed"))
+        allowed = {}
+    ranges = dict(spec.get("range") or {}) if isinstance(spec.get("range") or {}, dict) else None
+    if ranges is None:
+        errors.append(spec.at("range").error("range must map a field name to [lo, hi]", "range"))
+        ranges = {}
+    if "directions" in spec:
+        allowed["dir"] = spec["directions"]
+    if "magnitude" in spec:
+        ranges["mag"] = spec["magnitude"]
+    for k, v in list(allowed.items()):
+        if not isinstance(v, list) or not v:
+            errors.append(spec.at("directions" if k == "dir" and "directions" in spec else "allowed").error(
+                f"allowed values for {k} must be a non-empty list", str(k)))
+            allowed.pop(k)
+    for k, v in list(ranges.items()):
+        if (not isinstance(v, list) or len(v) != 2
+                or not all(isinstance(x, int) and not isinstance(x, bool) for x in v)):
+            errors.append(spec.at("magnitude" if k == "mag" and "magnitude" in spec else "range").error(
+                f"range for {k} must be [lo, hi] integers", str(k)))
+            ranges.pop(k)
+    init = spec.get("init", "random")
+    if init not in ("random", "stack"):
+        errors.append(spec.at("init").error("init must be random or stack", "init"))
+        init = "random"
+    out = LayerSpec(states, inputs, fields, valid, tuple(fixed.items()),
+                    tuple((k, tuple(v)) for k, v in allowed.items()),
+                    tuple((k, (int(v[0]), int(v[1]))) for k, v in ranges.items()), init)
+    # check the constraints against the declared fields now, so the error points at the config
+    try:
+        Constraints.build(fields or MOTOR_FIELDS, (valid or "always") == "stored", dict(out.fixed),
+                          {k: list(v) for k, v in out.allowed}, {k: list(v) for k, v in out.ranges})
+    except ValueError as exc:
+        errors.append(where.error(f"gene constraints: {exc}", "layer"))
+    return out
+
+
+def _parse_ga(spec: Any, where: Where, errors: list[SpecError]) -> tuple[GAParams, dict]:
+    if spec is None:
+        return GAParams(), {}
+    if not isinstance(spec, YMap):
+        errors.append(where.error("ga must be a mapping", "ga"))
+        return GAParams(), {}
+    _unknown(spec, GA_KEYS, errors, "ga")
+    d = GAParams()
+    kw: dict[str, Any] = {}
+    for key, choices in (("selection", SELECTIONS), ("crossover_kind", CROSSOVERS), ("mutation_mode", MUTATIONS)):
+        if key in spec:
+            if spec[key] not in choices:
+                errors.append(spec.at(key).error(f"{key} must be one of {', '.join(choices)}", key))
+            else:
+                kw[key] = spec[key]
+    kw["population"] = _num(spec, "population", errors, d.population, int, 2, 100000)
+    kw["generations"] = _num(spec, "generations", errors, d.generations, int, 0, 100000)
+    kw["crossover"] = _num(spec, "crossover", errors, d.crossover, float, 0, 1)
+    kw["mutation"] = _num(spec, "mutation", errors, d.mutation, float, 0, 1)
+    kw["tournament"] = _num(spec, "tournament", errors, d.tournament, int, 1, 1000)
+    kw["elitism"] = _num(spec, "elitism", errors, d.elitism, int, 0, kw["population"])
+    stop: dict = {}
+    if "stop" in spec:
+        s = spec["stop"]
+        if not isinstance(s, YMap):
+            errors.append(spec.at("stop").error("stop must be {epsilon: E, patience: G}", "stop"))
+        else:
+            _unknown(s, STOP_KEYS, errors, "stop")
+            stop["epsilon"] = _num(s, "epsilon", errors, None, float, 0, None, allow_none=True)
+            stop["patience"] = _num(s, "patience", errors, d.patience, int, 1, 100000)
+    kw.update(stop)
+    try:
+        return GAParams(**kw), stop
+    except ValueError as exc:
+        errors.append(where.error(str(exc), "ga"))
+        return GAParams(), stop
+
+
+def _parse_fitness(spec: Any, where: Where, base: Weights, errors: list[SpecError],
+                   stage: bool = False) -> tuple[Weights, dict]:
+    if spec is None:
+        return base, {}
+    if not isinstance(spec, YMap):
+        errors.append(where.error("fitness must be a mapping of K1..K6 and options", "fitness"))
+        return base, {}
+    keys = set(WEIGHT_KEYS) if stage else FITNESS_KEYS
+    _unknown(spec, keys, errors, "fitness")
+    w = {k: _num(spec, k, errors, getattr(base, k), float, None) for k in WEIGHT_KEYS}
+    opts: dict[str, Any] = {}
+    if not stage:
+        opts["max_steps"] = _num(spec, "max_steps", errors, 100, int, 1, 1_000_000)
+        opts["noise_draws"] = _num(spec, "noise_draws", errors, 1, int, 1, 10_000)
+        opts["chunk"] = _num(spec, "chunk", errors, 0, int, 0, 1_000_000)
+        if "noise" in spec and not isinstance(spec["noise"], bool):
+            errors.append(spec.at("noise").error("noise must be true or false", "noise"))
+        opts["noise"] = bool(spec.get("noise", True))
+    return Weights(**w), opts
+
+
+def _starts(v: Any, where: Where, errors: list[SpecError]) -> tuple | None:
+    ok = isinstance(v, list) and v and all(
+        isinstance(p, list) and len(p) in (2, 3) and all(isinstance(x, (int, float)) and not isinstance(x, bool)
+                                                          for x in p) for p in v)
+    if not ok:
+        errors.append(where.error("starts must be a list of [x, y, theta] poses (theta in radians)", "starts"))
+        return None
+    return tuple((float(p[0]), float(p[1]), float(p[2]) if len(p) == 3 else 0.0) for p in v)
+
+
+def _parse_curriculum(doc: YMap, ga: GAParams, stop: dict, weights: Weights, opts: dict,
+                      errors: list[SpecError]) -> list[Stage]:
+    defaults = dict(max_steps=opts.get("max_steps", 100), noise_draws=opts.get("noise_draws", 1),
+                    weights=weights, epsilon=ga.epsilon, patience=ga.patience)
+    spec = doc.get("curriculum")
+    if spec is None:
+        return [Stage("main", ga.generations, **defaults)]
+    if not isinstance(spec, YList) or not spec:
+        errors.append(doc.at("curriculum").error("curriculum must be a non-empty list of stages", "curriculum"))
+        return []
+    stages = []
+    names = set()
+    for i, s in enumerate(spec):
+        at = spec.at(i)
+        if not isinstance(s, YMap):
+            errors.append(at.error("a stage is a mapping (name, generations, starts, ...)", "curriculum"))
+            continue
+        _unknown(s, STAGE_KEYS, errors, "stage")
+        name = s.get("name", f"stage{i + 1}")
+        if not isinstance(name, str) or name in names:
+            errors.append(s.at("name").error("stage names must be distinct strings", "name"))
+        names.add(name)
+        if "generations" not in s:
+            errors.append(at.error("a stage needs generations", "generations"))
+        gens = _num(s, "generations", errors, 1, int, 0, 100000)
+        starts = _starts(s["starts"], s.at("starts"), errors) if "starts" in s else None
+        goal = None
+        if "goal" in s:
+            g = s["goal"]
+            if not (isinstance(g, list) and len(g) in (2, 3)
+                    and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in g)):
+                errors.append(s.at("goal").error("goal must be [x, y] or [x, y, tolerance]", "goal"))
+            else:
+                goal = tuple(float(x) for x in g)
+        w, _ = _parse_fitness(s.get("fitness"), s.at("fitness"), weights, errors, stage=True)
+        eps, pat = defaults["epsilon"], defaults["patience"]
+        if "stop" in s:
+            st = s["stop"]
+            if isinstance(st, YMap):
+                _unknown(st, STOP_KEYS, errors, "stop")
+                eps = _num(st, "epsilon", errors, eps, float, 0, None, allow_none=True)
+                pat = _num(st, "patience", errors, pat, int, 1, 100000)
+            else:
+                errors.append(s.at("stop").error("stop must be {epsilon: E, patience: G}", "stop"))
+        stages.append(Stage(str(name), gens, starts, goal,
+                            _num(s, "noise_draws", errors, defaults["noise_draws"], int, 1, 10000),
+                            _num(s, "max_steps", errors, defaults["max_steps"], int, 1, 1_000_000), w, eps, pat))
+    return stages

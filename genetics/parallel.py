@@ -1,0 +1,228 @@
+"""Where fitness is computed: in this process (batched), in local processes, or on Dask.
+
+The unit of work is a chunk of tables: every table of the chunk × every scenario of
+the stage run as one simulator batch (robot b = table b // S, scenario b % S). The
+simulator seeds each episode from its own seed, so a table's fitness does not depend
+on which chunk, process or Dask worker ran it — the backends agree bit for bit.
+"""
+
+from __future__ import annotations
+
+import os
+import pickle
+import time
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+import numpy as np
+
+from .config import Weights
+from .fitness import TERMS, ScenarioSet, combine, episode_terms
+
+
+@dataclass
+class EvalContext:
+    """What a worker needs to score tables: the stack to evolve, world, robot, scenarios, weights."""
+
+    stack: Any
+    layer: str
+    world: Any
+    robot: Any
+    scenarios: ScenarioSet
+    weights: Weights
+    token: str = ""               # identifies the context, so workers unpickle it once
+
+
+@dataclass
+class ChunkResult:
+    fitness: np.ndarray                    # (P,)
+    terms: dict[str, np.ndarray]           # (P,) mean of each raw term over the scenarios
+    sim_seconds: float = 0.0
+    fitness_seconds: float = 0.0
+    robot_steps: int = 0
+
+
+@dataclass
+class Timing:
+    sim_seconds: float = 0.0
+    fitness_seconds: float = 0.0
+    robot_steps: int = 0
+    episodes: int = 0
+    extra: dict = field(default_factory=dict)
+
+    def add(self, r: ChunkResult, episodes: int) -> None:
+        self.sim_seconds += r.sim_seconds
+        self.fitness_seconds += r.fitness_seconds
+        self.robot_steps += r.robot_steps
+        self.episodes += episodes
+
+
+def evaluate_words(ctx: EvalContext, words: np.ndarray) -> ChunkResult:
+    """Score tables ``words`` (P, W) of ``ctx.layer`` on every scenario of ``ctx.scenarios``."""
+    from subsume.sim import run_episodes
+
+    words = np.asarray(words, dtype=np.int64)
+    p, s = len(words), ctx.scenarios.size
+    sc = ctx.scenarios
+    t0 = time.perf_counter()
+    eps = run_episodes(ctx.stack, ctx.world, ctx.robot, np.tile(sc.starts, (p, 1)), np.tile(sc.seeds, p),
+                       max_steps=sc.max_steps, tables={ctx.layer: np.repeat(words, s, axis=0)}, noise=sc.noise)
+    t1 = time.perf_counter()
+    terms = episode_terms(eps, np.tile(np.arange(s), p), sc)
+    per_episode = combine(ctx.weights, terms)
+    fit = per_episode.reshape(p, s).mean(axis=1)
+    means = {k: terms[k].reshape(p, s).mean(axis=1) for k in TERMS}
+    t2 = time.perf_counter()
+    return ChunkResult(fit, means, t1 - t0, t2 - t1, int(np.asarray(eps.lengths).sum()))
+
+
+def _merge(results: list[ChunkResult]) -> ChunkResult:
+    return ChunkResult(np.concatenate([r.fitness for r in results]),
+                       {k: np.concatenate([r.terms[k] for r in results]) for k in TERMS},
+                       sum(r.sim_seconds for r in results), sum(r.fitness_seconds for r in results),
+                       sum(r.robot_steps for r in results))
+
+
+def split(n: int, parts: int, chunk: int) -> list[slice]:
+    """Slices of ``n`` items: of size ``chunk`` if given, else ``parts`` nearly equal pieces."""
+    size = chunk if chunk > 0 else max(1, -(-n // max(parts, 1)))
+    return [slice(i, min(i + size, n)) for i in range(0, n, size)]
+
+
+class Backend(Protocol):
+    name: str
+
+    def set_context(self, ctx: EvalContext) -> None: ...
+    def evaluate(self, words: np.ndarray) -> ChunkResult: ...
+    def close(self) -> None: ...
+
+
+class InProcess:
+    """The default: one process, the whole population in big simulator batches."""
+
+    name = "in-process"
+
+    def __init__(self, chunk: int = 0):
+        self.chunk = chunk
+        self.ctx: EvalContext | None = None
+
+    def set_context(self, ctx: EvalContext) -> None:
+        self.ctx = ctx
+
+    def evaluate(self, words: np.ndarray) -> ChunkResult:
+        assert self.ctx is not None
+        if len(words) == 0:
+            return _empty()
+        # cap a batch near 4000 robots: bigger batches gain little and cost memory (poses)
+        chunk = self.chunk or max(1, 4000 // max(self.ctx.scenarios.size, 1))
+        return _merge([evaluate_words(self.ctx, words[sl]) for sl in split(len(words), 1, chunk)])
+
+    def close(self) -> None:
+        pass
+
+
+_WORKER_CTX: dict[str, EvalContext] = {}
+
+
+def _worker_eval(token: str, blob: bytes | None, words: np.ndarray) -> ChunkResult:
+    ctx = _WORKER_CTX.get(token)
+    if ctx is None:
+        if blob is None:
+            raise RuntimeError("worker has no context")  # pragma: no cover - guarded by the caller
+        ctx = pickle.loads(blob)
+        _WORKER_CTX.clear()
+        _WORKER_CTX[token] = ctx
+    return evaluate_words(ctx, words)
+
+
+class Processes:
+    """``--workers N``: N local processes, each scoring a share of the population."""
+
+    name = "processes"
+
+    def __init__(self, workers: int, chunk: int = 0):
+        import multiprocessing as mp
+
+        self.workers = workers
+        self.chunk = chunk
+        # spawn: a fresh interpreter per worker, no inherited threads or locks
+        self.pool = ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"))
+        self.token = ""
+        self.blob: bytes | None = None
+
+    def set_context(self, ctx: EvalContext) -> None:
+        self.token = ctx.token or str(id(ctx))
+        self.blob = pickle.dumps(ctx, protocol=pickle.HIGHEST_PROTOCOL)
+
+    def evaluate(self, words: np.ndarray) -> ChunkResult:
+        if len(words) == 0:
+            return _empty()
+        futures = [self.pool.submit(_worker_eval, self.token, self.blob, words[sl])
+                   for sl in split(len(words), self.workers, self.chunk)]
+        return _merge([f.result() for f in futures])
+
+    def close(self) -> None:
+        self.pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _dask_eval(ctx: EvalContext, words: np.ndarray) -> ChunkResult:
+    return evaluate_words(ctx, words)
+
+
+class DaskBackend:
+    """``--dask local`` (a LocalCluster of this machine's cores) or ``--dask tcp://HOST:PORT``."""
+
+    name = "dask"
+
+    def __init__(self, address: str | None = None, client: Any = None, chunk: int = 0, workers: int | None = None):
+        from distributed import Client, LocalCluster
+
+        self.cluster = None
+        if client is not None:
+            self.client = client
+            self.own_client = False
+        elif address in (None, "local"):
+            n = workers or min(2, os.cpu_count() or 1)
+            self.cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                                        dashboard_address=None, silence_logs=40)
+            self.client = Client(self.cluster)
+            self.own_client = True
+        else:
+            self.client = Client(address)
+            self.own_client = True
+        self.chunk = chunk
+        self.ctx_future: Any = None
+
+    @property
+    def n_workers(self) -> int:
+        return max(1, len(self.client.scheduler_info().get("workers", {})))
+
+    def set_context(self, ctx: EvalContext) -> None:
+        # ship the context once per stage; every task then refers to it by key
+        self.ctx_future = self.client.scatter(ctx, broadcast=True, hash=False)
+
+    def evaluate(self, words: np.ndarray) -> ChunkResult:
+        if len(words) == 0:
+            return _empty()
+        slices = split(len(words), self.n_workers, self.chunk)
+        futures = [self.client.submit(_dask_eval, self.ctx_future, words[sl], pure=False) for sl in slices]
+        return _merge(self.client.gather(futures))
+
+    def close(self) -> None:
+        if self.own_client:
+            self.client.close()
+        if self.cluster is not None:
+            self.cluster.close()
+
+
+def _empty() -> ChunkResult:
+    return ChunkResult(np.zeros(0), {k: np.zeros(0) for k in TERMS})
+
+
+def make_backend(workers: int = 0, dask: str | None = None, chunk: int = 0) -> Backend:
+    if dask:
+        return DaskBackend(dask, chunk=chunk)
+    if workers and workers > 1:
+        return Processes(workers, chunk)
+    return InProcess(chunk)
