@@ -11,11 +11,12 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent.parent
-PAPER = ROOT / "examples" / "paper"
+PAPER = Path(os.path.relpath(ROOT / "examples" / "paper"))   # relative, so the printed commands read well
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -85,7 +86,7 @@ def demo(args: argparse.Namespace) -> int:
 
     console.rule("[bold]report")
     best = json.loads((run_dir / "result.json").read_text())
-    lines = [f"evolved layer: {run_dir / 'layers'}  (best fitness {best.get('best_fitness', float('nan')):.3f}, "
+    lines = [f"evolved layer: {run_dir / 'layers' / 'avoider.yaml'}  (best fitness {best.get('best_fitness', float('nan')):.3f}, "
              f"{best.get('generations', '?')} generations, {timings[next(k for k in timings if k.startswith('3/5'))]:.0f} s)"]
     labels = ["hand-designed avoider", "evolved avoider", "random table"]
     for label, r in zip(labels, reports):
