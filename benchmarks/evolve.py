@@ -90,7 +90,6 @@ def main() -> int:
     wall = time.perf_counter() - t
     tm = res.timing
     ga = wall - tm.sim_seconds - tm.fitness_seconds
-    gens = len(res.history)
     episodes = tm.episodes
 
     # references, on the last stage's scenarios and the final population's tables

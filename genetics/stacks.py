@@ -19,7 +19,7 @@ from subsume.layer import MOTOR_FIELDS, TableLayer
 from subsume.stack import Stack, loads_stack
 from subsume.yamlio import SpecError, atomic_write
 
-from . import _yaml
+from subsume.layer import SpecDumper
 
 
 def _fields_doc(fields: tuple) -> object:
@@ -60,7 +60,7 @@ def stack_to_dict(stack: Stack, layer_refs: Mapping[str, str | None] | None = No
 
 def stack_yaml(stack: Stack, layer_refs: Mapping[str, str | None] | None = None, robot: str | None = None,
                header: str = "") -> str:
-    text = yaml.dump(stack_to_dict(stack, layer_refs, robot), Dumper=_yaml.Dumper, sort_keys=False, width=100)
+    text = yaml.dump(stack_to_dict(stack, layer_refs, robot), Dumper=SpecDumper, sort_keys=False, width=100)
     if header:
         text = "".join(f"# {line}\n" if line else "#\n" for line in header.splitlines()) + text
     return text
@@ -116,7 +116,7 @@ def replace_layer(stack: Stack, name: str, layer: TableLayer, frozen: bool = Fal
                   None, stack.notes, stack.source)
     doc = stack_to_dict(draft)
     doc["wires"] = wires
-    text = yaml.dump(doc, Dumper=_yaml.Dumper, sort_keys=False, width=100)
+    text = yaml.dump(doc, Dumper=SpecDumper, sort_keys=False, width=100)
     new = loads_stack(text, stack.source)
     new.robot = stack.robot
     new.layer_files = {n: (stack.layer_files.get(n) if n != name else None) for n in new.layers}

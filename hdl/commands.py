@@ -81,7 +81,7 @@ def _check(stack, rom: str, ticks: int, out: Path, cocotb: bool) -> bool:
     missed = vectors.stats.get("missed", 0)
     mism = run_amaranth(StackTop(stack, rom=rom), vectors)
     print(f"amaranth sim vs Machine: {vectors.stats['ticks']} ticks ({vectors.stats['deposits']} ROM-address ticks"
-          + (f", {missed} addresses no input wiring reaches" if missed else "") + f"): "
+          + (f", {missed} addresses no input wiring reaches" if missed else "") + "): "
           + ("equal" if not mism else f"{len(mism)} differences, first: {mism[0]}"))
     if mism:
         return False
@@ -117,7 +117,8 @@ def synth(args: argparse.Namespace) -> int:
         return 0
     out = Path(args.out or f"build/synth-{args.target}")
     report = synth_stack(stack, args.target, out, rom=args.rom, registered_outputs=not args.bare,
-                         per_layer=not args.no_layers, freq_mhz=args.freq, seed=args.seed, seeds=args.seeds)
+                         per_layer=not args.no_layers, freq_mhz=args.freq, seed=args.seed, seeds=args.seeds,
+                         progress=lambda msg: print(msg, file=sys.stderr, flush=True))
     json_path, md_path = write_reports(report, args.json_path or out / "report.json", args.md_path or out / "report.md")
     print(report_markdown(report))
     print(f"reports: {json_path}  {md_path}")

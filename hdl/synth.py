@@ -21,7 +21,7 @@ import subprocess
 import sys
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable
 
 from amaranth.back import rtlil
 
@@ -103,7 +103,8 @@ class SynthResult:
 
 
 def synthesize(design: Any, name: str, target: str | Target, work_dir: str | os.PathLike, *,
-               freq_mhz: float = 100.0, seed: int = 1, seeds: int = 1) -> SynthResult:
+               freq_mhz: float = 100.0, seed: int = 1, seeds: int = 1,
+               progress: Callable[[str], None] | None = None) -> SynthResult:
     """Yosys + nextpnr on one Amaranth design (top module ``name``).
 
     With ``seeds`` > 1 the placement is repeated with seeds ``seed, seed+1, ...``; the
@@ -115,6 +116,8 @@ def synthesize(design: Any, name: str, target: str | Target, work_dir: str | os.
     work.mkdir(parents=True, exist_ok=True)
     (work / f"{name}.il").write_text(rtlil.convert(design, name=name, emit_src=False))
     res = SynthResult(name, t.name)
+    say = progress or (lambda msg: None)
+    say(f"[synth] {name}: yosys ({t.name})")
     script = (f"read_rtlil {name}.il; {t.yosys_synth} -top {name} -json {name}.json; "
               f"tee -q -o {name}.stat.json stat -json")
     proc = _run([tool("yosys"), "-q", "-p", script], work, f"{name}.yosys.log")
@@ -131,6 +134,7 @@ def synthesize(design: Any, name: str, target: str | Target, work_dir: str | os.
     for k in range(max(1, seeds)):
         sd = seed + k
         suffix = "" if seeds <= 1 else f".seed{sd}"
+        say(f"[synth] {name}: nextpnr place and route, seed {sd} ({k + 1}/{max(1, seeds)})")
         proc = _run([tool(t.pnr_tool), *t.pnr_args, "--json", f"{name}.json", allow, "--freq", str(freq_mhz),
                      "--seed", str(sd), "--timing-allow-fail", "--report", f"{name}{suffix}.report.json"]
                     + (["--asc", f"{name}{suffix}.asc"] if t.family == "ice40" else []), work,
@@ -158,18 +162,18 @@ def synthesize(design: Any, name: str, target: str | Target, work_dir: str | os.
 
 def synth_stack(stack: Stack, target: str, work_dir: str | os.PathLike, *, rom: str = "bram",
                 registered_outputs: bool = True, per_layer: bool = True, freq_mhz: float = 100.0,
-                seed: int = 1, seeds: int = 1) -> dict:
+                seed: int = 1, seeds: int = 1, progress: Callable[[str], None] | None = None) -> dict:
     """Synthesize a stack's top and each of its layers; returns the report as a dict."""
     work = Path(work_dir)
     name = top_name(stack)
     top = RegisteredTop(stack, rom=rom) if registered_outputs else StackTop(stack, rom=rom)
-    total = synthesize(top, name, target, work, freq_mhz=freq_mhz, seed=seed, seeds=seeds)
+    total = synthesize(top, name, target, work, freq_mhz=freq_mhz, seed=seed, seeds=seeds, progress=progress)
     layers = {}
     if per_layer:
         for lname, layer in stack.layers.items():
             mname = layer_module_name(lname)
             layers[lname] = synthesize(TableLayerHW(layer, rom=rom), mname, target, work / "layers",
-                                       freq_mhz=freq_mhz, seed=seed, seeds=seeds)
+                                       freq_mhz=freq_mhz, seed=seed, seeds=seeds, progress=progress)
     report: dict = {
         "stack": stack.name, "source": stack.source, "target": target, "device": TARGETS[target].description,
         "rom": rom, "registered_outputs": registered_outputs, "freq_constraint_mhz": freq_mhz, "seed": seed,

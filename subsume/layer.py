@@ -248,7 +248,7 @@ class TableLayer:
         return entry
 
     def to_yaml(self) -> str:
-        return yaml.dump(self.to_yaml_dict(), Dumper=_LayerDumper, sort_keys=False, width=100)
+        return yaml.dump(self.to_yaml_dict(), Dumper=SpecDumper, sort_keys=False, width=100)
 
     def save(self, path: str | os.PathLike) -> Path:
         return atomic_write(path, self.to_yaml())
@@ -258,8 +258,8 @@ def _bits(value: int, width: int, sep: str = " ") -> str:
     return sep.join(format(value, f"0{width}b")) if width else "-"
 
 
-class _LayerDumper(yaml.SafeDumper):
-    pass
+class SpecDumper(yaml.SafeDumper):
+    """The house style of every file we write for people: one table row per line."""
 
 
 def _represent_dict(dumper: yaml.SafeDumper, data: dict) -> yaml.Node:
@@ -273,8 +273,8 @@ def _represent_str(dumper: yaml.SafeDumper, data: str) -> yaml.Node:
     return dumper.represent_scalar("tag:yaml.org,2002:str", data, style=style)
 
 
-_LayerDumper.add_representer(dict, _represent_dict)
-_LayerDumper.add_representer(str, _represent_str)
+SpecDumper.add_representer(dict, _represent_dict)
+SpecDumper.add_representer(str, _represent_str)
 
 
 # ---------------------------------------------------------------------------------

@@ -21,6 +21,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from .geometry import pt_seg_d2
+
 SCALE = 0.10
 
 
@@ -30,15 +32,7 @@ def _pt_poly_d(px: float, py: float, poly: np.ndarray, n: int) -> float:
     if n == 1:
         return np.hypot(px - poly[0, 0], py - poly[0, 1])
     for k in range(n - 1):
-        ax, ay = poly[k, 0], poly[k, 1]
-        ex, ey = poly[k + 1, 0] - ax, poly[k + 1, 1] - ay
-        l2 = ex * ex + ey * ey
-        t = 0.0
-        if l2 > 0.0:
-            t = ((px - ax) * ex + (py - ay) * ey) / l2
-            t = min(max(t, 0.0), 1.0)
-        dx, dy = ax + t * ex - px, ay + t * ey - py
-        d = dx * dx + dy * dy
+        d = pt_seg_d2(px, py, poly[k, 0], poly[k, 1], poly[k + 1, 0], poly[k + 1, 1])
         if d < best:
             best = d
     return np.sqrt(best)

@@ -67,7 +67,6 @@ def record_episodes(path: str | os.PathLike, stack: Any, world: World, robot: Ro
                                                    radii=0.004), static=True)
 
     ticks = episodes.ticks
-    k = ticks["dir"].shape[1]
     ray_robots = set(ray_robots)
     ang = robot.ray_angles()[::max(ray_stride, 1)]
     for b in (range(episodes.batch) if robots is None else robots):

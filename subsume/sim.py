@@ -29,6 +29,7 @@ import numpy as np
 from numba import njit
 
 from .engine import BatchMachine
+from .geometry import pt_seg_d2
 from .laser import Laser, pymunk_space, wrap_angle
 from .layer import unpack_fields
 from .noise import GAUSS_SLOPE, GAUSS_TABLE, STREAM_ADVANCE, STREAM_TURN, as_seeds, draw, tick_key, word32
@@ -44,18 +45,6 @@ MAX_CANDIDATES = 16    # segments a blocked move is tested against before testin
 
 
 @njit(inline="always", cache=True)
-def _pt_seg_d2(px: float, py: float, ax: float, ay: float, bx: float, by: float) -> float:
-    ex, ey = bx - ax, by - ay
-    l2 = ex * ex + ey * ey
-    t = 0.0
-    if l2 > 0.0:
-        t = ((px - ax) * ex + (py - ay) * ey) / l2
-        t = min(max(t, 0.0), 1.0)
-    dx, dy = ax + t * ex - px, ay + t * ey - py
-    return dx * dx + dy * dy
-
-
-@njit(inline="always", cache=True)
 def _seg_seg_d2(x1: float, y1: float, x2: float, y2: float, ax: float, ay: float, bx: float, by: float) -> float:
     d1 = (bx - ax) * (y1 - ay) - (by - ay) * (x1 - ax)
     d2 = (bx - ax) * (y2 - ay) - (by - ay) * (x2 - ax)
@@ -63,8 +52,8 @@ def _seg_seg_d2(x1: float, y1: float, x2: float, y2: float, ax: float, ay: float
     d4 = (x2 - x1) * (by - y1) - (y2 - y1) * (bx - x1)
     if ((d1 > 0.0 and d2 < 0.0) or (d1 < 0.0 and d2 > 0.0)) and ((d3 > 0.0 and d4 < 0.0) or (d3 < 0.0 and d4 > 0.0)):
         return 0.0
-    return min(min(_pt_seg_d2(x1, y1, ax, ay, bx, by), _pt_seg_d2(x2, y2, ax, ay, bx, by)),
-               min(_pt_seg_d2(ax, ay, x1, y1, x2, y2), _pt_seg_d2(bx, by, x1, y1, x2, y2)))
+    return min(min(pt_seg_d2(x1, y1, ax, ay, bx, by), pt_seg_d2(x2, y2, ax, ay, bx, by)),
+               min(pt_seg_d2(ax, ay, x1, y1, x2, y2), pt_seg_d2(bx, by, x1, y1, x2, y2)))
 
 
 @njit(cache=True)

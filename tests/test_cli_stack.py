@@ -6,7 +6,6 @@ import sys
 from pathlib import Path
 
 import jsonschema
-import pytest
 
 from subsume.cli import main
 from subsume.yamlio import load_file

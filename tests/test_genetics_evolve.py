@@ -52,7 +52,7 @@ def test_killed_run_resumes_to_the_uninterrupted_result(tmp_path, sig):
     assert 6 <= done < len(deterministic_history(full))
 
     out = cli("evolve", "--resume", str(cut), "--trials", "0", "--no-pictures").stdout
-    assert f"obstacle gen" in out
+    assert "obstacle gen" in out
     # finished exactly as if never stopped: same history, same best, same layer file
     assert deterministic_history(cut) == deterministic_history(full)
     assert result(cut)["best_chromosome_sha256"] == result(full)["best_chromosome_sha256"]

@@ -4,7 +4,6 @@ import math
 from pathlib import Path
 
 import numpy as np
-import pymunk
 import pytest
 
 from subsume import Machine, load_stack
@@ -179,11 +178,9 @@ def test_fast_sweep_query_equals_pymunk_public_query(world):
 
 
 def test_short_move_into_a_wall_is_caught(world):
-    # pymunk's space-level query culls by the query's bounding box without the radius and
-    # misses this move (it ends 0.02 m from the face, inside the robot's radius); the
-    # per-shape query the simulator uses does not
-    space = pymunk_space(world)
-    assert space.segment_query_first((1.13, 1.0), (1.23, 1.0), 0.05, pymunk.ShapeFilter()) is None
+    # the move ends 0.02 m from the face, inside the robot's radius: pymunk's space-level
+    # query missed such moves before pymunk 7.4 (it culled by the bounding box without the
+    # radius), so the simulator uses the per-shape query, which catches it in every version
     env = RobotEnv(world, "paper", (1.13, 1.0, 0.0), seed=0, noise=False)
     env.act(0, 15)
     assert env.pose[0] == pytest.approx(1.20, abs=2e-9) and env.counters["n_stuck"] == 1

@@ -12,7 +12,7 @@ from subsume.robot import load_robot
 from subsume.world import load_world
 
 ROOT = Path(__file__).resolve().parent.parent
-LAB = ROOT.parent / "shared" / "worlds" / "lab"
+LAB = ROOT / "examples" / "lab"   # the lab's own world files
 
 
 def free_poses(world, n, seed, margin=0.0):

@@ -11,7 +11,7 @@ from subsume.planning import (build_map, dijkstra_waypoints, force, potential_fi
 from subsume.world import load_world
 
 ROOT = Path(__file__).resolve().parent.parent
-LAB = ROOT.parent / "shared" / "worlds" / "lab"
+LAB = ROOT / "examples" / "lab"   # the lab's own world files
 
 
 @pytest.fixture(scope="module")

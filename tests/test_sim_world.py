@@ -9,7 +9,7 @@ from subsume.world import load_top, load_world, segments_intersect, self_interse
 from subsume.yamlio import SpecErrors
 
 ROOT = Path(__file__).resolve().parent.parent
-LAB = ROOT.parent / "shared" / "worlds" / "lab"
+LAB = ROOT / "examples" / "lab"   # the lab's own world files
 
 
 def write(tmp_path: Path, text: str, name: str = "w.yaml") -> Path:
