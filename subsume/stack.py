@@ -158,6 +158,13 @@ def parse_stack(doc: Any, file: str | None = None) -> Stack:
     top = Where(file, 1, 1)
     if not isinstance(doc, YMap):
         raise SpecErrors([top.error("a stack file must be a mapping with keys: " + ", ".join(sorted(STACK_KEYS)))])
+    if not set(doc) & {"sensors", "actuators", "layers", "wires"}:
+        # a whole file of unknown keys is usually the wrong kind of file: say which
+        kinds = ((("table", "states"), "a layer file"), (("evolve", "ga", "curriculum"), "an evolve config"),
+                 (("arena", "world", "obstacles"), "a world file"), (("laser", "diameter"), "a robot file"))
+        kind = next((k for keys, k in kinds if set(keys) & set(doc)), None)
+        if kind:
+            raise SpecErrors([top.error(f"this is {kind}, not a stack file (a stack has sensors, layers, wires)")])
     errors: list[SpecError] = []
     for key in doc:
         if key not in STACK_KEYS:

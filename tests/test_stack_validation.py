@@ -201,3 +201,11 @@ def test_examples_are_valid(example, capsys):
     assert main(["check", str(example)]) == 0
     out = capsys.readouterr()
     assert "ok" in out.out and "warning" not in out.err
+
+
+@pytest.mark.parametrize("path, kind", [("examples/paper/world.yaml", "a world file"),
+                                        ("examples/paper/evolve.yaml", "an evolve config")])
+def test_the_wrong_kind_of_file_is_named(path, kind, capsys):
+    assert main(["graph", str(ROOT / path), "-o", "unused.png"]) == 2
+    err = capsys.readouterr().err
+    assert f"this is {kind}, not a stack file" in err and err.count("error:") == 1
