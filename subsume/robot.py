@@ -22,7 +22,7 @@ A robot file (YAML) or a preset name gives:
   the lab simulator's: ranges Gaussian 0.01 m, advance uniform ±0.004 m, turn uniform
   ±0.039 rad. Every draw is seeded per robot episode (see :mod:`subsume.noise`).
 
-Presets (files in ``robots/``): ``paper`` (inputs LS RS FL FR L R GL GR AT), ``paper2``
+Presets (files in ``subsume/robots/``): ``paper`` (inputs LS RS FL FR L R GL GR AT), ``paper2``
 (LS RS: the paper's 2-input robot) and ``paper4`` (FL FR L R: its 4-input robot). A stack
 uses the subset of a robot's inputs it declares as sensors, matched by name.
 """
@@ -43,7 +43,7 @@ from .yamlio import SpecError, SpecErrors, Where, YMap, load_file
 ROBOT_KEYS = {"robot", "notes", "diameter", "laser", "motion", "noise", "goal_sensor", "inputs"}
 INPUT_KINDS = ("region", "goal_left", "goal_right", "at_goal")
 REGION, GOAL_LEFT, GOAL_RIGHT, AT_GOAL = range(4)
-PRESET_DIR = Path(__file__).resolve().parent.parent / "robots"
+PRESET_DIR = Path(__file__).resolve().parent / "robots"   # package data: presets ship with the wheel
 PRESETS = ("paper", "paper2", "paper4")
 FULL_SCALE = 15
 
