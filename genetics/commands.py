@@ -224,7 +224,11 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         entries.append((f"random {layer} table", stack.with_layer(layer, stack.layers[layer].with_words(words)),
                         robot))
     starts = _parse_starts(args.starts) if args.starts else None
-    reports = evaluate_stacks(entries, world, args.trials, args.seed, args.noise == "on", args.max_steps, starts)
+    from subsume.progress import progress_bar
+
+    with progress_bar() as report:
+        reports = evaluate_stacks(entries, world, args.trials, args.seed, args.noise == "on", args.max_steps, starts,
+                                  progress=lambda name, t, k: report(f"{name}: {args.trials} trials, ticks", t, k))
     if args.save:
         from subsume.yamlio import atomic_write
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Sequence
+from typing import Any, Callable, Sequence
 
 import numpy as np
 
@@ -73,14 +73,19 @@ def report_from(name: str, episodes: Any) -> Report:
 
 
 def evaluate_stacks(stacks: Sequence[tuple[str, Any, Any]], world: Any, trials: int = 100, seed: int = 0,
-                    noise: bool = True, max_steps: int = 200, starts: np.ndarray | None = None) -> list[Report]:
-    """Run each ``(name, stack, robot)`` on the same ``trials`` noisy trials in ``world``."""
+                    noise: bool = True, max_steps: int = 200, starts: np.ndarray | None = None,
+                    progress: Callable[[str, int, int], None] | None = None) -> list[Report]:
+    """Run each ``(name, stack, robot)`` on the same ``trials`` noisy trials in ``world``.
+
+    ``progress(name, tick, max_steps)`` is called after every tick of each stack's batch.
+    """
     from subsume.sim import run_episodes
 
     pose, seeds = trial_set(world.starts if starts is None else starts, trials, seed)
     out = []
     for name, stack, robot in stacks:
-        eps = run_episodes(stack, world, robot, pose, seeds, max_steps=max_steps, noise=noise)
+        tick = None if progress is None else (lambda t, k, name=name: progress(name, t, k))
+        eps = run_episodes(stack, world, robot, pose, seeds, max_steps=max_steps, noise=noise, progress=tick)
         out.append(report_from(name, eps))
     return out
 

@@ -238,7 +238,8 @@ class Episodes:
 
 def run_episodes(stack: Stack, world: World, robot: Robot | str | None, starts: np.ndarray, seeds: np.ndarray, *,
                  max_steps: int, tables: Mapping[str, np.ndarray] | None = None, noise: bool = True,
-                 record: bool = False, parallel: bool = False, cast_all: bool = False) -> Episodes:
+                 record: bool = False, parallel: bool = False, cast_all: bool = False,
+                 progress: Callable[[int, int], None] | None = None) -> Episodes:
     """Run B = len(starts) episodes of at most ``max_steps`` ticks; see the module docstring.
 
     ``tables`` goes to ``BatchMachine(stack, B, tables)`` (a (B, W) array gives each robot
@@ -247,6 +248,7 @@ def run_episodes(stack: Stack, world: World, robot: Robot | str | None, starts: 
     ``parallel`` casts the rays on all numba threads (the results do not change).
     Only the rays of regions the stack reads are cast unless ``record`` or ``cast_all``
     (the bits do not change: each reading depends on its own ray and noise draw only).
+    ``progress(tick, max_steps)`` is called after every tick.
     """
     robot = load_robot(robot)
     if world.goal is None:
@@ -311,6 +313,8 @@ def run_episodes(stack: Stack, world: World, robot: Robot | str | None, starts: 
         n_back += back
         n_steps[active] += 1
         traj[:, t + 1] = poses
+        if progress is not None:
+            progress(t + 1, k)
         if ticks is not None:
             ticks["rays"][:, t] = rays
             ticks["bits"][:, t] = bits

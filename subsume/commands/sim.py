@@ -96,9 +96,12 @@ def cmd_run(args: argparse.Namespace) -> int:
     starts = np.array(_default_trial_starts(world, args), float)
     seeds = args.seed + np.arange(len(starts))
     record = len(starts) <= 50
+    from ..progress import progress_bar
+
     try:
-        ep = run_episodes(stack, world, robot, starts, seeds, max_steps=args.steps, noise=not args.no_noise,
-                          record=record)
+        with progress_bar() as report:
+            ep = run_episodes(stack, world, robot, starts, seeds, max_steps=args.steps, noise=not args.no_noise,
+                              record=record, progress=lambda t, k: report(f"{len(starts)} episodes, ticks", t, k))
     except ValueError as exc:
         raise SpecError(str(exc), args.stack) from None
     refs: dict[tuple, Any] = {}
