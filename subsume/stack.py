@@ -198,11 +198,10 @@ def parse_stack(doc: Any, file: str | None = None) -> Stack:
         raise SpecErrors(errors)
 
     stack = Stack(str(name), sensors, actuators, layers, nodes, wires, frozen, layer_files, robot_path,
-                  str(doc.get("notes", "") or ""), file, graph=nx.DiGraph())
+                  str(doc.get("notes", "") or ""), file)
     _check_graph(stack, doc, errors)
     if errors:
         raise SpecErrors(errors)
-    stack.graph = build_graph(stack)
     for lname in layers:
         if not any(w.source == lname for w in wires):
             stack.warnings.append(doc.at("layers").error("layer drives nothing", lname))
@@ -385,8 +384,7 @@ def _resolve_sink(text: str, actuators: dict, layers: dict, nodes: dict, at: Whe
 
 
 def _check_graph(stack: Stack, doc: YMap, errors: list[SpecError]) -> None:
-    g = build_graph(stack)
-    comb = g.subgraph(stack.nodes)
+    comb = stack.graph.subgraph(stack.nodes)
     try:
         cycle = nx.find_cycle(comb)
     except nx.NetworkXNoCycle:
