@@ -78,11 +78,17 @@ def layer_register_values(layer: TableLayer, rom: str, state: int, data: int, va
     return {"state": state, "data": data, "valid": int(bool(valid))}
 
 
-def node_register_values(hold: int, count: int) -> dict[str, int]:
-    """Values to deposit into a node's flip-flops for hold counter ``count``."""
-    if hold == 0:
-        return {}
-    return {"count": count, "held": int(count != 0)}
+def node_register_values(hold: int, count: int, free: int | None = None) -> dict[str, int]:
+    """Values to deposit into a node's flip-flops for hold counter ``count``.
+
+    ``free`` is the chain flag of a node in a suppressor/inhibitor chain (1 when this
+    node's and every later chain node's counter is 0, see :func:`hdl.top.node_chains`);
+    ``None`` for a node outside a chain.
+    """
+    regs = {} if hold == 0 else {"count": count, "held": int(count != 0)}
+    if free is not None:
+        regs["free"] = int(free)
+    return regs
 
 
 class TableLayerHW(wiring.Component):
@@ -175,24 +181,36 @@ class NodeHW(wiring.Component):
     and ``count`` (the hold counter, for observation). ``held`` is a flip-flop mirroring
     ``count != 0`` so the mux path reads one register instead of comparing a counter.
 
+    ``chained=True`` (a node of a chain of three or more, see :func:`hdl.top.node_chains`)
+    adds ``own_free_next`` (= ~held'), ``down_free_next`` (from the top: the later chain
+    nodes' ``own_free_next`` ANDed) and the registered flag ``free`` (reset 1) = AND of
+    ~held over this node and the later ones, which the top's flat chain mux reads.
+
     Suppressor: out = by if by is valid; nothing while held; else in.
     Inhibitor:  out = nothing while by is valid or held; else in.
     "Nothing" is valid 0 with data 0, and the inputs must keep that rule too (an invalid
     message carries zero data), which every layer, sensor and node here does.
     """
 
-    def __init__(self, kind: str, width: int, hold: int):
+    def __init__(self, kind: str, width: int, hold: int, *, chained: bool = False):
         if kind not in NODE_KINDS:
             raise ValueError(f"kind must be one of {NODE_KINDS}")
         if not 0 <= hold <= 65535:
             raise ValueError("hold must be 0..65535")
-        self.kind, self.width, self.hold = kind, width, hold
+        self.kind, self.width, self.hold, self.chained = kind, width, hold, chained
         members = {"in_data": In(width), "in_valid": In(1), "by_valid": In(1)}
         if kind == "suppress":
             members["by_data"] = In(width)
         members.update(out_data=Out(width), out_valid=Out(1), count=Out(_bits_for(hold)))
+        if chained:
+            members.update(down_free_next=In(1), own_free_next=Out(1), free=Out(1, init=1))
         super().__init__(members)
         self.held = Signal(init=0)
+        # chained: 1 when this node and every later node of its chain are not holding
+        # (the product of ~held along the chain), registered so the flattened chain mux
+        # in the top reads one flip-flop per node instead of an AND of all held flags
+        if not chained:
+            self.free = None
 
     def elaborate(self, platform) -> Module:
         m = Module()
@@ -204,6 +222,13 @@ class NodeHW(wiring.Component):
                 self.count.eq(Mux(self.by_valid, self.hold, self.count - self.held)),
                 self.held.eq(self.by_valid | (self.count > 1)),
             ]
+        if self.chained:
+            # free' = ~held' & (AND of ~held' of the later chain nodes, from the top): the
+            # same next values as held, so free always equals the AND of ~held over the
+            # rest of the chain
+            own = ~(self.by_valid | (self.count > 1)) if self.hold > 0 else Const(1)
+            m.d.comb += self.own_free_next.eq(own)
+            m.d.sync += self.free.eq(own & self.down_free_next)
         held = self.held if self.hold > 0 else Const(0)
         pass_in = ~self.by_valid & ~held
         # AND-OR form instead of muxes: an invalid message carries zero data (the model's
@@ -223,10 +248,11 @@ class NodeHW(wiring.Component):
             ]
         return m
 
-    def register_values(self, count: int) -> dict[str, int]:
-        return node_register_values(self.hold, count)
+    def register_values(self, count: int, free: int | None = None) -> dict[str, int]:
+        return node_register_values(self.hold, count, free if self.chained else None)
 
     def register_signals(self) -> dict[str, Signal]:
-        if self.hold == 0:
-            return {}
-        return {"count": self.count, "held": self.held}
+        regs = {} if self.hold == 0 else {"count": self.count, "held": self.held}
+        if self.chained:
+            regs["free"] = self.free
+        return regs

@@ -15,6 +15,7 @@ Reset: every layer in state 0 with data 0 and valid 0, every hold counter 0.
 
 from __future__ import annotations
 
+import operator
 import re
 from typing import Mapping, Sequence
 
@@ -61,6 +62,55 @@ def top_ports(stack: Stack) -> dict[str, tuple[str, int]]:
     return ports
 
 
+def node_chains(stack: Stack) -> list[list[str]]:
+    """Chains of S/I nodes, first to last, each at least three nodes long: a node whose
+    output drives nothing but the ``in`` port of the next node belongs to that node's chain.
+
+    The top computes a chain's last output in one flat AND-OR (each message gated by the
+    later nodes' ``by`` valid bits and one registered ``free`` flag) instead of node by node.
+    Two nodes are left alone: node by node they are already two LUT levels on iCE40, and
+    the extra flags only add paths there.
+    """
+    consumers: dict[str, list[tuple[str, str]]] = {}
+    for w in stack.wires:
+        consumers.setdefault(w.source, []).append((w.sink, w.port))
+    nxt = {}
+    for n in stack.nodes:
+        c = consumers.get(n, [])
+        if len(c) == 1 and c[0][0] in stack.nodes and c[0][1] == "in":
+            nxt[n] = c[0][0]
+    heads = [n for n in stack.node_order() if n in nxt and n not in nxt.values()]
+    chains = []
+    for n in heads:
+        chain = [n]
+        while chain[-1] in nxt:
+            chain.append(nxt[chain[-1]])
+        if len(chain) >= 3:
+            chains.append(chain)
+    return chains
+
+
+def _balanced(op, values: list, empty: Value | None = None) -> Value:
+    """``op`` over ``values`` as a balanced tree (depth log2 n, not n)."""
+    if not values:
+        return empty
+    while len(values) > 1:
+        values = [op(values[i], values[i + 1]) if i + 1 < len(values) else values[i]
+                  for i in range(0, len(values), 2)]
+    return values[0]
+
+
+def chain_free_values(stack: Stack, count: Mapping[str, int]) -> dict[str, int]:
+    """The ``free`` flag of every chained node for hold counters ``count``."""
+    free = {}
+    for chain in node_chains(stack):
+        f = 1
+        for n in reversed(chain):
+            f &= int(count[n] == 0)
+            free[n] = f
+    return free
+
+
 class StackTop(wiring.Component):
     """Hardware for a whole :class:`~subsume.stack.Stack`.
 
@@ -83,7 +133,9 @@ class StackTop(wiring.Component):
         if unknown:
             raise ValueError(f"tables for unknown layers: {sorted(unknown)}")
         self.layer_hw = {n: TableLayerHW(layer, rom=rom, words=tables.get(n)) for n, layer in stack.layers.items()}
-        self.node_hw = {n: NodeHW(node.kind, stack.width(stack.driver(n, "in")), node.hold)
+        self.chains = node_chains(stack)
+        chained = {n for c in self.chains for n in c}
+        self.node_hw = {n: NodeHW(node.kind, stack.width(stack.driver(n, "in")), node.hold, chained=n in chained)
                         for n, node in stack.nodes.items()}
 
     def elaborate(self, platform) -> Module:
@@ -96,6 +148,39 @@ class StackTop(wiring.Component):
         for n, hw in self.node_hw.items():
             m.submodules[n] = hw
             msgs[n] = (hw.out_data, hw.out_valid)
+        # Chains: the last node's output as one flat AND-OR, the same value as node by node
+        # (an invalid message carries zero data, so "by if valid" is by_data). A message
+        # entering at node i passes when no later node's `by` is valid and the registered
+        # free flag of node i+1 says none of them holds: two LUT levels for 4 layers where
+        # the node-by-node chain needs one per node.
+        order = {n: i for i, n in enumerate(st.node_order())}
+        for chain in sorted(self.chains, key=lambda c: order[c[-1]]):
+            hws = [self.node_hw[n] for n in chain]
+            for i, hw in enumerate(hws):
+                # a balanced AND per node, not a chain through the nodes: a handful of
+                # LUT levels from the `by` valid bits to the free flags for any length
+                m.d.comb += hw.down_free_next.eq(_balanced(operator.and_, [h.own_free_next for h in hws[i + 1:]],
+                                                           Const(1)))
+            width = hws[-1].width
+            by = [msgs[st.driver(n, "by")] for n in chain]
+            data_terms, valid_terms = [], []
+            for i in range(len(chain) + 1):
+                # the message entering at node i (i = len: the chain's `in`) passes when no
+                # later node's `by` is valid and none of them holds
+                if i == len(chain):
+                    d, v = msgs[st.driver(chain[0], "in")]
+                    later = range(len(chain))
+                else:
+                    if hws[i].kind != "suppress":
+                        continue
+                    d, v = by[i]
+                    later = range(i + 1, len(chain))
+                first = min(later, default=len(chain))
+                g = _balanced(operator.and_, [~by[j][1] for j in later]
+                              + ([hws[first].free] if first < len(chain) else []), Const(1))
+                data_terms.append(d[:width] & g.replicate(width))
+                valid_terms.append(v & g)
+            msgs[chain[-1]] = (_balanced(operator.or_, data_terms), _balanced(operator.or_, valid_terms))
         # Node inputs: nodes are combinational, so wiring them in any order is fine (the
         # stack validator has ruled out S/I-only cycles).
         for n, hw in self.node_hw.items():

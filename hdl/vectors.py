@@ -29,7 +29,7 @@ from subsume.stack import Stack
 from subsume.yamlio import atomic_write
 
 from .components import layer_register_values, node_register_values
-from .top import actuator_ports
+from .top import actuator_ports, chain_free_values
 
 
 @dataclass
@@ -98,9 +98,10 @@ class Recorder:
         for n, lay in self.stack.layers.items():
             m.state[n], m.out[n] = int(state[n]), Message(int(out[n].data), bool(out[n].valid))
             dep[n] = layer_register_values(lay, self.rom, int(state[n]), int(out[n].data), bool(out[n].valid))
+        free = chain_free_values(self.stack, {n: int(c) for n, c in count.items()})
         for n, node in self.stack.nodes.items():
             m.count[n] = int(count[n])
-            regs = node_register_values(node.hold, int(count[n]))
+            regs = node_register_values(node.hold, int(count[n]), free.get(n))
             if regs:
                 dep[n] = regs
         return dep
