@@ -26,17 +26,14 @@ EXIT_SPEC = 2
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="subsume", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(
+        prog="subsume", description="Subsumption stacks of table-driven state machines: declare them in YAML, "
+                                    "simulate them, evolve their layers, synthesize them to an FPGA.",
+        epilog="Each command has its own --help. The main job: subsume demo.")
     parser.add_argument("--version", action="version", version="subsume " + _version())
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMAND_MODULES:
-        try:
-            module = importlib.import_module(name)
-        except ModuleNotFoundError as exc:
-            if exc.name and (name == exc.name or name.startswith(exc.name + ".")):
-                continue  # a part not built yet
-            raise
-        module.register(sub)
+        importlib.import_module(name).register(sub)
     return parser
 
 
