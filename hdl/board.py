@@ -18,7 +18,7 @@ is handed to the driver on the next cycle.
 
 from __future__ import annotations
 
-from amaranth import Cat, Elaboratable, EnableInserter, Module, ResetSignal, Signal
+from amaranth import Cat, Elaboratable, EnableInserter, Module, ResetSignal, Signal, Value
 from amaranth.build import Attrs, Pins, Resource
 from amaranth.lib import io, wiring
 from amaranth.lib.cdc import FFSynchronizer
@@ -81,21 +81,9 @@ class BoardTop(Elaboratable):
         sensed = {s: Signal(w, name=f"sensed_{s}") for s, w in self.stack.sensors.items()}
         # one resource per bit, so a multi-bit port may span two connectors
         for s, pins in self._sensor_pins.items():
-            bits = []
-            for i, (c, p) in enumerate(pins):
-                platform.add_resources([Resource(f"sensor_{s}", i, Pins(str(p), dir="i", conn=("pmod", c)), IO)])
-                m.submodules[f"pin_{s}_{i}"] = buf = io.Buffer("i", platform.request(f"sensor_{s}", i, dir="-"))
-                bits.append(buf.i)
-            # pins are listed MSB first
-            m.submodules[f"sync_{s}"] = FFSynchronizer(Cat(*reversed(bits)), sensed[s])
-        outs = {}
-        for n, pins in self._out_pins.items():
-            bits = []
-            for i, (c, p) in enumerate(pins):
-                platform.add_resources([Resource(f"out_{n}", i, Pins(str(p), dir="o", conn=("pmod", c)), IO)])
-                m.submodules[f"pin_{n}_{i}"] = buf = io.Buffer("o", platform.request(f"out_{n}", i, dir="-"))
-                bits.append(buf.o)
-            outs[n] = Cat(*reversed(bits))
+            bits = _pmod_bits(m, platform, f"sensor_{s}", f"pin_{s}", pins, "i")
+            m.submodules[f"sync_{s}"] = FFSynchronizer(bits, sensed[s])
+        outs = {n: _pmod_bits(m, platform, f"out_{n}", f"pin_{n}", pins, "o") for n, pins in self._out_pins.items()}
         m.submodules.paced = paced = self.paced
         for s in self.stack.sensors:
             m.d.comb += getattr(paced, s).eq(sensed[s])
@@ -201,3 +189,13 @@ class PacedStackModel:
 
 def _name(conn: int) -> str:
     return {0: "1A", 1: "1B", 2: "2"}[conn]
+
+
+def _pmod_bits(m: Module, platform, resource: str, submodule: str, pins, direction: str) -> Value:
+    """One PMOD resource and buffer per bit (pins listed MSB first), joined into one value."""
+    bits = []
+    for i, (c, p) in enumerate(pins):
+        platform.add_resources([Resource(resource, i, Pins(str(p), dir=direction, conn=("pmod", c)), IO)])
+        m.submodules[f"{submodule}_{i}"] = buf = io.Buffer(direction, platform.request(resource, i, dir="-"))
+        bits.append(buf.i if direction == "i" else buf.o)
+    return Cat(*reversed(bits))
