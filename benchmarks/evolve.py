@@ -42,7 +42,7 @@ curriculum:
 CHILD = r"""
 import json, sys, numpy as np
 from genetics.evolve import prepare, stage_scenarios
-from subsume.sim import run_episodes
+from subsume.sim.episodes import run_episodes
 args = json.load(open(sys.argv[1]))
 prep = prepare(args["stack"], args["layer"], args["config"])
 _, sc = stage_scenarios(prep, args["stage"], args["seed"])
@@ -63,7 +63,7 @@ def main() -> int:
 
     from genetics.evolve import Evolution, prepare, stage_scenarios
     from genetics.parallel import InProcess, evaluate_words
-    from subsume.sim import run_episodes
+    from subsume.sim.episodes import run_episodes
 
     stack = ROOT / "examples/paper/stack.yaml"
     tmp = Path(tempfile.mkdtemp(prefix="bench-evolve-"))

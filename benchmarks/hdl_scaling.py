@@ -30,10 +30,10 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))   # run from a checkout without installing
 
-from hdl.check import decision_latency  # noqa: E402
-from hdl.gen import chain_stack  # noqa: E402
-from hdl.synth import synthesize  # noqa: E402
-from hdl.top import RegisteredTop, StackTop  # noqa: E402
+from hdl.build.synth import synthesize  # noqa: E402
+from hdl.gateware.top import RegisteredTop, StackTop  # noqa: E402
+from hdl.verify.check import decision_latency  # noqa: E402
+from hdl.verify.stacks import chain_stack  # noqa: E402
 from subsume import BatchMachine, Machine  # noqa: E402
 from subsume.yamlio import atomic_write  # noqa: E402
 

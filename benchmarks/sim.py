@@ -22,11 +22,11 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from subsume import Machine, load_stack  # noqa: E402
-from subsume.laser import pymunk_space, reference_scan  # noqa: E402
 from subsume.layer import unpack_fields  # noqa: E402
-from subsume.robot import load_robot  # noqa: E402
-from subsume.sim import run_episodes  # noqa: E402
-from subsume.world import load_world  # noqa: E402
+from subsume.sim.episodes import run_episodes  # noqa: E402
+from subsume.sim.laser import pymunk_space, reference_scan  # noqa: E402
+from subsume.sim.robot import load_robot  # noqa: E402
+from subsume.sim.world import load_world  # noqa: E402
 
 FLOOR_RATE = 100_000     # robot-steps/s at B = 100 (issue 3)
 FLOOR_RATIO = 100.0      # x the reference

@@ -9,15 +9,17 @@ sensor stream in the same process; the loop steps one Machine per robot.
 from __future__ import annotations
 
 import argparse
+import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
 from subsume import BatchMachine, Machine, load_stack
-from subsume.randstack import random_sensor_stream
 
 ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "tests"))   # the random sensor streams the tests use too
+from support.randstack import random_sensor_stream  # noqa: E402
 
 
 def measure(batch: int, ticks: int, loop_robots: int, seed: int = 1) -> dict[str, float]:

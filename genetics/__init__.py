@@ -7,7 +7,7 @@
 :mod:`genetics.parallel` where the simulations run (in-process, processes, Dask).
 """
 
-from .encoding import Constraints, Encoding, Gene
-from .ga import GA, GAParams, GAState, diversity, rank, vasconcelos_pairs
+from genetics.encoding import Constraints, Encoding, Gene
+from genetics.ga import GA, GAParams, GAState, diversity, rank, vasconcelos_pairs
 
 __all__ = ["Constraints", "Encoding", "GA", "GAParams", "GAState", "Gene", "diversity", "rank", "vasconcelos_pairs"]

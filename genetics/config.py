@@ -29,11 +29,10 @@ from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Any
 
+from genetics.encoding import Constraints
+from genetics.ga import CROSSOVERS, MUTATIONS, SELECTIONS, GAParams
 from subsume.layer import MOTOR_FIELDS, Field, TableLayer, parse_fields, parse_ports
 from subsume.yamlio import SpecError, SpecErrors, Where, YList, YMap, load_file
-
-from .encoding import Constraints
-from .ga import CROSSOVERS, MUTATIONS, SELECTIONS, GAParams
 
 TOP_KEYS = {"evolve", "notes", "world", "robot", "layer", "ga", "fitness", "curriculum", "seed"}
 LAYER_KEYS = {"states", "inputs", "outputs", "valid", "fixed", "allowed", "range", "directions", "magnitude",

@@ -79,7 +79,7 @@ def evaluate_stacks(stacks: Sequence[tuple[str, Any, Any]], world: Any, trials: 
 
     ``progress(name, tick, max_steps)`` is called after every tick of each stack's batch.
     """
-    from subsume.sim import run_episodes
+    from subsume.sim.episodes import run_episodes
 
     pose, seeds = trial_set(world.starts if starts is None else starts, trials, seed)
     out = []

@@ -37,16 +37,15 @@ from typing import Any, Callable
 import numpy as np
 import yaml
 
+from genetics.config import EvolveConfig, Stage, load_config
+from genetics.encoding import Encoding
+from genetics.fitness import TERMS, ScenarioSet, make_scenarios
+from genetics.ga import GA, GAState, diversity
+from genetics.parallel import Backend, EvalContext, InProcess, Timing
+from genetics.stacks import layer_refs_from, replace_layer, stack_yaml, write_stack
 from subsume.layer import TableLayer
 from subsume.stack import Stack, load_stack
 from subsume.yamlio import SpecError, atomic_write
-
-from .config import EvolveConfig, Stage, load_config
-from .encoding import Encoding
-from .fitness import TERMS, ScenarioSet, make_scenarios
-from .ga import GA, GAState, diversity
-from .parallel import Backend, EvalContext, InProcess, Timing
-from .stacks import layer_refs_from, replace_layer, stack_yaml, write_stack
 
 CHECKPOINT_VERSION = 1
 HISTORY_FIELDS = ("stage", "stage_name", "generation", "total_generation", "best", "mean", "worst", "diversity",
@@ -86,7 +85,7 @@ class Prepared:
 
 
 def load_robot_for(config: EvolveConfig, stack: Stack) -> tuple[Any, str]:
-    from subsume.robot import load_robot
+    from subsume.sim.robot import load_robot
 
     name = config.robot or stack.robot or "paper"
     if stack.robot and not config.robot and not Path(stack.robot).exists():
@@ -95,7 +94,7 @@ def load_robot_for(config: EvolveConfig, stack: Stack) -> tuple[Any, str]:
 
 
 def prepare(stack_path: str | os.PathLike, layer: str, config: EvolveConfig | str | os.PathLike) -> Prepared:
-    from subsume.world import load_world
+    from subsume.sim.world import load_world
 
     cfg = config if isinstance(config, EvolveConfig) else load_config(config)
     base = load_stack(stack_path)
@@ -491,7 +490,7 @@ def plot_fitness(path: str | os.PathLike, history: list[dict], title: str = "") 
 def show_best(prep: Prepared, result: EvolveResult, seed: int, stage_index: int | None = None,
               png: str | os.PathLike | None = None, rrd: str | os.PathLike | None = None) -> Any:
     """Run the best table once from every start of a stage (noise on), then picture and record it."""
-    from subsume.sim import run_episodes
+    from subsume.sim.episodes import run_episodes
 
     stage_index = len(prep.config.stages) - 1 if stage_index is None else stage_index
     stage = prep.config.stages[stage_index]
@@ -501,15 +500,15 @@ def show_best(prep: Prepared, result: EvolveResult, seed: int, stage_index: int 
     eps = run_episodes(result.stack, world, prep.robot, starts, seeds, max_steps=stage.max_steps,
                        noise=prep.config.noise, record=True)
     if png:
-        from subsume.planning import reference_path
-        from subsume.plot import plot_episodes
+        from subsume.sim.planning import reference_path
+        from subsume.viz.plot import plot_episodes
 
         refs = [np.asarray(reference_path(world, s[:2], np.asarray(world.goal)[:2])) for s in starts]
         plot_episodes(png, world, eps, reference=refs, robot=prep.robot,
                       title=f"best {prep.layer} of {prep.config.name} (seed {seed}), stage {stage.name}")
     if rrd:
-        from subsume.planning import reference_path
-        from subsume.record import record_episodes
+        from subsume.sim.planning import reference_path
+        from subsume.viz.record import record_episodes
 
         refs = [np.asarray(reference_path(world, s[:2], np.asarray(world.goal)[:2])) for s in starts]
         record_episodes(rrd, result.stack, world, prep.robot, eps, reference=refs)

@@ -26,7 +26,7 @@ from typing import Any
 
 import numpy as np
 
-from .config import Weights
+from genetics.config import Weights
 
 TERMS = ("dist", "steps", "stuck", "back", "path", "reached")
 
@@ -50,7 +50,7 @@ class ScenarioSet:
 def make_scenarios(world: Any, starts: np.ndarray, noise_draws: int, seed_key: list[int], max_steps: int,
                    noise: bool) -> ScenarioSet:
     """Every start × ``noise_draws`` seeds, seeds derived from ``seed_key`` (run seed, stage, ...)."""
-    from subsume.planning import reference_path
+    from subsume.sim.planning import reference_path
 
     starts = np.asarray(starts, dtype=np.float64).reshape(-1, 3)
     seeds = np.random.SeedSequence(seed_key).generate_state(len(starts) * noise_draws, dtype=np.uint32)
@@ -62,7 +62,7 @@ def make_scenarios(world: Any, starts: np.ndarray, noise_draws: int, seed_key: l
 
 def episode_terms(episodes: Any, scenario_index: np.ndarray, scenarios: ScenarioSet) -> dict[str, np.ndarray]:
     """The formula's raw quantities per episode; ``scenario_index[b]`` is episode b's scenario."""
-    from subsume.metrics import path_similarity_batch
+    from subsume.sim.metrics import path_similarity_batch
 
     lengths = np.asarray(episodes.lengths)            # valid rows of poses (n_steps + 1)
     poses = np.asarray(episodes.poses)

@@ -17,8 +17,8 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from .config import Weights
-from .fitness import TERMS, ScenarioSet, combine, episode_terms
+from genetics.config import Weights
+from genetics.fitness import TERMS, ScenarioSet, combine, episode_terms
 
 
 @dataclass
@@ -60,7 +60,7 @@ class Timing:
 
 def evaluate_words(ctx: EvalContext, words: np.ndarray) -> ChunkResult:
     """Score tables ``words`` (P, W) of ``ctx.layer`` on every scenario of ``ctx.scenarios``."""
-    from subsume.sim import run_episodes
+    from subsume.sim.episodes import run_episodes
 
     words = np.asarray(words, dtype=np.int64)
     p, s = len(words), ctx.scenarios.size

@@ -15,11 +15,9 @@ from typing import Mapping
 
 import yaml
 
-from subsume.layer import MOTOR_FIELDS, TableLayer
+from subsume.layer import MOTOR_FIELDS, SpecDumper, TableLayer
 from subsume.stack import Stack, loads_stack
 from subsume.yamlio import SpecError, atomic_write
-
-from subsume.layer import SpecDumper
 
 
 def _fields_doc(fields: tuple) -> object:

@@ -4,10 +4,10 @@ Declare a stack in YAML (:func:`load_stack`), step it for one robot (:class:`Mac
 or for a batch (:class:`BatchMachine`), simulate, evolve and synthesize it.
 """
 
-from .engine import BatchMachine, BatchMessages, Machine, Message
-from .layer import MOTOR_FIELDS, Field, TableLayer, load_layer, parse_layer
-from .stack import Node, Stack, Wire, load_stack, loads_stack, parse_stack
-from .yamlio import SpecError, SpecErrors
+from subsume.engine import BatchMachine, BatchMessages, Machine, Message
+from subsume.layer import MOTOR_FIELDS, Field, TableLayer, load_layer, parse_layer
+from subsume.stack import Node, Stack, Wire, load_stack, loads_stack, parse_stack
+from subsume.yamlio import SpecError, SpecErrors
 
 __all__ = [
     "BatchMachine", "BatchMessages", "Field", "MOTOR_FIELDS", "Machine", "Message", "Node", "SpecError",

@@ -32,8 +32,8 @@ from typing import Mapping, NamedTuple
 import networkx as nx
 import numpy as np
 
-from .layer import unpack_fields
-from .stack import Stack
+from subsume.layer import unpack_fields
+from subsume.stack import Stack
 
 # who drove a node's output in a tick, for recordings: the dominant/inhibiting side, the
 # subordinate side, or nobody (blocked or both silent)

@@ -16,7 +16,15 @@ from typing import Any, Iterable
 import numpy as np
 import yaml
 
-from .yamlio import SpecError, SpecErrors, Where, YList, YMap, atomic_write, load_file
+from subsume.yamlio import (
+    SpecError,
+    SpecErrors,
+    Where,
+    YList,
+    YMap,
+    atomic_write,
+    load_file,
+)
 
 VALID_MODES = ("always", "stored")
 

@@ -7,8 +7,8 @@ from __future__ import annotations
 
 from typing import Any
 
-from .layer import LAYER_KEYS, VALID_MODES
-from .stack import LAYER_ENTRY_KEYS, NODE_KEYS, NODE_KINDS, STACK_KEYS
+from subsume.layer import LAYER_KEYS, VALID_MODES
+from subsume.stack import LAYER_ENTRY_KEYS, NODE_KEYS, NODE_KINDS, STACK_KEYS
 
 IDENT = "^[A-Za-z_][A-Za-z0-9_]*$"
 WIDTH = {"type": "integer", "minimum": 1, "maximum": 16}

@@ -17,8 +17,24 @@ from typing import Any
 
 import networkx as nx
 
-from .layer import MOTOR_FIELDS, Field, TableLayer, fields_width, parse_fields, parse_layer, parse_ports
-from .yamlio import SpecError, SpecErrors, Where, YList, YMap, load_file, load_text
+from subsume.layer import (
+    MOTOR_FIELDS,
+    Field,
+    TableLayer,
+    fields_width,
+    parse_fields,
+    parse_layer,
+    parse_ports,
+)
+from subsume.yamlio import (
+    SpecError,
+    SpecErrors,
+    Where,
+    YList,
+    YMap,
+    load_file,
+    load_text,
+)
 
 NODE_KINDS = ("suppress", "inhibit")
 STACK_KEYS = {"stack", "notes", "robot", "sensors", "actuators", "layers", "nodes", "wires"}
@@ -129,6 +145,18 @@ class Stack:
         for w in self.wires:
             lines.append(f"  {w.source} -> {w.sink}{'.' + w.port if w.port else ''}  [{self.width(w.source)} bits]")
         return "\n".join(lines)
+
+
+def motor_actuator(stack: Stack) -> str | None:
+    """The actuator that drives the motors, or None: the one rule for the simulator and the board.
+
+    A motor actuator has exactly the motor fields (``dir[2]`` + ``mag[4]``, type ``motor``).
+    With several, the one named ``motors`` wins, else the first declared.
+    """
+    cands = [a for a, fs in stack.actuators.items() if fs == MOTOR_FIELDS]
+    if not cands:
+        return None
+    return "motors" if "motors" in cands else cands[0]
 
 
 def build_graph(stack: Stack) -> nx.DiGraph:

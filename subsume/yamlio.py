@@ -14,8 +14,10 @@ from typing import Any
 
 import yaml
 
+from subsume.errors import UserError
 
-class SpecError(Exception):
+
+class SpecError(UserError):
     """A problem in a user's file, reported as ``file:line:col: [key] message``."""
 
     def __init__(self, message: str, file: str | os.PathLike | None = None,
@@ -37,7 +39,7 @@ class SpecError(Exception):
         return f"{where}:{key} {self.message}" if key else f"{where}: {self.message}"
 
 
-class SpecErrors(Exception):
+class SpecErrors(UserError):
     """Several independent problems found in one pass, so a user fixes them all at once."""
 
     def __init__(self, errors: list[SpecError]):
@@ -143,10 +145,6 @@ def load_file(path: str | os.PathLike) -> Any:
     except (OSError, UnicodeDecodeError) as exc:
         raise SpecError(f"cannot read file: {exc}", path) from None
     return load_text(text, str(path))
-
-
-def where_of(obj: Any, fallback: Where) -> Where:
-    return getattr(obj, "where", fallback)
 
 
 def atomic_write(path: str | os.PathLike, data: str | bytes) -> Path:

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import jsonschema
 
-from subsume.cli import main
+from subsume.cli.main import main
 from subsume.yamlio import load_file
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -37,7 +37,7 @@ def test_graph_png_and_dot(tmp_path):
     assert {"seek", "avoid", "arrive", "s_avoid", "s_arrive", "motors", "LS"} <= names
     edges = {(e.get_source().strip('"'), e.get_destination().strip('"')) for e in graph.get_edges()}
     assert ("avoid", "s_avoid") in edges and ("s_arrive", "motors") in edges
-    dominant = [e for e in graph.get_edges() if e.get_source() == "avoid"]
+    dominant = [e for e in graph.get_edges() if e.get_source().strip('"') == "avoid"]
     assert dominant[0].get_style() == "dashed"
 
 

@@ -13,7 +13,7 @@ ROOT = Path(__file__).resolve().parent.parent
 @pytest.mark.slow
 def test_demo_evolves_evaluates_and_synthesizes(tmp_path):
     out = tmp_path / "demo"
-    proc = subprocess.run([sys.executable, "-m", "subsume.cli", "demo", "-o", str(out)], cwd=ROOT,
+    proc = subprocess.run([sys.executable, "-m", "subsume.cli.main", "demo", "-o", str(out)], cwd=ROOT,
                           capture_output=True, text=True, timeout=600)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     hand, evolved, random_table = json.loads((out / "evaluation.json").read_text())

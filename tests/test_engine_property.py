@@ -1,12 +1,13 @@
 """The batched engine agrees with the single-robot reference on random stacks and streams."""
 
+from pathlib import Path
+
 import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from support.randstack import random_sensor_stream, random_stack
 
 from subsume import BatchMachine, Machine, load_stack
-from subsume.randstack import random_sensor_stream, random_stack
-from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 

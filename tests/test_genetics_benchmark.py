@@ -5,7 +5,7 @@ from __future__ import annotations
 import subprocess
 import sys
 
-from genetics_helpers import ROOT
+from support.genetics_helpers import ROOT
 
 
 def test_benchmark_quick_prints_the_split_and_ratios():

@@ -80,7 +80,7 @@ def test_missing_world_is_reported(tmp_path):
 
 def test_cli_prints_config_errors_without_traceback(tmp_path):
     p = write(tmp_path, "evolve: t\nworld: world.yaml\nga: {mutation: 2}\n")
-    r = subprocess.run([sys.executable, "-m", "subsume.cli", "evolve", str(ROOT / "examples/paper/stack.yaml"),
+    r = subprocess.run([sys.executable, "-m", "subsume.cli.main", "evolve", str(ROOT / "examples/paper/stack.yaml"),
                         "--layer", "avoider", "--config", str(p), "--out", str(tmp_path / "run")],
                        capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 2

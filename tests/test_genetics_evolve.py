@@ -11,13 +11,19 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from support.genetics_helpers import (
+    PAPER_STACK,
+    ROOT,
+    cli,
+    deterministic_history,
+    result,
+    tiny_config,
+)
 
 from genetics.evolve import Evolution, load_checkpoint, prepare
 from genetics.parallel import DaskBackend, InProcess
 from subsume.stack import load_stack
 from subsume.yamlio import SpecError
-
-from genetics_helpers import PAPER_STACK, ROOT, cli, deterministic_history, result, tiny_config
 
 
 def _evolve_args(cfg: Path, out: Path, *extra: str) -> list[str]:
@@ -32,7 +38,7 @@ def test_killed_run_resumes_to_the_uninterrupted_result(tmp_path, sig):
     cli(*_evolve_args(cfg, full, "--quiet"))
 
     # the same run, killed by a real signal once a few generations are checkpointed
-    proc = subprocess.Popen([sys.executable, "-m", "subsume.cli", *_evolve_args(cfg, cut, "--quiet")], cwd=ROOT,
+    proc = subprocess.Popen([sys.executable, "-m", "subsume.cli.main", *_evolve_args(cfg, cut, "--quiet")], cwd=ROOT,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     deadline = time.monotonic() + 120
     rows = 0

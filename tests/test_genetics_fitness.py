@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 import pytest
+from support.genetics_helpers import EVOLVE_WORLD, PAPER_STACK, cli
 
 from genetics.config import Weights
 from genetics.encoding import Encoding
@@ -15,11 +16,9 @@ from genetics.fitness import combine, make_scenarios
 from genetics.parallel import EvalContext, evaluate_words
 from genetics.stacks import replace_layer
 from subsume.layer import TableLayer
-from subsume.robot import load_robot
+from subsume.sim.robot import load_robot
+from subsume.sim.world import load_world
 from subsume.stack import load_stack
-from subsume.world import load_world
-
-from genetics_helpers import EVOLVE_WORLD, PAPER_STACK, cli
 
 
 def test_formula_term_by_term():

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 from amaranth.sim import Simulator
 
-from hdl.board import PacedStack, PacedStackModel
-from hdl.motor import MotorParams, linear_durations
+from hdl.gateware.board import PacedStack, PacedStackModel
+from hdl.gateware.motor import MotorParams, linear_durations
 from subsume.stack import load_stack
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -7,10 +7,10 @@ from pathlib import Path
 
 import numpy as np
 
-from hdl.closed_loop import run_closed_loop
-from subsume.sim import run_episodes
+from hdl.verify.closed_loop import run_closed_loop
+from subsume.sim.episodes import run_episodes
+from subsume.sim.world import load_world
 from subsume.stack import load_stack
-from subsume.world import load_world
 
 ROOT = Path(__file__).resolve().parent.parent
 

@@ -7,12 +7,12 @@ from pathlib import Path
 
 import pytest
 
-from hdl.check import run_amaranth
-from hdl.components import rom_words
-from hdl.cosim import replay_verilog
-from hdl.gen import random_stack
-from hdl.top import StackTop
-from hdl.vectors import exhaustive_vectors, random_vectors
+from hdl.gateware.components import rom_words
+from hdl.gateware.top import StackTop
+from hdl.verify.check import run_amaranth
+from hdl.verify.cosim import replay_verilog
+from hdl.verify.stacks import random_stack
+from hdl.verify.vectors import exhaustive_vectors, random_vectors
 from subsume.stack import load_stack
 
 ROOT = Path(__file__).resolve().parent.parent

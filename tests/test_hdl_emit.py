@@ -9,9 +9,9 @@ from pathlib import Path
 
 import pytest
 
-from hdl.emit import emit, hex_image, mif_image, top_name
-from hdl.top import StackTop, top_ports
-from subsume.cli import main
+from hdl.build.emit import emit, hex_image, mif_image, top_name
+from hdl.gateware.top import StackTop, top_ports
+from subsume.cli.main import main
 from subsume.engine import Machine
 from subsume.layer import unpack_fields
 from subsume.stack import load_stack, loads_stack

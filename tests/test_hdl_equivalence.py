@@ -8,13 +8,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from support.randstack import random_stack as core_random_stack
 
-from hdl.check import run_amaranth
-from hdl.components import rom_words
-from hdl.gen import chain_stack, random_stack
-from hdl.top import StackTop
-from hdl.vectors import exhaustive_vectors, random_vectors
-from subsume.randstack import random_stack as core_random_stack
+from hdl.gateware.components import rom_words
+from hdl.gateware.top import StackTop
+from hdl.verify.check import run_amaranth
+from hdl.verify.stacks import chain_stack, random_stack
+from hdl.verify.vectors import exhaustive_vectors, random_vectors
 from subsume.stack import load_stack
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -6,7 +6,12 @@ import numpy as np
 import pytest
 from amaranth.sim import Simulator
 
-from hdl.motor import MotorDriver, MotorDriverModel, MotorParams, linear_durations
+from hdl.gateware.motor import (
+    MotorDriver,
+    MotorDriverModel,
+    MotorParams,
+    linear_durations,
+)
 
 
 def _compare(params: MotorParams, cycles: int, seed: int, p_start: float = 0.3) -> tuple[list, dict]:

@@ -7,10 +7,10 @@ from pathlib import Path
 
 import numpy as np
 
-from hdl.components import TableLayerHW
-from hdl.gen import PAPER_SENSORS, random_layer
-from hdl.synth import synthesize
-from subsume.cli import main
+from hdl.build.synth import synthesize
+from hdl.gateware.components import TableLayerHW
+from hdl.verify.stacks import PAPER_SENSORS, random_layer
+from subsume.cli.main import main
 
 ROOT = Path(__file__).resolve().parent.parent
 

@@ -7,11 +7,12 @@ import numpy as np
 import pytest
 
 from subsume import Machine, load_stack
-from subsume.laser import pymunk_space
 from subsume.layer import unpack_fields
-from subsume.robot import load_robot
-from subsume.sim import RobotEnv, run_episodes, sweep_query
-from subsume.world import load_world
+from subsume.sim.episodes import RobotEnv, run_episodes
+from subsume.sim.laser import pymunk_space
+from subsume.sim.motion import sweep_query
+from subsume.sim.robot import load_robot
+from subsume.sim.world import load_world
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -198,7 +199,7 @@ def test_parallel_laser_gives_the_same_episodes(world):
 def test_the_paper_world_goal_is_reachable_around_the_obstacle(world):
     """A scripted driver (turn toward the next Dijkstra waypoint, else go straight) with
     the robot's own commands and noise gets around the box to the goal from every start."""
-    from subsume.planning import dijkstra_waypoints
+    from subsume.sim.planning import dijkstra_waypoints
 
     robot = load_robot("paper")
     for k, start in enumerate(world.starts):

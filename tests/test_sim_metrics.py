@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from subsume.metrics import path_similarity, path_similarity_batch, resample
+from subsume.sim.metrics import path_similarity, path_similarity_batch, resample
 
 
 def line(x0, x1, y, n=50):

@@ -11,13 +11,13 @@ import numpy as np
 import pytest
 
 from subsume import load_stack
-from subsume.cli import main
-from subsume.planning import reference_path
-from subsume.plot import plot_episodes
-from subsume.record import record_episodes
-from subsume.robot import load_robot
-from subsume.sim import run_episodes
-from subsume.world import load_world
+from subsume.cli.main import main
+from subsume.sim.episodes import run_episodes
+from subsume.sim.planning import reference_path
+from subsume.sim.robot import load_robot
+from subsume.sim.world import load_world
+from subsume.viz.plot import plot_episodes
+from subsume.viz.record import record_episodes
 
 ROOT = Path(__file__).resolve().parent.parent
 PAPER = ROOT / "examples/paper"

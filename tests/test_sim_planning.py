@@ -6,9 +6,16 @@ import networkx as nx
 import numpy as np
 import pytest
 
-from subsume.planning import (build_map, dijkstra_waypoints, force, potential_field_path, reference_path,
-                              topological_map, visible)
-from subsume.world import load_world
+from subsume.sim.planning import (
+    build_map,
+    dijkstra_waypoints,
+    force,
+    potential_field_path,
+    reference_path,
+    topological_map,
+    visible,
+)
+from subsume.sim.world import load_world
 
 ROOT = Path(__file__).resolve().parent.parent
 LAB = ROOT / "examples" / "lab"   # the lab's own world files

@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 from subsume import loads_stack
-from subsume.robot import load_robot, robot_for
+from subsume.sim.robot import load_robot, robot_for
 from subsume.yamlio import SpecErrors
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -38,7 +38,7 @@ def test_small_presets_are_subsets_of_paper():
         r = load_robot(name)
         assert r.input_names == inputs
         assert all(r.input(n) == full.input(n) for n in inputs)
-    assert load_robot(ROOT / "subsume/robots/paper.yaml") == full
+    assert load_robot(ROOT / "subsume/sim/robots/paper.yaml") == full
 
 
 def test_robot_file_options(tmp_path):
@@ -86,7 +86,7 @@ def test_stack_names_a_preset_or_a_file(tmp_path):
     st = loads_stack("robot: paper2\n" + base, str(tmp_path / "s.yaml"))
     assert st.robot == "paper2" and robot_for(st).name == "paper2"
     (tmp_path / "robots").mkdir()
-    (tmp_path / "robots/r.yaml").write_text((ROOT / "subsume/robots/paper2.yaml").read_text().replace("paper2", "mine"))
+    (tmp_path / "robots/r.yaml").write_text((ROOT / "subsume/sim/robots/paper2.yaml").read_text().replace("paper2", "mine"))
     st = loads_stack("robot: robots/r.yaml\n" + base, str(tmp_path / "s.yaml"))
     assert st.robot == str((tmp_path / "robots/r.yaml").resolve()) and robot_for(st).name == "mine"
     assert robot_for(st, "paper").name == "paper"                   # a flag overrides the stack

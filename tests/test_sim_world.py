@@ -5,7 +5,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from subsume.world import load_top, load_world, segments_intersect, self_intersection
+from subsume.sim.world import (
+    load_top,
+    load_world,
+    segments_intersect,
+    self_intersection,
+)
 from subsume.yamlio import SpecErrors
 
 ROOT = Path(__file__).resolve().parent.parent

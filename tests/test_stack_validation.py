@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from subsume.cli import main
+from subsume.cli.main import main
 
 ROOT = Path(__file__).resolve().parent.parent
 AVOIDER = (ROOT / "layers" / "avoider_paper.yaml").as_posix()
@@ -188,10 +188,10 @@ def test_several_errors_are_reported_together(tmp_path, capsys):
 def test_real_process_exit_status_and_no_traceback(tmp_path):
     path = tmp_path / "s.yaml"
     path.write_text(GOOD.replace("  - RS -> avoider.RS\n", ""))
-    proc = subprocess.run([sys.executable, "-m", "subsume.cli", "check", str(path)], capture_output=True, text=True)
+    proc = subprocess.run([sys.executable, "-m", "subsume.cli.main", "check", str(path)], capture_output=True, text=True)
     assert proc.returncode == 2
     assert "undriven input" in proc.stderr and "Traceback" not in proc.stderr
-    missing = subprocess.run([sys.executable, "-m", "subsume.cli", "check", str(tmp_path / "nope.yaml")],
+    missing = subprocess.run([sys.executable, "-m", "subsume.cli.main", "check", str(tmp_path / "nope.yaml")],
                              capture_output=True, text=True)
     assert missing.returncode == 2 and "file not found" in missing.stderr and "Traceback" not in missing.stderr
 

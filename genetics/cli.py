@@ -1,0 +1,264 @@
+"""``subsume evolve`` and ``subsume evaluate``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import signal
+import sys
+from pathlib import Path
+from typing import Any
+
+
+def register(sub: Any) -> None:
+    p = sub.add_parser("evolve", help="evolve one layer of a stack with the GA (others frozen)",
+                       description="Evolve one layer's table with the GA while every other layer stays frozen. "
+                                   "Writes a run directory with history, checkpoints, the evolved layer, "
+                                   "a fitness curve, the best paths and a rerun recording.")
+    p.add_argument("stack", nargs="?", help="the stack file (optional with --resume)")
+    p.add_argument("--layer", help="the layer to evolve")
+    p.add_argument("--config", help="the evolve config (YAML)")
+    p.add_argument("--seed", type=int, default=None, help="run seed (default: the config's seed, else 1)")
+    p.add_argument("--out", help="run directory (default: runs/NAME-LAYER-seedSEED)")
+    p.add_argument("--resume", metavar="RUN_DIR", help="continue an interrupted run from its last checkpoint")
+    p.add_argument("--force", action="store_true", help="start afresh even if the run directory has a checkpoint")
+    p.add_argument("--workers", type=int, default=0, help="local worker processes (default: in-process)")
+    p.add_argument("--dask", metavar="local|tcp://HOST:PORT", help="evaluate on a Dask distributed cluster")
+    p.add_argument("--write", nargs="?", const=True, default=None, metavar="STACK_OUT",
+                   help="write the evolved layer into the layer library and point the stack file at it "
+                        "(in place, or a new stack file STACK_OUT)")
+    p.add_argument("--layers-dir", help="with --write: where the layer file goes (default: beside the current one)")
+    p.add_argument("--trials", type=int, default=100, help="noisy trials to evaluate the best on (0: skip)")
+    p.add_argument("--no-pictures", action="store_true", help="skip fitness.png, paths.png and best.rrd")
+    p.add_argument("--quiet", action="store_true", help="no per-generation progress")
+    p.set_defaults(func=cmd_evolve)
+
+    e = sub.add_parser("evaluate", help="success rate (95%% CI), steps, hits, backward moves of stacks",
+                       description="Run each stack on the same noisy trials and print success rate with a "
+                                   "95%% Wilson interval, mean steps, hits and backward moves.")
+    e.add_argument("stacks", nargs="+", help="stack files")
+    e.add_argument("--world", required=True, help="world file")
+    e.add_argument("--trials", type=int, default=100)
+    e.add_argument("--seed", type=int, default=0)
+    e.add_argument("--noise", choices=("on", "off"), default="on", help="sensor and motion noise (default on)")
+    e.add_argument("--max-steps", type=int, default=200)
+    e.add_argument("--robot", help="robot preset or file for stacks that name none (default: paper)")
+    e.add_argument("--random", metavar="LAYER", action="append", default=[],
+                   help="also run the last stack with LAYER given a uniformly random table (repeatable)")
+    e.add_argument("--starts", help="start poses 'x,y,theta;x,y,theta' instead of the world's")
+    e.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    e.add_argument("--save", metavar="FILE.json", help="also write the results as JSON (and FILE.md as a table)")
+    e.set_defaults(func=cmd_evaluate)
+
+
+def _console() -> Any:
+    import shutil
+
+    from rich.console import Console
+
+    # piped output (logs, CI) gets a width that fits a generation line instead of rich's 80
+    width = None if sys.stdout.isatty() else max(120, shutil.get_terminal_size((120, 24)).columns)
+    return Console(stderr=False, highlight=False, width=width)
+
+
+def _sigterm_as_exit() -> None:
+    # a terminated run unwinds (closing worker pools and Dask clusters); the checkpoint is already safe
+    def handler(signum: int, frame: Any) -> None:
+        raise SystemExit(128 + signum)
+
+    signal.signal(signal.SIGTERM, handler)
+
+
+def cmd_evolve(args: argparse.Namespace) -> int:
+    import yaml
+
+    from genetics.config import load_config
+    from genetics.evolve import (
+        Evolution,
+        plot_fitness,
+        prepare,
+        show_best,
+        write_into_stack,
+    )
+    from genetics.parallel import make_backend
+    from subsume.yamlio import SpecError
+
+    resume_dir = Path(args.resume) if args.resume else None
+    if resume_dir is not None:
+        info_path = resume_dir / "run.yaml"
+        if not info_path.exists():
+            raise SpecError("not a run directory (no run.yaml)", str(resume_dir), key="--resume")
+        info = yaml.safe_load(info_path.read_text())
+        stack_path = args.stack or info["stack"]
+        layer = args.layer or info["layer"]
+        config_path = args.config or info["config"]
+        seed = info["seed"] if args.seed is None else args.seed
+        if layer != info["layer"] or seed != info["seed"]:
+            raise SpecError(f"the run evolved layer {info['layer']} with seed {info['seed']}", str(info_path))
+        run_dir = resume_dir
+    else:
+        if not args.stack or not args.layer or not args.config:
+            raise SpecError("evolve needs STACK, --layer and --config (or --resume RUN_DIR)", key="evolve")
+        stack_path, layer, config_path = args.stack, args.layer, args.config
+        seed = None
+        run_dir = None
+    config = load_config(config_path)
+    if seed is None:
+        seed = args.seed if args.seed is not None else (config.seed if config.seed is not None else 1)
+    if run_dir is None:
+        run_dir = Path(args.out) if args.out else Path("runs") / f"{config.name}-{layer}-seed{seed}"
+        if (run_dir / "checkpoint.npz").exists() and not args.force:
+            raise SpecError("the run directory already holds a run: continue it with --resume, or pass --force "
+                            "to start afresh (or --out elsewhere)", str(run_dir), key="--out")
+        if args.force:
+            for name in ("checkpoint.npz", "history.csv", "result.json"):
+                (run_dir / name).unlink(missing_ok=True)
+    prep = prepare(stack_path, layer, config)
+    console = _console()
+    _sigterm_as_exit()
+
+    if not args.quiet:
+        console.print(f"[bold]evolve[/] layer [cyan]{layer}[/] of {prep.base.name}: {prep.geometry.describe()}")
+        console.print(f"  chromosome {prep.encoding.describe()}; GA {config.ga.selection}, N={config.ga.population}, "
+                      f"Pc={config.ga.crossover}, Pm={config.ga.mutation}; seed {seed}; run {run_dir}")
+        console.print("  stages: " + ", ".join(f"{s.name} ({s.generations} gen)" for s in config.stages))
+
+    bar = None
+    if console.is_terminal and not args.quiet:
+        from rich.progress import (
+            BarColumn,
+            MofNCompleteColumn,
+            Progress,
+            TextColumn,
+            TimeElapsedColumn,
+        )
+
+        bar = Progress(TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
+                       TextColumn("{task.fields[fit]}"), TimeElapsedColumn(), console=console, transient=True)
+        task = bar.add_task("generations", total=config.total_generations, fit="")
+
+    def progress(row: dict) -> None:
+        if args.quiet:
+            return
+        if bar is not None:
+            bar.update(task, completed=row["total_generation"],
+                       fit=f"best {row['best']:.3f}  mean {row['mean']:.3f}")
+        console.print(f"  [dim]{row['stage_name']:>10}[/] gen {row['generation']:>3}  best [bold]{row['best']:.4f}[/]"
+                      f"  mean {row['mean']:.4f}  worst {row['worst']:.4f}  div {row['diversity']:.3f}"
+                      f"  best reached {row['best_reached']:.0%}  new {row['new_evaluations']:>3}"
+                      f"  {row['wall_s']:.2f}s")
+
+    if resume_dir is not None and not args.quiet and (run_dir / "checkpoint.npz").exists():
+        from genetics.evolve import load_checkpoint
+
+        state, _ = load_checkpoint(run_dir / "checkpoint.npz")
+        if state.done:
+            console.print("  the run had finished: writing its outputs again")
+        else:
+            console.print(f"  resuming: stage {config.stages[state.stage].name}, after generation {state.ga.generation}")
+    backend = make_backend(args.workers, args.dask, config.chunk)
+    try:
+        if bar is not None:
+            bar.start()
+        evo = Evolution(prep, seed, run_dir, backend, progress, stack_path, config_path)
+        result = evo.run(resume=resume_dir is not None)
+    finally:
+        if bar is not None:
+            bar.stop()
+        backend.close()
+    if not args.no_pictures:
+        plot_fitness(run_dir / "fitness.png", result.history, f"{config.name}: layer {layer}, seed {seed}")
+        show_best(prep, result, seed, png=run_dir / "paths.png", rrd=run_dir / "best.rrd")
+    if not args.quiet:
+        console.print(f"best fitness {result.best_fitness:.4f} after {result.generations} generations "
+                      f"({result.wall_seconds:.1f} s; simulation {result.timing.sim_seconds:.1f} s, fitness "
+                      f"{result.timing.fitness_seconds:.1f} s this session)")
+        console.print(f"layer written to {run_dir / 'layers' / (layer + '.yaml')}; stack {run_dir / 'stack.yaml'}")
+    if args.trials > 0:
+        from genetics.evaluate import evaluate_stacks, format_reports
+
+        stage = config.stages[-1]
+        reports = evaluate_stacks([(f"evolved {layer}", result.stack, prep.robot)], prep.world, args.trials,
+                                  seed=seed + 1, noise=config.noise, max_steps=stage.max_steps)
+        console.print(format_reports(reports))
+        from subsume.yamlio import atomic_write
+
+        atomic_write(run_dir / "evaluation.json", json.dumps([r.as_dict() for r in reports], indent=2))
+    if args.write:
+        out = None if args.write is True else args.write
+        layer_path, stack_file = write_into_stack(prep, result, stack_path, args.layers_dir, out)
+        console.print(f"wrote {layer_path} and pointed {stack_file} at it")
+    return 0
+
+
+def _parse_starts(text: str) -> Any:
+    import numpy as np
+
+    from subsume.yamlio import SpecError
+
+    try:
+        rows = [[float(x) for x in part.split(",")] for part in text.split(";") if part.strip()]
+        if not rows or any(len(r) != 3 for r in rows):
+            raise ValueError
+    except ValueError:
+        raise SpecError("--starts must be 'x,y,theta;x,y,theta'", key="--starts") from None
+    return np.array(rows)
+
+
+def cmd_evaluate(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from genetics.encoding import Encoding
+    from genetics.evaluate import evaluate_stacks, format_reports
+    from subsume.sim.robot import load_robot
+    from subsume.sim.world import load_world
+    from subsume.stack import load_stack
+    from subsume.yamlio import SpecError
+
+    world = load_world(args.world)
+    entries = []
+    names = _short_names(args.stacks)
+    for path, name in zip(args.stacks, names):
+        stack = load_stack(path)
+        robot = load_robot(stack.robot) if stack.robot else load_robot(args.robot or "paper")
+        entries.append((name, stack, robot))
+    for layer in args.random:
+        name, stack, robot = entries[-1]
+        if layer not in stack.layers:
+            raise SpecError(f"--random: the stack has no layer {layer!r}", args.stacks[-1], key="--random")
+        enc = Encoding(stack.layers[layer])
+        rng = np.random.default_rng(np.random.SeedSequence([args.seed, 0x524E]))
+        words = enc.decode(enc.random(rng, 1))[0]
+        entries.append((f"random {layer} table", stack.with_layer(layer, stack.layers[layer].with_words(words)),
+                        robot))
+    starts = _parse_starts(args.starts) if args.starts else None
+    from subsume.viz.progress import progress_bar
+
+    with progress_bar() as report:
+        reports = evaluate_stacks(entries, world, args.trials, args.seed, args.noise == "on", args.max_steps, starts,
+                                  progress=lambda name, t, k: report(f"{name}: {args.trials} trials, ticks", t, k))
+    if args.save:
+        from genetics.evaluate import markdown_table
+        from subsume.yamlio import atomic_write
+
+        atomic_write(args.save, json.dumps([r.as_dict() for r in reports], indent=2) + "\n")
+        atomic_write(Path(args.save).with_suffix(".md"), markdown_table(reports) + "\n")
+    if args.json:
+        print(json.dumps([r.as_dict() for r in reports], indent=2))
+    else:
+        console = _console()
+        console.print(f"{args.trials} trials in {args.world} (noise {args.noise}, seed {args.seed}, "
+                      f"at most {args.max_steps} steps); rate = reached the goal tolerance; 95% Wilson interval")
+        console.print(format_reports(reports))
+    return 0
+
+
+def _short_names(paths: list[str]) -> list[str]:
+    """Names that tell the stacks apart: the shortest tail of each path that is unique."""
+    parts = [Path(p).resolve().parts for p in paths]
+    for k in range(1, max(len(p) for p in parts) + 1):
+        names = [os.path.join(*p[-k:]) for p in parts]
+        if len(set(names)) == len(names):
+            return names
+    return list(paths)

@@ -1,0 +1,157 @@
+"""Replay test vectors on Amaranth's simulator and list every difference from the model.
+
+The cycle per tick: deposit registers (if the tick has a deposit), set the sensor
+inputs and ``rst``, one rising clock edge, then read the actuator ports and all
+registers and compare them with what :class:`subsume.engine.Machine` gave.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from amaranth import ClockDomain, Elaboratable, Module
+from amaranth.sim import Simulator
+
+from hdl.gateware.top import RegisteredTop, StackTop, actuator_ports
+from hdl.verify.vectors import Vectors
+from subsume.stack import Stack
+
+
+@dataclass(frozen=True)
+class Mismatch:
+    tick: int
+    what: str
+    expected: int
+    got: int
+
+    def __str__(self) -> str:
+        return f"tick {self.tick}: {self.what} = {self.got}, model says {self.expected}"
+
+
+class _Bench(Elaboratable):
+    """The top with an explicit ``sync`` domain, so the testbench can drive its reset."""
+
+    def __init__(self, top: Elaboratable):
+        self.top = top
+        self.cd = ClockDomain("sync")
+
+    def elaborate(self, platform) -> Module:
+        m = Module()
+        m.domains.sync = self.cd
+        m.submodules.top = self.top
+        return m
+
+
+def _observed(top: StackTop, vectors: Vectors) -> tuple[list, list, dict]:
+    outs = [getattr(top, p) for p in vectors.outputs]
+    regs = []
+    for inst, sig in vectors.regs:
+        hw = top.layer_hw.get(inst) or top.node_hw[inst]
+        regs.append(getattr(hw, sig))
+    deposit_targets = {n: hw.register_signals() for n, hw in {**top.layer_hw, **top.node_hw}.items()}
+    return outs, regs, deposit_targets
+
+
+def run_amaranth(top: StackTop, vectors: Vectors, max_mismatches: int = 50) -> list[Mismatch]:
+    """Simulate ``top`` through ``vectors``; returns the first ``max_mismatches`` differences."""
+    bench = _Bench(top)
+    ins = [getattr(top, s) for s in vectors.inputs]
+    outs, regs, targets = _observed(top, vectors)
+    mismatches: list[Mismatch] = []
+    reg_names = [f"{i}.{s}" for i, s in vectors.regs]
+
+    async def testbench(ctx) -> None:
+        for k, t in enumerate(vectors.ticks):
+            for inst, values in t.get("dep", {}).items():
+                for reg, value in values.items():
+                    ctx.set(targets[inst][reg], value)
+            for sig, v in zip(ins, t["in"]):
+                ctx.set(sig, v)
+            ctx.set(bench.cd.rst, t["rst"])
+            await ctx.tick()
+            for name, sig, want in zip(vectors.outputs, outs, t["out"]):
+                got = ctx.get(sig)
+                if got != want:
+                    mismatches.append(Mismatch(k, name, want, got))
+            for name, sig, want in zip(reg_names, regs, t["regs"]):
+                got = ctx.get(sig)
+                if got != want:
+                    mismatches.append(Mismatch(k, name, want, got))
+            if len(mismatches) >= max_mismatches:
+                return
+
+    sim = Simulator(bench)
+    sim.add_clock(1e-6, domain="sync")
+    sim.add_testbench(testbench)
+    sim.run()
+    return mismatches[:max_mismatches]
+
+
+class _Pair(Elaboratable):
+    """Two copies of a design on one clock, for the counterfactual latency measurement."""
+
+    def __init__(self, a: Elaboratable, b: Elaboratable):
+        self.a, self.b = a, b
+        self.cd = ClockDomain("sync")
+
+    def elaborate(self, platform) -> Module:
+        m = Module()
+        m.domains.sync = self.cd
+        m.submodules.a = self.a
+        m.submodules.b = self.b
+        return m
+
+
+def decision_latency(stack: Stack, *, rom: str = "bram", registered: bool = False, trials: int = 40,
+                     warmup: int = 6, horizon: int = 8, seed: int = 0) -> dict:
+    """Clock edges from a sensor change to the first actuator change it causes, in simulation.
+
+    Two copies of the design run in lock step from reset on the same sensor values; at
+    some tick copy B's sensors change (and stay changed) while A's do not. The latency of
+    a trial is the number of rising edges after which B's actuator ports first differ
+    from A's (0 = a combinational path). The structural latency is the minimum over the
+    trials where the change had an effect (a table can ignore inputs in some states).
+    """
+    make = RegisteredTop if registered else StackTop
+    a, b = make(stack, rom=rom), make(stack, rom=rom)
+    pair = _Pair(a, b)
+    rng = np.random.default_rng(seed)
+    outputs = [p for ps in actuator_ports(stack).values() for p in ps]
+    found: list[int] = []
+
+    def draw() -> dict[str, int]:
+        return {s: int(rng.integers(0, 1 << w)) for s, w in stack.sensors.items()}
+
+    async def bench(ctx) -> None:
+        def apply(top, values):
+            for s, v in values.items():
+                ctx.set(getattr(top, s), v)
+
+        def read(top):
+            return [ctx.get(getattr(top, p)) for p in outputs]
+
+        for _ in range(trials):
+            c0, c1 = draw(), draw()
+            if c0 == c1:
+                continue
+            ctx.set(pair.cd.rst, 1)
+            await ctx.tick()
+            ctx.set(pair.cd.rst, 0)
+            for _ in range(warmup):
+                apply(a, c0)
+                apply(b, c0)
+                await ctx.tick()
+            apply(b, c1)
+            for k in range(horizon + 1):
+                if read(a) != read(b):
+                    found.append(k)
+                    break
+                await ctx.tick()
+
+    sim = Simulator(pair)
+    sim.add_clock(1e-6, domain="sync")
+    sim.add_testbench(bench)
+    sim.run()
+    return {"latency": min(found) if found else None, "trials": trials, "effective": len(found),
+            "histogram": {int(k): found.count(k) for k in sorted(set(found))}}

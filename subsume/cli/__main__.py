@@ -1,0 +1,5 @@
+import sys
+
+from subsume.cli.main import main
+
+sys.exit(main())

@@ -1,0 +1,101 @@
+"""The ``subsume`` command and its error boundary.
+
+Commands come from the ``subsume.commands`` entry-point group: each entry names a module
+with ``register(subparsers)``, adding parsers whose ``func`` takes the parsed arguments
+and returns an exit status. The core never imports ``genetics`` or ``hdl``; their
+commands reach this parser through their entry points. Heavy imports (Amaranth, pymunk,
+Dask) stay inside the command functions, so ``subsume check`` starts fast and works with
+the core install alone.
+
+Every user mistake ends here as ``error: ...`` on standard error and exit status 2:
+:class:`~subsume.yamlio.SpecError` (a file position), :class:`~subsume.errors.UserError`,
+a missing optional extra, and I/O errors on the paths a user named. A closed pipe
+(``subsume table ... | head -1``) ends quietly.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from importlib.metadata import entry_points
+
+from subsume.errors import UserError, require
+from subsume.yamlio import SpecError, SpecErrors
+
+GROUP = "subsume.commands"
+# the order of ``subsume --help``; commands of other packages follow, by name
+ORDER = ("stack", "sim", "worlds", "evolve", "hdl", "demo")
+EXIT_USER = 2
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="subsume", description="Subsumption stacks of table-driven state machines: declare them in YAML, "
+                                    "simulate them, evolve their layers, synthesize them to an FPGA.",
+        epilog="Each command has its own --help. The main job: subsume demo.")
+    parser.add_argument("--version", action="version", version="subsume " + _version())
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    eps = sorted(entry_points(group=GROUP), key=lambda e: (ORDER.index(e.name) if e.name in ORDER else len(ORDER),
+                                                           e.name))
+    for ep in eps:
+        ep.load()(sub)
+    return parser
+
+
+def _version() -> str:
+    from subsume import __version__
+    return __version__
+
+
+def report(exc: BaseException) -> None:
+    if isinstance(exc, SpecErrors):
+        lines = [e.render() for e in exc.errors]
+    elif isinstance(exc, (SpecError, UserError)):
+        lines = [exc.render()]
+    else:
+        lines = [str(exc)]
+    for line in lines:
+        print(f"error: {line}", file=sys.stderr)
+
+
+def _os_message(exc: OSError) -> str:
+    what = exc.strerror or type(exc).__name__
+    if exc.filename is not None:
+        return f"{exc.filename}: {what}"
+    return what
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run one ``subsume`` command; returns its exit status (2 for any user mistake)."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 0
+    try:
+        return int(args.func(args) or 0)
+    except (SpecError, SpecErrors, UserError) as exc:
+        report(exc)
+        return EXIT_USER
+    except ModuleNotFoundError as exc:
+        missing = require(exc)
+        if missing is None:
+            raise
+        report(missing)
+        return EXIT_USER
+    except BrokenPipeError:
+        # the reader went away (``| head``); say nothing, and keep Python from complaining at exit
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 0
+    except (IsADirectoryError, NotADirectoryError, PermissionError, FileExistsError, FileNotFoundError) as exc:
+        report(UserError(_os_message(exc)))
+        return EXIT_USER
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

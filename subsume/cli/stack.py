@@ -1,0 +1,123 @@
+"""Subcommands about the stack itself: check, graph, table, schema."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from subsume.errors import UserError
+from subsume.yamlio import SpecError, atomic_write, load_file
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("check", help="validate a stack (or layer) file and print its parts")
+    p.add_argument("file", help="a stack file, or a layer file")
+    p.set_defaults(func=check)
+
+    p = sub.add_parser("graph", help="draw a stack's wiring graph")
+    p.add_argument("stack")
+    p.add_argument("-o", "--output", default="stack.png", help=".png/.svg/.pdf (matplotlib) or .dot (Graphviz)")
+    p.set_defaults(func=graph)
+
+    p = sub.add_parser("table", help="print a layer's memory image (the paper's Table I layout)")
+    p.add_argument("file", help="a layer file, or a stack file with --layer")
+    p.add_argument("--layer", help="the layer to print when FILE is a stack")
+    p.add_argument("--states", help="comma-separated states to print (default: all)")
+    p.add_argument("--format", choices=["text", "hex", "bin"], default="text",
+                   help="text: Table I layout; hex/bin: one word per address (all addresses)")
+    p.set_defaults(func=table)
+
+    p = sub.add_parser("schema", help="print the JSON Schema of the stack (or layer) format")
+    p.add_argument("--layer", action="store_true", help="the layer file format instead")
+    p.add_argument("-o", "--output", help="write to a file instead of standard output")
+    p.set_defaults(func=schema)
+
+
+def _is_layer_file(path: str) -> bool:
+    doc = load_file(path)
+    return isinstance(doc, dict) and "table" in doc and "wires" not in doc
+
+
+def check(args: argparse.Namespace) -> int:
+    from subsume.layer import load_layer
+    from subsume.stack import load_stack
+
+    if _is_layer_file(args.file):
+        layer = load_layer(args.file)
+        print(f"layer file {args.file}: ok")
+        print(layer.describe())
+        return 0
+    stack = load_stack(args.file)
+    print(stack.describe())
+    for w in stack.warnings:
+        print(f"warning: {w.render()}", file=sys.stderr)
+    print(f"{args.file}: ok ({len(stack.layers)} layers, {len(stack.nodes)} nodes, {len(stack.wires)} wires"
+          + (f", {len(stack.warnings)} warnings)" if stack.warnings else ")"))
+    return 0
+
+
+GRAPH_FORMATS = (".dot", ".gv", ".png", ".svg", ".pdf")
+
+
+def graph(args: argparse.Namespace) -> int:
+    from subsume.dot import to_dot
+    from subsume.stack import load_stack
+
+    out = Path(args.output)
+    if out.suffix.lower() not in GRAPH_FORMATS:
+        raise UserError(f"{out}: unknown picture format {out.suffix or '(none)'!r}; use one of "
+                        + ", ".join(GRAPH_FORMATS))
+    stack = load_stack(args.stack)
+    if out.suffix.lower() in (".dot", ".gv"):
+        atomic_write(out, to_dot(stack))   # DOT is in the core: no [viz] needed
+    else:
+        from subsume.viz.render import draw_png
+        draw_png(stack, out)
+    print(f"wrote {out}")
+    return 0
+
+
+def table(args: argparse.Namespace) -> int:
+    from subsume.layer import load_layer
+    from subsume.stack import load_stack
+
+    if args.layer:
+        stack = load_stack(args.file)
+        if args.layer not in stack.layers:
+            raise SpecError(f"no layer named {args.layer!r} (layers: {', '.join(stack.layers)})", args.file)
+        layer = stack.layers[args.layer]
+    else:
+        if not _is_layer_file(args.file):
+            raise SpecError("this is a stack file: name the layer with --layer", args.file)
+        layer = load_layer(args.file)
+    if args.format != "text":
+        digits = -(-layer.word_bits // 4)
+        for word in layer.words:
+            print(format(int(word), f"0{digits}x") if args.format == "hex" else format(int(word), f"0{layer.word_bits}b"))
+        return 0
+    states = None
+    if args.states:
+        try:
+            states = [int(s) for s in args.states.split(",")]
+        except ValueError:
+            raise SpecError(f"--states takes comma-separated numbers, got {args.states!r}") from None
+        bad = [s for s in states if not 0 <= s < layer.n_states]
+        if bad:
+            raise SpecError(f"--states: {bad[0]} is outside 0..{layer.n_states - 1}")
+    print(layer.describe())
+    print(layer.memory_image(states))
+    return 0
+
+
+def schema(args: argparse.Namespace) -> int:
+    from subsume.schema import layer_schema, stack_schema
+
+    text = json.dumps(layer_schema() if args.layer else stack_schema(), indent=2) + "\n"
+    if args.output:
+        atomic_write(Path(args.output), text)
+        print(f"wrote {args.output}")
+    else:
+        sys.stdout.write(text)
+    return 0

@@ -1,0 +1,251 @@
+"""Episodes: B robots, each with its own stack state (and table), sensing and moving together.
+
+One tick ``t`` of a robot, the same in :func:`run_episodes` and :class:`RobotEnv`:
+
+1. **sense**: the laser at the current pose, range noise keyed by (seed, t), gives the
+   region bits; the goal bits come from the true pose;
+2. **decide**: the stack steps once on the sensor bits it declares (``BatchMachine``
+   for a batch, ``Machine`` when a caller drives a ``RobotEnv``);
+3. **act**: the motor message (``dir``, ``mag``, ``valid``) is carried out, with advance
+   or turn noise keyed by (seed, t). No valid message or magnitude 0 = stand still.
+   Turns are in place (a circle cannot collide by turning). A translation (forward, or
+   backward, which counts in ``n_back``) is swept as a circle of the robot's diameter:
+   compiled code proves most moves free (the swept path stays farther than the radius
+   from every segment); any other move is resolved by pymunk (a circle-radius segment
+   query against each static segment it comes near), which stops the robot at contact
+   (1e-9 m short of it) and counts a hit in ``n_stuck``. A robot at a wall can still move
+   away from it or along it.
+4. **goal**: a robot within the goal tolerance is frozen; ``n_steps`` counts its ticks up
+   to and including that one (``max_steps`` if it never gets there).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any, Callable, Mapping
+
+import numpy as np
+
+from subsume.engine import BatchMachine
+from subsume.layer import unpack_fields
+from subsume.sim.laser import Laser
+from subsume.sim.motion import Motion
+from subsume.sim.noise import as_seeds
+from subsume.sim.robot import Robot, load_robot
+from subsume.sim.world import World
+from subsume.stack import Stack, motor_actuator
+from subsume.yamlio import SpecError
+
+
+def require_motor(stack: Stack) -> str:
+    """The motor actuator the simulator drives (:func:`subsume.stack.motor_actuator`)."""
+    motor = motor_actuator(stack)
+    if motor is None:
+        raise SpecError(f"stack {stack.name} has no motor actuator (type motor: dir[2] + mag[4])", stack.source)
+    return motor
+
+
+def check_starts(world: World, robot: Robot, starts: np.ndarray) -> None:
+    for k, p in enumerate(starts):
+        if not np.all(np.isfinite(p)):
+            raise ValueError(f"start {k} has a NaN or infinite coordinate: {p}")
+        if (name := world.inside_obstacle(p)) is not None:
+            raise ValueError(f"start {k} ({p[0]:g}, {p[1]:g}) is inside obstacle {name}")
+        if world.clearance(p) < robot.radius - 1e-9:
+            raise ValueError(f"start {k} ({p[0]:g}, {p[1]:g}) overlaps an obstacle: clearance "
+                             f"{world.clearance(p):.3f} m < robot radius {robot.radius:g} m")
+
+
+@dataclass
+class Episodes:
+    """Results of B episodes; row b of every array is robot b."""
+
+    dist_dest: np.ndarray   # (B,) final distance to the goal (m)
+    n_steps: np.ndarray     # (B,) ticks until the goal, or max_steps
+    n_stuck: np.ndarray     # (B,) translations stopped by contact
+    n_back: np.ndarray      # (B,) backward moves commanded (magnitude > 0)
+    reached: np.ndarray     # (B,) bool
+    poses: np.ndarray       # (B, K+1, 3) pose before each tick and after the last; frozen rows repeat
+    lengths: np.ndarray     # (B,) valid rows of poses = n_steps + 1
+    starts: np.ndarray      # (B, 3)
+    seeds: np.ndarray       # (B,) uint64
+    max_steps: int
+    input_names: list[str] = field(default_factory=list)
+    ticks: dict[str, np.ndarray] | None = None  # record=True: per-tick arrays (B, K, ...)
+
+    @property
+    def batch(self) -> int:
+        return len(self.dist_dest)
+
+    def trajectory(self, b: int) -> np.ndarray:
+        """Robot b's valid (x, y) rows."""
+        return self.poses[b, :self.lengths[b], :2]
+
+    def rows(self) -> list[dict[str, Any]]:
+        return [dict(robot=b, reached=bool(self.reached[b]), dist_dest=float(self.dist_dest[b]),
+                     n_steps=int(self.n_steps[b]), n_stuck=int(self.n_stuck[b]), n_back=int(self.n_back[b]))
+                for b in range(self.batch)]
+
+
+def run_episodes(stack: Stack, world: World, robot: Robot | str | None, starts: np.ndarray, seeds: np.ndarray, *,
+                 max_steps: int, tables: Mapping[str, np.ndarray] | None = None, noise: bool = True,
+                 record: bool = False, parallel: bool = False, cast_all: bool = False,
+                 progress: Callable[[int, int], None] | None = None) -> Episodes:
+    """Run B = len(starts) episodes of at most ``max_steps`` ticks; see the module docstring.
+
+    ``tables`` goes to ``BatchMachine(stack, B, tables)`` (a (B, W) array gives each robot
+    its own table for that layer). ``record`` keeps per-tick rays (all of them), input
+    bits, motor commands, hits, each layer's state and message and each node's winner.
+    ``parallel`` casts the rays on all numba threads (the results do not change).
+    Only the rays of regions the stack reads are cast unless ``record`` or ``cast_all``
+    (the bits do not change: each reading depends on its own ray and noise draw only).
+    ``progress(tick, max_steps)`` is called after every tick.
+    """
+    robot = load_robot(robot)
+    if world.goal is None:
+        raise ValueError(f"world {world.name} has no goal")
+    starts = np.array(starts, dtype=np.float64).reshape(-1, 3)
+    bsz = len(starts)
+    seeds = as_seeds(seeds)
+    if seeds.shape != (bsz,):
+        raise ValueError(f"seeds must be ({bsz},), got {seeds.shape}")
+    check_starts(world, robot, starts)
+    k = int(max_steps)
+    cols = robot.input_columns(stack)
+    motor = require_motor(stack)
+    want = np.zeros(len(robot.inputs), bool)
+    want[cols] = True
+    if record:
+        want[:] = True
+    laser = Laser(world, robot, want, parallel)
+    if record or cast_all:
+        laser.set_span((0, robot.rays))
+    motion = Motion(world, robot)
+    machine = BatchMachine(stack, bsz, tables)
+    sensor_names = list(stack.sensors)
+    fields = stack.actuators[motor]
+
+    poses = starts.copy()
+    poses[:, 2] = (poses[:, 2] + math.pi) % (2 * math.pi) - math.pi
+    traj = np.empty((bsz, k + 1, 3))
+    traj[:, 0] = poses
+    goal = np.asarray(world.goal)
+    tol = world.goal_tolerance
+    reached = np.hypot(poses[:, 0] - goal[0], poses[:, 1] - goal[1]) <= tol
+    n_steps = np.zeros(bsz, np.int64)
+    n_stuck = np.zeros(bsz, np.int64)
+    n_back = np.zeros(bsz, np.int64)
+    bits = np.zeros((bsz, len(robot.inputs)), np.int64)
+    active = np.flatnonzero(~reached)
+    ticks: dict[str, np.ndarray] | None = None
+    rays = None
+    if record:
+        rays = np.full((bsz, robot.rays), robot.max_range)
+        ticks = {"rays": np.zeros((bsz, k, robot.rays), np.float32),
+                 "bits": np.zeros((bsz, k, len(robot.inputs)), np.int8),
+                 "dir": np.zeros((bsz, k), np.int8), "mag": np.zeros((bsz, k), np.int8),
+                 "valid": np.zeros((bsz, k), bool), "hit": np.zeros((bsz, k), bool)}
+        for n in stack.layers:
+            ticks[f"state/{n}"] = np.zeros((bsz, k), np.int16)
+            ticks[f"data/{n}"] = np.zeros((bsz, k), np.int32)
+            ticks[f"valid/{n}"] = np.zeros((bsz, k), bool)
+        for n in stack.nodes:
+            ticks[f"won/{n}"] = np.zeros((bsz, k), np.int8)
+
+    for t in range(k):
+        if active.size == 0:
+            traj[:, t + 1:] = poses[:, None, :]
+            break
+        laser.sense(poses, seeds, t, noise=noise, rows=active, rays_out=rays, bits_out=bits)
+        out = machine.step({n: bits[:, c] for n, c in zip(sensor_names, cols)})[motor]
+        f = unpack_fields(fields, out.data)
+        hit, back = motion.move(active, poses, seeds, t, f["dir"], f["mag"], out.valid, noise)
+        n_stuck += hit
+        n_back += back
+        n_steps[active] += 1
+        traj[:, t + 1] = poses
+        if progress is not None:
+            progress(t + 1, k)
+        if ticks is not None:
+            ticks["rays"][:, t] = rays
+            ticks["bits"][:, t] = bits
+            ticks["dir"][:, t], ticks["mag"][:, t], ticks["valid"][:, t] = f["dir"], f["mag"], out.valid
+            ticks["hit"][:, t] = hit
+            for n in stack.layers:
+                ticks[f"state/{n}"][:, t] = machine.state[n]
+                ticks[f"data/{n}"][:, t] = machine.data[n]
+                ticks[f"valid/{n}"][:, t] = machine.valid[n]
+            for n in stack.nodes:
+                ticks[f"won/{n}"][:, t] = machine.won[n]
+        ap = poses[active]
+        now = np.hypot(ap[:, 0] - goal[0], ap[:, 1] - goal[1]) <= tol
+        if now.any():
+            reached[active[now]] = True
+            active = active[~now]
+    dist = np.hypot(poses[:, 0] - goal[0], poses[:, 1] - goal[1])
+    return Episodes(dist, n_steps, n_stuck, n_back, reached, traj, n_steps + 1, starts, seeds, k,
+                    robot.input_names, ticks)
+
+
+class RobotEnv:
+    """One robot stepped from outside (a hardware closed loop, a plain ``Machine``).
+
+    ``sense()`` gives every robot input bit for the current pose with this tick's noise;
+    ``act(dir, mag, valid)`` carries out one command and advances the tick. Driven by
+    ``subsume.engine.Machine`` it reproduces :func:`run_episodes` step for step.
+    """
+
+    def __init__(self, world: World, robot: Robot | str | None, start: Any, seed: int, noise: bool = True):
+        self.world, self.robot = world, load_robot(robot)
+        if world.goal is None:
+            raise ValueError(f"world {world.name} has no goal")
+        self.noise = noise
+        self._laser = Laser(world, self.robot)
+        self._laser.set_span((0, self.robot.rays))  # every ray, so .rays shows the whole scan
+        self._motion = Motion(world, self.robot)
+        p = np.array(start, dtype=np.float64).reshape(1, 3)
+        check_starts(world, self.robot, p)
+        p[:, 2] = (p[:, 2] + math.pi) % (2 * math.pi) - math.pi
+        self._poses = p
+        self._seeds = as_seeds([seed])
+        self._rows = np.zeros(1, np.int64)
+        self._rays = np.full((1, self.robot.rays), self.robot.max_range)
+        self.tick = 0
+        self.counters = {"n_steps": 0, "n_stuck": 0, "n_back": 0, "reached": self._at_goal()}
+        self.trajectory = [tuple(self._poses[0])]
+
+    @property
+    def pose(self) -> tuple[float, float, float]:
+        return tuple(float(v) for v in self._poses[0])  # type: ignore[return-value]
+
+    @property
+    def rays(self) -> np.ndarray:
+        """The readings of the last ``sense()``."""
+        return self._rays[0].copy()
+
+    def _at_goal(self) -> bool:
+        g = self.world.goal
+        return bool(math.hypot(self._poses[0, 0] - g[0], self._poses[0, 1] - g[1]) <= self.world.goal_tolerance)
+
+    def sense(self) -> dict[str, int]:
+        bits = self._laser.sense(self._poses, self._seeds, self.tick, noise=self.noise, rays_out=self._rays)
+        return {n: int(v) for n, v in zip(self.robot.input_names, bits[0])}
+
+    def act(self, dir: int, mag: int, valid: bool = True) -> None:
+        """Carry out one command (frozen once the goal is reached: then nothing happens)."""
+        if self.counters["reached"]:
+            return
+        hit, back = self._motion.move(self._rows, self._poses, self._seeds, self.tick, np.array([dir]),
+                                      np.array([mag]), np.array([bool(valid)]), self.noise)
+        self.tick += 1
+        self.counters["n_steps"] += 1
+        self.counters["n_stuck"] += int(hit[0])
+        self.counters["n_back"] += int(back[0])
+        self.counters["reached"] = self._at_goal()
+        self.trajectory.append(tuple(self._poses[0]))
+
+    @property
+    def dist_dest(self) -> float:
+        g = self.world.goal
+        return math.hypot(self._poses[0, 0] - g[0], self._poses[0, 1] - g[1])

@@ -1,0 +1,325 @@
+"""The laser and the input bits: every robot's rays cast at once, in compiled code.
+
+For each robot and each segment the kernel finds the rays whose angle falls between
+the segment's two end points (plus one ray of margin each side) and intersects only
+those, so a ray costs about as many tests as there are surfaces behind each other
+along it, not as many as the world has segments. The intersection itself is the plain
+ray/segment formula, and :func:`reference_scan` gives the same readings with one
+pymunk segment query per ray (the tests hold the two to 1e-9).
+
+A reading is the distance from the robot centre to the first hit, ``max_range`` when
+nothing is hit within range. Range noise is added to hits only (a laser reports "no
+return" as such), then clipped to ``[0, max_range]``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit, prange
+
+from subsume.sim.noise import (
+    GAUSS_SLOPE,
+    GAUSS_TABLE,
+    GAUSSIAN,
+    STREAM_RANGE,
+    UNIFORM,
+    as_seeds,
+    gauss32,
+    splitmix64,
+    tick_key,
+    uniform32,
+)
+from subsume.sim.robot import AT_GOAL, GOAL_LEFT, GOAL_RIGHT, INPUT_KINDS, Robot
+from subsume.sim.world import World
+
+_TWO_PI = 2.0 * math.pi
+
+
+@njit(inline="always", cache=True)
+def wrap_angle(a: float) -> float:
+    """Angle in [-pi, pi)."""
+    return a - _TWO_PI * math.floor((a + math.pi) / _TWO_PI)
+
+
+_WEDGE_MARGIN = 1e-12  # rad: rays this close outside a segment's end still test it (hit error < 1e-11 m)
+
+
+# Loops below run over slices from 0 so numba can drop negative-index wraparound and
+# LLVM vectorizes them (4x faster than ``for i in range(i0, i1)`` on the arrays themselves).
+
+
+@njit(cache=True, error_model="numpy")
+def _cast_one(x: float, y: float, th: float, segs: np.ndarray, rc: np.ndarray, rs: np.ndarray, a0: float,
+              step: float, spans: np.ndarray, max_range: float, buf: np.ndarray, dxs: np.ndarray,
+              dys: np.ndarray) -> None:
+    """Readings into buf for the rays of each (lo, hi) span (sorted, disjoint)."""
+    # buf holds 1/t while segments are tested: the nearest hit is the largest 1/t, which
+    # needs a multiply per test instead of a division
+    ct, st = math.cos(th), math.sin(th)
+    ns = spans.shape[0]
+    for m in range(ns):
+        lo, hi = spans[m, 0], spans[m, 1]
+        b_, c_, s_, x_, y_ = buf[lo:hi], rc[lo:hi], rs[lo:hi], dxs[lo:hi], dys[lo:hi]
+        for k in range(hi - lo):
+            b_[k] = 0.0
+            x_[k] = c_[k] * ct - s_[k] * st
+            y_[k] = s_[k] * ct + c_[k] * st
+    for j in range(segs.shape[0]):
+        ax, ay, bx, by = segs[j, 0], segs[j, 1], segs[j, 2], segs[j, 3]
+        wx, wy = ax - x, ay - y
+        ex, ey = bx - ax, by - ay
+        cwe = wx * ey - wy * ex
+        if cwe == 0.0:
+            continue  # the robot is on the segment's line: seen edge-on, no ray can hit it
+        inv = 1.0 / cwe
+        # a segment not through the robot is seen under less than pi: the rays whose angle
+        # lies between its ends' angles are exactly the rays that hit it, at t = cwe / (d x e)
+        ang_a = math.atan2(wy, wx) - th
+        diff = wrap_angle(math.atan2(by - y, bx - x) - th - ang_a)
+        if diff >= 0.0:
+            low, span = ang_a, diff
+        else:
+            low, span = ang_a + diff, -diff
+        low = wrap_angle(low)
+        for shift in (0.0, -_TWO_PI):
+            w0 = int(math.ceil((low + shift - _WEDGE_MARGIN - a0) / step))
+            w1 = int(math.floor((low + shift + span + _WEDGE_MARGIN - a0) / step)) + 1
+            for m in range(ns):
+                i0, i1 = max(w0, spans[m, 0]), min(w1, spans[m, 1])
+                if i1 <= i0:
+                    continue
+                bb, dx, dy = buf[i0:i1], dxs[i0:i1], dys[i0:i1]
+                for k in range(i1 - i0):
+                    bb[k] = max(bb[k], (dx[k] * ey - dy[k] * ex) * inv)
+    for m in range(ns):
+        r_ = buf[spans[m, 0]:spans[m, 1]]
+        for k in range(r_.shape[0]):
+            r_[k] = min(1.0 / r_[k], max_range)  # 1/0 = inf: no hit
+
+
+@njit(cache=True, error_model="numpy")
+def _add_noise(buf: np.ndarray, lo: int, hi: int, key: np.uint64, kind: int, scale: float, max_range: float,
+               table: np.ndarray, slope: np.ndarray, hbuf: np.ndarray) -> None:
+    # two passes so each vectorizes: the hashes (64 bits = draws 2p and 2p+1), then the draws
+    stream = np.uint64(STREAM_RANGE) << np.uint64(32)
+    p0 = lo >> 1
+    npairs = ((hi + 1) >> 1) - p0
+    h_ = hbuf[:npairs]
+    for p in range(npairs):
+        h_[p] = splitmix64(key ^ (stream | np.uint64(p0 + p)))
+    words = hbuf.view(np.uint32)[lo - 2 * p0:lo - 2 * p0 + hi - lo]  # little-endian: draw 2p = low half
+    b_ = buf[lo:hi]
+    if kind == GAUSSIAN:
+        for k in range(hi - lo):
+            r = b_[k]
+            v = min(max(r + scale * gauss32(np.uint64(words[k]), table, slope), 0.0), max_range)
+            b_[k] = v if r < max_range else r
+    elif kind == UNIFORM:
+        for k in range(hi - lo):
+            r = b_[k]
+            v = min(max(r + scale * (2.0 * uniform32(np.uint64(words[k])) - 1.0), 0.0), max_range)
+            b_[k] = v if r < max_range else r
+
+
+@njit(inline="always", cache=True)
+def _region_sum(buf: np.ndarray, start: int, count: int) -> float:
+    # eight partial sums in a fixed order: deterministic, and not bound by the add latency
+    a0 = a1 = a2 = a3 = a4 = a5 = a6 = a7 = 0.0
+    r = buf[start:start + count]
+    n8 = (count // 8) * 8
+    for i in range(0, n8, 8):
+        a0 += r[i]
+        a1 += r[i + 1]
+        a2 += r[i + 2]
+        a3 += r[i + 3]
+        a4 += r[i + 4]
+        a5 += r[i + 5]
+        a6 += r[i + 6]
+        a7 += r[i + 7]
+    for i in range(n8, count):
+        a0 += r[i]
+    return ((a0 + a1) + (a2 + a3)) + ((a4 + a5) + (a6 + a7))
+
+
+@njit(cache=True, error_model="numpy")
+def _sense_one(b: int, poses: np.ndarray, seeds: np.ndarray, tick: int, segs: np.ndarray, rc: np.ndarray,
+               rs: np.ndarray, a0: float, step: float, spans: np.ndarray, max_range: float, noise_kind: int,
+               noise_scale: float, table: np.ndarray, slope: np.ndarray, kinds: np.ndarray, starts: np.ndarray,
+               counts: np.ndarray, thresholds: np.ndarray, want: np.ndarray, goal: np.ndarray, ahead: float,
+               behind: float, rays_out: np.ndarray, store_rays: bool, bits_out: np.ndarray, buf: np.ndarray,
+               dxs: np.ndarray, dys: np.ndarray, hbuf: np.ndarray) -> None:
+    x, y, th = poses[b, 0], poses[b, 1], poses[b, 2]
+    if spans.shape[0] > 0:
+        _cast_one(x, y, th, segs, rc, rs, a0, step, spans, max_range, buf, dxs, dys)
+        key = tick_key(seeds[b], np.uint64(tick))
+        for m in range(spans.shape[0]):
+            lo, hi = spans[m, 0], spans[m, 1]
+            if noise_kind != 0:
+                _add_noise(buf, lo, hi, key, noise_kind, noise_scale, max_range, table, slope, hbuf)
+            if store_rays:
+                rays_out[b, lo:hi] = buf[lo:hi]
+    # goal = (x, y, tolerance, has_goal)
+    bearing = 0.0
+    dist = math.inf
+    if goal[3] != 0.0:
+        gx, gy = goal[0] - x, goal[1] - y
+        dist = math.sqrt(gx * gx + gy * gy)
+        bearing = wrap_angle(math.atan2(gy, gx) - th)
+    for k in range(kinds.shape[0]):
+        if not want[k]:
+            continue
+        kind = kinds[k]
+        if kind == 0:
+            bits_out[b, k] = 1 if _region_sum(buf, starts[k], counts[k]) / counts[k] < thresholds[k] else 0
+        elif kind == GOAL_LEFT:
+            bits_out[b, k] = 1 if goal[3] != 0.0 and (bearing > ahead or abs(bearing) > behind) else 0
+        elif kind == GOAL_RIGHT:
+            bits_out[b, k] = 1 if goal[3] != 0.0 and (bearing < -ahead or abs(bearing) > behind) else 0
+        elif kind == AT_GOAL:
+            bits_out[b, k] = 1 if dist <= goal[2] else 0
+
+
+@njit(cache=True, error_model="numpy")
+def _sense_serial(rows, poses, seeds, tick, segs, rc, rs, a0, step, spans, max_range, noise_kind, noise_scale,
+                  table, slope, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out, store_rays,
+                  bits_out):  # pragma: no cover - compiled
+    n = rc.shape[0]
+    buf, dxs, dys, hbuf = np.empty(n), np.empty(n), np.empty(n), np.empty(n // 2 + 2, np.uint64)
+    for r in range(rows.shape[0]):
+        _sense_one(rows[r], poses, seeds, tick, segs, rc, rs, a0, step, spans, max_range, noise_kind, noise_scale,
+                   table, slope, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out, store_rays,
+                   bits_out, buf, dxs, dys, hbuf)
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def _sense_parallel(rows, poses, seeds, tick, segs, rc, rs, a0, step, spans, max_range, noise_kind, noise_scale,
+                    table, slope, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out, store_rays,
+                    bits_out):  # pragma: no cover - compiled
+    n = rc.shape[0]
+    chunks = 64
+    m = rows.shape[0]
+    for c in prange(chunks):
+        buf, dxs, dys, hbuf = np.empty(n), np.empty(n), np.empty(n), np.empty(n // 2 + 2, np.uint64)
+        for r in range(c * m // chunks, (c + 1) * m // chunks):
+            _sense_one(rows[r], poses, seeds, tick, segs, rc, rs, a0, step, spans, max_range, noise_kind,
+                       noise_scale, table, slope, kinds, starts, counts, thresholds, want, goal, ahead, behind,
+                       rays_out,
+                       store_rays, bits_out, buf, dxs, dys, hbuf)
+
+
+@dataclass
+class Laser:
+    """The laser and input bits of one robot model in one world, ready for the kernels."""
+
+    world: World
+    robot: Robot
+    want: np.ndarray | None = None   # which inputs to compute (default all)
+    parallel: bool = False
+
+    def __post_init__(self) -> None:
+        r = self.robot
+        ang = r.ray_angles()
+        self.rc, self.rs = np.cos(ang), np.sin(ang)
+        self.a0 = float(ang[0])
+        self.segs = np.ascontiguousarray(self.world.segments, dtype=np.float64)
+        self.kinds = np.array([INPUT_KINDS.index(i.kind) for i in r.inputs], np.int64)
+        self.starts = np.array([i.start for i in r.inputs], np.int64)
+        self.counts = np.array([max(i.count, 1) for i in r.inputs], np.int64)
+        self.thresholds = np.array([i.threshold for i in r.inputs], np.float64)
+        g = self.world.goal
+        self.goal = np.array([g[0], g[1], self.world.goal_tolerance, 1.0] if g is not None else [0, 0, 0, 0.0])
+        if self.want is None:
+            self.want = np.ones(len(r.inputs), bool)
+        self.want = np.asarray(self.want, bool)
+        self.set_span(None)
+
+    def set_span(self, span: tuple[int, int] | None) -> None:
+        """Cast rays lo..hi-1; None = only the rays of the wanted regions (merged into spans)."""
+        if span is None:
+            regs = sorted((i.start, i.start + i.count) for i, w in zip(self.robot.inputs, self.want)
+                          if w and i.kind == "region")
+            merged: list[list[int]] = []
+            for a, b in regs:
+                if merged and a <= merged[-1][1]:
+                    merged[-1][1] = max(merged[-1][1], b)
+                else:
+                    merged.append([a, b])
+            self.spans = np.array(merged, np.int64).reshape(-1, 2)
+        else:
+            self.spans = np.array([span], np.int64).reshape(-1, 2)
+
+    @property
+    def n_cast(self) -> int:
+        """How many rays a sense() casts per robot."""
+        return int(np.sum(self.spans[:, 1] - self.spans[:, 0]))
+
+    def sense(self, poses: np.ndarray, seeds: np.ndarray, tick: int, *, noise: bool = True,
+              rows: np.ndarray | None = None, rays_out: np.ndarray | None = None,
+              bits_out: np.ndarray | None = None) -> np.ndarray:
+        """Input bits (B, n_inputs) for the robots in ``rows`` (default all); rays into ``rays_out``."""
+        poses = np.ascontiguousarray(poses, dtype=np.float64)
+        b = poses.shape[0]
+        if rows is None:
+            rows = np.arange(b, dtype=np.int64)
+        if bits_out is None:
+            bits_out = np.zeros((b, len(self.robot.inputs)), np.int64)
+        store = rays_out is not None
+        if rays_out is None:
+            rays_out = np.empty((0, 0))
+        nk = self.robot.range_noise.code if noise else 0
+        fn = _sense_parallel if self.parallel else _sense_serial
+        fn(rows, poses, seeds, int(tick), self.segs, self.rc, self.rs, self.a0, self.robot.ray_step, self.spans,
+           self.robot.max_range, nk, self.robot.range_noise.scale, GAUSS_TABLE, GAUSS_SLOPE, self.kinds, self.starts,
+           self.counts,
+           self.thresholds, self.want, self.goal, self.robot.goal_ahead, self.robot.goal_behind, rays_out, store,
+           bits_out)
+        return bits_out
+
+
+def scan(world: World, robot: Robot, poses: np.ndarray, *, seeds: np.ndarray | int | None = None, tick: int = 0,
+         noise: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """(rays (B, n_rays), bits (B, n_inputs)) for poses (B, 3) or one pose (3,), all rays cast."""
+    poses = np.asarray(poses, dtype=np.float64)
+    one = poses.ndim == 1
+    poses = np.atleast_2d(poses)
+    seeds = as_seeds(0 if seeds is None else seeds)
+    if len(seeds) == 1 and len(poses) > 1:
+        seeds = np.repeat(seeds, len(poses))
+    las = Laser(world, robot)
+    las.set_span((0, robot.rays))
+    rays = np.empty((len(poses), robot.rays))
+    bits = las.sense(poses, seeds, tick, noise=noise, rays_out=rays)
+    return (rays[0], bits[0]) if one else (rays, bits)
+
+
+def region_means(robot: Robot, rays: np.ndarray) -> dict[str, float]:
+    return {i.name: float(np.mean(rays[..., i.start:i.start + i.count], axis=-1))
+            for i in robot.inputs if i.kind == "region"}
+
+
+def pymunk_space(world: World, with_shapes: bool = False):  # -> pymunk.Space (, shapes)
+    """A pymunk space holding the world's segments as static shapes (radius 0), in segment order."""
+    import pymunk
+
+    space = pymunk.Space()
+    shapes = [pymunk.Segment(space.static_body, (float(x1), float(y1)), (float(x2), float(y2)), 0.0)
+              for x1, y1, x2, y2 in world.segments]
+    space.add(*shapes)
+    return (space, shapes) if with_shapes else space
+
+
+def reference_scan(space, robot: Robot, pose: np.ndarray) -> np.ndarray:
+    """Noiseless readings from one pymunk segment query per ray: the plain reference."""
+    import pymunk
+
+    x, y, th = (float(v) for v in pose)
+    flt = pymunk.ShapeFilter()
+    out = np.empty(robot.rays)
+    for i, a in enumerate(robot.ray_angles()):
+        ex, ey = x + robot.max_range * math.cos(th + a), y + robot.max_range * math.sin(th + a)
+        hit = space.segment_query_first((x, y), (ex, ey), 0.0, flt)
+        out[i] = robot.max_range if hit is None else hit.alpha * robot.max_range
+    return out

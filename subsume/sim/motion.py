@@ -1,0 +1,181 @@
+"""Motion: one tick's motor commands carried out for B robots of one model in one world.
+
+Turns are in place (a circle cannot collide by turning). A translation is swept as a
+circle of the robot's diameter: compiled code proves most moves free (the swept path
+stays farther than the radius from every segment); any other move is resolved by pymunk
+(a circle-radius segment query against each static segment it comes near), which stops
+the robot at contact (1e-9 m short of it) and counts a hit. Advance and turn noise are
+keyed by (seed, tick), so a robot moves the same alone or in any batch.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Callable
+
+import numpy as np
+from numba import njit
+
+from subsume.sim.geometry import pt_seg_d2
+from subsume.sim.laser import pymunk_space, wrap_angle
+from subsume.sim.noise import (
+    GAUSS_SLOPE,
+    GAUSS_TABLE,
+    STREAM_ADVANCE,
+    STREAM_TURN,
+    draw,
+    tick_key,
+    word32,
+)
+from subsume.sim.robot import Robot
+from subsume.sim.world import World
+
+__all__ = ["Motion", "sweep_query"]
+
+# motion status per robot and tick
+ST_IDLE, ST_MOVED, ST_CHECK, ST_TURNED = 0, 1, 2, 3
+FREE_MARGIN = 1e-9     # m: a move this close to a segment goes to pymunk
+BACKOFF = 1e-9         # m: a stopped robot stays this far short of contact (never starts inside a shape)
+MAX_CANDIDATES = 16    # segments a blocked move is tested against before testing them all
+
+
+@njit(inline="always", cache=True)
+def _seg_seg_d2(x1: float, y1: float, x2: float, y2: float, ax: float, ay: float, bx: float, by: float) -> float:
+    d1 = (bx - ax) * (y1 - ay) - (by - ay) * (x1 - ax)
+    d2 = (bx - ax) * (y2 - ay) - (by - ay) * (x2 - ax)
+    d3 = (x2 - x1) * (ay - y1) - (y2 - y1) * (ax - x1)
+    d4 = (x2 - x1) * (by - y1) - (y2 - y1) * (bx - x1)
+    if ((d1 > 0.0 and d2 < 0.0) or (d1 < 0.0 and d2 > 0.0)) and ((d3 > 0.0 and d4 < 0.0) or (d3 < 0.0 and d4 > 0.0)):
+        return 0.0
+    return min(min(pt_seg_d2(x1, y1, ax, ay, bx, by), pt_seg_d2(x2, y2, ax, ay, bx, by)),
+               min(pt_seg_d2(ax, ay, x1, y1, x2, y2), pt_seg_d2(bx, by, x1, y1, x2, y2)))
+
+
+@njit(cache=True)
+def _plan_motion(rows, poses, seeds, tick, dirs, mags, valids, adv, turn, adv_kind, adv_scale, turn_kind, turn_scale,
+                 table, slope, segs, radius, ends, status, back, cand, ncand):  # pragma: no cover - compiled
+    lim = (radius + FREE_MARGIN) * (radius + FREE_MARGIN)
+    for r in range(rows.shape[0]):
+        b = rows[r]
+        status[b] = ST_IDLE
+        back[b] = False
+        m = mags[b]
+        if not valids[b] or m == 0:
+            continue
+        key = tick_key(seeds[b], np.uint64(tick))
+        d = dirs[b]
+        if d == 1 or d == 2:
+            a = turn[m] + draw(turn_kind, turn_scale, word32(key, np.uint64(STREAM_TURN), np.uint64(0)), table, slope)
+            poses[b, 2] = wrap_angle(poses[b, 2] + a if d == 1 else poses[b, 2] - a)
+            status[b] = ST_TURNED
+            continue
+        v = word32(key, np.uint64(STREAM_ADVANCE), np.uint64(0))
+        dist = max(adv[m] + draw(adv_kind, adv_scale, v, table, slope), 0.0)
+        if d == 3:
+            dist = -dist
+            back[b] = True
+        if dist == 0.0:
+            continue  # a calibration may map a magnitude to no movement
+        x, y, th = poses[b, 0], poses[b, 1], poses[b, 2]
+        ex, ey = x + dist * math.cos(th), y + dist * math.sin(th)
+        ends[b, 0], ends[b, 1] = ex, ey
+        nc = 0
+        for j in range(segs.shape[0]):
+            if _seg_seg_d2(x, y, ex, ey, segs[j, 0], segs[j, 1], segs[j, 2], segs[j, 3]) <= lim:
+                if nc < cand.shape[1]:
+                    cand[b, nc] = j
+                nc += 1
+        ncand[b] = nc
+        if nc == 0:
+            poses[b, 0], poses[b, 1] = ex, ey
+            status[b] = ST_MOVED
+        else:
+            status[b] = ST_CHECK
+
+
+def sweep_query(shapes: list) -> Callable[[tuple, tuple, float, Any], float | None]:
+    """``first(a, b, radius, indices) -> alpha or None``: first hit of a circle swept from a to b.
+
+    Each candidate is tested with pymunk's per-shape query (Chipmunk's
+    ``cpShapeSegmentQuery``, through pymunk's cffi binding with one reused result struct;
+    the public ``Shape.segment_query`` is the same call at five times the cost, and a test
+    holds them equal). Per shape, not ``Space.segment_query_first``: the space's index
+    culls shapes by the query segment's bounding box without the radius, so it misses a
+    short move that ends within a radius of a wall it does not reach.
+    """
+    try:
+        from pymunk._chipmunk import ffi, lib
+
+        info = ffi.new("cpSegmentQueryInfo *")
+        ptrs = [sh._shape for sh in shapes]
+        query = lib.cpShapeSegmentQuery
+
+        def first(a: tuple, b: tuple, radius: float, indices: Any) -> float | None:
+            best = None
+            for j in indices:
+                if query(ptrs[j], a, b, radius, info) and (best is None or info.alpha < best):
+                    best = info.alpha
+            return best
+
+        first((0.0, 0.0), (0.0, 0.0), 0.0, range(min(len(ptrs), 1)))  # fail here, not mid-run
+    except (ImportError, AttributeError, TypeError):  # pragma: no cover - older or newer pymunk
+        def first(a: tuple, b: tuple, radius: float, indices: Any) -> float | None:
+            hits = [q.alpha for q in (shapes[j].segment_query(a, b, radius) for j in indices) if q is not None]
+            return min(hits) if hits else None
+    return first
+
+
+class Motion:
+    """Moves robots of one model in one world: compiled free-path test, pymunk for contacts."""
+
+    def __init__(self, world: World, robot: Robot):
+        self.world, self.robot = world, robot
+        self.space, self.shapes = pymunk_space(world, with_shapes=True)
+        self._first = sweep_query(self.shapes)
+        self._all = range(len(self.shapes))
+        self.segs = np.ascontiguousarray(world.segments, dtype=np.float64)
+        self.adv = np.asarray(robot.advance, np.float64)
+        self.turn = np.asarray(robot.turn, np.float64)
+        self._ends = np.zeros((0, 2))
+        self._status = np.zeros(0, np.int8)
+        self._back = np.zeros(0, bool)
+        self._cand = np.zeros((0, MAX_CANDIDATES), np.int64)
+        self._ncand = np.zeros(0, np.int64)
+
+    def move(self, rows: np.ndarray, poses: np.ndarray, seeds: np.ndarray, tick: int, dirs: np.ndarray,
+             mags: np.ndarray, valids: np.ndarray, noise: bool = True) -> tuple[np.ndarray, np.ndarray]:
+        """Apply one tick's commands to ``poses`` in place for ``rows``; returns (hit, back) (B,) bools."""
+        b = poses.shape[0]
+        if self._ends.shape[0] != b:
+            self._ends = np.zeros((b, 2))
+            self._status = np.zeros(b, np.int8)
+            self._back = np.zeros(b, bool)
+            self._cand = np.zeros((b, MAX_CANDIDATES), np.int64)
+            self._ncand = np.zeros(b, np.int64)
+        self._status[:] = ST_IDLE
+        self._back[:] = False
+        r = self.robot
+        an, tn = (r.advance_noise, r.turn_noise) if noise else (None, None)
+        _plan_motion(rows, poses, seeds, int(tick), np.asarray(dirs, np.int64), np.asarray(mags, np.int64),
+                     np.asarray(valids, np.bool_), self.adv, self.turn, an.code if an else 0, an.scale if an else 0.0,
+                     tn.code if tn else 0, tn.scale if tn else 0.0, GAUSS_TABLE, GAUSS_SLOPE, self.segs, r.radius,
+                     self._ends, self._status, self._back, self._cand, self._ncand)
+        hit = np.zeros(b, bool)
+        check = np.flatnonzero(self._status == ST_CHECK)
+        if len(check):
+            first, rad = self._first, r.radius
+            out = []
+            for (x, y), (ex, ey), nc, cands in zip(poses[check, :2].tolist(), self._ends[check].tolist(),
+                                                   self._ncand[check].tolist(), self._cand[check].tolist()):
+                a = first((x, y), (ex, ey), rad, cands[:nc] if nc <= MAX_CANDIDATES else self._all)
+                if a is None:
+                    out.append((ex, ey, False))
+                else:
+                    # stop just short of contact: a robot starting inside a shape could not leave it
+                    length = math.hypot(ex - x, ey - y)
+                    f = max(a - BACKOFF / length, 0.0)
+                    out.append((x + f * (ex - x), y + f * (ey - y), True))
+            res = np.array(out, dtype=np.float64)
+            poses[check, 0], poses[check, 1] = res[:, 0], res[:, 1]
+            hit[check] = res[:, 2] != 0
+        return hit, self._back.copy()

@@ -1,0 +1,348 @@
+"""Robot descriptions: body, laser, inputs built from laser regions, motion scale and noise.
+
+A robot file (YAML) or a preset name gives:
+
+* ``diameter`` (m) of the circular body; the laser sits at its centre;
+* ``laser``: ``rays`` readings ``step_deg`` apart (Hokuyo URG-04LX: 682 steps of
+  360/1024 degrees, about 239.8 degrees), clipped at ``max_range``. Ray ``i`` points at
+  ``(i - (rays-1)/2) * step`` from the heading, so ray 0 is the rightmost and the index
+  grows counter-clockwise, as the Hokuyo scans;
+* ``inputs``: named bits, in order. A region input is the paper's
+  ``S_a(i) = mean(s_j, j = R_i .. R_i + Nr_i - 1)`` compared with a threshold: the bit
+  is 1 when the mean range is below ``threshold`` (an obstacle near). ``region:
+  [start, count]`` gives the index range, ``degrees: [from, to]`` the same by angle.
+  Virtual goal inputs: ``goal_left``, ``goal_right`` (goal bearing beyond
+  ``goal_sensor.ahead_deg`` to that side; both 1 when it is beyond ``behind_deg``, i.e.
+  behind; both 0 = ahead) and ``at_goal`` (within the world's goal tolerance). Goal
+  inputs read the true pose, without noise;
+* ``motion``: the magnitude -> distance / angle map: linear (``advance`` metres and
+  ``turn_deg`` degrees at magnitude 15) or a 16-entry calibration list for either;
+* ``noise``: ``range`` (each reading), ``advance`` and ``turn``, each ``{type:
+  gaussian|uniform|none, scale: S}`` (sigma, or half-width of the uniform). Defaults are
+  the lab simulator's: ranges Gaussian 0.01 m, advance uniform ±0.004 m, turn uniform
+  ±0.039 rad. Every draw is seeded per robot episode (see :mod:`subsume.noise`).
+
+Presets (files in ``subsume/sim/robots/``): ``paper`` (inputs LS RS FL FR L R GL GR AT), ``paper2``
+(LS RS: the paper's 2-input robot) and ``paper4`` (FL FR L R: its 4-input robot). A stack
+uses the subset of a robot's inputs it declares as sensors, matched by name.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from subsume.sim.noise import NOISE_KINDS
+from subsume.yamlio import SpecError, SpecErrors, Where, YMap, load_file
+
+ROBOT_KEYS = {"robot", "notes", "diameter", "laser", "motion", "noise", "goal_sensor", "inputs"}
+INPUT_KINDS = ("region", "goal_left", "goal_right", "at_goal")
+REGION, GOAL_LEFT, GOAL_RIGHT, AT_GOAL = range(4)
+PRESET_DIR = Path(__file__).resolve().parent / "robots"   # package data: presets ship with the wheel
+PRESETS = ("paper", "paper2", "paper4")
+FULL_SCALE = 15
+
+
+@dataclass(frozen=True)
+class NoiseSpec:
+    kind: str = "none"      # none | gaussian | uniform
+    scale: float = 0.0      # sigma, or half-width of the uniform
+
+    @property
+    def code(self) -> int:
+        return NOISE_KINDS.index(self.kind) if self.scale > 0 else 0
+
+
+@dataclass(frozen=True)
+class Input:
+    name: str
+    kind: str                # one of INPUT_KINDS
+    start: int = 0           # region: first ray index
+    count: int = 0           # region: number of rays
+    threshold: float = 0.0   # region: bit = mean range < threshold (m)
+
+
+@dataclass(frozen=True)
+class Robot:
+    name: str
+    diameter: float = 0.10
+    rays: int = 682
+    ray_step: float = 2 * math.pi / 1024
+    max_range: float = 4.0
+    inputs: tuple[Input, ...] = ()
+    advance: tuple[float, ...] = tuple(0.10 * m / FULL_SCALE for m in range(16))
+    turn: tuple[float, ...] = tuple(math.pi / 2 * m / FULL_SCALE for m in range(16))
+    range_noise: NoiseSpec = NoiseSpec("gaussian", 0.01)
+    advance_noise: NoiseSpec = NoiseSpec("uniform", 0.004)
+    turn_noise: NoiseSpec = NoiseSpec("uniform", 0.039)
+    goal_ahead: float = math.radians(15.0)
+    goal_behind: float = math.radians(135.0)
+    notes: str = field(default="", compare=False)
+    source: str | None = field(default=None, compare=False)
+
+    @property
+    def radius(self) -> float:
+        return self.diameter / 2
+
+    @property
+    def input_names(self) -> list[str]:
+        return [i.name for i in self.inputs]
+
+    def ray_angles(self) -> np.ndarray:
+        """Angle of each ray from the heading (rad); ray 0 is the rightmost."""
+        return (np.arange(self.rays) - (self.rays - 1) / 2) * self.ray_step
+
+    @property
+    def span_deg(self) -> float:
+        return math.degrees(self.rays * self.ray_step)
+
+    def input(self, name: str) -> Input:
+        for i in self.inputs:
+            if i.name == name:
+                return i
+        raise KeyError(name)
+
+    def input_columns(self, stack: Any) -> list[int]:
+        """Column of each of the stack's sensors in this robot's input bits, in the stack's order.
+
+        Raises SpecError when the stack wants a sensor the robot lacks or one wider than a bit.
+        """
+        names = self.input_names
+        cols, errors = [], []
+        for s, width in stack.sensors.items():
+            if s not in names:
+                errors.append(SpecError(f"stack sensor {s} is not an input of robot {self.name} "
+                                        f"(it has {', '.join(names)})", stack.source, key=s))
+            elif width != 1:
+                errors.append(SpecError(f"stack sensor {s} is {width} bits; robot {self.name}'s inputs are 1 bit",
+                                        stack.source, key=s))
+            else:
+                cols.append(names.index(s))
+        if errors:
+            raise SpecErrors(errors)
+        return cols
+
+    def describe(self) -> str:
+        lines = [f"robot {self.name}: diameter {self.diameter:g} m, laser {self.rays} rays x "
+                 f"{math.degrees(self.ray_step):.7g} deg = {self.span_deg:.1f} deg, max range {self.max_range:g} m"]
+        a = self.ray_angles()
+        for i in self.inputs:
+            if i.kind == "region":
+                lo, hi = math.degrees(a[i.start]), math.degrees(a[i.start + i.count - 1])
+                lines.append(f"  {i.name}: mean of rays {i.start}..{i.start + i.count - 1} ({lo:+.1f}..{hi:+.1f} deg)"
+                             f" < {i.threshold:g} m")
+            else:
+                lines.append(f"  {i.name}: {i.kind}")
+        lines.append(f"  magnitude 15: advance {self.advance[15]:g} m, turn {math.degrees(self.turn[15]):g} deg")
+        lines.append(f"  noise: range {self.range_noise.kind} {self.range_noise.scale:g}, advance "
+                     f"{self.advance_noise.kind} {self.advance_noise.scale:g}, turn {self.turn_noise.kind} "
+                     f"{self.turn_noise.scale:g}")
+        return "\n".join(lines)
+
+
+# -------------------------------------------------------------------------------------
+# loading
+
+
+def load_robot(path_or_preset: str | os.PathLike | Robot | None = None) -> Robot:
+    """A robot from a YAML file, a preset name (``paper``, ``paper2``, ``paper4``) or None (= paper)."""
+    if isinstance(path_or_preset, Robot):
+        return path_or_preset
+    if path_or_preset is None:
+        path_or_preset = "paper"
+    text = str(path_or_preset)
+    if text in PRESETS or (text.isidentifier() and (PRESET_DIR / f"{text}.yaml").exists()):
+        path = PRESET_DIR / f"{text}.yaml"
+    else:
+        path = Path(path_or_preset)
+        if not path.exists() and path.name in PRESETS and not path.suffix:
+            path = PRESET_DIR / f"{path.name}.yaml"  # a preset named by a stack, resolved as a path
+    return parse_robot(load_file(path), str(path))
+
+
+def robot_for(stack: Any, override: str | os.PathLike | Robot | None = None) -> Robot:
+    """The robot a run uses: the override (a CLI flag), else the stack's ``robot:``, else ``paper``."""
+    return load_robot(override if override is not None else (stack.robot or "paper"))
+
+
+def _num(v: Any) -> float | None:
+    return None if isinstance(v, bool) or not isinstance(v, (int, float)) else float(v)
+
+
+def _check_keys(doc: YMap, allowed: set[str], errors: list[SpecError]) -> None:
+    for k in doc:
+        if k not in allowed:
+            errors.append(doc.key_at(k).error(f"unknown key (expected one of {', '.join(sorted(allowed))})", str(k)))
+
+
+def _positive(doc: YMap, key: str, default: float, errors: list[SpecError]) -> float:
+    v = doc.get(key, default)
+    x = _num(v)
+    if x is None or not math.isfinite(x) or x <= 0:
+        errors.append(doc.at(key).error("must be a positive number", key))
+        return default
+    return x
+
+
+def parse_robot(doc: Any, file: str | None = None) -> Robot:
+    top = Where(file, 1, 1)
+    if not isinstance(doc, YMap):
+        raise SpecErrors([top.error("a robot file must be a mapping with keys: " + ", ".join(sorted(ROBOT_KEYS)))])
+    errors: list[SpecError] = []
+    _check_keys(doc, ROBOT_KEYS, errors)
+    name = str(doc.get("robot", Path(file).stem if file else "robot"))
+    diameter = _positive(doc, "diameter", 0.10, errors)
+
+    laser = doc.get("laser", YMap())
+    rays, step, max_range = 682, 2 * math.pi / 1024, 4.0
+    if not isinstance(laser, YMap):
+        errors.append(doc.at("laser").error("laser is {rays:, step_deg:, max_range:}", "laser"))
+    else:
+        _check_keys(laser, {"rays", "step_deg", "max_range"}, errors)
+        r = laser.get("rays", 682)
+        if isinstance(r, bool) or not isinstance(r, int) or not 1 <= r <= 100000:
+            errors.append(laser.at("rays").error("rays must be a positive integer", "rays"))
+        else:
+            rays = r
+        step = math.radians(_positive(laser, "step_deg", 360 / 1024, errors))
+        max_range = _positive(laser, "max_range", 4.0, errors)
+        if rays * step >= 2 * math.pi + 1e-12:
+            errors.append(laser.at("step_deg").error("rays x step_deg must be under 360 degrees", "step_deg"))
+
+    motion = doc.get("motion", YMap())
+    advance = tuple(0.10 * m / FULL_SCALE for m in range(16))
+    turn = tuple(math.pi / 2 * m / FULL_SCALE for m in range(16))
+    if not isinstance(motion, YMap):
+        errors.append(doc.at("motion").error("motion is {advance:, turn_deg:|turn:}", "motion"))
+    else:
+        _check_keys(motion, {"advance", "turn", "turn_deg"}, errors)
+        if "advance" in motion:
+            advance = _scale_map(motion, "advance", 1.0, errors) or advance
+        if "turn" in motion and "turn_deg" in motion:
+            errors.append(motion.key_at("turn_deg").error("give turn (rad) or turn_deg, not both", "turn_deg"))
+        elif "turn" in motion:
+            turn = _scale_map(motion, "turn", 1.0, errors) or turn
+        elif "turn_deg" in motion:
+            turn = _scale_map(motion, "turn_deg", math.pi / 180, errors) or turn
+
+    noise = doc.get("noise", YMap())
+    noises = {"range": NoiseSpec("gaussian", 0.01), "advance": NoiseSpec("uniform", 0.004),
+              "turn": NoiseSpec("uniform", 0.039)}
+    if not isinstance(noise, YMap):
+        errors.append(doc.at("noise").error("noise is {range:, advance:, turn:} each {type:, scale:}", "noise"))
+    else:
+        _check_keys(noise, set(noises), errors)
+        for key in noises:
+            if key in noise:
+                noises[key] = _parse_noise(noise[key], noise.at(key), key, errors)
+
+    gs = doc.get("goal_sensor", YMap())
+    ahead, behind = math.radians(15.0), math.radians(135.0)
+    if not isinstance(gs, YMap):
+        errors.append(doc.at("goal_sensor").error("goal_sensor is {ahead_deg:, behind_deg:}", "goal_sensor"))
+    else:
+        _check_keys(gs, {"ahead_deg", "behind_deg"}, errors)
+        ahead = math.radians(_positive(gs, "ahead_deg", 15.0, errors))
+        behind = math.radians(_positive(gs, "behind_deg", 135.0, errors))
+        if not ahead < behind <= math.pi:
+            errors.append(gs.where.error("need 0 < ahead_deg < behind_deg <= 180", "goal_sensor"))
+
+    inputs = _parse_inputs(doc.get("inputs"), doc.at("inputs"), rays, step, errors)
+    if "inputs" not in doc:
+        errors.append(top.error("missing key: inputs", "inputs"))
+    if errors:
+        raise SpecErrors(errors)
+    return Robot(name, diameter, rays, step, max_range, inputs, advance, turn, noises["range"], noises["advance"],
+                 noises["turn"], ahead, behind, str(doc.get("notes", "") or ""), file)
+
+
+def _scale_map(doc: YMap, key: str, unit: float, errors: list[SpecError]) -> tuple[float, ...] | None:
+    v = doc[key]
+    if isinstance(v, list):
+        vals = [_num(x) for x in v]
+        if len(vals) != 16 or any(x is None or not math.isfinite(x) or x < 0 for x in vals):
+            errors.append(doc.at(key).error("a calibration is 16 non-negative numbers, magnitude 0 to 15", key))
+            return None
+        if vals[0] != 0:
+            errors.append(doc.at(key).error("magnitude 0 means no movement: the first entry must be 0", key))
+            return None
+        return tuple(x * unit for x in vals)  # type: ignore[operator]
+    x = _num(v)
+    if x is None or not math.isfinite(x) or x <= 0:
+        errors.append(doc.at(key).error("give the full-scale (magnitude 15) value or a list of 16", key))
+        return None
+    return tuple(x * unit * m / FULL_SCALE for m in range(16))
+
+
+def _parse_noise(v: Any, at: Where, key: str, errors: list[SpecError]) -> NoiseSpec:
+    if v in (None, "none", False):
+        return NoiseSpec()
+    if not isinstance(v, YMap) or v.get("type") not in NOISE_KINDS:
+        errors.append(at.error("noise is {type: gaussian|uniform|none, scale: S}", key))
+        return NoiseSpec()
+    _check_keys(v, {"type", "scale"}, errors)
+    scale = _num(v.get("scale", 0.0))
+    if scale is None or not math.isfinite(scale) or scale < 0:
+        errors.append(v.at("scale").error("scale must be a non-negative number", "scale"))
+        return NoiseSpec()
+    return NoiseSpec(v["type"], scale)
+
+
+def _parse_inputs(spec: Any, where: Where, rays: int, step: float, errors: list[SpecError]) -> tuple[Input, ...]:
+    if spec is None:
+        return ()
+    if not isinstance(spec, YMap) or not spec:
+        errors.append(where.error("inputs maps a bit name to a region {region: [start, count], threshold: M}, "
+                                  "or to goal_left, goal_right, at_goal", "inputs"))
+        return ()
+    out = []
+    for name, v in spec.items():
+        at = spec.at(name)
+        if not isinstance(name, str) or not name.isidentifier():
+            errors.append(spec.key_at(name).error("input name must be an identifier", str(name)))
+            continue
+        if isinstance(v, str):
+            if v not in INPUT_KINDS[1:]:
+                errors.append(at.error("a virtual input is goal_left, goal_right or at_goal", name))
+                continue
+            out.append(Input(name, v))
+            continue
+        if not isinstance(v, YMap):
+            errors.append(at.error("a region input is {region: [start, count] | degrees: [from, to], threshold: M}",
+                                   name))
+            continue
+        _check_keys(v, {"region", "degrees", "threshold"}, errors)
+        if ("region" in v) == ("degrees" in v):
+            errors.append(at.error("give exactly one of region: [start, count] or degrees: [from, to]", name))
+            continue
+        if "region" in v:
+            r = v["region"]
+            ok = isinstance(r, list) and len(r) == 2 and all(isinstance(x, int) and not isinstance(x, bool) for x in r)
+            if not ok:
+                errors.append(v.at("region").error("region is [start, count], two integers", name))
+                continue
+            start, count = r
+        else:
+            d = v["degrees"]
+            nums = [_num(x) for x in d] if isinstance(d, list) and len(d) == 2 else None
+            if nums is None or None in nums or nums[0] >= nums[1]:  # type: ignore[operator]
+                errors.append(v.at("degrees").error("degrees is [from, to] with from < to", name))
+                continue
+            centre = (rays - 1) / 2
+            start = math.ceil(math.radians(nums[0]) / step + centre - 1e-9)
+            stop = math.floor(math.radians(nums[1]) / step + centre + 1e-9)
+            count = stop - start + 1
+        if count < 1 or start < 0 or start + count > rays:
+            errors.append(at.error(f"region [{start}, {count}] does not fit rays 0..{rays - 1}", name))
+            continue
+        thr = _num(v.get("threshold"))
+        if thr is None or not math.isfinite(thr) or thr <= 0:
+            errors.append(v.at("threshold").error("threshold must be a positive number of metres", name))
+            continue
+        out.append(Input(name, "region", int(start), int(count), thr))
+    return tuple(out)
