@@ -8,13 +8,28 @@ them away as ``yaml.safe_load`` does.
 from __future__ import annotations
 
 import os
+import stat
 import tempfile
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 import yaml
 
 from subsume.errors import UserError
+
+__all__ = [
+    "MAX_ALIAS_NODES", "MAX_DEPTH", "MAX_FILE_BYTES", "SpecError", "SpecErrors", "Where", "YList", "YMap",
+    "atomic_write", "atomic_write_many", "load_file", "load_text", "read_bytes", "read_text",
+]
+
+# Bounds on what a user's file may cost before it is refused. A real stack, layer, world,
+# robot or lab map is kilobytes; these limits only stop hostile or mistaken input
+# (/dev/zero, a 1.5 KB alias bomb, 20,000 nested brackets) from eating memory or the stack.
+MAX_FILE_BYTES = 16 * 1024 * 1024
+MAX_DEPTH = 64
+# nodes a document may hold once its aliases are expanded (a no-alias file is bounded by its size)
+MAX_ALIAS_NODES = 200_000
 
 
 class SpecError(UserError):
@@ -87,9 +102,57 @@ def _where(file: str | None, node: yaml.Node) -> Where:
     return Where(file, node.start_mark.line + 1, node.start_mark.column + 1)
 
 
+def _expanded_size(root: yaml.Node, file: str | None, limit: int) -> int:
+    """Nodes of the document with every alias expanded, without expanding it (shared nodes counted once each use)."""
+    size: dict[int, int] = {}
+    busy: set[int] = set()
+    todo: list[tuple[yaml.Node, bool]] = [(root, False)]
+    while todo:
+        node, done = todo.pop()
+        key = id(node)
+        children = ([c for pair in node.value for c in pair] if isinstance(node, yaml.MappingNode)
+                    else list(node.value) if isinstance(node, yaml.SequenceNode) else [])
+        if done:
+            busy.discard(key)
+            size[key] = 1 + sum(size[id(c)] for c in children)
+            if size[key] > limit:
+                raise _where(file, root).error(
+                    f"the document's aliases expand to more than {limit:,} values; write the data out instead")
+            continue
+        if key in size:
+            continue
+        if key in busy:
+            raise _where(file, node).error("an alias refers to a node that contains it")
+        busy.add(key)
+        todo.append((node, True))
+        todo.extend((c, False) for c in reversed(children) if id(c) not in size)
+    return size[id(root)]
+
+
 def _make_loader(file: str | None) -> type:
     class Loader(yaml.SafeLoader):
-        pass
+        _depth = 0
+        _aliases = 0
+
+        def compose_node(self, parent: Any, index: Any) -> Any:
+            # the composer recurses once per level: bound it before Python's own limit is hit
+            if self.check_event(yaml.AliasEvent):
+                self._aliases += 1
+            self._depth += 1
+            try:
+                if self._depth > MAX_DEPTH:
+                    mark = self.peek_event().start_mark
+                    raise SpecError(f"nested more than {MAX_DEPTH} levels deep", file, mark.line + 1,
+                                    mark.column + 1)
+                return super().compose_node(parent, index)
+            finally:
+                self._depth -= 1
+
+        def get_single_node(self) -> Any:
+            node = super().get_single_node()
+            if node is not None and self._aliases:
+                _expanded_size(node, file, MAX_ALIAS_NODES)
+            return node
 
     def construct_mapping(loader: yaml.SafeLoader, node: yaml.MappingNode) -> YMap:
         loader.flatten_mapping(node)
@@ -136,23 +199,117 @@ def load_text(text: str, file: str | None = None) -> Any:
         raise SpecError(f"YAML error: {exc}", file) from None
 
 
-def load_file(path: str | os.PathLike) -> Any:
+def read_bytes(path: str | os.PathLike, limit: int = MAX_FILE_BYTES) -> bytes:
+    """The bytes of a regular file of at most ``limit`` bytes; anything else is a :class:`SpecError`.
+
+    Refuses directories, devices (``/dev/zero``), FIFOs and sockets before reading, and
+    never reads more than ``limit + 1`` bytes, so a file that grows while it is read is
+    refused too.
+    """
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        # O_NONBLOCK: opening a FIFO with no writer would otherwise wait for ever
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0))
     except FileNotFoundError:
         raise SpecError("file not found", path) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise SpecError(f"cannot read file: {exc}", path) from None
-    return load_text(text, str(path))
+    except OSError as exc:
+        raise SpecError(f"cannot read file: {exc.strerror or exc}", path) from None
+    try:
+        st = os.fstat(fd)
+        if stat.S_ISDIR(st.st_mode):
+            raise SpecError("is a directory, not a file", path)
+        if not stat.S_ISREG(st.st_mode):
+            raise SpecError("is not a regular file (a device, FIFO or socket); give a file", path)
+        if st.st_size > limit:
+            raise SpecError(f"file is too big ({st.st_size:,} bytes; at most {limit:,})", path)
+        chunks, total = [], 0
+        while total <= limit:
+            chunk = os.read(fd, min(1 << 20, limit + 1 - total))
+            if not chunk:
+                break
+            chunks.append(chunk)
+            total += len(chunk)
+        if total > limit:
+            raise SpecError(f"file is too big (more than {limit:,} bytes)", path)
+        return b"".join(chunks)
+    except OSError as exc:
+        raise SpecError(f"cannot read file: {exc.strerror or exc}", path) from None
+    finally:
+        os.close(fd)
 
 
-def atomic_write(path: str | os.PathLike, data: str | bytes) -> Path:
-    """Write a file so a reader sees either the old or the new content, never half of one."""
+def read_text(path: str | os.PathLike, limit: int = MAX_FILE_BYTES, errors: str = "strict") -> str:
+    """A bounded :func:`read_bytes` decoded as UTF-8; a file that is not text is a :class:`SpecError`."""
+    data = read_bytes(path, limit)
+    try:
+        return data.decode("utf-8", errors=errors)
+    except UnicodeDecodeError as exc:
+        raise SpecError(f"not a UTF-8 text file (byte {exc.start})", path) from None
+
+
+def load_file(path: str | os.PathLike) -> Any:
+    """Parse a user's YAML file (bounded: see :func:`read_bytes`) into YMap/YList containers."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
+    return load_text(read_text(path), str(path))
+
+
+def _temp_prefix(path: Path) -> str:
+    # the pid in the name lets a later write to the same path remove a temp file a killed process left
+    return f".{path.name}.{os.getpid()}."
+
+
+def _sweep_stale_temps(path: Path) -> None:
+    try:
+        leftovers = list(path.parent.glob(f".{glob_escape(path.name)}.*.*.tmp"))
+    except OSError:
+        return
+    for tmp in leftovers:
+        pid_text = tmp.name[len(path.name) + 2:].split(".", 1)[0]
+        if not pid_text.isdigit() or int(pid_text) == os.getpid() or _alive(int(pid_text)):
+            continue
+        try:
+            tmp.unlink()
+        except OSError:
+            pass
+
+
+def glob_escape(name: str) -> str:
+    import glob
+
+    return glob.escape(name)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:
+        return True      # it exists, under another user
+    return True
+
+
+def _check_target(path: Path, make_parents: bool) -> None:
+    if path.is_dir():
+        raise UserError(f"{path}: is a directory; give a file name")
+    parent = path.parent
+    if not parent.exists():
+        if not make_parents:
+            raise UserError(f"{path}: the directory {parent} does not exist")
+        try:
+            parent.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise UserError(f"{path}: cannot create the directory {parent}: {exc.strerror or exc}") from None
+    elif not parent.is_dir():
+        raise UserError(f"{path}: {parent} is not a directory")
+
+
+def _write_temp(path: Path, data: str | bytes) -> str:
     mode = "wb" if isinstance(data, bytes) else "w"
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=_temp_prefix(path), suffix=".tmp")
+    except OSError as exc:
+        raise UserError(f"{path}: cannot write here: {exc.strerror or exc}") from None
     try:
         with os.fdopen(fd, mode, **({} if mode == "wb" else {"encoding": "utf-8"})) as fh:
             fh.write(data)
@@ -162,11 +319,62 @@ def atomic_write(path: str | os.PathLike, data: str | bytes) -> Path:
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
+    except BaseException as exc:
+        _unlink(tmp)
+        if isinstance(exc, OSError):
+            raise UserError(f"{path}: cannot write: {exc.strerror or exc}") from None
         raise
-    return path
+    return tmp
+
+
+def _unlink(tmp: str) -> None:
+    try:
+        os.unlink(tmp)
+    except FileNotFoundError:
+        pass
+
+
+def atomic_write(path: str | os.PathLike, data: str | bytes, *, make_parents: bool = True) -> Path:
+    """Write a file so a reader sees either the old or the new content, never half of one.
+
+    A problem with the path (a directory, a missing or read-only directory) is a
+    :class:`~subsume.errors.UserError` naming ``path``. No temporary file is left behind:
+    on any failure it is removed, and one left by a killed process is removed by the next
+    write to the same path. ``make_parents=False`` refuses a missing directory instead of
+    creating it (for paths a user typed).
+    """
+    return atomic_write_many({path: data}, make_parents=make_parents)[0]
+
+
+def atomic_write_many(files: Mapping[str | os.PathLike, str | bytes], *, make_parents: bool = True) -> list[Path]:
+    """Write several files so that either every one is replaced or, on a failure, none is.
+
+    Every file is written to a temporary beside it first; only when all are written are
+    they renamed into place (renames in one directory do not fail for lack of space).
+    Two entries naming one file are refused.
+    """
+    paths = [Path(p) for p in files]
+    seen: dict[str, Path] = {}
+    for p in paths:
+        key = os.path.realpath(p)
+        if key in seen:
+            raise UserError(f"{p}: two outputs would be written to one file ({seen[key]} and {p})")
+        seen[key] = p
+    for p in paths:
+        _check_target(p, make_parents)
+        _sweep_stale_temps(p)
+    temps: list[str] = []
+    try:
+        for p, data in zip(paths, files.values()):
+            temps.append(_write_temp(p, data))
+        for i, (tmp, p) in enumerate(zip(temps, paths)):
+            try:
+                os.replace(tmp, p)
+            except OSError as exc:
+                raise UserError(f"{p}: cannot write: {exc.strerror or exc}") from None
+            temps[i] = ""
+    finally:
+        for tmp in temps:
+            if tmp:
+                _unlink(tmp)
+    return paths
