@@ -40,7 +40,7 @@ from typing import Any
 import networkx as nx
 import numpy as np
 
-from subsume.yamlio import SpecError, SpecErrors, Where, YList, YMap, load_file
+from subsume.yamlio import SpecError, SpecErrors, Where, YList, YMap, load_file, read_text
 
 WORLD_KEYS = {"world", "notes", "arena", "walls", "obstacles", "starts", "goal", "map", "wrl", "top"}
 OBSTACLE_SHAPES = ("rect", "polygon", "segment")
@@ -480,10 +480,7 @@ def _sexprs(text: str, file: str) -> list[tuple[list[str], Where]]:
 
 
 def _read(path: Path) -> str:
-    try:
-        return path.read_text(encoding="utf-8", errors="replace")
-    except FileNotFoundError:
-        raise SpecError("file not found", path) from None
+    return read_text(path, errors="replace")   # bounded: regular files only, size cap
 
 
 def _load_wrl(path: Path, top: Path | None) -> World:
