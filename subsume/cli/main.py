@@ -60,9 +60,10 @@ def report(exc: BaseException) -> None:
 
 
 def _os_message(exc: OSError) -> str:
-    what = exc.strerror or type(exc).__name__
+    what = exc.strerror or str(exc) or type(exc).__name__
     if exc.filename is not None:
-        return f"{exc.filename}: {what}"
+        name = exc.filename2 if exc.filename2 is not None else exc.filename
+        return f"{name}: {what}"
     return what
 
 
@@ -89,8 +90,12 @@ def main(argv: list[str] | None = None) -> int:
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
         return 0
-    except (IsADirectoryError, NotADirectoryError, PermissionError, FileExistsError, FileNotFoundError) as exc:
+    except OSError as exc:
+        # a path the user named, a full disk, an unreachable --dask address: never a traceback
         report(UserError(_os_message(exc)))
+        return EXIT_USER
+    except MemoryError:
+        report(UserError("out of memory: the input or the sizes asked for are too big for this machine"))
         return EXIT_USER
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
