@@ -10,6 +10,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from subsume.cli import args as types
+
 
 def register(sub: Any) -> None:
     p = sub.add_parser("evolve", help="evolve one layer of a stack with the GA (others frozen)",
@@ -19,17 +21,18 @@ def register(sub: Any) -> None:
     p.add_argument("stack", nargs="?", help="the stack file (optional with --resume)")
     p.add_argument("--layer", help="the layer to evolve")
     p.add_argument("--config", help="the evolve config (YAML)")
-    p.add_argument("--seed", type=int, default=None, help="run seed (default: the config's seed, else 1)")
+    p.add_argument("--seed", type=types.seed, default=None, help="run seed (default: the config's seed, else 1)")
     p.add_argument("--out", help="run directory (default: runs/NAME-LAYER-seedSEED)")
     p.add_argument("--resume", metavar="RUN_DIR", help="continue an interrupted run from its last checkpoint")
     p.add_argument("--force", action="store_true", help="start afresh even if the run directory has a checkpoint")
-    p.add_argument("--workers", type=int, default=0, help="local worker processes (default: in-process)")
+    p.add_argument("--workers", type=types.workers, default=0, help="local worker processes (default: in-process)")
     p.add_argument("--dask", metavar="local|tcp://HOST:PORT", help="evaluate on a Dask distributed cluster")
     p.add_argument("--write", nargs="?", const=True, default=None, metavar="STACK_OUT",
                    help="write the evolved layer into the layer library and point the stack file at it "
                         "(in place, or a new stack file STACK_OUT)")
     p.add_argument("--layers-dir", help="with --write: where the layer file goes (default: beside the current one)")
-    p.add_argument("--trials", type=int, default=100, help="noisy trials to evaluate the best on (0: skip)")
+    p.add_argument("--trials", type=types.trials_or_zero, default=100,
+                   help="noisy trials to evaluate the best on (0: skip)")
     p.add_argument("--no-pictures", action="store_true", help="skip fitness.png, paths.png and best.rrd")
     p.add_argument("--quiet", action="store_true", help="no per-generation progress")
     p.set_defaults(func=cmd_evolve)
@@ -39,16 +42,17 @@ def register(sub: Any) -> None:
                                    "95%% Wilson interval, mean steps, hits and backward moves.")
     e.add_argument("stacks", nargs="+", help="stack files")
     e.add_argument("--world", required=True, help="world file")
-    e.add_argument("--trials", type=int, default=100)
-    e.add_argument("--seed", type=int, default=0)
+    e.add_argument("--trials", type=types.trials, default=100)
+    e.add_argument("--seed", type=types.seed, default=0)
     e.add_argument("--noise", choices=("on", "off"), default="on", help="sensor and motion noise (default on)")
-    e.add_argument("--max-steps", type=int, default=200)
+    e.add_argument("--max-steps", type=types.steps, default=200)
     e.add_argument("--robot", help="robot preset or file for stacks that name none (default: paper)")
     e.add_argument("--random", metavar="LAYER", action="append", default=[],
                    help="also run the last stack with LAYER given a uniformly random table (repeatable)")
     e.add_argument("--starts", help="start poses 'x,y,theta;x,y,theta' instead of the world's")
     e.add_argument("--json", action="store_true", help="print JSON instead of a table")
     e.add_argument("--save", metavar="FILE.json", help="also write the results as JSON (and FILE.md as a table)")
+    e.add_argument("--force", action="store_true", help="with --save: replace a FILE.md that evaluate did not write")
     e.set_defaults(func=cmd_evaluate)
 
 
@@ -199,10 +203,10 @@ def _parse_starts(text: str) -> Any:
 
     try:
         rows = [[float(x) for x in part.split(",")] for part in text.split(";") if part.strip()]
-        if not rows or any(len(r) != 3 for r in rows):
+        if not rows or any(len(r) != 3 for r in rows) or not np.isfinite(rows).all():
             raise ValueError
     except ValueError:
-        raise SpecError("--starts must be 'x,y,theta;x,y,theta'", key="--starts") from None
+        raise SpecError("--starts must be 'x,y,theta;x,y,theta' with finite numbers", key="--starts") from None
     return np.array(rows)
 
 
@@ -216,6 +220,9 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     from subsume.stack import load_stack
     from subsume.yamlio import SpecError
 
+    types.check_budget(args.trials * (len(args.stacks) + len(args.random)), args.max_steps,
+                       "--trials x --max-steps over every stack")
+    save = _save_targets(args.save, args.force) if args.save else None
     world = load_world(args.world)
     entries = []
     names = _short_names(args.stacks)
@@ -238,12 +245,15 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     with progress_bar() as report:
         reports = evaluate_stacks(entries, world, args.trials, args.seed, args.noise == "on", args.max_steps, starts,
                                   progress=lambda name, t, k: report(f"{name}: {args.trials} trials, ticks", t, k))
-    if args.save:
+    if save:
         from genetics.evaluate import markdown_table
-        from subsume.yamlio import atomic_write
+        from subsume.yamlio import atomic_write_many
 
-        atomic_write(args.save, json.dumps([r.as_dict() for r in reports], indent=2) + "\n")
-        atomic_write(Path(args.save).with_suffix(".md"), markdown_table(reports) + "\n")
+        json_path, md_path = save
+        # both or neither: a failed write leaves the old pair, never a new JSON beside an old table
+        atomic_write_many({json_path: json.dumps([r.as_dict() for r in reports], indent=2) + "\n",
+                           md_path: f"{MD_MARK}{json_path.name} -->\n" + markdown_table(reports) + "\n"},
+                          make_parents=False)
     if args.json:
         print(json.dumps([r.as_dict() for r in reports], indent=2))
     else:
@@ -252,6 +262,33 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
                       f"at most {args.max_steps} steps); rate = reached the goal tolerance; 95% Wilson interval")
         console.print(format_reports(reports))
     return 0
+
+
+# first line of the table evaluate derives from --save: a FILE.md without it is the user's, not ours
+MD_MARK = "<!-- written by subsume evaluate beside "
+
+
+def _save_targets(save: str, force: bool) -> tuple[Path, Path]:
+    """The JSON a user named and the table derived beside it; refused before any trial is run."""
+    from subsume.errors import UserError
+
+    json_path = Path(save)
+    if json_path.suffix.lower() != ".json":
+        raise UserError(f"--save {save}: name a .json file (the table goes beside it as .md)")
+    md_path = json_path.with_suffix(".md")
+    if md_path.is_dir() or json_path.is_dir():
+        raise UserError(f"--save {save}: {md_path if md_path.is_dir() else json_path} is a directory")
+    if md_path.exists() and not force:
+        try:
+            ours = md_path.read_text(encoding="utf-8", errors="replace")[:len(MD_MARK)] == MD_MARK
+        except OSError:
+            ours = False
+        if not ours:
+            raise UserError(f"--save {save}: {md_path} exists and evaluate did not write it; "
+                            "pass --force to replace it, or save elsewhere")
+    if not json_path.parent.is_dir():
+        raise UserError(f"--save {save}: the directory {json_path.parent} does not exist")
+    return json_path, md_path
 
 
 def _short_names(paths: list[str]) -> list[str]:
