@@ -31,7 +31,9 @@ from typing import Any
 
 from genetics.encoding import Constraints
 from genetics.ga import CROSSOVERS, MUTATIONS, SELECTIONS, GAParams
-from subsume.layer import MOTOR_FIELDS, Field, TableLayer, parse_fields, parse_ports
+from subsume.layer import MOTOR_FIELDS, Field, TableLayer
+from subsume.spec import check_keys, number
+from subsume.layer_spec import parse_fields, parse_ports
 from subsume.yamlio import SpecError, SpecErrors, Where, YList, YMap, load_file
 
 TOP_KEYS = {"evolve", "notes", "world", "robot", "layer", "ga", "fitness", "curriculum", "seed"}
@@ -141,7 +143,7 @@ def parse_config(doc: Any, file: str | None = None) -> EvolveConfig:
     if not isinstance(doc, YMap):
         raise SpecErrors([top.error("an evolve config must be a mapping with keys: " + ", ".join(sorted(TOP_KEYS)))])
     errors: list[SpecError] = []
-    _unknown(doc, TOP_KEYS, errors)
+    check_keys(doc, TOP_KEYS, errors)
     base = Path(file).parent if file else Path.cwd()
     name = doc.get("evolve", Path(file).stem if file else "evolve")
     if not isinstance(name, str) or not name or any(c in name for c in "/\\ "):
@@ -178,40 +180,14 @@ def parse_config(doc: Any, file: str | None = None) -> EvolveConfig:
                         bool(fit_opts.get("noise", True)), seed, file)
 
 
-def _unknown(m: YMap, keys: set, errors: list[SpecError], what: str = "") -> None:
-    for k in m:
-        if k not in keys:
-            errors.append(m.key_at(k).error(f"unknown key{(' in ' + what) if what else ''} (expected one of "
-                                            f"{', '.join(sorted(keys))})", str(k)))
-
-
-def _num(m: YMap, key: str, errors: list[SpecError], default: Any, kind: type = float, lo: float | None = None,
-         hi: float | None = None, allow_none: bool = False) -> Any:
-    if key not in m:
-        return default
-    v = m[key]
-    if v is None and allow_none:
-        return None
-    ok = not isinstance(v, bool) and isinstance(v, (int, float) if kind is float else int)
-    if ok and lo is not None and v < lo:
-        ok = False
-    if ok and hi is not None and v > hi:
-        ok = False
-    if not ok:
-        rng = f" from {lo} to {hi}" if lo is not None and hi is not None else (f" >= {lo}" if lo is not None else "")
-        errors.append(m.at(key).error(f"{key} must be {'an integer' if kind is int else 'a number'}{rng}", key))
-        return default
-    return kind(v)
-
-
 def _parse_layer_spec(spec: Any, where: Where, errors: list[SpecError]) -> LayerSpec:
     if spec is None:
         return LayerSpec()
     if not isinstance(spec, YMap):
         errors.append(where.error("layer must be a mapping (states, inputs, outputs, valid, constraints)", "layer"))
         return LayerSpec()
-    _unknown(spec, LAYER_KEYS, errors, "layer")
-    states = _num(spec, "states", errors, None, int, 1, 4096)
+    check_keys(spec, LAYER_KEYS, errors, "layer")
+    states = number(spec, "states", errors, None, integer=True, lo=1, hi=4096)
     inputs = parse_ports(spec["inputs"], spec.at("inputs"), errors, "inputs") if "inputs" in spec else None
     fields = parse_fields(spec["outputs"], spec.at("outputs"), errors) if "outputs" in spec else None
     valid = spec.get("valid")
@@ -267,7 +243,7 @@ def _parse_ga(spec: Any, where: Where, errors: list[SpecError]) -> tuple[GAParam
     if not isinstance(spec, YMap):
         errors.append(where.error("ga must be a mapping", "ga"))
         return GAParams(), {}
-    _unknown(spec, GA_KEYS, errors, "ga")
+    check_keys(spec, GA_KEYS, errors, "ga")
     d = GAParams()
     kw: dict[str, Any] = {}
     for key, choices in (("selection", SELECTIONS), ("crossover_kind", CROSSOVERS), ("mutation_mode", MUTATIONS)):
@@ -276,21 +252,21 @@ def _parse_ga(spec: Any, where: Where, errors: list[SpecError]) -> tuple[GAParam
                 errors.append(spec.at(key).error(f"{key} must be one of {', '.join(choices)}", key))
             else:
                 kw[key] = spec[key]
-    kw["population"] = _num(spec, "population", errors, d.population, int, 2, 100000)
-    kw["generations"] = _num(spec, "generations", errors, d.generations, int, 0, 100000)
-    kw["crossover"] = _num(spec, "crossover", errors, d.crossover, float, 0, 1)
-    kw["mutation"] = _num(spec, "mutation", errors, d.mutation, float, 0, 1)
-    kw["tournament"] = _num(spec, "tournament", errors, d.tournament, int, 1, 1000)
-    kw["elitism"] = _num(spec, "elitism", errors, d.elitism, int, 0, kw["population"])
+    kw["population"] = number(spec, "population", errors, d.population, integer=True, lo=2, hi=100000)
+    kw["generations"] = number(spec, "generations", errors, d.generations, integer=True, lo=0, hi=100000)
+    kw["crossover"] = number(spec, "crossover", errors, d.crossover, lo=0, hi=1)
+    kw["mutation"] = number(spec, "mutation", errors, d.mutation, lo=0, hi=1)
+    kw["tournament"] = number(spec, "tournament", errors, d.tournament, integer=True, lo=1, hi=1000)
+    kw["elitism"] = number(spec, "elitism", errors, d.elitism, integer=True, lo=0, hi=kw["population"])
     stop: dict = {}
     if "stop" in spec:
         s = spec["stop"]
         if not isinstance(s, YMap):
             errors.append(spec.at("stop").error("stop must be {epsilon: E, patience: G}", "stop"))
         else:
-            _unknown(s, STOP_KEYS, errors, "stop")
-            stop["epsilon"] = _num(s, "epsilon", errors, None, float, 0, None, allow_none=True)
-            stop["patience"] = _num(s, "patience", errors, d.patience, int, 1, 100000)
+            check_keys(s, STOP_KEYS, errors, "stop")
+            stop["epsilon"] = number(s, "epsilon", errors, None, lo=0, allow_none=True)
+            stop["patience"] = number(s, "patience", errors, d.patience, integer=True, lo=1, hi=100000)
     kw.update(stop)
     try:
         return GAParams(**kw), stop
@@ -307,13 +283,13 @@ def _parse_fitness(spec: Any, where: Where, base: Weights, errors: list[SpecErro
         errors.append(where.error("fitness must be a mapping of K1..K6 and options", "fitness"))
         return base, {}
     keys = set(WEIGHT_KEYS) if stage else FITNESS_KEYS
-    _unknown(spec, keys, errors, "fitness")
-    w = {k: _num(spec, k, errors, getattr(base, k), float, None) for k in WEIGHT_KEYS}
+    check_keys(spec, keys, errors, "fitness")
+    w = {k: number(spec, k, errors, getattr(base, k)) for k in WEIGHT_KEYS}
     opts: dict[str, Any] = {}
     if not stage:
-        opts["max_steps"] = _num(spec, "max_steps", errors, 100, int, 1, 1_000_000)
-        opts["noise_draws"] = _num(spec, "noise_draws", errors, 1, int, 1, 10_000)
-        opts["chunk"] = _num(spec, "chunk", errors, 0, int, 0, 1_000_000)
+        opts["max_steps"] = number(spec, "max_steps", errors, 100, integer=True, lo=1, hi=1_000_000)
+        opts["noise_draws"] = number(spec, "noise_draws", errors, 1, integer=True, lo=1, hi=10_000)
+        opts["chunk"] = number(spec, "chunk", errors, 0, integer=True, lo=0, hi=1_000_000)
         if "noise" in spec and not isinstance(spec["noise"], bool):
             errors.append(spec.at("noise").error("noise must be true or false", "noise"))
         opts["noise"] = bool(spec.get("noise", True))
@@ -347,14 +323,14 @@ def _parse_curriculum(doc: YMap, ga: GAParams, stop: dict, weights: Weights, opt
         if not isinstance(s, YMap):
             errors.append(at.error("a stage is a mapping (name, generations, starts, ...)", "curriculum"))
             continue
-        _unknown(s, STAGE_KEYS, errors, "stage")
+        check_keys(s, STAGE_KEYS, errors, "stage")
         name = s.get("name", f"stage{i + 1}")
         if not isinstance(name, str) or name in names:
             errors.append(s.at("name").error("stage names must be distinct strings", "name"))
         names.add(name)
         if "generations" not in s:
             errors.append(at.error("a stage needs generations", "generations"))
-        gens = _num(s, "generations", errors, 1, int, 0, 100000)
+        gens = number(s, "generations", errors, 1, integer=True, lo=0, hi=100000)
         starts = _starts(s["starts"], s.at("starts"), errors) if "starts" in s else None
         goal = None
         if "goal" in s:
@@ -369,12 +345,12 @@ def _parse_curriculum(doc: YMap, ga: GAParams, stop: dict, weights: Weights, opt
         if "stop" in s:
             st = s["stop"]
             if isinstance(st, YMap):
-                _unknown(st, STOP_KEYS, errors, "stop")
-                eps = _num(st, "epsilon", errors, eps, float, 0, None, allow_none=True)
-                pat = _num(st, "patience", errors, pat, int, 1, 100000)
+                check_keys(st, STOP_KEYS, errors, "stop")
+                eps = number(st, "epsilon", errors, eps, lo=0, allow_none=True)
+                pat = number(st, "patience", errors, pat, integer=True, lo=1, hi=100000)
             else:
                 errors.append(s.at("stop").error("stop must be {epsilon: E, patience: G}", "stop"))
         stages.append(Stage(str(name), gens, starts, goal,
-                            _num(s, "noise_draws", errors, defaults["noise_draws"], int, 1, 10000),
-                            _num(s, "max_steps", errors, defaults["max_steps"], int, 1, 1_000_000), w, eps, pat))
+                            number(s, "noise_draws", errors, defaults["noise_draws"], integer=True, lo=1, hi=10000),
+                            number(s, "max_steps", errors, defaults["max_steps"], integer=True, lo=1, hi=1_000_000), w, eps, pat))
     return stages

@@ -1,17 +1,23 @@
 """subsume: Brooks-style subsumption stacks of table-driven state machines.
 
-Declare a stack in YAML (:func:`load_stack`), step it for one robot (:class:`Machine`)
-or for a batch (:class:`BatchMachine`), simulate, evolve and synthesize it.
+The core: declare a stack in YAML (:func:`load_stack`) or build it from plain data
+(:func:`build_stack`), step it for one robot (:class:`Machine`, the reference semantics)
+or for a batch (:class:`BatchMachine`). The simulator (:mod:`subsume.sim`), pictures
+(:mod:`subsume.viz`), the GA (:mod:`genetics`) and the hardware (:mod:`hdl`) build on it.
 """
 
-from subsume.engine import BatchMachine, BatchMessages, Machine, Message
-from subsume.layer import MOTOR_FIELDS, Field, TableLayer, load_layer, parse_layer
-from subsume.stack import Node, Stack, Wire, load_stack, loads_stack, parse_stack
+from subsume.engine import BatchMachine, BatchMessages, Machine, Message, Registers
+from subsume.errors import MissingExtra, UserError
+from subsume.layer import MOTOR_FIELDS, Field, TableLayer
+from subsume.layer_spec import build_layer, load_layer, parse_layer
+from subsume.stack import Node, Stack, Wire
+from subsume.stack_spec import build_stack, dump_stack, load_stack, loads_stack, parse_stack, write_stack
 from subsume.yamlio import SpecError, SpecErrors
 
 __all__ = [
-    "BatchMachine", "BatchMessages", "Field", "MOTOR_FIELDS", "Machine", "Message", "Node", "SpecError",
-    "SpecErrors", "Stack", "TableLayer", "Wire", "load_layer", "load_stack", "loads_stack", "parse_layer",
-    "parse_stack",
+    "BatchMachine", "BatchMessages", "Field", "MOTOR_FIELDS", "Machine", "Message", "MissingExtra", "Node",
+    "Registers", "SpecError", "SpecErrors", "Stack", "TableLayer", "UserError", "Wire", "build_layer",
+    "build_stack", "dump_stack", "load_layer", "load_stack", "loads_stack", "parse_layer", "parse_stack",
+    "write_stack",
 ]
 __version__ = "0.1.0"

@@ -35,6 +35,9 @@ import numpy as np
 from subsume.layer import unpack_fields
 from subsume.stack import Stack
 
+__all__ = ["BatchMachine", "BatchMessages", "Machine", "Message", "Registers", "WON_BY", "WON_IN",
+           "WON_NONE"]
+
 # who drove a node's output in a tick, for recordings: the dominant/inhibiting side, the
 # subordinate side, or nobody (blocked or both silent)
 WON_BY, WON_IN, WON_NONE = 2, 1, 0
@@ -66,8 +69,27 @@ def _node_out(kind: str, count: int, inp: Message, by: Message) -> tuple[Message
     return inp, WON_IN if inp.valid else WON_NONE
 
 
+@dataclass(frozen=True)
+class Registers:
+    """Every register of a stack at one moment: what a clock edge writes and a reset clears.
+
+    ``state[layer]`` and ``out[layer]`` are each layer's state and output message,
+    ``count[node]`` each S/I node's hold counter. The hardware has exactly these registers,
+    so a test can load the same values into both and compare what follows.
+    """
+
+    state: Mapping[str, int]
+    out: Mapping[str, Message]
+    count: Mapping[str, int]
+
+
 class Machine:
-    """One robot's stack, stepped in plain Python: the reference semantics."""
+    """One robot's stack, stepped in plain Python: the reference semantics.
+
+    ``state``, ``out`` and ``count`` are the registers (read them; change them only through
+    :meth:`reset` and :meth:`load_registers`); ``won`` says who drove each node's output in
+    the last :meth:`step`.
+    """
 
     def __init__(self, stack: Stack):
         self.stack = stack
@@ -77,36 +99,60 @@ class Machine:
         self.reset()
 
     def reset(self) -> None:
+        """All registers to zero: state 0, no valid message, counters idle (as the hardware's reset)."""
         self.state = {n: 0 for n in self.stack.layers}
         self.out = {n: Message(0, False) for n in self.stack.layers}
         self.count = {n: 0 for n in self.stack.nodes}
         self.won = {n: WON_NONE for n in self.stack.nodes}
 
-    def network(self, sensors: Mapping[str, int]) -> dict[str, Message]:
-        """The message on every part's output as the network shows it now, without a clock edge."""
+    def registers(self) -> Registers:
+        """A snapshot of every register."""
+        return Registers(dict(self.state), dict(self.out), dict(self.count))
+
+    def load_registers(self, regs: Registers) -> None:
+        """Set every register (e.g. from a hardware trace, or a snapshot to roll back to)."""
+        if set(regs.state) != set(self.stack.layers) or set(regs.count) != set(self.stack.nodes):
+            raise ValueError("registers do not belong to this stack")
+        for n, layer in self.stack.layers.items():
+            if not 0 <= int(regs.state[n]) < (1 << layer.n_state_bits):
+                raise ValueError(f"layer {n}: state {regs.state[n]} does not fit {layer.n_state_bits} bits")
+        self.state = {n: int(v) for n, v in regs.state.items()}
+        self.out = {n: Message(int(m.data), bool(m.valid)) for n, m in regs.out.items()}
+        self.count = {n: int(v) for n, v in regs.count.items()}
+
+    def _evaluate(self, sensors: Mapping[str, int]) -> tuple[dict[str, Message], dict[str, int]]:
         msgs: dict[str, Message] = {n: Message(int(sensors[n]), True) for n in self.stack.sensors}
         msgs.update(self.out)
+        won: dict[str, int] = {}
         for n in self._order:
             node = self.stack.nodes[n]
-            msgs[n], self.won[n] = _node_out(node.kind, self.count[n], msgs[self._drivers[(n, "in")]],
-                                             msgs[self._drivers[(n, "by")]])
-        return msgs
+            msgs[n], won[n] = _node_out(node.kind, self.count[n], msgs[self._drivers[(n, "in")]],
+                                        msgs[self._drivers[(n, "by")]])
+        return msgs, won
+
+    def network(self, sensors: Mapping[str, int]) -> dict[str, Message]:
+        """The message on every part's output as the network shows it now; changes nothing."""
+        return self._evaluate(sensors)[0]
+
+    def layer_address(self, layer: str, msgs: Mapping[str, Message]) -> int:
+        """The memory address ``layer`` reads at the next edge, given the network's messages."""
+        lay = self.stack.layers[layer]
+        values = [msgs[self._drivers[(layer, port)]] for port, _ in lay.inputs]
+        # an invalid message reads as zero on a layer input
+        return lay.address(self.state[layer], lay.pack_inputs([m.data if m.valid else 0 for m in values]))
 
     def step(self, sensors: Mapping[str, int]) -> dict[str, Message]:
-        msgs = self.network(sensors)
-        for n, layer in self.stack.layers.items():
-            inputs = 0
-            for port, width in layer.inputs:
-                m = msgs[self._drivers[(n, port)]]
-                inputs = (inputs << width) | (m.data & ((1 << width) - 1) if m.valid else 0)
-            addr = (self.state[n] << layer.n_input_bits) | inputs
+        """Apply this tick's sensor bits, one clock edge, and return the actuators' messages."""
+        msgs, _ = self._evaluate(sensors)
+        for n in self.stack.layers:
+            addr = self.layer_address(n, msgs)
             nxt, data, valid = self._decoded[n]
             self.state[n] = nxt[addr]
             self.out[n] = Message(data[addr], valid[addr])
         for n, node in self.stack.nodes.items():
             by = msgs[self._drivers[(n, "by")]]
             self.count[n] = node.hold if by.valid else max(self.count[n] - 1, 0)
-        msgs = self.network(sensors)
+        msgs, self.won = self._evaluate(sensors)
         return {a: msgs[self._drivers[(a, "")]] for a in self.stack.actuators}
 
 
@@ -158,7 +204,7 @@ class BatchMachine:
             self.won = {n: np.zeros(b, np.int64) for n in self.stack.nodes}
             if mask is None:
                 return
-        for d in (self.state, self.data, self.count):
+        for d in (self.state, self.data, self.count, self.won):
             for arr in d.values():
                 arr[mask] = 0
         for arr in self.valid.values():
@@ -202,10 +248,9 @@ class BatchMachine:
         cols = self._sensor_columns(sensors)
         msgs = self._network(cols, post_edge=False)
         for n, layer in self.stack.layers.items():
-            addr = self.state[n]
-            for port, width in layer.inputs:
-                # invalid messages carry zero data, so data alone is the input value
-                addr = (addr << width) | (msgs[self._drivers[(n, port)]][0] & ((1 << width) - 1))
+            # invalid messages carry zero data, so data alone is the input value
+            addr = layer.address(self.state[n], layer.pack_inputs([msgs[self._drivers[(n, port)]][0]
+                                                                   for port, _ in layer.inputs]))
             nxt, data, valid = self._tables[n]
             if nxt.ndim == 1:
                 self.state[n], self.data[n], self.valid[n] = nxt[addr], data[addr], valid[addr]

@@ -16,15 +16,11 @@ from typing import Any, Iterable
 import numpy as np
 import yaml
 
-from subsume.yamlio import (
-    SpecError,
-    SpecErrors,
-    Where,
-    YList,
-    YMap,
-    atomic_write,
-    load_file,
-)
+from subsume.spec import MAX_ADDRESS_BITS
+from subsume.yamlio import atomic_write
+
+__all__ = ["DIRECTIONS", "Field", "MOTOR_FIELDS", "SpecDumper", "TableLayer", "VALID_MODES", "fields_width",
+           "pack_fields", "state_bits", "unpack_fields"]
 
 VALID_MODES = ("always", "stored")
 
@@ -88,7 +84,7 @@ def state_bits(n_states: int) -> int:
     return max(1, math.ceil(math.log2(n_states)))
 
 
-@dataclass
+@dataclass(frozen=True, eq=False)
 class TableLayer:
     """A table-driven AFSM layer with its memory image.
 
@@ -111,11 +107,30 @@ class TableLayer:
     def __post_init__(self) -> None:
         if self.valid not in VALID_MODES:
             raise ValueError(f"valid must be one of {VALID_MODES}")
-        if self.words is None:
-            self.words = np.zeros(self.n_words, dtype=np.int64)
-        self.words = np.asarray(self.words, dtype=np.int64)
-        if self.words.shape != (self.n_words,):
-            raise ValueError(f"layer {self.name}: {self.words.shape[0]} words, geometry needs {self.n_words}")
+        if self.n_address_bits > MAX_ADDRESS_BITS:
+            raise ValueError(f"layer {self.name}: {self.n_address_bits} address bits, at most {MAX_ADDRESS_BITS}")
+        words = np.zeros(self.n_words, dtype=np.int64) if self.words is None else \
+            np.array(self.words, dtype=np.int64)
+        if words.shape != (self.n_words,):
+            raise ValueError(f"layer {self.name}: {words.shape[0]} words, geometry needs {self.n_words}")
+        words.flags.writeable = False   # a layer is a value: change it with with_words()
+        object.__setattr__(self, "inputs", tuple((str(n), int(w)) for n, w in self.inputs))
+        object.__setattr__(self, "fields", tuple(self.fields))
+        object.__setattr__(self, "words", words)
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, TableLayer):
+            return NotImplemented
+        return ((self.name, self.n_states, self.inputs, self.fields, self.valid, self.notes)
+                == (other.name, other.n_states, other.inputs, other.fields, other.valid, other.notes)
+                and np.array_equal(self.words, other.words))
+
+    __hash__ = None  # type: ignore[assignment]
+
+    def same_geometry(self, other: "TableLayer") -> bool:
+        """Same states, inputs, output fields and valid mode: the tables are interchangeable."""
+        return (self.n_states, self.inputs, self.fields, self.valid) == (other.n_states, other.inputs, other.fields,
+                                                                          other.valid)
 
     # geometry -------------------------------------------------------------------
     @property
@@ -150,8 +165,19 @@ class TableLayer:
     def memory_bits(self) -> int:
         return self.n_words * self.word_bits
 
-    def address(self, state: int, inputs: int) -> int:
+    def address(self, state: Any, inputs: Any) -> Any:
+        """The memory address of ``state ‖ inputs`` (ints or int arrays)."""
         return (state << self.n_input_bits) | inputs
+
+    def pack_inputs(self, values: Iterable[Any]) -> Any:
+        """The input bits from one value per declared input, first input most significant.
+
+        Works on ints and on int arrays alike; each value is masked to its input's width.
+        """
+        packed: Any = 0
+        for (_, width), v in zip(self.inputs, values, strict=True):
+            packed = (packed << width) | (v & ((1 << width) - 1))
+        return packed
 
     # words ------------------------------------------------------------------------
     def make_word(self, next_state: int, values: dict[str, int], valid: bool = True) -> int:
@@ -182,6 +208,7 @@ class TableLayer:
         return w >> self.data_bits, data, valid
 
     def with_words(self, words: np.ndarray) -> "TableLayer":
+        """The same layer with another table of the same geometry."""
         return replace(self, words=np.array(words, dtype=np.int64))
 
     def entry(self, state: int, inputs: int) -> tuple[int, dict[str, int], bool]:
@@ -224,7 +251,7 @@ class TableLayer:
         return [f.width for f in self.fields] + ([1] if self.valid == "stored" else [])
 
     # YAML -------------------------------------------------------------------------
-    def to_yaml_dict(self) -> dict:
+    def to_dict(self) -> dict:
         """The layer in its editable form: rows per state, 'any' where inputs do not matter."""
         ni = self.n_input_bits
         table: dict = {}
@@ -256,7 +283,7 @@ class TableLayer:
         return entry
 
     def to_yaml(self) -> str:
-        return yaml.dump(self.to_yaml_dict(), Dumper=SpecDumper, sort_keys=False, width=100)
+        return yaml.dump(self.to_dict(), Dumper=SpecDumper, sort_keys=False, width=100)
 
     def save(self, path: str | os.PathLike) -> Path:
         return atomic_write(path, self.to_yaml())
@@ -283,224 +310,3 @@ def _represent_str(dumper: yaml.SafeDumper, data: str) -> yaml.Node:
 
 SpecDumper.add_representer(dict, _represent_dict)
 SpecDumper.add_representer(str, _represent_str)
-
-
-# ---------------------------------------------------------------------------------
-# parsing
-
-LAYER_KEYS = {"layer", "states", "inputs", "outputs", "valid", "notes", "table"}
-ENTRY_RESERVED = {"next", "valid"}
-
-
-def parse_fields(spec: Any, where: Where, errors: list[SpecError]) -> tuple[Field, ...]:
-    """``motor`` (the paper's dir+mag) or a mapping of field name to width or {width, values}."""
-    if spec is None or spec == "motor":
-        return MOTOR_FIELDS
-    if not isinstance(spec, YMap) or not spec:
-        errors.append(where.error("outputs must be 'motor' or a mapping of field name to width", "outputs"))
-        return MOTOR_FIELDS
-    fields = []
-    for name, value in spec.items():
-        at = spec.at(name)
-        if name in ENTRY_RESERVED:
-            errors.append(spec.key_at(name).error("field name is reserved", str(name)))
-            continue
-        values: tuple = ()
-        if isinstance(value, YMap):
-            unknown = set(value) - {"width", "values"}
-            for k in unknown:
-                errors.append(value.key_at(k).error("unknown key (expected width, values)", str(k)))
-            width = value.get("width")
-            vals = value.get("values") or {}
-            if not isinstance(vals, dict) or not all(isinstance(v, int) for v in vals.values()):
-                errors.append(value.at("values").error("values must map names to integers", "values"))
-                vals = {}
-            values = tuple((str(k), int(v)) for k, v in vals.items())
-        else:
-            width = value
-        if isinstance(width, bool) or not isinstance(width, int) or width < 1 or width > 16:
-            errors.append(at.error("field width must be an integer from 1 to 16", str(name)))
-            continue
-        fields.append(Field(str(name), width, values))
-    return tuple(fields) or MOTOR_FIELDS
-
-
-def parse_ports(spec: Any, where: Where, errors: list[SpecError], what: str) -> tuple[tuple[str, int], ...]:
-    """A list of names (1 bit each) or of ``{name: width}``, or a mapping name -> width."""
-    ports: list[tuple[str, int]] = []
-    items: list[tuple[Any, Any, Where]] = []
-    if isinstance(spec, YList):
-        for i, item in enumerate(spec):
-            if isinstance(item, YMap) and len(item) == 1:
-                (k, v), = item.items()
-                items.append((k, v, spec.at(i)))
-            else:
-                items.append((item, 1, spec.at(i)))
-    elif isinstance(spec, YMap):
-        items = [(k, v, spec.at(k)) for k, v in spec.items()]
-    elif spec is None:
-        items = []
-    else:
-        errors.append(where.error(f"{what} must be a list of names or a mapping of name to width", what))
-        return ()
-    seen = set()
-    for name, width, at in items:
-        if not isinstance(name, str) or not name.isidentifier():
-            errors.append(at.error(f"{what} name must be an identifier, got {name!r}", what))
-            continue
-        if isinstance(width, bool) or not isinstance(width, int) or not 1 <= width <= 16:
-            errors.append(at.error("width must be an integer from 1 to 16", name))
-            continue
-        if name in seen:
-            errors.append(at.error(f"{what} declared twice", name))
-            continue
-        seen.add(name)
-        ports.append((name, width))
-    return tuple(ports)
-
-
-def parse_layer(doc: Any, file: str | None = None, name: str | None = None) -> TableLayer:
-    """Build a TableLayer from a parsed layer document; collects every problem before raising."""
-    top = Where(file, 1, 1)
-    if not isinstance(doc, YMap):
-        raise top.error("a layer file must be a mapping with keys: " + ", ".join(sorted(LAYER_KEYS)))
-    errors: list[SpecError] = []
-    for key in doc:
-        if key not in LAYER_KEYS:
-            errors.append(doc.key_at(key).error(f"unknown key (expected one of {', '.join(sorted(LAYER_KEYS))})",
-                                                str(key)))
-    lname = doc.get("layer", name or (Path(file).stem if file else "layer"))
-    if not isinstance(lname, str) or not lname.isidentifier():
-        errors.append(doc.at("layer").error("layer name must be an identifier", "layer"))
-        lname = "layer"
-    n_states = doc.get("states")
-    if isinstance(n_states, bool) or not isinstance(n_states, int) or not 1 <= n_states <= 1 << 12:
-        raise SpecErrors(errors + [doc.at("states").error("states must be an integer from 1 to 4096", "states")])
-    inputs = parse_ports(doc.get("inputs"), doc.at("inputs"), errors, "inputs")
-    fields = parse_fields(doc.get("outputs"), doc.at("outputs"), errors)
-    valid = doc.get("valid", "always")
-    if valid not in VALID_MODES:
-        errors.append(doc.at("valid").error(f"valid must be one of {', '.join(VALID_MODES)}", "valid"))
-        valid = "always"
-    notes = doc.get("notes", "") or ""
-    layer = TableLayer(lname, n_states, inputs, fields, valid, notes=str(notes), source=file)
-    if layer.n_address_bits > 20:
-        errors.append(doc.where.error(f"{layer.n_address_bits} address bits is more memory than a layer may have"))
-        raise SpecErrors(errors)
-    table = doc.get("table")
-    if table is None:
-        errors.append(doc.where.error("missing table", "table"))
-    elif not isinstance(table, YMap):
-        errors.append(doc.at("table").error("table must map each state number to its rows", "table"))
-    else:
-        _fill_table(layer, table, errors)
-    if errors:
-        raise SpecErrors(errors)
-    return layer
-
-
-def _fill_table(layer: TableLayer, table: YMap, errors: list[SpecError]) -> None:
-    ni = layer.n_input_bits
-    words = np.zeros(layer.n_words, dtype=np.int64)
-    for state_key, rows in table.items():
-        kw = table.key_at(state_key)
-        if isinstance(state_key, bool) or not isinstance(state_key, int):
-            errors.append(kw.error("state keys must be integers", str(state_key)))
-            continue
-        if not 0 <= state_key < layer.n_states:
-            errors.append(kw.error(f"state {state_key} is outside 0..{layer.n_states - 1}: the table does not "
-                                   f"match the declared {layer.n_states} states", str(state_key)))
-            continue
-        if not isinstance(rows, YMap):
-            errors.append(table.at(state_key).error("a state's rows must map input patterns to entries",
-                                                    str(state_key)))
-            continue
-        assigned: dict[int, tuple[int, Where]] = {}
-        for pattern, entry in rows.items():
-            pw = rows.key_at(pattern)
-            matches = _pattern_inputs(pattern, ni, pw, errors)
-            if matches is None:
-                continue
-            word = _parse_entry(layer, entry, rows.at(pattern), errors)
-            if word is None:
-                continue
-            for i in matches:
-                if i in assigned and assigned[i][0] != word:
-                    errors.append(pw.error(f"conflicts with the entry at line {assigned[i][1].line} for inputs "
-                                           f"{_bits(i, ni, '')}", str(pattern)))
-                    break
-                assigned[i] = (word, pw)
-        missing = [i for i in range(1 << ni) if i not in assigned]
-        if missing and not any(e.line == kw.line for e in errors):
-            shown = ", ".join(_bits(i, ni, "") for i in missing[:4]) + (" ..." if len(missing) > 4 else "")
-            errors.append(kw.error(f"no entry for inputs {shown} (add them or an 'any' row)", str(state_key)))
-        for i, (word, _) in assigned.items():
-            words[layer.address(state_key, i)] = word
-    listed = {k for k in table if isinstance(k, int) and not isinstance(k, bool)}
-    absent = [s for s in range(layer.n_states) if s not in listed]
-    if absent:
-        errors.append(table.where.error(
-            f"the table has no rows for state(s) {', '.join(map(str, absent[:8]))}: it does not match the "
-            f"declared {layer.n_states} states", "table"))
-    layer.words = words
-
-
-def _pattern_inputs(pattern: Any, ni: int, where: Where, errors: list[SpecError]) -> list[int] | None:
-    if pattern == "any":
-        return list(range(1 << ni))
-    if not isinstance(pattern, str):
-        errors.append(where.error(f"input pattern must be a quoted bit string of {ni} characters "
-                                  f"(0, 1, or - for either) or 'any'; YAML read {pattern!r}", str(pattern)))
-        return None
-    p = pattern.replace(" ", "")
-    if len(p) != ni or any(c not in "01-x" for c in p):
-        errors.append(where.error(f"input pattern must have {ni} characters of 0, 1 or - (got {pattern!r}); "
-                                  f"the table does not match the declared inputs", pattern))
-        return None
-    out = []
-    for i in range(1 << ni):
-        bits = format(i, f"0{ni}b") if ni else ""
-        if all(c in "-x" or c == b for c, b in zip(p, bits)):
-            out.append(i)
-    return out
-
-
-def _parse_entry(layer: TableLayer, entry: Any, where: Where, errors: list[SpecError]) -> int | None:
-    if not isinstance(entry, YMap):
-        errors.append(where.error("an entry must be a mapping like {next: 0, dir: forward, mag: 15}"))
-        return None
-    names = {f.name for f in layer.fields}
-    ok = True
-    for key in entry:
-        if key not in names | {"next"} | ({"valid"} if layer.valid == "stored" else set()):
-            errors.append(entry.key_at(key).error(
-                f"unknown key (expected next, {', '.join(sorted(names))}"
-                + (", valid" if layer.valid == "stored" else "") + ")", str(key)))
-            ok = False
-    nxt = entry.get("next")
-    if isinstance(nxt, bool) or not isinstance(nxt, int):
-        errors.append(entry.at("next").error("next must be a state number", "next"))
-        return None
-    if not 0 <= nxt < layer.n_states:
-        errors.append(entry.at("next").error(f"next state {nxt} is outside 0..{layer.n_states - 1}", "next"))
-        return None
-    values = {}
-    for f in layer.fields:
-        if f.name not in entry:
-            errors.append(entry.where.error(f"missing field {f.name!r}", f.name))
-            ok = False
-            continue
-        try:
-            values[f.name] = f.encode(entry[f.name])
-        except ValueError as exc:
-            errors.append(entry.at(f.name).error(str(exc), f.name))
-            ok = False
-    valid = entry.get("valid", True)
-    if not isinstance(valid, bool):
-        errors.append(entry.at("valid").error("valid must be true or false", "valid"))
-        ok = False
-    return layer.make_word(nxt, values, bool(valid)) if ok else None
-
-
-def load_layer(path: str | os.PathLike, name: str | None = None) -> TableLayer:
-    return parse_layer(load_file(path), str(path), name)

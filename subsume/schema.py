@@ -7,8 +7,10 @@ from __future__ import annotations
 
 from typing import Any
 
-from subsume.layer import LAYER_KEYS, VALID_MODES
-from subsume.stack import LAYER_ENTRY_KEYS, NODE_KEYS, NODE_KINDS, STACK_KEYS
+from subsume.layer import VALID_MODES
+from subsume.layer_spec import LAYER_KEYS
+from subsume.stack import NODE_KINDS
+from subsume.stack_spec import LAYER_ENTRY_KEYS, NODE_KEYS, STACK_KEYS
 
 IDENT = "^[A-Za-z_][A-Za-z0-9_]*$"
 WIDTH = {"type": "integer", "minimum": 1, "maximum": 16}

@@ -1,46 +1,52 @@
 """Behaviour stacks: sensors, table layers, suppress/inhibit nodes and actuators as one graph.
 
-A stack file names its parts and lists its wires as ``"SOURCE -> SINK"`` strings.
-Sources are sensors, layer outputs (``avoid`` or ``avoid.out``) and node outputs;
-sinks are layer inputs (``avoid.LS``), node inputs (``s1.in``, ``s1.by``) and
-actuators. The graph is kept in networkx so validation, ordering and drawing
-all read the same structure.
+A stack names its parts and lists its wires as ``"SOURCE -> SINK"``. Sources are
+sensors, layer outputs (``avoid`` or ``avoid.out``) and node outputs; sinks are layer
+inputs (``avoid.LS``), node inputs (``s1.in``, ``s1.by``) and actuators. The graph is
+kept in networkx so validation, ordering and drawing all read the same structure.
+
+A :class:`Stack` is a value: frozen, with read-only mappings. It is built from plain data
+by :func:`subsume.stack_spec.build_stack` (YAML loading is parsing plus ``build_stack``),
+turned back into plain data by :meth:`Stack.to_dict`, and changed only by making a new
+one (:meth:`Stack.with_layer`, :meth:`Stack.replace_layer`).
 """
 
 from __future__ import annotations
 
-import os
-import re
 from dataclasses import dataclass, field, replace
-from pathlib import Path
-from typing import Any
+from typing import Any, Mapping
 
 import networkx as nx
 
-from subsume.layer import (
-    MOTOR_FIELDS,
-    Field,
-    TableLayer,
-    fields_width,
-    parse_fields,
-    parse_layer,
-    parse_ports,
-)
-from subsume.yamlio import (
-    SpecError,
-    SpecErrors,
-    Where,
-    YList,
-    YMap,
-    load_file,
-    load_text,
-)
+from subsume.layer import MOTOR_FIELDS, Field, TableLayer, fields_width
+from subsume.yamlio import SpecError, Where
+
+__all__ = ["FrozenMap", "NODE_KINDS", "Node", "Stack", "Wire", "build_graph", "fields_doc", "motor_actuator"]
 
 NODE_KINDS = ("suppress", "inhibit")
-STACK_KEYS = {"stack", "notes", "robot", "sensors", "actuators", "layers", "nodes", "wires"}
-LAYER_ENTRY_KEYS = {"file", "frozen"}
-NODE_KEYS = {"type", "hold"}
-WIRE_RE = re.compile(r"^\s*([A-Za-z_]\w*(?:\.[A-Za-z_]\w*)?)\s*->\s*([A-Za-z_]\w*(?:\.[A-Za-z_]\w*)?)\s*$")
+
+
+class FrozenMap(dict):
+    """A dict that refuses changes, so a frozen model cannot be edited through its mappings.
+
+    A plain ``dict`` subclass (not ``MappingProxyType``) so models stay picklable for
+    worker processes and Dask.
+    """
+
+    def _refuse(self, *args: Any, **kwargs: Any) -> None:
+        raise TypeError("this mapping is part of a frozen model: build a new one instead")
+
+    __setitem__ = __delitem__ = clear = pop = popitem = setdefault = update = _refuse  # type: ignore[assignment]
+    __ior__ = _refuse  # type: ignore[assignment]
+
+    def __reduce__(self) -> tuple:
+        return FrozenMap, (dict(self),)
+
+    def __copy__(self) -> "FrozenMap":
+        return self
+
+    def __deepcopy__(self, memo: dict) -> "FrozenMap":
+        return self
 
 
 @dataclass(frozen=True)
@@ -57,42 +63,43 @@ class Wire:
     source: str          # a part name: sensor, layer or node
     sink: str            # a part name: layer, node or actuator
     port: str            # the sink's port: a layer input, 'in', 'by', or '' for an actuator
-    where: Where | None = None
+    where: Where | None = field(default=None, compare=False)
 
     def __str__(self) -> str:
         return f"{self.source} -> {self.sink}{'.' + self.port if self.port else ''}"
 
 
-@dataclass
+@dataclass(frozen=True)
 class Stack:
-    """A validated behaviour stack. Build it with :func:`load_stack` or :func:`parse_stack`."""
+    """A validated behaviour stack. Build it with :func:`subsume.stack_spec.build_stack` or a loader."""
 
     name: str
-    sensors: dict[str, int]
-    actuators: dict[str, tuple[Field, ...]]
-    layers: dict[str, TableLayer]
-    nodes: dict[str, Node]
-    wires: list[Wire]
-    frozen: dict[str, bool] = field(default_factory=dict)
-    layer_files: dict[str, str | None] = field(default_factory=dict)
+    sensors: Mapping[str, int]
+    actuators: Mapping[str, tuple[Field, ...]]
+    layers: Mapping[str, TableLayer]
+    nodes: Mapping[str, Node]
+    wires: tuple[Wire, ...]
+    frozen: Mapping[str, bool] = field(default_factory=dict)
+    layer_files: Mapping[str, str | None] = field(default_factory=dict)
     robot: str | None = None
     notes: str = ""
     source: str | None = None
-    warnings: list[SpecError] = field(default_factory=list)
-    graph: nx.DiGraph = field(default=None, repr=False)  # type: ignore[assignment]
+    warnings: tuple[SpecError, ...] = ()
+    graph: nx.DiGraph = field(default=None, repr=False, compare=False)  # type: ignore[assignment]
 
     def __post_init__(self) -> None:
+        for name in ("sensors", "actuators", "layers", "nodes", "frozen", "layer_files"):
+            object.__setattr__(self, name, FrozenMap(getattr(self, name)))
+        object.__setattr__(self, "wires", tuple(self.wires))
+        object.__setattr__(self, "warnings", tuple(self.warnings))
+        object.__setattr__(self, "_drivers", {(w.sink, w.port): w.source for w in self.wires})
         if self.graph is None:
-            self.graph = build_graph(self)
+            object.__setattr__(self, "graph", build_graph(self))
 
     # wiring queries -----------------------------------------------------------------
     def driver(self, sink: str, port: str = "") -> str:
         """The part that drives ``sink.port``."""
-        return self._drivers[(sink, port)]
-
-    @property
-    def _drivers(self) -> dict[tuple[str, str], str]:
-        return {(w.sink, w.port): w.source for w in self.wires}
+        return self._drivers[(sink, port)]  # type: ignore[attr-defined]
 
     def node_order(self) -> list[str]:
         """S/I nodes in an order where every node comes after the nodes feeding it."""
@@ -113,15 +120,87 @@ class Stack:
     def kind(self, part: str) -> str:
         return self.graph.nodes[part]["kind"]
 
+    # new stacks from this one -------------------------------------------------------
     def with_layer(self, name: str, layer: TableLayer) -> "Stack":
-        """The same stack with one layer's table replaced (same geometry)."""
+        """The same stack with one layer's table replaced (same geometry); no file behind it any more."""
         old = self.layers[name]
-        if (old.n_states, old.inputs, old.fields, old.valid) != (layer.n_states, layer.inputs, layer.fields,
-                                                                  layer.valid):
+        if not old.same_geometry(layer):
             raise ValueError(f"layer {name}: replacement has a different geometry")
         layers = dict(self.layers)
         layers[name] = replace(layer, name=old.name)
-        return replace(self, layers=layers, graph=None)
+        files = dict(self.layer_files)
+        files[name] = None
+        return replace(self, layers=layers, layer_files=files, graph=None)
+
+    def replace_layer(self, name: str, layer: TableLayer, *, frozen: bool | None = None, file: str | None = None,
+                      sensor_widths: Mapping[str, int] | None = None) -> "Stack":
+        """The stack with layer ``name`` replaced by ``layer`` of any geometry, validated anew.
+
+        Inputs the new layer declares are wired from the robot sensor of the same name (the
+        sensor is declared, with ``sensor_widths`` or the input's width, if the stack lacks
+        it); sensors nothing reads any more are dropped. ``file`` records where the new
+        table is stored (None: inline). Raises :class:`~subsume.yamlio.SpecErrors` if the
+        result is not a valid stack (e.g. its output width no longer fits the wires).
+        """
+        from subsume.stack_spec import build_stack
+
+        if name not in self.layers:
+            raise SpecError(f"the stack has no layer {name!r} (it has {', '.join(self.layers)})", self.source)
+        old = self.layers[name]
+        layer = replace(layer, name=name)
+        doc = self.to_dict()
+        entry: dict[str, Any] = {"layer": layer, "frozen": self.frozen.get(name, True) if frozen is None else frozen,
+                                 "file": file}
+        doc["layers"] = {n: (entry if n == name else {"layer": self.layers[n], "frozen": self.frozen.get(n, True),
+                                                        "file": self.layer_files.get(n)})
+                         for n in self.layers}
+        if layer.inputs != old.inputs:
+            sensors = dict(self.sensors)
+            first = next((i for i, w in enumerate(self.wires) if w.sink == name), 0)
+            kept = [str(w) for w in self.wires if w.sink != name]
+            before = sum(1 for w in self.wires[:first] if w.sink != name)
+            new_wires = []
+            for port, width in layer.inputs:
+                sensors.setdefault(port, (sensor_widths or {}).get(port, width))
+                new_wires.append(f"{port} -> {name}.{port}")
+            wires = kept[:before] + new_wires + kept[before:]
+            used = {w.split("->")[0].strip() for w in wires}
+            doc["sensors"] = {s: w for s, w in sensors.items() if s in used}
+            doc["wires"] = wires
+        return build_stack(doc, file=self.source)
+
+    # plain data ---------------------------------------------------------------------
+    def to_dict(self, layer_refs: Mapping[str, str | None] | None = None, robot: str | None = None) -> dict:
+        """The stack as plain data in the stack-file shape (what :func:`build_stack` reads).
+
+        ``layer_refs[name]`` is a file path to reference instead of the inline table;
+        ``robot`` overrides how the robot is named (default: as the stack has it).
+        """
+        refs = layer_refs or {}
+        doc: dict[str, Any] = {"stack": self.name}
+        if self.notes:
+            doc["notes"] = self.notes
+        if robot or self.robot:
+            doc["robot"] = robot or self.robot
+        doc["sensors"] = dict(self.sensors)
+        doc["actuators"] = {n: fields_doc(fs) for n, fs in self.actuators.items()}
+        layers: dict[str, Any] = {}
+        for name, layer in self.layers.items():
+            ref = refs.get(name)
+            frozen = self.frozen.get(name, True)
+            if ref:
+                layers[name] = {"file": ref} if frozen else {"file": ref, "frozen": False}
+            else:
+                d = layer.to_dict()
+                d.pop("layer", None)
+                if not frozen:
+                    d["frozen"] = False
+                layers[name] = d
+        doc["layers"] = layers
+        if self.nodes:
+            doc["nodes"] = {n: {"type": node.kind, "hold": node.hold} for n, node in self.nodes.items()}
+        doc["wires"] = [str(w) for w in self.wires]
+        return doc
 
     def describe(self) -> str:
         lines = [f"stack {self.name}" + (f"  ({self.source})" if self.source else "")]
@@ -145,6 +224,13 @@ class Stack:
         for w in self.wires:
             lines.append(f"  {w.source} -> {w.sink}{'.' + w.port if w.port else ''}  [{self.width(w.source)} bits]")
         return "\n".join(lines)
+
+
+def fields_doc(fields: tuple[Field, ...]) -> object:
+    """Output fields as the stack/layer files write them: ``motor`` or name -> width | {width, values}."""
+    if fields == MOTOR_FIELDS:
+        return "motor"
+    return {f.name: ({"width": f.width, "values": dict(f.values)} if f.values else f.width) for f in fields}
 
 
 def motor_actuator(stack: Stack) -> str | None:
@@ -175,287 +261,3 @@ def build_graph(stack: Stack) -> nx.DiGraph:
         else:
             g.add_edge(w.source, w.sink, ports=[w.port])
     return g
-
-
-# -------------------------------------------------------------------------------------
-# parsing and validation
-
-
-def parse_stack(doc: Any, file: str | None = None) -> Stack:
-    """Validate a parsed stack document; raises SpecErrors listing every problem found."""
-    top = Where(file, 1, 1)
-    if not isinstance(doc, YMap):
-        raise SpecErrors([top.error("a stack file must be a mapping with keys: " + ", ".join(sorted(STACK_KEYS)))])
-    if not set(doc) & {"sensors", "actuators", "layers", "wires"}:
-        # a whole file of unknown keys is usually the wrong kind of file: say which
-        kinds = ((("table", "states"), "a layer file"), (("evolve", "ga", "curriculum"), "an evolve config"),
-                 (("arena", "world", "obstacles"), "a world file"), (("laser", "diameter"), "a robot file"))
-        kind = next((k for keys, k in kinds if set(keys) & set(doc)), None)
-        if kind:
-            raise SpecErrors([top.error(f"this is {kind}, not a stack file (a stack has sensors, layers, wires)")])
-    errors: list[SpecError] = []
-    for key in doc:
-        if key not in STACK_KEYS:
-            errors.append(doc.key_at(key).error(f"unknown key (expected one of {', '.join(sorted(STACK_KEYS))})",
-                                                str(key)))
-    base = Path(file).parent if file else Path.cwd()
-    name = doc.get("stack", Path(file).stem if file else "stack")
-    sensors = dict(parse_ports(doc.get("sensors"), doc.at("sensors"), errors, "sensors"))
-    if "sensors" not in doc:
-        errors.append(top.error("missing key", "sensors"))
-    actuators = _parse_actuators(doc.get("actuators"), doc.at("actuators"), errors)
-    layers, frozen, layer_files = _parse_layers(doc.get("layers"), doc.at("layers"), base, errors)
-    nodes = _parse_nodes(doc.get("nodes"), doc.at("nodes"), errors)
-
-    # names are one namespace, since wires refer to parts by name alone
-    seen: dict[str, str] = {}
-    for kind, names in (("sensor", sensors), ("actuator", actuators), ("layer", layers), ("node", nodes)):
-        for n in names:
-            if n in seen:
-                errors.append(doc.where.error(f"name used for both a {seen[n]} and a {kind}", n))
-            seen[n] = kind
-
-    wires = _parse_wires(doc.get("wires"), doc.at("wires"), sensors, actuators, layers, nodes, errors)
-    robot = doc.get("robot")
-    if robot is not None and not isinstance(robot, str):
-        errors.append(doc.at("robot").error("robot must be a path to a robot file", "robot"))
-        robot = None
-    # a bare name (``robot: paper``) names a robot preset; anything else is a path from this file
-    robot_path = (robot if robot.isidentifier() else str((base / robot).resolve())) if robot else None
-    if errors:
-        raise SpecErrors(errors)
-
-    stack = Stack(str(name), sensors, actuators, layers, nodes, wires, frozen, layer_files, robot_path,
-                  str(doc.get("notes", "") or ""), file)
-    _check_graph(stack, doc, errors)
-    if errors:
-        raise SpecErrors(errors)
-    for lname in layers:
-        if not any(w.source == lname for w in wires):
-            stack.warnings.append(doc.at("layers").error("layer drives nothing", lname))
-    return stack
-
-
-def _parse_actuators(spec: Any, where: Where, errors: list[SpecError]) -> dict[str, tuple[Field, ...]]:
-    if spec is None:
-        errors.append(where.error("missing key: a stack needs at least one actuator", "actuators"))
-        return {}
-    if not isinstance(spec, YMap):
-        errors.append(where.error("actuators must map a name to 'motor' or to its fields", "actuators"))
-        return {}
-    out = {}
-    for name, fields in spec.items():
-        if not isinstance(name, str) or not name.isidentifier():
-            errors.append(spec.key_at(name).error("actuator name must be an identifier", str(name)))
-            continue
-        out[name] = MOTOR_FIELDS if fields in (None, "motor") else parse_fields(fields, spec.at(name), errors)
-    return out
-
-
-def _parse_layers(spec: Any, where: Where, base: Path, errors: list[SpecError]
-                  ) -> tuple[dict[str, TableLayer], dict[str, bool], dict[str, str | None]]:
-    layers: dict[str, TableLayer] = {}
-    frozen: dict[str, bool] = {}
-    files: dict[str, str | None] = {}
-    if not isinstance(spec, YMap) or not spec:
-        errors.append(where.error("layers must map each layer name to {file: PATH} or an inline layer", "layers"))
-        return layers, frozen, files
-    for name, entry in spec.items():
-        at = spec.at(name)
-        if not isinstance(name, str) or not name.isidentifier():
-            errors.append(spec.key_at(name).error("layer name must be an identifier", str(name)))
-            continue
-        if isinstance(entry, str):
-            entry_file, inline = entry, None
-        elif isinstance(entry, YMap) and "file" in entry:
-            for k in entry:
-                if k not in LAYER_ENTRY_KEYS:
-                    errors.append(entry.key_at(k).error("unknown key (expected file, frozen)", str(k)))
-            entry_file, inline = entry["file"], None
-        elif isinstance(entry, YMap):
-            entry_file, inline = None, entry
-        else:
-            errors.append(at.error("a layer is a path, {file: PATH, frozen: BOOL} or an inline layer", name))
-            continue
-        is_frozen = entry.get("frozen", True) if isinstance(entry, YMap) else True
-        if not isinstance(is_frozen, bool):
-            errors.append(entry.at("frozen").error("frozen must be true or false", "frozen"))
-        try:
-            if inline is not None:
-                inline = _strip(inline, {"frozen"})
-                layer = parse_layer(inline, at.file, name)
-                files[name] = None
-            else:
-                path = (base / str(entry_file)).resolve()
-                layer = parse_layer(load_file(path), str(path), name)
-                files[name] = str(path)
-        except SpecErrors as exc:
-            errors.extend(exc.errors)
-            continue
-        except SpecError as exc:
-            if exc.message == "file not found":
-                exc = at.error(f"layer file not found: {entry_file}", name)
-            errors.append(exc)
-            continue
-        layers[name] = replace(layer, name=name)
-        frozen[name] = bool(is_frozen)
-    return layers, frozen, files
-
-
-def _strip(doc: YMap, keys: set) -> YMap:
-    out = YMap({k: v for k, v in doc.items() if k not in keys})
-    out.where, out.key_where, out.value_where = doc.where, doc.key_where, doc.value_where
-    return out
-
-
-def _parse_nodes(spec: Any, where: Where, errors: list[SpecError]) -> dict[str, Node]:
-    if spec is None:
-        return {}
-    if not isinstance(spec, YMap):
-        errors.append(where.error("nodes must map a node name to {type: suppress|inhibit, hold: T}", "nodes"))
-        return {}
-    nodes = {}
-    for name, entry in spec.items():
-        at = spec.at(name)
-        if not isinstance(name, str) or not name.isidentifier():
-            errors.append(spec.key_at(name).error("node name must be an identifier", str(name)))
-            continue
-        if not isinstance(entry, YMap):
-            errors.append(at.error("a node is {type: suppress|inhibit, hold: T}", name))
-            continue
-        for k in entry:
-            if k not in NODE_KEYS:
-                errors.append(entry.key_at(k).error("unknown key (expected type, hold)", str(k)))
-        kind = entry.get("type")
-        if kind not in NODE_KINDS:
-            errors.append(entry.at("type").error("type must be suppress or inhibit", "type"))
-            continue
-        hold = entry.get("hold", 0)
-        if isinstance(hold, bool) or not isinstance(hold, int) or not 0 <= hold <= 65535:
-            errors.append(entry.at("hold").error("hold must be an integer number of ticks, 0 to 65535", "hold"))
-            continue
-        nodes[name] = Node(name, kind, hold)
-    return nodes
-
-
-def _parse_wires(spec: Any, where: Where, sensors: dict, actuators: dict, layers: dict, nodes: dict,
-                 errors: list[SpecError]) -> list[Wire]:
-    if not isinstance(spec, YList):
-        errors.append(where.error("wires must be a list of 'SOURCE -> SINK' strings", "wires"))
-        return []
-    wires: list[Wire] = []
-    driven: dict[tuple[str, str], Where] = {}
-    for i, text in enumerate(spec):
-        at = spec.at(i)
-        m = WIRE_RE.match(text) if isinstance(text, str) else None
-        if not m:
-            errors.append(at.error(f"a wire is 'SOURCE -> SINK', got {text!r}", "wires"))
-            continue
-        src, dst = m.group(1), m.group(2)
-        source = _resolve_source(src, sensors, layers, nodes, at, errors)
-        sink = _resolve_sink(dst, actuators, layers, nodes, at, errors)
-        if source is None or sink is None:
-            continue
-        if sink in driven:
-            errors.append(at.error(f"input driven twice (also at line {driven[sink].line})", dst))
-            continue
-        driven[sink] = at
-        wires.append(Wire(source, sink[0], sink[1], at))
-    # every sink must be driven exactly once
-    for lname, layer in layers.items():
-        for port, _ in layer.inputs:
-            if (lname, port) not in driven:
-                errors.append(where.error("undriven input", f"{lname}.{port}"))
-    for nname in nodes:
-        for port in ("in", "by"):
-            if (nname, port) not in driven:
-                errors.append(where.error("undriven input", f"{nname}.{port}"))
-    for aname in actuators:
-        if (aname, "") not in driven:
-            errors.append(where.error("undriven actuator", aname))
-    return wires
-
-
-def _resolve_source(text: str, sensors: dict, layers: dict, nodes: dict, at: Where,
-                    errors: list[SpecError]) -> str | None:
-    part, _, port = text.partition(".")
-    if part in sensors and not port:
-        return part
-    if part in layers or part in nodes:
-        if port in ("", "out"):
-            return part
-        errors.append(at.error(f"unknown port: {part} has one output, '{part}' or '{part}.out'", text))
-        return None
-    kinds = "sensor, layer or node"
-    errors.append(at.error(f"unknown source: no {kinds} named {part!r}", text))
-    return None
-
-
-def _resolve_sink(text: str, actuators: dict, layers: dict, nodes: dict, at: Where,
-                  errors: list[SpecError]) -> tuple[str, str] | None:
-    part, _, port = text.partition(".")
-    if part in actuators and not port:
-        return part, ""
-    if part in layers:
-        names = [n for n, _ in layers[part].inputs]
-        if port in names:
-            return part, port
-        errors.append(at.error(f"unknown port: layer {part} has inputs {', '.join(names) or '(none)'}", text))
-        return None
-    if part in nodes:
-        if port in ("in", "by"):
-            return part, port
-        errors.append(at.error(f"unknown port: node {part} has inputs {part}.in and {part}.by", text))
-        return None
-    errors.append(at.error(f"unknown sink: no layer input, node input or actuator named {text!r}", text))
-    return None
-
-
-def _check_graph(stack: Stack, doc: YMap, errors: list[SpecError]) -> None:
-    comb = stack.graph.subgraph(stack.nodes)
-    try:
-        cycle = nx.find_cycle(comb)
-    except nx.NetworkXNoCycle:
-        cycle = None
-    if cycle:
-        # report from the cycle's first wire in the file, so the message is stable
-        edges = [e[:2] for e in cycle]
-        first = next(w for w in stack.wires if (w.source, w.sink) in edges)
-        k = edges.index((first.source, first.sink))
-        edges = edges[k:] + edges[:k]
-        loop = " -> ".join([u for u, _ in edges] + [edges[0][0]])
-        errors.append((first.where or doc.where).error(
-            f"combinational cycle through suppress/inhibit nodes only: {loop} (put a registered layer in the loop)",
-            "wires"))
-        return
-    for w in stack.wires:
-        if w.port == "by":
-            continue  # a dominant or inhibiting wire is read for its valid bit, any width is fine
-        have = stack.width(w.source)
-        if w.sink in stack.layers:
-            need = dict(stack.layers[w.sink].inputs)[w.port]
-        elif w.sink in stack.actuators:
-            need = fields_width(stack.actuators[w.sink])
-        else:
-            continue  # node 'in': the node takes its width from it
-        if have != need:
-            errors.append((w.where or doc.where).error(
-                f"width mismatch: {w.source} is {have} bits, {w.sink}{'.' + w.port if w.port else ''} takes {need}",
-                str(w)))
-    # the subordinate and dominant wires of a suppressor must carry the same data
-    for nname, node in stack.nodes.items():
-        if node.kind == "suppress":
-            a, b = stack.width(stack.driver(nname, "in")), stack.width(stack.driver(nname, "by"))
-            if a != b:
-                w = next(w for w in stack.wires if (w.sink, w.port) == (nname, "by"))
-                errors.append((w.where or doc.where).error(
-                    f"width mismatch: suppressor {nname} replaces {a}-bit messages with {b}-bit ones", str(w)))
-
-
-def load_stack(path: str | os.PathLike) -> Stack:
-    """Load and validate a stack file; layer files are resolved relative to it."""
-    return parse_stack(load_file(path), str(path))
-
-
-def loads_stack(text: str, file: str | None = None) -> Stack:
-    return parse_stack(load_text(text, file), file)

@@ -8,7 +8,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from genetics.encoding import Constraints, Encoding
-from subsume.layer import MOTOR_FIELDS, Field, TableLayer, load_layer
+from subsume.layer import MOTOR_FIELDS, Field, TableLayer
+from subsume.layer_spec import load_layer
 
 
 def paper_layer() -> TableLayer:
@@ -105,7 +106,7 @@ def test_round_trip_any_bits_through_canonical(gc, seed):
 @given(st.integers(0, 2**32 - 1))
 def test_round_trip_layer_yaml(seed):
     # chromosome -> layer -> YAML -> layer -> chromosome, through the real layer parser
-    from subsume.layer import parse_layer
+    from subsume.layer_spec import parse_layer
     from subsume.yamlio import load_text
 
     layer = paper_layer()

@@ -7,7 +7,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from subsume.layer import MOTOR_FIELDS, TableLayer, load_layer, parse_layer
+from subsume.layer import MOTOR_FIELDS, TableLayer
+from subsume.layer_spec import load_layer, parse_layer
 from subsume.yamlio import load_text
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -1,15 +1,15 @@
 """Random valid stacks, for property tests, hardware equivalence checks and benchmarks.
 
-Stacks are produced as YAML text and parsed by the real loader, so every random stack
-also exercises the parser and validation.
+Stacks are produced as plain data and built by :func:`subsume.stack_spec.build_stack`,
+the same validation a stack file goes through.
 """
 
 from __future__ import annotations
 
 import numpy as np
-import yaml
 
-from subsume.stack import Stack, loads_stack
+from subsume.stack import Stack
+from subsume.stack_spec import build_stack
 
 FIELDS = {"a": 2, "b": 1}   # every random layer speaks the same 3-bit message so wires can connect freely
 MSG_WIDTH = 3
@@ -32,8 +32,8 @@ def random_layer_doc(rng: np.random.Generator, n_states: int, inputs: list[tuple
     return doc
 
 
-def random_stack_text(rng: np.random.Generator, n_layers: int = 3, n_sensors: int = 3, n_nodes: int | None = None,
-                      max_hold: int = 3, max_states: int = 6) -> str:
+def random_stack_doc(rng: np.random.Generator, n_layers: int = 3, n_sensors: int = 3, n_nodes: int | None = None,
+                     max_hold: int = 3, max_states: int = 6) -> dict:
     sensors = {f"s{i}": int(rng.integers(1, 3)) for i in range(n_sensors)}
     layer_names = [f"L{i}" for i in range(n_layers)]
     layer_inputs = {n: [(f"i{j}", int(rng.choice([1, 2, MSG_WIDTH]))) for j in range(int(rng.integers(0, 3)))]
@@ -69,11 +69,11 @@ def random_stack_text(rng: np.random.Generator, n_layers: int = 3, n_sensors: in
               for n in layer_names}
     doc = {"stack": "random", "sensors": sensors, "actuators": {"out": dict(FIELDS)}, "layers": layers,
            "nodes": nodes, "wires": wires}
-    return yaml.safe_dump(doc, sort_keys=False)
+    return doc
 
 
 def random_stack(rng: np.random.Generator, **kwargs) -> Stack:
-    return loads_stack(random_stack_text(rng, **kwargs), "<random>")
+    return build_stack(random_stack_doc(rng, **kwargs), file="<random>")
 
 
 def random_sensor_stream(rng: np.random.Generator, stack: Stack, ticks: int, batch: int | None = None
