@@ -22,7 +22,7 @@ from support.genetics_helpers import (
 
 from genetics.evolve import Evolution, load_checkpoint, prepare
 from genetics.parallel import DaskBackend, InProcess
-from subsume.stack import load_stack
+from subsume.stack_spec import load_stack
 from subsume.yamlio import SpecError
 
 

@@ -18,7 +18,7 @@ from genetics.stacks import replace_layer
 from subsume.layer import TableLayer
 from subsume.sim.robot import load_robot
 from subsume.sim.world import load_world
-from subsume.stack import load_stack
+from subsume.stack_spec import load_stack
 
 
 def test_formula_term_by_term():

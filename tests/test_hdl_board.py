@@ -10,7 +10,7 @@ from amaranth.sim import Simulator
 
 from hdl.gateware.board import PacedStack, PacedStackModel
 from hdl.gateware.motor import MotorParams, linear_durations
-from subsume.stack import load_stack
+from subsume.stack_spec import load_stack
 
 ROOT = Path(__file__).resolve().parent.parent
 

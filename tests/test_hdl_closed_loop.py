@@ -10,7 +10,7 @@ import numpy as np
 from hdl.verify.closed_loop import run_closed_loop
 from subsume.sim.episodes import run_episodes
 from subsume.sim.world import load_world
-from subsume.stack import load_stack
+from subsume.stack_spec import load_stack
 
 ROOT = Path(__file__).resolve().parent.parent
 

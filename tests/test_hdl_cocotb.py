@@ -13,7 +13,7 @@ from hdl.verify.check import run_amaranth
 from hdl.verify.cosim import replay_verilog
 from hdl.verify.stacks import random_stack
 from hdl.verify.vectors import exhaustive_vectors, random_vectors
-from subsume.stack import load_stack
+from subsume.stack_spec import load_stack
 
 ROOT = Path(__file__).resolve().parent.parent
 

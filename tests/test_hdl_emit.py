@@ -14,7 +14,7 @@ from hdl.gateware.top import StackTop, top_ports
 from subsume.cli.main import main
 from subsume.engine import Machine
 from subsume.layer import unpack_fields
-from subsume.stack import load_stack, loads_stack
+from subsume.stack_spec import load_stack, loads_stack
 from subsume.yamlio import SpecError
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -15,7 +15,7 @@ from hdl.gateware.top import StackTop
 from hdl.verify.check import run_amaranth
 from hdl.verify.stacks import chain_stack, random_stack
 from hdl.verify.vectors import exhaustive_vectors, random_vectors
-from subsume.stack import load_stack
+from subsume.stack_spec import load_stack
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = sorted((ROOT / "examples").glob("*.yaml"))

@@ -15,7 +15,7 @@ from typing import Sequence
 
 from hdl.build.emit import emit, top_name
 from hdl.verify.cosim import CocotbResult, build, run_test
-from subsume.stack import load_stack
+from subsume.stack_spec import load_stack
 from subsume.yamlio import atomic_write
 
 

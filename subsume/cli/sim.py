@@ -84,7 +84,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     from subsume.sim.metrics import path_similarity
     from subsume.sim.planning import reference_path
     from subsume.sim.robot import robot_for
-    from subsume.stack import load_stack
+    from subsume.stack_spec import load_stack
     from subsume.yamlio import SpecError
 
     stack = load_stack(args.stack)

@@ -41,8 +41,8 @@ def _is_layer_file(path: str) -> bool:
 
 
 def check(args: argparse.Namespace) -> int:
-    from subsume.layer import load_layer
-    from subsume.stack import load_stack
+    from subsume.layer_spec import load_layer
+    from subsume.stack_spec import load_stack
 
     if _is_layer_file(args.file):
         layer = load_layer(args.file)
@@ -63,7 +63,7 @@ GRAPH_FORMATS = (".dot", ".gv", ".png", ".svg", ".pdf")
 
 def graph(args: argparse.Namespace) -> int:
     from subsume.dot import to_dot
-    from subsume.stack import load_stack
+    from subsume.stack_spec import load_stack
 
     out = Path(args.output)
     if out.suffix.lower() not in GRAPH_FORMATS:
@@ -80,8 +80,8 @@ def graph(args: argparse.Namespace) -> int:
 
 
 def table(args: argparse.Namespace) -> int:
-    from subsume.layer import load_layer
-    from subsume.stack import load_stack
+    from subsume.layer_spec import load_layer
+    from subsume.stack_spec import load_stack
 
     if args.layer:
         stack = load_stack(args.file)

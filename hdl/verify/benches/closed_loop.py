@@ -23,7 +23,7 @@ from subsume.engine import Machine
 from subsume.layer import unpack_fields
 from subsume.sim.episodes import RobotEnv, require_motor
 from subsume.sim.world import load_world
-from subsume.stack import load_stack
+from subsume.stack_spec import load_stack
 
 
 async def _edge(dut) -> None:
