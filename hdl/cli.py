@@ -8,6 +8,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from subsume.cli import args as types
+
 
 def register(sub: Any) -> None:
     p = sub.add_parser("hdl", help="emit a stack as Verilog + RTLIL (top and each layer) and ROM images",
@@ -16,10 +18,13 @@ def register(sub: Any) -> None:
                                    "layers/<layer>.hex ($readmemh) and .mif (Quartus), <top>.ports.json. "
                                    "--check simulates it against the Python tick engine first.")
     p.add_argument("stack")
-    p.add_argument("-o", "--out", default="build", help="output directory (default: build)")
+    p.add_argument("-o", "--out", default="build", help="output directory (default: build); a manifest in it lists "
+                                                         "what hdl wrote, and the next run replaces only those files")
+    p.add_argument("--force", action="store_true", help="write into a directory that holds files hdl did not write "
+                                                        "(they are left alone)")
     p.add_argument("--rom", choices=["bram", "lut"], default="bram",
                    help="bram: synchronous-read ROM = block RAM (default); lut: asynchronous ROM in logic")
-    p.add_argument("--check", type=int, metavar="TICKS", default=None,
+    p.add_argument("--check", type=types.int_range(0, 1_000_000), metavar="TICKS", default=None,
                    help="before writing, run Amaranth's simulator against subsume.engine.Machine on every ROM "
                         "address and TICKS random ticks")
     p.add_argument("--cocotb", action="store_true", help="with --check: also replay on the emitted Verilog "
@@ -34,14 +39,14 @@ def register(sub: Any) -> None:
     p.add_argument("--target", default="ice40-up5k", choices=["ice40-up5k", "ice40-hx8k", "ecp5-25k"])
     p.add_argument("--board", choices=["icebreaker"], help="build a bitstream for this board instead of a report")
     p.add_argument("--no-motor", action="store_true", help="with --board: actuator ports on pins, no motor driver")
-    p.add_argument("--decision-hz", type=float, default=10.0, help="with --board: decisions per second (default 10)")
+    p.add_argument("--decision-hz", type=types.float_range(0, 1e6, lo_open=True), default=10.0, help="with --board: decisions per second (default 10)")
     p.add_argument("--rom", choices=["bram", "lut"], default="bram")
     p.add_argument("--bare", action="store_true",
                    help="synthesize the top as is (outputs combinational) instead of with registered outputs")
     p.add_argument("--no-layers", action="store_true", help="skip the per-layer synthesis runs")
-    p.add_argument("--freq", type=float, default=100.0, help="nextpnr clock constraint in MHz (default 100)")
-    p.add_argument("--seed", type=int, default=1, help="nextpnr placement seed (default 1)")
-    p.add_argument("--seeds", type=int, default=1, help="try this many placement seeds from --seed, report the best")
+    p.add_argument("--freq", type=types.float_range(0, 2000, lo_open=True), default=100.0, help="nextpnr clock constraint in MHz (default 100)")
+    p.add_argument("--seed", type=types.seed, default=1, help="nextpnr placement seed (default 1)")
+    p.add_argument("--seeds", type=types.int_range(1, 1000), default=1, help="try this many placement seeds from --seed, report the best")
     p.add_argument("-o", "--out", default=None, help="work directory (default: build/synth-<target> or "
                                                      "build/<board>)")
     p.add_argument("--json", dest="json_path", help="JSON report path (default: OUT/report.json)")
@@ -51,14 +56,22 @@ def register(sub: Any) -> None:
 
 def hdl(args: argparse.Namespace) -> int:
     from hdl.build.emit import emit, top_name
-    from subsume.stack import load_stack
+    from subsume.stack_spec import load_stack
+
+    from subsume.cli.outputs import OwnedDir
 
     stack = load_stack(args.stack)
+    out = OwnedDir(args.out, "subsume hdl")
+    out.claim(args.force)
     if args.check is not None:
-        ok = _check(stack, args.rom, args.check, Path(args.out), args.cocotb)
+        ok = _check(stack, args.rom, args.check, out.path, args.cocotb)
         if not ok:
             return 1
-    files = emit(stack, args.out, rom=args.rom)
+    # the set is written aside and moved in whole: a failure leaves the last run's files as they were
+    with out.staging() as stage:
+        staged = emit(stack, stage, rom=args.rom)
+        out.publish(stage, keep_dirs={"cocotb"} if args.cocotb else None)
+    files = {what: out.path / path.relative_to(stage) for what, path in staged.items()}
     name = top_name(stack)
     print(f"{stack.name}: {len(stack.layers)} layers, {len(stack.nodes)} S/I nodes -> module {name} "
           f"(ROM style {args.rom})")
@@ -97,8 +110,14 @@ def _check(stack, rom: str, ticks: int, out: Path, cocotb: bool) -> bool:
 
 def synth(args: argparse.Namespace) -> int:
     from hdl.build.synth import build_board, report_markdown, synth_stack, write_reports
-    from subsume.stack import load_stack
+    from subsume.yamlio import SpecError
+    from subsume.stack_spec import load_stack
 
+    from subsume.cli.outputs import check_outputs
+
+    check_outputs(json=args.json_path, md=args.md_path)
+    if args.out and Path(args.out).exists() and not Path(args.out).is_dir():
+        raise SpecError(f"-o {args.out}: is a file; synth writes a work directory there", key="-o")
     stack = load_stack(args.stack)
     if args.board:
         out = Path(args.out or f"build/{args.board}")
