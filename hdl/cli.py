@@ -110,14 +110,14 @@ def _check(stack, rom: str, ticks: int, out: Path, cocotb: bool) -> bool:
 
 def synth(args: argparse.Namespace) -> int:
     from hdl.build.synth import build_board, report_markdown, synth_stack, write_reports
-    from subsume.yamlio import SpecError
+    from subsume.errors import UserError
     from subsume.stack_spec import load_stack
 
     from subsume.cli.outputs import check_outputs
 
     check_outputs(json=args.json_path, md=args.md_path)
     if args.out and Path(args.out).exists() and not Path(args.out).is_dir():
-        raise SpecError(f"-o {args.out}: is a file; synth writes a work directory there", key="-o")
+        raise UserError(f"-o {args.out}: is a file; synth writes a work directory there")
     stack = load_stack(args.stack)
     if args.board:
         out = Path(args.out or f"build/{args.board}")
