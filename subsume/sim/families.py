@@ -1,0 +1,525 @@
+"""World families: seeded generators of test and training worlds (issue 8).
+
+``generate(family, seed, **params)`` gives one :class:`~subsume.sim.world.World`; the same
+family, seed and parameters give the same world on every machine (numpy's PCG64). Each
+family lays out its obstacles with the start area on the left and the goal area on the
+right of a ``size`` arena; then the whole world is turned by one of the arena's
+symmetries (``flip: true``, the default), so a set does not always ask for "go east".
+
+Families and their parameters (``defaults(family)`` lists them with their values):
+
+* ``clutter``: random boxes, ``density`` = fraction of the middle covered, sides in ``box``;
+* ``baffles``: ``count`` walls across the arena, from alternate sides, each leaving a ``gap``;
+* ``doors``: ``walls`` full-height walls, each with one door of width ``door``;
+* ``rooms``: a ``grid`` of rooms, neighbours joined by doors of width ``door`` (a spanning
+  tree of doors, plus each other wall with probability ``extra``); start and goal in
+  different rooms;
+* ``u-trap``: a U of inner ``width`` and ``depth`` that opens toward the start, between
+  start and goal: heading straight for the goal drives into it;
+* ``maze``: a perfect maze of ``cell``-metre cells (outside the issue's floors).
+
+Common parameters: ``size`` [w, h] (m), ``starts`` (how many start poses), ``heading``
+(``random`` or ``goal``: the starts' headings), ``tolerance`` (goal radius), ``diameter``
+(of the robot the world must admit), ``blocked`` (the share of worlds whose straight
+start-goal corridor is blocked: the generator adds a box or redraws until it is),
+``flip``. Every world is checked solvable for ``diameter`` by the grid search in
+:mod:`subsume.sim.solvable` before it is returned; a draw that fails is redrawn.
+
+The family and parameters are recorded in the world's ``notes`` as one line
+``generated: family=NAME seed=S k=v ...`` (:func:`family_of` reads it back), so evaluation
+can break results down per family from the files alone.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+from typing import Any, Callable, Iterable, Sequence
+
+import numpy as np
+import yaml
+
+from subsume.errors import UserError
+from subsume.sim.planning import visible
+from subsume.sim.solvable import solvable
+from subsume.sim.world import World
+from subsume.sim.world_spec import parse_world
+from subsume.yamlio import atomic_write, load_text
+
+__all__ = ["FAMILIES", "TEST_FAMILIES", "defaults", "generate", "generate_set", "write_set", "world_to_dict",
+           "world_yaml", "save_world", "family_of", "parse_params", "set_seed", "from_spec"]
+
+COMMON = dict(size=[3.0, 2.0], starts=5, heading="random", tolerance=0.15, diameter=0.10, blocked=0.9, flip=True)
+ATTEMPTS = 60
+THICK = 0.05    # m: thickness of generated walls
+
+
+# -------------------------------------------------------------------------------------
+# a small layout builder: every family fills one of these
+
+
+class _Layout:
+    def __init__(self, w: float, h: float):
+        self.w, self.h = w, h
+        self.rects: list[tuple[str, list[float]]] = []
+        self.start_box = [0.2, 0.2, 0.55, h - 0.2]     # x0 y0 x1 y1 where starts are drawn
+        self.goal_box = [w - 0.55, 0.2, w - 0.2, h - 0.2]
+
+    def rect(self, name: str, x0: float, y0: float, x1: float, y1: float) -> None:
+        x0, x1 = max(0.0, min(x0, x1)), min(self.w, max(x0, x1))
+        y0, y1 = max(0.0, min(y0, y1)), min(self.h, max(y0, y1))
+        if x1 - x0 > 1e-3 and y1 - y0 > 1e-3:
+            self.rects.append((name, [x0, y0, x1, y1]))
+
+
+def _clutter(L: _Layout, rng: np.random.Generator, p: dict) -> None:
+    lo, hi = p["box"]
+    x0, x1 = 0.75, L.w - 0.75
+    area, target = 0.0, p["density"] * (x1 - x0) * L.h
+    k = 0
+    while area < target and k < 200:
+        sw, sh = rng.uniform(lo, hi, 2)
+        cx, cy = rng.uniform(x0, x1), rng.uniform(0.0, L.h)
+        L.rect(f"box{k}", cx - sw / 2, cy - sh / 2, cx + sw / 2, cy + sh / 2)
+        area += sw * sh
+        k += 1
+
+
+def _baffles(L: _Layout, rng: np.random.Generator, p: dict) -> None:
+    n, gap = int(p["count"]), float(p["gap"])
+    xs = np.linspace(0.9, L.w - 0.9, n) if n > 1 else np.array([L.w / 2])
+    jitter = 0.25 * (xs[1] - xs[0]) if n > 1 else 0.3
+    side = int(rng.integers(2))
+    for k, x in enumerate(xs):
+        x = float(x + rng.uniform(-jitter, jitter))
+        reach = L.h - gap - rng.uniform(0.0, 0.3 * gap)
+        if (k + side) % 2 == 0:
+            L.rect(f"baffle{k}", x - THICK / 2, 0.0, x + THICK / 2, reach)
+        else:
+            L.rect(f"baffle{k}", x - THICK / 2, L.h - reach, x + THICK / 2, L.h)
+
+
+def _doors(L: _Layout, rng: np.random.Generator, p: dict) -> None:
+    n, door = int(p["walls"]), float(p["door"])
+    xs = np.linspace(0.9, L.w - 0.9, n) if n > 1 else np.array([rng.uniform(0.4, 0.6) * L.w])
+    for k, x in enumerate(xs):
+        y = float(rng.uniform(0.1 + door / 2, L.h - 0.1 - door / 2))
+        L.rect(f"wall{k}a", x - THICK / 2, 0.0, x + THICK / 2, y - door / 2)
+        L.rect(f"wall{k}b", x - THICK / 2, y + door / 2, x + THICK / 2, L.h)
+
+
+def _rooms(L: _Layout, rng: np.random.Generator, p: dict) -> None:
+    nc, nr = (int(v) for v in p["grid"])
+    door = float(p["door"])
+    cw, ch = L.w / nc, L.h / nr
+    # walls between neighbouring rooms: ("v", i, j) is the wall east of room (i, j)
+    walls = [("v", i, j) for i in range(nc - 1) for j in range(nr)] + \
+            [("h", i, j) for i in range(nc) for j in range(nr - 1)]
+    parent = {(i, j): (i, j) for i in range(nc) for j in range(nr)}
+
+    def root(a):
+        while parent[a] != a:
+            a = parent[a]
+        return a
+
+    doors = set()
+    for idx in rng.permutation(len(walls)):
+        kind, i, j = walls[idx]
+        a, b = (i, j), ((i + 1, j) if kind == "v" else (i, j + 1))
+        if root(a) != root(b):
+            parent[root(a)] = root(b)
+            doors.add(walls[idx])
+        elif rng.uniform() < p["extra"]:
+            doors.add(walls[idx])
+    for kind, i, j in walls:
+        if kind == "v":
+            x, y0, y1 = (i + 1) * cw, j * ch, (j + 1) * ch
+            if (kind, i, j) in doors:
+                y = float(rng.uniform(y0 + 0.08 + door / 2, y1 - 0.08 - door / 2))
+                L.rect(f"v{i}{j}a", x - THICK / 2, y0, x + THICK / 2, y - door / 2)
+                L.rect(f"v{i}{j}b", x - THICK / 2, y + door / 2, x + THICK / 2, y1)
+            else:
+                L.rect(f"v{i}{j}", x - THICK / 2, y0, x + THICK / 2, y1)
+        else:
+            y, x0, x1 = (j + 1) * ch, i * cw, (i + 1) * cw
+            if (kind, i, j) in doors:
+                x = float(rng.uniform(x0 + 0.08 + door / 2, x1 - 0.08 - door / 2))
+                L.rect(f"h{i}{j}a", x0, y - THICK / 2, x - door / 2, y + THICK / 2)
+                L.rect(f"h{i}{j}b", x + door / 2, y - THICK / 2, x1, y + THICK / 2)
+            else:
+                L.rect(f"h{i}{j}", x0, y - THICK / 2, x1, y + THICK / 2)
+    # start in the west column, goal in the east column, in different rows when there are two
+    rs = int(rng.integers(nr))
+    rg = (rs + int(rng.integers(1, nr))) % nr if nr > 1 else 0
+    m = 0.12
+    L.start_box = [m, rs * ch + m, cw - m, (rs + 1) * ch - m]
+    L.goal_box = [L.w - cw + m, rg * ch + m, L.w - m, (rg + 1) * ch - m]
+
+
+def _u_trap(L: _Layout, rng: np.random.Generator, p: dict) -> None:
+    width, depth = float(p["width"]), float(p["depth"])
+    cx = float(rng.uniform(0.42, 0.58) * L.w)
+    cy = float(rng.uniform(0.5 * width + 0.35, L.h - 0.5 * width - 0.35))
+    back = cx + depth / 2
+    mouth = cx - depth / 2             # the open side faces the start area (west)
+    y0, y1 = cy - width / 2, cy + width / 2
+    L.rect("u_back", back, y0 - THICK, back + THICK, y1 + THICK)
+    L.rect("u_south", mouth, y0 - THICK, back, y0)
+    L.rect("u_north", mouth, y1, back, y1 + THICK)
+    # starts in front of the mouth, goals behind the back: the straight way runs into the U
+    L.start_box = [0.2, max(0.2, y0 + 0.05), min(0.6, mouth - 0.2), min(L.h - 0.2, y1 - 0.05)]
+    L.goal_box = [min(back + 0.35, L.w - 0.35), max(0.2, y0), L.w - 0.2, min(L.h - 0.2, y1)]
+
+
+def _maze(L: _Layout, rng: np.random.Generator, p: dict) -> None:
+    cell = float(p["cell"])
+    nc, nr = max(1, int(L.w // cell)), max(1, int(L.h // cell))
+    cw, ch = L.w / nc, L.h / nr
+    seen = {(0, 0)}
+    open_walls = set()
+    stack = [(0, 0)]
+    while stack:   # depth-first carving: a perfect maze (one way between any two cells)
+        i, j = stack[-1]
+        nbrs = [(i + di, j + dj) for di, dj in ((1, 0), (-1, 0), (0, 1), (0, -1))
+                if 0 <= i + di < nc and 0 <= j + dj < nr and (i + di, j + dj) not in seen]
+        if not nbrs:
+            stack.pop()
+            continue
+        n = nbrs[int(rng.integers(len(nbrs)))]
+        open_walls.add(frozenset([(i, j), n]))
+        seen.add(n)
+        stack.append(n)
+    for i in range(nc):
+        for j in range(nr):
+            if i + 1 < nc and frozenset([(i, j), (i + 1, j)]) not in open_walls:
+                x = (i + 1) * cw
+                L.rect(f"mv{i}_{j}", x - THICK / 2, j * ch - THICK / 2, x + THICK / 2, (j + 1) * ch + THICK / 2)
+            if j + 1 < nr and frozenset([(i, j), (i, j + 1)]) not in open_walls:
+                y = (j + 1) * ch
+                L.rect(f"mh{i}_{j}", i * cw - THICK / 2, y - THICK / 2, (i + 1) * cw + THICK / 2, y + THICK / 2)
+    m = 0.12
+    rs, rg = int(rng.integers(nr)), int(rng.integers(nr))
+    L.start_box = [m, rs * ch + m, cw - m, (rs + 1) * ch - m]
+    L.goal_box = [L.w - cw + m, rg * ch + m, L.w - m, (rg + 1) * ch - m]
+
+
+_FAMILY: dict[str, tuple[Callable[[_Layout, np.random.Generator, dict], None], dict[str, Any]]] = {
+    "clutter": (_clutter, dict(density=0.12, box=[0.10, 0.40])),
+    "baffles": (_baffles, dict(count=3, gap=0.45)),
+    "doors": (_doors, dict(walls=2, door=0.35)),
+    "rooms": (_rooms, dict(size=[3.0, 3.0], grid=[2, 2], door=0.40, extra=0.3)),
+    "u-trap": (_u_trap, dict(width=0.6, depth=0.5)),
+    "maze": (_maze, dict(cell=0.5, blocked=0.0)),
+}
+FAMILIES = tuple(_FAMILY)
+TEST_FAMILIES = ("clutter", "baffles", "doors", "rooms", "u-trap")   # the issue's floors; maze is extra
+
+
+def defaults(family: str) -> dict[str, Any]:
+    """Every parameter of a family with its default value."""
+    _check_family(family)
+    return {**COMMON, **_FAMILY[family][1]}
+
+
+def _check_family(family: str) -> None:
+    if family not in _FAMILY:
+        raise UserError(f"unknown world family {family!r} (one of {', '.join(FAMILIES)})")
+
+
+def _params(family: str, params: dict[str, Any]) -> dict[str, Any]:
+    p = defaults(family)
+    for k, v in params.items():
+        if k not in p:
+            raise UserError(f"family {family} has no parameter {k!r} (it has {', '.join(sorted(p))})")
+        d = p[k]
+        if isinstance(d, list):
+            if not isinstance(v, (list, tuple)) or len(v) != len(d):
+                raise UserError(f"{family}: {k} is a list of {len(d)} numbers, got {v!r}")
+            v = [type(x)(y) for x, y in zip(d, v)]
+        elif isinstance(d, bool):
+            if not isinstance(v, bool):
+                raise UserError(f"{family}: {k} is true or false, got {v!r}")
+        elif isinstance(d, (int, float)):
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
+                raise UserError(f"{family}: {k} is a non-negative number, got {v!r}")
+            v = type(d)(v) if isinstance(d, float) or float(v).is_integer() else v
+        elif k == "heading" and v not in ("random", "goal"):
+            raise UserError(f"{family}: heading is random or goal, got {v!r}")
+        p[k] = v
+    w, h = p["size"]
+    if w < 1.2 or h < 1.0:
+        raise UserError(f"{family}: size {w:g} x {h:g} m is too small (at least 1.2 x 1.0)")
+    if p["starts"] < 1:
+        raise UserError(f"{family}: starts must be at least 1")
+    if not 0 <= p["blocked"] <= 1:
+        raise UserError(f"{family}: blocked is a share between 0 and 1")
+    if p["tolerance"] <= 0 or p["diameter"] <= 0:
+        raise UserError(f"{family}: tolerance and diameter must be positive")
+    return p
+
+
+# -------------------------------------------------------------------------------------
+# the arena's symmetries: x' = ..., applied to points and boxes; 90-degree turns swap w and h
+
+
+def _transform(k: int, w: float, h: float) -> tuple[Callable[[float, float], tuple[float, float]], float, float]:
+    ops = [lambda x, y: (x, y), lambda x, y: (w - x, y), lambda x, y: (x, h - y), lambda x, y: (w - x, h - y),
+           lambda x, y: (y, x), lambda x, y: (h - y, x), lambda x, y: (y, w - x), lambda x, y: (h - y, w - x)]
+    return ops[k], (w if k < 4 else h), (h if k < 4 else w)
+
+
+def _map_heading(k: int, th: float) -> float:
+    c, s = math.cos(th), math.sin(th)
+    vec = [(c, s), (-c, s), (c, -s), (-c, -s), (s, c), (-s, c), (s, -c), (-s, -c)][k]
+    return math.atan2(vec[1], vec[0])
+
+
+def _r3(v: float) -> float:
+    return round(float(v), 3)
+
+
+def _build(family: str, seed: int, p: dict, rng: np.random.Generator, attempt: int) -> World | None:
+    w, h = p["size"]
+    L = _Layout(w, h)
+    _FAMILY[family][0](L, rng, p)
+    k = int(rng.integers(8)) if p["flip"] else 0
+    f, W, H = _transform(k, w, h)
+
+    def box(b):
+        (ax, ay), (bx, by) = f(b[0], b[1]), f(b[2], b[3])
+        return [min(ax, bx), min(ay, by), max(ax, bx), max(ay, by)]
+
+    obstacles = [{"name": n, "rect": [_r3(v) for v in box(r)]} for n, r in L.rects]
+    r = p["diameter"] / 2
+    gb = box(L.goal_box)
+    doc = {"world": f"{family}-{seed}", "notes": "", "arena": [_r3(W), _r3(H)], "obstacles": obstacles}
+    world = _world(doc)
+    goal = _free_point(world, gb, r + 0.05, rng)
+    if goal is None:
+        return None
+    sb = box(L.start_box)
+    starts = []
+    for _ in range(int(p["starts"])):
+        s = _free_point(world, sb, r + 0.04, rng)
+        if s is None:
+            return None
+        th = math.atan2(goal[1] - s[1], goal[0] - s[0]) if p["heading"] == "goal" else float(rng.uniform(-math.pi, math.pi))
+        starts.append([_r3(s[0]), _r3(s[1]), _r3(th)])
+    want_blocked = rng.uniform() < p["blocked"]
+    if want_blocked and visible(world, np.array(starts[0][:2]), np.array(goal), r):
+        if family != "clutter":
+            return None            # redraw: the family's own layout should block the line
+        # clutter: stand a box across the middle of the line
+        a, g = np.array(starts[0][:2]), np.array(goal)
+        t = float(rng.uniform(0.35, 0.65))
+        c = a + t * (g - a)
+        sw, sh = rng.uniform(*p["box"], 2)
+        sw, sh = max(sw, 0.2), max(sh, 0.2)
+        obstacles.append({"name": "blocker", "rect": [_r3(c[0] - sw / 2), _r3(c[1] - sh / 2),
+                                                      _r3(c[0] + sw / 2), _r3(c[1] + sh / 2)]})
+        world = _world(doc)
+    doc["starts"] = starts
+    doc["goal"] = {"at": [_r3(goal[0]), _r3(goal[1])], "tolerance": _r3(p["tolerance"])}
+    doc["notes"] = "generated: " + " ".join([f"family={family}", f"seed={seed}", f"attempt={attempt}",
+                                             f"symmetry={k}"] + [f"{k_}={_fmt(v)}" for k_, v in p.items()])
+    world = _world(doc)
+    if any(world.clearance(s) < r + 0.01 or world.inside_obstacle(s) for s in starts):
+        return None
+    if not solvable(world, p["diameter"]):
+        return None
+    return world
+
+
+def _fmt(v: Any) -> str:
+    if isinstance(v, (list, tuple)):
+        return ",".join(_fmt(x) for x in v)
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    return f"{v:g}" if isinstance(v, float) else str(v)
+
+
+def _free_point(world: World, b: Sequence[float], clear: float, rng: np.random.Generator) -> tuple[float, float] | None:
+    for _ in range(200):
+        q = (float(rng.uniform(b[0], b[2])), float(rng.uniform(b[1], b[3])))
+        if world.in_arena(q, clear) and world.clearance(q) >= clear and world.inside_obstacle(q) is None:
+            return q
+    return None
+
+
+def _world(doc: dict, file: str | None = None) -> World:
+    return parse_world(load_text(world_yaml(doc), file), file)
+
+
+def generate(family: str, seed: int, **params: Any) -> World:
+    """One world of ``family`` for ``seed`` (deterministic), checked solvable; see the module doc."""
+    _check_family(family)
+    p = _params(family, params)
+    for attempt in range(ATTEMPTS):
+        rng = np.random.default_rng([int(seed), attempt, FAMILIES.index(family)])
+        world = _build(family, int(seed), p, rng, attempt)
+        if world is not None:
+            return world
+    raise UserError(f"family {family} with {params or 'default parameters'}: no solvable world in {ATTEMPTS} "
+                    f"draws for seed {seed} (gaps too narrow for a {p['diameter']:g} m robot?)")
+
+
+def set_seed(seed: int, index: int) -> int:
+    """The seed of world ``index`` of a set drawn with ``seed``: sets of different seeds share no world."""
+    return int(seed) * 100003 + int(index)
+
+
+def _family_list(family: str | Sequence[str]) -> list[str]:
+    if isinstance(family, str):
+        fams = list(TEST_FAMILIES) if family == "all" else [f.strip() for f in family.split(",") if f.strip()]
+    else:
+        fams = list(family)
+    for f in fams:
+        _check_family(f)
+    if not fams:
+        raise UserError("no world family given")
+    return fams
+
+
+def generate_set(family: str | Sequence[str], count: int, seed: int, **params: Any) -> list[World]:
+    """``count`` worlds, families taken in turn (``"all"`` = the five test families)."""
+    fams = _family_list(family)
+    return [generate(fams[i % len(fams)], set_seed(seed, i), **params) for i in range(int(count))]
+
+
+def world_to_dict(world: World) -> dict[str, Any]:
+    """A world as plain data in the YAML world format (rect where a polygon is an axis-aligned box)."""
+    obs = []
+    for ob in world.obstacles:
+        if ob.kind == "wall" and world.walls:
+            continue           # the arena walls come back from walls: true
+        pts = np.asarray(ob.points, float)
+        if not ob.closed:
+            obs.append({"name": ob.name, "segment": [_r3(v) for v in pts.ravel()[:4]]})
+            continue
+        xs, ys = sorted(set(pts[:, 0])), sorted(set(pts[:, 1]))
+        if len(pts) == 4 and len(xs) == 2 and len(ys) == 2:
+            obs.append({"name": ob.name, "rect": [_r3(xs[0]), _r3(ys[0]), _r3(xs[1]), _r3(ys[1])]})
+        else:
+            obs.append({"name": ob.name, "polygon": [[_r3(x), _r3(y)] for x, y in pts]})
+    doc: dict[str, Any] = {"world": world.name}
+    if world.notes:
+        doc["notes"] = world.notes
+    doc["arena"] = [_r3(world.width), _r3(world.height)]
+    if not world.walls:
+        doc["walls"] = False
+    doc["obstacles"] = obs
+    if world.starts:
+        doc["starts"] = [[_r3(v) for v in s] for s in world.starts]
+    if world.goal is not None:
+        doc["goal"] = {"at": [_r3(world.goal[0]), _r3(world.goal[1])], "tolerance": _r3(world.goal_tolerance)}
+    return doc
+
+
+class _FlowDumper(yaml.SafeDumper):
+    """Block style for the document, flow style for each obstacle, pose and coordinate list."""
+
+
+def _repr_list(dumper: yaml.SafeDumper, data: list) -> yaml.Node:
+    return dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=True)
+
+
+def _repr_dict(dumper: yaml.SafeDumper, data: dict) -> yaml.Node:
+    flow = "name" in data or "at" in data
+    return dumper.represent_mapping("tag:yaml.org,2002:map", data.items(), flow_style=flow)
+
+
+_FlowDumper.add_representer(list, _repr_list)
+_FlowDumper.add_representer(dict, _repr_dict)
+
+
+def world_yaml(doc: dict[str, Any]) -> str:
+    """The YAML text of a world dict, one obstacle per line."""
+    body = {k: v for k, v in doc.items() if k not in ("obstacles", "starts")}
+    text = yaml.dump(body, Dumper=_FlowDumper, sort_keys=False, width=120)
+    for key in ("obstacles", "starts"):
+        if key in doc:
+            items = doc[key]
+            text += f"{key}:" + (" []\n" if not items else "\n" + "".join(
+                "  - " + yaml.dump(it, Dumper=_FlowDumper, width=1000).strip() + "\n" for it in items))
+    if "goal" in doc:   # keep the goal last, after the lists, as hand-written worlds have it
+        lines = text.split("\n")
+        goal = [ln for ln in lines if ln.startswith("goal:")]
+        text = "\n".join(ln for ln in lines if not ln.startswith("goal:")).rstrip("\n") + "\n" + goal[0] + "\n"
+    return text
+
+
+def save_world(world: World, path: str | os.PathLike) -> Path:
+    return atomic_write(path, world_yaml(world_to_dict(world)))
+
+
+def write_set(family: str | Sequence[str], count: int, seed: int, out_dir: str | os.PathLike,
+              **params: Any) -> list[Path]:
+    """Write ``generate_set(...)`` to ``out_dir`` as ``NNN-family.yaml``; returns the paths."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for i, world in enumerate(generate_set(family, count, seed, **params)):
+        paths.append(save_world(world, out / f"{i:03d}-{family_of(world)}.yaml"))
+    return paths
+
+
+def family_of(world: World) -> str | None:
+    """The family recorded in a generated world's notes, None for any other world."""
+    for line in (world.notes or "").splitlines():
+        if line.startswith("generated:"):
+            for tok in line.split()[1:]:
+                if tok.startswith("family="):
+                    return tok.split("=", 1)[1]
+    return None
+
+
+def parse_params(items: Iterable[str]) -> dict[str, Any]:
+    """``k=v`` strings (the CLI's ``--param``) to values: numbers, lists ``a,b``, true/false, words."""
+    out: dict[str, Any] = {}
+    for item in items:
+        if "=" not in item:
+            raise UserError(f"--param wants k=v, got {item!r}")
+        k, v = item.split("=", 1)
+        vals = [_value(x) for x in v.split(",")]
+        out[k.strip()] = vals if len(vals) > 1 else vals[0]
+    return out
+
+
+def _value(text: str) -> Any:
+    t = text.strip()
+    if t.lower() in ("true", "false"):
+        return t.lower() == "true"
+    try:
+        return int(t)
+    except ValueError:
+        try:
+            return float(t)
+        except ValueError:
+            return t
+
+
+SPEC_KEYS = {"family", "count", "seed", "params"}
+
+
+def from_spec(spec: Any, seed: int | None = None) -> list[World]:
+    """Worlds from a generator spec ``{family: NAME | [NAMES] | all, count: N, seed: S, params: {k: v}}``.
+
+    ``seed`` overrides the spec's (a trainer resampling every K generations passes its own).
+    """
+    if not isinstance(spec, dict):
+        raise UserError("a world generator spec is {family:, count:, seed:, params: {}}")
+    bad = set(spec) - SPEC_KEYS
+    if bad:
+        raise UserError(f"unknown key(s) in world generator spec: {', '.join(sorted(map(str, bad)))} "
+                        f"(expected {', '.join(sorted(SPEC_KEYS))})")
+    if "family" not in spec:
+        raise UserError("a world generator spec needs family: (a name, a list, or all)")
+    count = spec.get("count", 10)
+    if isinstance(count, bool) or not isinstance(count, int) or count < 1:
+        raise UserError(f"count must be a positive integer, got {count!r}")
+    params = spec.get("params") or {}
+    if not isinstance(params, dict):
+        raise UserError("params is a mapping of family parameters")
+    s = spec.get("seed", 1) if seed is None else seed
+    return generate_set(spec["family"], count, int(s), **dict(params))
