@@ -384,7 +384,12 @@ def _family_list(family: str | Sequence[str]) -> list[str]:
 def generate_set(family: str | Sequence[str], count: int, seed: int, **params: Any) -> list[World]:
     """``count`` worlds, families taken in turn (``"all"`` = the five test families)."""
     fams = _family_list(family)
-    return [generate(fams[i % len(fams)], set_seed(seed, i), **params) for i in range(int(count))]
+    # with several families a parameter goes to those that have it (density to clutter only)
+    for k in params:
+        if not any(k in defaults(f) for f in fams):
+            raise UserError(f"no family of {', '.join(fams)} has a parameter {k!r}")
+    own = {f: {k: v for k, v in params.items() if k in defaults(f)} for f in fams}
+    return [generate(fams[i % len(fams)], set_seed(seed, i), **own[fams[i % len(fams)]]) for i in range(int(count))]
 
 
 def world_to_dict(world: World) -> dict[str, Any]:
