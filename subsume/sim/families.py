@@ -48,7 +48,7 @@ from subsume.sim.world_spec import parse_world
 from subsume.yamlio import atomic_write, load_text
 
 __all__ = ["FAMILIES", "TEST_FAMILIES", "defaults", "generate", "generate_set", "write_set", "world_to_dict",
-           "world_yaml", "save_world", "family_of", "parse_params", "set_seed", "from_spec"]
+           "world_yaml", "world_from_dict", "save_world", "family_of", "parse_params", "set_seed", "from_spec"]
 
 COMMON = dict(size=[3.0, 2.0], starts=5, heading="random", tolerance=0.15, diameter=0.10, blocked=0.9, flip=True)
 ATTEMPTS = 60
@@ -347,8 +347,13 @@ def _free_point(world: World, b: Sequence[float], clear: float, rng: np.random.G
     return None
 
 
-def _world(doc: dict, file: str | None = None) -> World:
+def world_from_dict(doc: dict, file: str | None = None) -> World:
+    """A World from plain data in the YAML world format, validated as a file would be."""
+    # through the YAML text, so a generated world is exactly what its written file loads as
     return parse_world(load_text(world_yaml(doc), file), file)
+
+
+_world = world_from_dict
 
 
 def generate(family: str, seed: int, **params: Any) -> World:

@@ -234,6 +234,11 @@ class Laser:
         if self.want is None:
             self.want = np.ones(len(r.inputs), bool)
         self.want = np.asarray(self.want, bool)
+        # min and quantile regions: the kernel casts their rays (and computes a mean that is
+        # then overwritten); the statistic itself is taken here, over the stored readings
+        self._post = [(k, i.start, i.count, i.reduce, i.q, i.threshold) for k, i in enumerate(r.inputs)
+                      if i.kind == "region" and i.reduce != "mean"]
+        self._rays: np.ndarray | None = None
         self.set_span(None)
 
     def set_span(self, span: tuple[int, int] | None) -> None:
@@ -266,6 +271,10 @@ class Laser:
             rows = np.arange(b, dtype=np.int64)
         if bits_out is None:
             bits_out = np.zeros((b, len(self.robot.inputs)), np.int64)
+        if rays_out is None and self._post and self.want[[k for k, *_ in self._post]].any():
+            if self._rays is None or self._rays.shape[0] < b:
+                self._rays = np.zeros((b, self.robot.rays))
+            rays_out = self._rays[:b]
         store = rays_out is not None
         if rays_out is None:
             rays_out = np.empty((0, 0))
@@ -276,6 +285,11 @@ class Laser:
            self.counts,
            self.thresholds, self.want, self.goal, self.robot.goal_ahead, self.robot.goal_behind, rays_out, store,
            bits_out)
+        for k, start, count, red, q, thr in self._post:
+            if self.want[k] and len(rows):
+                seg = rays_out[rows, start:start + count]
+                v = seg.min(axis=1) if red == "min" else np.quantile(seg, q, axis=1)
+                bits_out[rows, k] = v < thr
         return bits_out
 
 
@@ -293,6 +307,17 @@ def scan(world: World, robot: Robot, poses: np.ndarray, *, seeds: np.ndarray | i
     rays = np.empty((len(poses), robot.rays))
     bits = las.sense(poses, seeds, tick, noise=noise, rays_out=rays)
     return (rays[0], bits[0]) if one else (rays, bits)
+
+
+def region_values(robot: Robot, rays: np.ndarray) -> dict[str, float]:
+    """Each region input's statistic (its ``reduce``: mean, min or quantile) of one scan."""
+    out = {}
+    for i in robot.inputs:
+        if i.kind == "region":
+            seg = rays[..., i.start:i.start + i.count]
+            out[i.name] = float(np.mean(seg, axis=-1) if i.reduce == "mean" else
+                                np.min(seg, axis=-1) if i.reduce == "min" else np.quantile(seg, i.q, axis=-1))
+    return out
 
 
 def region_means(robot: Robot, rays: np.ndarray) -> dict[str, float]:

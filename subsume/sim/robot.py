@@ -11,6 +11,11 @@ A robot file (YAML) or a preset name gives:
   ``S_a(i) = mean(s_j, j = R_i .. R_i + Nr_i - 1)`` compared with a threshold: the bit
   is 1 when the mean range is below ``threshold`` (an obstacle near). ``region:
   [start, count]`` gives the index range, ``degrees: [from, to]`` the same by angle.
+  ``reduce:`` picks the region's statistic: ``mean`` (the paper's ``S_a``, the default),
+  ``min`` (the nearest reading) or ``{quantile: q}``. A mean is blind to a box corner:
+  the corner fills a few rays of a wide region and the far readings beside it lift the
+  mean over the threshold while the robot pushes against it. ``min`` sees the corner; a
+  low quantile (0.1) sees it too and ignores a single noisy short reading;
   Virtual goal inputs: ``goal_left``, ``goal_right`` (goal bearing beyond
   ``goal_sensor.ahead_deg`` to that side; both 1 when it is beyond ``behind_deg``, i.e.
   behind; both 0 = ahead) and ``at_goal`` (within the world's goal tolerance). Goal
@@ -42,6 +47,7 @@ from subsume.yamlio import SpecError, SpecErrors, Where, YMap, load_file
 
 ROBOT_KEYS = {"robot", "notes", "diameter", "laser", "motion", "noise", "goal_sensor", "inputs"}
 INPUT_KINDS = ("region", "goal_left", "goal_right", "at_goal")
+REDUCTIONS = ("mean", "min", "quantile")
 REGION, GOAL_LEFT, GOAL_RIGHT, AT_GOAL = range(4)
 PRESET_DIR = Path(__file__).resolve().parent / "robots"   # package data: presets ship with the wheel
 PRESETS = ("paper", "paper2", "paper4")
@@ -64,7 +70,13 @@ class Input:
     kind: str                # one of INPUT_KINDS
     start: int = 0           # region: first ray index
     count: int = 0           # region: number of rays
-    threshold: float = 0.0   # region: bit = mean range < threshold (m)
+    threshold: float = 0.0   # region: bit = reduced range < threshold (m)
+    reduce: str = "mean"     # region: mean (the paper's S_a), min, or quantile
+    q: float = 0.5           # region: the quantile when reduce == "quantile" (min = quantile 0)
+
+    @property
+    def reduction(self) -> str:
+        return f"quantile {self.q:g}" if self.reduce == "quantile" else self.reduce
 
 
 @dataclass(frozen=True)
@@ -134,7 +146,7 @@ class Robot:
         for i in self.inputs:
             if i.kind == "region":
                 lo, hi = math.degrees(a[i.start]), math.degrees(a[i.start + i.count - 1])
-                lines.append(f"  {i.name}: mean of rays {i.start}..{i.start + i.count - 1} ({lo:+.1f}..{hi:+.1f} deg)"
+                lines.append(f"  {i.name}: {i.reduction} of rays {i.start}..{i.start + i.count - 1} ({lo:+.1f}..{hi:+.1f} deg)"
                              f" < {i.threshold:g} m")
             else:
                 lines.append(f"  {i.name}: {i.kind}")
@@ -316,7 +328,7 @@ def _parse_inputs(spec: Any, where: Where, rays: int, step: float, errors: list[
             errors.append(at.error("a region input is {region: [start, count] | degrees: [from, to], threshold: M}",
                                    name))
             continue
-        _check_keys(v, {"region", "degrees", "threshold"}, errors)
+        _check_keys(v, {"region", "degrees", "threshold", "reduce"}, errors)
         if ("region" in v) == ("degrees" in v):
             errors.append(at.error("give exactly one of region: [start, count] or degrees: [from, to]", name))
             continue
@@ -344,5 +356,21 @@ def _parse_inputs(spec: Any, where: Where, rays: int, step: float, errors: list[
         if thr is None or not math.isfinite(thr) or thr <= 0:
             errors.append(v.at("threshold").error("threshold must be a positive number of metres", name))
             continue
-        out.append(Input(name, "region", int(start), int(count), thr))
+        red, q = _parse_reduce(v, name, errors)
+        out.append(Input(name, "region", int(start), int(count), thr, red, q))
     return tuple(out)
+
+
+def _parse_reduce(v: YMap, name: str, errors: list[SpecError]) -> tuple[str, float]:
+    """``reduce: mean | min | {quantile: q}`` (default mean, the paper's S_a)."""
+    r = v.get("reduce", "mean")
+    if r in ("mean", "min"):
+        return r, 0.0 if r == "min" else 0.5
+    if isinstance(r, YMap) and set(r) == {"quantile"}:
+        q = _num(r["quantile"])
+        if q is not None and 0.0 <= q <= 1.0:
+            return ("min", 0.0) if q == 0.0 else ("quantile", q)
+        errors.append(r.at("quantile").error("quantile is a number from 0 to 1", name))
+        return "mean", 0.5
+    errors.append(v.at("reduce").error("reduce is mean, min or {quantile: q} with 0 <= q <= 1", name))
+    return "mean", 0.5
