@@ -106,9 +106,9 @@ def main() -> int:
         steps_ref += int(ep.n_steps[0])
     per_episode = (time.perf_counter() - t) / len(pairs)
     # the batched cost of one generation: the final population on the last stage, timed afresh
-    evo._use_stage(last)
+    ctx = evo.schedule.context(last)
     t = time.perf_counter()
-    batch = evaluate_words(evo.backend.ctx, pop_words)
+    batch = evaluate_words(ctx, pop_words)
     t_batch_gen = time.perf_counter() - t
     gen_episodes = len(pop_words) * sc.size
 

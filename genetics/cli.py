@@ -46,7 +46,7 @@ def register(sub: Any) -> None:
     e.add_argument("--seed", type=types.seed, default=0)
     e.add_argument("--noise", choices=("on", "off"), default="on", help="sensor and motion noise (default on)")
     e.add_argument("--max-steps", type=types.steps, default=200)
-    e.add_argument("--robot", help="robot preset or file for stacks that name none (default: paper)")
+    e.add_argument("--robot", help="robot preset or file for every stack (default: each stack's robot:, else paper)")
     e.add_argument("--random", metavar="LAYER", action="append", default=[],
                    help="also run the last stack with LAYER given a uniformly random table (repeatable)")
     e.add_argument("--starts", help="start poses 'x,y,theta;x,y,theta' instead of the world's")
@@ -78,13 +78,9 @@ def cmd_evolve(args: argparse.Namespace) -> int:
     import yaml
 
     from genetics.config import load_config
-    from genetics.evolve import (
-        Evolution,
-        plot_fitness,
-        prepare,
-        show_best,
-        write_into_stack,
-    )
+    from genetics.evolve import Evolution, prepare
+    from genetics.outputs import plot_fitness, show_best, write_into_stack
+    from genetics.rundir import RunDir
     from genetics.parallel import make_backend
     from subsume.yamlio import SpecError
 
@@ -116,8 +112,7 @@ def cmd_evolve(args: argparse.Namespace) -> int:
             raise SpecError("the run directory already holds a run: continue it with --resume, or pass --force "
                             "to start afresh (or --out elsewhere)", str(run_dir), key="--out")
         if args.force:
-            for name in ("checkpoint.npz", "history.csv", "result.json"):
-                (run_dir / name).unlink(missing_ok=True)
+            RunDir(run_dir).clear()
     prep = prepare(stack_path, layer, config)
     console = _console()
     _sigterm_as_exit()
@@ -154,9 +149,7 @@ def cmd_evolve(args: argparse.Namespace) -> int:
                       f"  {row['wall_s']:.2f}s")
 
     if resume_dir is not None and not args.quiet and (run_dir / "checkpoint.npz").exists():
-        from genetics.evolve import load_checkpoint
-
-        state, _ = load_checkpoint(run_dir / "checkpoint.npz")
+        state, _ = RunDir(run_dir).load()
         if state.done:
             console.print("  the run had finished: writing its outputs again")
         else:
@@ -215,9 +208,9 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
     from genetics.encoding import Encoding
     from genetics.evaluate import evaluate_stacks, format_reports
-    from subsume.sim.robot import load_robot
-    from subsume.sim.world import load_world
-    from subsume.stack import load_stack
+    from subsume.sim.robot import resolve_robot
+    from subsume.sim.world_spec import load_world
+    from subsume.stack_spec import load_stack
     from subsume.yamlio import SpecError
 
     types.check_budget(args.trials * (len(args.stacks) + len(args.random)), args.max_steps,
@@ -228,7 +221,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     names = _short_names(args.stacks)
     for path, name in zip(args.stacks, names):
         stack = load_stack(path)
-        robot = load_robot(stack.robot) if stack.robot else load_robot(args.robot or "paper")
+        robot = resolve_robot(flag=args.robot, stack=stack)[0]
         entries.append((name, stack, robot))
     for layer in args.random:
         name, stack, robot = entries[-1]

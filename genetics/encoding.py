@@ -23,7 +23,7 @@ code, so ``encode(decode(c)) == canonical(c)`` for every bit string and
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, Mapping, Sequence
 
 import numpy as np
@@ -171,11 +171,8 @@ class Encoding:
 
     def decode_layer(self, chromosome: np.ndarray, name: str | None = None, notes: str = "") -> TableLayer:
         layer = self.layer.with_words(self.decode(chromosome))
-        if name is not None:
-            layer.name = name
-        if notes:
-            layer.notes = notes
-        return layer
+        changes = {k: v for k, v in (("name", name), ("notes", notes)) if v}
+        return replace(layer, **changes) if changes else layer
 
     # encoding --------------------------------------------------------------------------
     def encode(self, words: np.ndarray) -> np.ndarray:

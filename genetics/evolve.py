@@ -1,70 +1,64 @@
-"""Layered evolution: one layer's table found by the GA, every other layer frozen.
+"""Layered evolution: one layer's table found by the GA, every other layer frozen — the loop.
 
-A run goes through the config's curriculum stages in order; each stage has its own
-scenario set (start poses × noise seeds) and generation budget, and starts from the
-previous stage's final population, re-scored under the new scenarios. After every
-generation the whole run state (population, fitness, RNG state, history) is written
-atomically to ``checkpoint.npz``, so a run killed at any moment resumes from its last
-finished generation and ends exactly as an uninterrupted run with the same seed.
+The parts live apart and are tested alone: :mod:`genetics.cache` (a table is simulated
+once per scoring context), :mod:`genetics.rundir` (the run directory: checkpoints,
+history, result, resume checks), :mod:`genetics.schedule` (which scenarios score which
+generation: curriculum stages, training-set resampling) and :mod:`genetics.outputs`
+(the evolved layer and stack, pictures, ``--write``). This module prepares a run from
+its inputs and drives the GA: one stop rule, :meth:`genetics.ga.GA.should_stop`.
 
-Run directory::
-
-    run.yaml            what was run: inputs (paths + digests), seed, layer, geometry
-    config.yaml         the evolve config as given
-    base_stack.yaml     the stack to evolve (new layer geometry wired in), self-contained
-    checkpoint.npz      the run state after the last finished generation
-    history.csv         stage, generation, best, mean, worst, diversity, ... per generation
-    layers/LAYER.yaml   the best table, in the layers/ library form
-    stack.yaml          the stack with the evolved layer (references layers/LAYER.yaml)
-    result.json         best fitness, its terms, stage bests, timing
-    fitness.png         best and mean fitness per generation (paper Fig. 11)
-    paths.png           the best individual's paths from each start (Figs. 12-13)
-    best.rrd            a rerun recording of those episodes
+A stage starts from the previous stage's final population, re-scored under the new
+scenarios; a resampled training set re-scores the population the same way, keeping its
+generation count. After every generation the whole run state is checkpointed, so a run
+killed at any moment resumes from its last finished generation and ends exactly as an
+uninterrupted run with the same seed. When the config names a validation set, every
+generation's best is scored on it and the champion — the best validation score seen —
+is the layer reported and written; otherwise it is the last generation's best.
 """
 
 from __future__ import annotations
 
-import csv
 import hashlib
-import io
-import json
 import os
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
-import yaml
 
-from genetics.config import EvolveConfig, Stage, load_config
+from genetics.cache import FitnessCache, chromosome_key
+from genetics.config import EvolveConfig, load_config
 from genetics.encoding import Encoding
-from genetics.fitness import TERMS, ScenarioSet, make_scenarios
 from genetics.ga import GA, GAState, diversity
-from genetics.parallel import Backend, EvalContext, InProcess, Timing
-from genetics.stacks import layer_refs_from, replace_layer, stack_yaml, write_stack
+from genetics.parallel import Backend, InProcess, Timing
+from genetics.rundir import (
+    DETERMINISTIC_FIELDS,
+    HISTORY_FIELDS,
+    RunDir,
+    RunState,
+    bits_to_hex,
+    hex_to_bits,
+    load_checkpoint,
+    save_checkpoint,
+    write_history,
+)
+from genetics.schedule import StageSchedule, stage_scenarios, stage_starts, stage_world
+from genetics.stacks import replace_layer, stack_yaml
 from subsume.layer import TableLayer
-from subsume.stack import Stack, load_stack
-from subsume.yamlio import SpecError, atomic_write
+from subsume.stack import Stack
+from subsume.stack_spec import load_stack
+from subsume.yamlio import SpecError
 
-CHECKPOINT_VERSION = 1
-HISTORY_FIELDS = ("stage", "stage_name", "generation", "total_generation", "best", "mean", "worst", "diversity",
-                  "best_reached", "best_path", "new_evaluations", "sim_s", "fitness_s", "wall_s")
-# the columns that must agree between an interrupted-and-resumed run and an uninterrupted one
-DETERMINISTIC_FIELDS = HISTORY_FIELDS[:10]
-GA_STREAM, SCENARIO_STREAM, SHOW_STREAM, TRIAL_STREAM = 0x4741, 0x5343, 0x5348, 0x5452
+__all__ = ["Prepared", "prepare", "Evolution", "EvolveResult", "digest_text", "chromosome_key",
+           "DETERMINISTIC_FIELDS", "HISTORY_FIELDS", "RunState", "load_checkpoint", "save_checkpoint",
+           "write_history", "stage_world", "stage_starts", "stage_scenarios"]
+
+GA_STREAM = 0x4741
 
 
 def digest_text(text: str) -> str:
     return hashlib.sha256(text.encode()).hexdigest()[:16]
-
-
-def chromosome_key(c: np.ndarray) -> bytes:
-    return np.packbits(c).tobytes()
-
-
-# ------------------------------------------------------------------------------------------
-# preparing a run
 
 
 @dataclass
@@ -81,20 +75,12 @@ class Prepared:
     robot: Any
     robot_name: str
     stack_digest: str
-    env_digest: str = ""        # world file + robot description
-
-
-def load_robot_for(config: EvolveConfig, stack: Stack) -> tuple[Any, str]:
-    from subsume.sim.robot import load_robot
-
-    name = config.robot or stack.robot or "paper"
-    if stack.robot and not config.robot and not Path(stack.robot).exists():
-        name = Path(stack.robot).name  # a preset name the stack parser read as a path
-    return load_robot(name), str(name)
+    env_digest: str = ""        # world file(s) + robot description
+    training: Any = None        # genetics.worldsets.TrainingPlan, when the config names world sets
 
 
 def prepare(stack_path: str | os.PathLike, layer: str, config: EvolveConfig | str | os.PathLike) -> Prepared:
-    from subsume.sim.world import load_world
+    from subsume.sim.world_spec import load_world
 
     cfg = config if isinstance(config, EvolveConfig) else load_config(config)
     base = load_stack(stack_path)
@@ -109,13 +95,28 @@ def prepare(stack_path: str | os.PathLike, layer: str, config: EvolveConfig | st
     robot, robot_name = load_robot_for(cfg, base)
     _check_robot_inputs(robot, geometry, cfg)
     stack = replace_layer(base, layer, geometry.with_words(np.zeros(geometry.n_words, np.int64)), frozen=False)
-    world = load_world(cfg.world)
+    world = load_world(cfg.world) if cfg.world else None
     encoding = Encoding(geometry, constraints)
     text = stack_yaml(stack)
+    training = None
+    world_text = Path(cfg.world).read_text(encoding="utf-8") if cfg.world and Path(cfg.world).exists() else ""
+    if getattr(cfg, "train", None) is not None or getattr(cfg, "validation", None) is not None:
+        from genetics.worldsets import TrainingPlan
+
+        training = TrainingPlan.from_config(cfg, robot)
+        world = world if world is not None else training.any_world()
+        world_text += "\n" + training.digest_text()
     # what the fitness depends on besides the stack and config: a resume refuses if these changed
-    world_text = Path(cfg.world).read_text(encoding="utf-8") if Path(cfg.world).exists() else ""
     env = digest_text(world_text + "\n" + repr(robot))
-    return Prepared(cfg, base, stack, layer, geometry, encoding, world, robot, robot_name, digest_text(text), env)
+    return Prepared(cfg, base, stack, layer, geometry, encoding, world, robot, robot_name, digest_text(text), env,
+                    training)
+
+
+def load_robot_for(config: EvolveConfig, stack: Stack) -> tuple[Any, str]:
+    """The run's robot by the one precedence (:func:`subsume.sim.robot.resolve_robot`): config, then stack."""
+    from subsume.sim.robot import resolve_robot
+
+    return resolve_robot(config=config.robot, stack=stack)
 
 
 def _robot_inputs(robot: Any) -> dict[str, int] | None:
@@ -143,75 +144,6 @@ def _check_robot_inputs(robot: Any, layer: TableLayer, cfg: EvolveConfig) -> Non
                         key="layer.inputs")
 
 
-def stage_world(world: Any, stage: Stage) -> Any:
-    """The world with the stage's goal, if it sets one."""
-    if stage.goal is None:
-        return world
-    changes: dict[str, Any] = {"goal": tuple(stage.goal[:2])}
-    if len(stage.goal) == 3:
-        changes["goal_tolerance"] = stage.goal[2]
-    return replace(world, **changes)
-
-
-def stage_starts(world: Any, stage: Stage) -> np.ndarray:
-    if stage.starts is not None:
-        return np.asarray(stage.starts, dtype=np.float64)
-    return np.asarray(world.starts, dtype=np.float64).reshape(-1, 3)
-
-
-def stage_scenarios(prep: Prepared, stage_index: int, seed: int) -> tuple[Any, ScenarioSet]:
-    stage = prep.config.stages[stage_index]
-    world = stage_world(prep.world, stage)
-    sc = make_scenarios(world, stage_starts(world, stage), stage.noise_draws, [seed, SCENARIO_STREAM, stage_index],
-                        stage.max_steps, prep.config.noise)
-    return world, sc
-
-
-# ------------------------------------------------------------------------------------------
-# checkpoints
-
-
-@dataclass
-class RunState:
-    stage: int
-    ga: GAState
-    history: list[dict] = field(default_factory=list)
-    stage_bests: list[dict] = field(default_factory=list)
-    done: bool = False
-    elapsed: float = 0.0
-
-
-def save_checkpoint(path: Path, rs: RunState, meta: dict) -> None:
-    info = {"version": CHECKPOINT_VERSION, "stage": rs.stage, "generation": rs.ga.generation,
-            "rng_state": rs.ga.rng_state, "best_history": rs.ga.best_history, "evaluations": rs.ga.evaluations,
-            "history": rs.history, "stage_bests": rs.stage_bests, "done": rs.done, "elapsed": rs.elapsed, **meta}
-    buf = io.BytesIO()
-    np.savez_compressed(buf, population=np.packbits(rs.ga.population, axis=1), fitness=rs.ga.fitness,
-                        length=np.array(rs.ga.population.shape[1]), info=np.array(json.dumps(info)))
-    atomic_write(path, buf.getvalue())
-
-
-def load_checkpoint(path: Path) -> tuple[RunState, dict]:
-    with np.load(path, allow_pickle=False) as z:
-        info = json.loads(str(z["info"]))
-        length = int(z["length"])
-        pop = np.unpackbits(z["population"], axis=1)[:, :length].astype(np.uint8)
-        fit = z["fitness"].astype(np.float64)
-    if info.get("version") != CHECKPOINT_VERSION:
-        raise SpecError(f"checkpoint version {info.get('version')} is not {CHECKPOINT_VERSION}", str(path))
-    ga = GAState(info["generation"], pop, fit, info["rng_state"], info["best_history"], info["evaluations"])
-    rs = RunState(info["stage"], ga, info["history"], info["stage_bests"], info["done"], info["elapsed"])
-    return rs, info
-
-
-def write_history(path: Path, history: list[dict]) -> None:
-    buf = io.StringIO()
-    w = csv.DictWriter(buf, fieldnames=HISTORY_FIELDS, lineterminator="\n")
-    w.writeheader()
-    for row in history:
-        w.writerow({k: row.get(k, "") for k in HISTORY_FIELDS})
-    atomic_write(path, buf.getvalue())
-
 
 # ------------------------------------------------------------------------------------------
 # the run
@@ -220,8 +152,8 @@ def write_history(path: Path, history: list[dict]) -> None:
 @dataclass
 class EvolveResult:
     run_dir: Path
-    best: np.ndarray
-    best_fitness: float
+    best: np.ndarray            # the champion's chromosome (validation champion, else the last best)
+    best_fitness: float         # its training fitness under the last scoring context
     layer: TableLayer
     stack: Stack
     history: list[dict]
@@ -232,6 +164,8 @@ class EvolveResult:
     generations: int
     stopped_early: bool = False
     terms: dict = field(default_factory=dict)
+    validation: dict | None = None    # the champion's validation score and terms
+    effective_states: int | None = None
 
 
 Progress = Callable[[dict], None]
@@ -244,84 +178,66 @@ class Evolution:
                  progress: Progress | None = None, stack_path: str | None = None, config_path: str | None = None):
         self.prep = prep
         self.seed = int(seed)
-        self.run_dir = Path(run_dir)
+        self.dir = RunDir(run_dir)
+        self.run_dir = self.dir.path
         self.backend = backend or InProcess(prep.config.chunk)
         self.progress = progress
         self.stack_path = stack_path
         self.config_path = config_path
         self.ga = GA(prep.config.ga, prep.encoding.length, prep.encoding.canonical, prep.encoding.segment_bits)
         self.timing = Timing()
-        self._cache: dict[bytes, tuple[float, dict]] = {}
-        self._stage_ctx: int | None = None
-        self._gen_new = 0
+        self.schedule = StageSchedule(prep, self.seed)
+        self.cache = FitnessCache(prep.encoding, self.backend, self.timing)
+        self.validator = prep.training.validator(prep, self.seed) if prep.training is not None else None
+        self._since = time.perf_counter()
 
-    # the fitness callable the GA sees ------------------------------------------------------
-    def _use_stage(self, stage_index: int) -> None:
-        if self._stage_ctx == stage_index:
-            return
-        prep = self.prep
-        world, sc = stage_scenarios(prep, stage_index, self.seed)
-        token = f"{prep.stack_digest}-{self.seed}-{stage_index}"
-        ctx = EvalContext(prep.stack, prep.layer, world, prep.robot, sc, prep.config.stages[stage_index].weights,
-                          token)
-        self.backend.set_context(ctx)
-        self._cache = {}
-        self._stage_ctx = stage_index
-        self.scenarios = sc
-        self.world = world
+    # scoring ---------------------------------------------------------------------------
+    def _use(self, stage: int, generation: int) -> None:
+        key = self.schedule.key(stage, generation)
+        if key != self.cache.key:
+            self.cache.use(key, self.schedule.context(stage, generation))
 
-    def evaluate(self, population: np.ndarray) -> np.ndarray:
-        keys = [chromosome_key(c) for c in population]
-        todo: dict[bytes, int] = {}
-        for i, k in enumerate(keys):
-            if k not in self._cache and k not in todo:
-                todo[k] = i
-        if todo:
-            idx = np.fromiter(todo.values(), dtype=np.int64)
-            words = self.prep.encoding.decode(population[idx])
-            res = self.backend.evaluate(words)
-            self.timing.add(res, len(idx) * self.scenarios.size)
-            for j, k in enumerate(todo):
-                self._cache[k] = (float(res.fitness[j]), {t: float(res.terms[t][j]) for t in TERMS})
-        self._gen_new += len(todo)
-        return np.array([self._cache[k][0] for k in keys], dtype=np.float64)
-
-    def terms_of(self, chromosome: np.ndarray) -> dict:
-        k = chromosome_key(chromosome)
-        if k not in self._cache:
-            self.evaluate(chromosome[None, :])
-        return self._cache[k][1]
-
-    # bookkeeping ---------------------------------------------------------------------------
     def meta(self) -> dict:
         p = self.prep
         return {"seed": self.seed, "layer": p.layer, "stack_digest": p.stack_digest,
                 "config_digest": p.config.digest(), "env_digest": p.env_digest, "length": p.encoding.length}
 
-    def _row(self, rs: RunState, t_sim: float, t_fit: float, t_wall: float) -> dict:
-        g = rs.ga
-        terms = self.terms_of(g.population[0])
-        stage = self.prep.config.stages[rs.stage]
-        total = sum(s.generations for s in self.prep.config.stages[:rs.stage]) + g.generation
-        return {"stage": rs.stage, "stage_name": stage.name, "generation": g.generation, "total_generation": total,
-                "best": float(g.fitness[0]), "mean": float(g.fitness.mean()), "worst": float(g.fitness[-1]),
-                "diversity": round(diversity(g.population), 6), "best_reached": terms["reached"],
-                "best_path": terms["path"], "new_evaluations": self._gen_new,
-                "sim_s": round(t_sim, 4), "fitness_s": round(t_fit, 4), "wall_s": round(t_wall, 4)}
+    # recording -------------------------------------------------------------------------
+    def _clock(self) -> tuple[float, float, float]:
+        return time.perf_counter(), self.timing.sim_seconds, self.timing.fitness_seconds
 
-    def _record(self, rs: RunState, t0: float, sim0: float, fit0: float, started: float) -> None:
-        row = self._row(rs, self.timing.sim_seconds - sim0, self.timing.fitness_seconds - fit0,
-                        time.perf_counter() - t0)
+    def _record(self, rs: RunState, clock: tuple[float, float, float]) -> None:
+        t0, sim0, fit0 = clock
+        g = rs.ga
+        terms = self.cache.terms_of(g.population[0])
+        row = {"stage": rs.stage, "stage_name": self.schedule.stage(rs.stage).name, "generation": g.generation,
+               "total_generation": self.schedule.total_generation(rs.stage, g.generation),
+               "best": float(g.fitness[0]), "mean": float(g.fitness.mean()), "worst": float(g.fitness[-1]),
+               "diversity": round(diversity(g.population), 6), "best_reached": terms["reached"],
+               "best_path": terms["path"]}
+        if self.validator is not None:
+            self._validate(rs, row)
+        now = time.perf_counter()
+        row.update({"new_evaluations": self.cache.reset_counter(), "sim_s": round(self.timing.sim_seconds - sim0, 4),
+                    "fitness_s": round(self.timing.fitness_seconds - fit0, 4), "wall_s": round(now - t0, 4)})
         rs.history.append(row)
-        rs.elapsed += time.perf_counter() - started
-        self._last_save = time.perf_counter()
-        save_checkpoint(self.run_dir / "checkpoint.npz", rs, self.meta())
-        write_history(self.run_dir / "history.csv", rs.history)
+        rs.elapsed += now - self._since
+        self._since = now
+        self.dir.save_generation(rs, self.meta())
         if self.progress:
             self.progress(row)
 
+    def _validate(self, rs: RunState, row: dict) -> None:
+        """Score this generation's best on the validation set; keep the champion (ties: the earlier)."""
+        best = rs.ga.population[0]
+        score, terms = self.validator.score(best)
+        row["validation"], row["validation_reached"] = score, terms["reached"]
+        if rs.champion is None or score > rs.champion["score"]:
+            rs.champion = {"bits": bits_to_hex(best), "score": score, "terms": terms, "stage": rs.stage,
+                           "generation": rs.ga.generation, "total_generation": row["total_generation"]}
+        row["champion_validation"] = rs.champion["score"]
+
     def write_inputs(self) -> None:
-        """run.yaml, config.yaml and base_stack.yaml: what this run is, for people and for --resume."""
         p = self.prep
         info = {"layer": p.layer, "seed": self.seed,
                 "stack": str(Path(self.stack_path).resolve()) if self.stack_path else p.base.source,
@@ -332,71 +248,57 @@ class Evolution:
                 "stages": [{"name": s.name, "generations": s.generations, "max_steps": s.max_steps,
                             "noise_draws": s.noise_draws} for s in p.config.stages],
                 "ga": {k: getattr(p.config.ga, k) for k in p.config.ga.__dataclass_fields__}}
-        atomic_write(self.run_dir / "run.yaml", yaml.safe_dump(info, sort_keys=False, width=100))
-        atomic_write(self.run_dir / "config.yaml", p.config.text)
-        atomic_write(self.run_dir / "base_stack.yaml",
-                     stack_yaml(p.stack, header=f"the stack evolved by this run: layer {p.layer} with a fresh "
-                                                f"table of the config's geometry"))
+        if p.training is not None:
+            info["world_sets"] = p.training.describe()
+        base = stack_yaml(p.stack, header=f"the stack evolved by this run: layer {p.layer} with a fresh "
+                                          f"table of the config's geometry")
+        self.dir.write_inputs(info, p.config.text, base)
 
-    # run ---------------------------------------------------------------------------------
+    # the loop --------------------------------------------------------------------------
     def run(self, resume: bool = False) -> EvolveResult:
-        started = time.perf_counter()
-        self.run_dir.mkdir(parents=True, exist_ok=True)
-        ck = self.run_dir / "checkpoint.npz"
-        cfg = self.prep.config
-        if resume and ck.exists():
-            rs, info = load_checkpoint(ck)
-            for key in ("seed", "stack_digest", "config_digest", "env_digest", "length", "layer"):
-                if info.get(key) != self.meta()[key]:
-                    raise SpecError(f"cannot resume: {key} differs from the run's ({info.get(key)!r} vs "
-                                    f"{self.meta()[key]!r}); the inputs changed since the run started",
-                                    str(ck))
-            self._use_stage(rs.stage)
+        self._since = time.perf_counter()
+        self.dir.create()
+        if resume and self.dir.has_checkpoint():
+            rs = self.dir.resume(self.meta())
         else:
             self.write_inputs()
-            rs = self._fresh(started)
-            started = self._last_save
-        stopped_early = False
+            rs = self._fresh()
         while not rs.done:
-            stage = cfg.stages[rs.stage]
-            self._use_stage(rs.stage)
-            if rs.ga.generation < stage.generations and not self._early(rs, stage):
-                t0, sim0, fit0 = time.perf_counter(), self.timing.sim_seconds, self.timing.fitness_seconds
-                self._gen_new = 0
-                rs.ga = self.ga.step(rs.ga, self.evaluate)
-                self._record(rs, t0, sim0, fit0, started)
-                started = self._last_save
+            stage = self.schedule.stage(rs.stage)
+            g = rs.ga.generation
+            if not self.ga.should_stop(rs.ga, stage.generations, stage.epsilon, stage.patience):
+                clock = self._clock()
+                resampled = self.schedule.key(rs.stage, g + 1) != self.schedule.key(rs.stage, g)
+                self._use(rs.stage, g + 1)
+                if resampled:
+                    # a new training sample: parents are re-scored so they compete fairly with children
+                    rs.ga = self.ga.rescore(rs.ga, self.cache.evaluate)
+                rs.ga = self.ga.step(rs.ga, self.cache.evaluate)
+                self._record(rs, clock)
                 continue
-            if rs.ga.generation < stage.generations:
-                stopped_early = True
-            rs.stage_bests.append({"stage": stage.name, "generations": rs.ga.generation,
-                                   "best": float(rs.ga.fitness[0]), **self.terms_of(rs.ga.population[0])})
-            if rs.stage + 1 < len(cfg.stages):
+            self._use(rs.stage, g)
+            rs.stage_bests.append({"stage": stage.name, "generations": g, "best": float(rs.ga.fitness[0]),
+                                   "stopped_early": g < stage.generations,
+                                   **self.cache.terms_of(rs.ga.population[0])})
+            if rs.stage + 1 < len(self.schedule):
                 # the next stage starts from this population, scored on the next stage's scenarios
-                t0, sim0, fit0 = time.perf_counter(), self.timing.sim_seconds, self.timing.fitness_seconds
+                clock = self._clock()
                 rs.stage += 1
-                self._use_stage(rs.stage)
-                self._gen_new = 0
-                rs.ga = self.ga.restart(rs.ga, self.evaluate)
-                self._record(rs, t0, sim0, fit0, started)
-                started = self._last_save
+                self._use(rs.stage, 0)
+                rs.ga = self.ga.restart(rs.ga, self.cache.evaluate)
+                self._record(rs, clock)
             else:
                 rs.done = True
-                rs.elapsed += time.perf_counter() - started
-                started = time.perf_counter()
-                save_checkpoint(ck, rs, self.meta())
-        return self._finish(rs, stopped_early)
+                now = time.perf_counter()
+                rs.elapsed += now - self._since
+                self._since = now
+                self.dir.save(rs, self.meta())
+        return self._finish(rs)
 
-    def _early(self, rs: RunState, stage: Stage) -> bool:
-        e, pat = stage.epsilon, stage.patience
-        h = rs.ga.best_history
-        return e is not None and len(h) > pat and h[-1] - h[-1 - pat] < e
-
-    def _fresh(self, started: float) -> RunState:
+    def _fresh(self) -> RunState:
         cfg = self.prep.config
         rng = np.random.default_rng(np.random.SeedSequence([self.seed, GA_STREAM]))
-        n = cfg.ga.population
-        initial = self.prep.encoding.random(rng, n)
+        initial = self.prep.encoding.random(rng, cfg.ga.population)
         if cfg.layer.init == "stack":
             current = self.prep.base.layers[self.prep.layer]
             try:
@@ -404,150 +306,41 @@ class Evolution:
             except ValueError as exc:
                 raise SpecError(f"init: stack: the stack's table does not fit the evolved geometry ({exc})",
                                 cfg.source, key="layer.init") from None
-        self._use_stage(0)
-        t0 = time.perf_counter()
-        self._gen_new = 0
-        ga = self.ga.start(rng, initial, self.evaluate)
-        rs = RunState(0, ga)
-        self._record(rs, t0, 0.0, 0.0, started)
+        clock = self._clock()
+        self._use(0, 0)
+        rs = RunState(0, self.ga.start(rng, initial, self.cache.evaluate))
+        self._record(rs, clock)
         return rs
 
-    # outputs -----------------------------------------------------------------------------
-    def _finish(self, rs: RunState, stopped_early: bool) -> EvolveResult:
-        prep = self.prep
-        best = rs.ga.population[0]
-        self._use_stage(rs.stage)
-        terms = self.terms_of(best)
-        notes = (f"Evolved by `subsume evolve` (seed {self.seed}, config {prep.config.name}): "
-                 f"{prep.config.ga.selection} GA, population {prep.config.ga.population}, "
-                 f"stages {', '.join(f'{s.name} x{s.generations}' for s in prep.config.stages)}. "
-                 f"Best fitness {float(rs.ga.fitness[0]):.6f}; reached the goal in "
-                 f"{terms['reached']:.0%} of its last stage's scenarios.")
-        layer = prep.encoding.decode_layer(best, prep.layer, notes)
-        layer_path = self.run_dir / "layers" / f"{prep.layer}.yaml"
-        layer.save(layer_path)
-        stack = prep.stack.with_layer(prep.layer, layer)
-        stack.layer_files = dict(prep.stack.layer_files)
-        stack.frozen = {**prep.stack.frozen, prep.layer: True}   # evolved: frozen for whatever comes next
-        stack.robot = prep.stack.robot
-        refs = layer_refs_from(prep.stack, self.run_dir, {prep.layer: f"layers/{prep.layer}.yaml"})
-        write_stack(self.run_dir / "stack.yaml", stack, refs,
-                    header=f"{prep.base.name} with layer {prep.layer} evolved (run {self.run_dir.name})")
-        stack.layer_files[prep.layer] = str(layer_path.resolve())
+    def champion(self, rs: RunState) -> np.ndarray:
+        if rs.champion is not None:
+            return hex_to_bits(rs.champion["bits"], self.prep.encoding.length)
+        return rs.ga.population[0]
+
+    def _finish(self, rs: RunState) -> EvolveResult:
+        from genetics.outputs import effective_states_of, write_run_outputs
+
+        self._use(rs.stage, rs.ga.generation)
+        best = self.champion(rs)
+        terms = self.cache.terms_of(best)
+        fitness = float(self.cache.evaluate(best[None, :])[0])
+        layer, stack = write_run_outputs(self, rs, best, fitness, terms)
         wall = rs.elapsed
         ga_s = max(0.0, wall - self.timing.sim_seconds - self.timing.fitness_seconds)
-        result = EvolveResult(self.run_dir, best, float(rs.ga.fitness[0]), layer, stack, rs.history,
-                              rs.stage_bests, self.timing, wall, ga_s,
-                              sum(1 for r in rs.history if r["generation"] > 0), stopped_early, terms)
-        atomic_write(self.run_dir / "result.json", json.dumps({
-            "best_fitness": result.best_fitness, "best_terms": terms,
+        result = EvolveResult(self.run_dir, best, fitness, layer, stack, rs.history, rs.stage_bests, self.timing,
+                              wall, ga_s, sum(1 for r in rs.history if r["generation"] > 0),
+                              any(s.get("stopped_early") for s in rs.stage_bests), terms, rs.champion,
+                              effective_states_of(layer))
+        self.dir.write_result({
+            "best_fitness": fitness, "best_terms": terms,
             "best_chromosome_sha256": hashlib.sha256(np.packbits(best).tobytes()).hexdigest(),
-            "stage_bests": rs.stage_bests, "generations": result.generations, "stopped_early": stopped_early,
-            "seed": self.seed, "layer": prep.layer, "layer_file": f"layers/{prep.layer}.yaml",
-            "evaluations": rs.ga.evaluations,
+            "champion": ({k: v for k, v in rs.champion.items() if k != "bits"} if rs.champion else
+                         {"chosen_by": "last generation's best (no validation set)"}),
+            "effective_states": result.effective_states, "states": layer.n_states,
+            "stage_bests": rs.stage_bests, "generations": result.generations,
+            "stopped_early": result.stopped_early, "seed": self.seed, "layer": self.prep.layer,
+            "layer_file": f"layers/{self.prep.layer}.yaml", "evaluations": rs.ga.evaluations,
             "timing_this_session": {"sim_s": self.timing.sim_seconds, "fitness_s": self.timing.fitness_seconds,
                                     "robot_steps": self.timing.robot_steps},
-            "wall_s_all_sessions": wall}, indent=2))
+            "wall_s_all_sessions": wall})
         return result
-
-
-# ------------------------------------------------------------------------------------------
-# pictures and recordings of a finished run
-
-
-def plot_fitness(path: str | os.PathLike, history: list[dict], title: str = "") -> Path:
-    """Best (-) and population mean (+) fitness per generation, stage boundaries marked (paper Fig. 11)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=110)
-    stages = sorted({r["stage"] for r in history})
-    for k in stages:
-        # each stage scores on its own scenarios: its curve is not joined to the previous stage's
-        rows = [r for r in history if r["stage"] == k]
-        x = [r["total_generation"] for r in rows]
-        ax.plot(x, [r["best"] for r in rows], "-", color="#1f4e9c", label="best" if k == stages[0] else None)
-        ax.plot(x, [r["mean"] for r in rows], "+", color="#c0392b", markersize=7,
-                label="population average" if k == stages[0] else None)
-        if k != stages[0]:
-            ax.axvline(x[0], color="0.6", lw=0.8, ls=":")
-        ax.annotate(f"stage {rows[0]['stage_name']}", (x[0], 0.0), xycoords=("data", "axes fraction"),
-                    xytext=(3, 5), textcoords="offset points", fontsize=8, color="0.35")
-    ax.set_xlabel("generation")
-    ax.set_ylabel("fitness")
-    ax.set_title(title or "fitness of the best individual and the population average")
-    ax.legend(loc="best")
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png")
-    plt.close(fig)
-    return atomic_write(path, buf.getvalue())
-
-
-def show_best(prep: Prepared, result: EvolveResult, seed: int, stage_index: int | None = None,
-              png: str | os.PathLike | None = None, rrd: str | os.PathLike | None = None) -> Any:
-    """Run the best table once from every start of a stage (noise on), then picture and record it."""
-    from subsume.sim.episodes import run_episodes
-
-    stage_index = len(prep.config.stages) - 1 if stage_index is None else stage_index
-    stage = prep.config.stages[stage_index]
-    world = stage_world(prep.world, stage)
-    starts = stage_starts(world, stage)
-    seeds = np.random.SeedSequence([seed, SHOW_STREAM]).generate_state(len(starts)).astype(np.int64)
-    eps = run_episodes(result.stack, world, prep.robot, starts, seeds, max_steps=stage.max_steps,
-                       noise=prep.config.noise, record=True)
-    if png:
-        from subsume.sim.planning import reference_path
-        from subsume.viz.plot import plot_episodes
-
-        refs = [np.asarray(reference_path(world, s[:2], np.asarray(world.goal)[:2])) for s in starts]
-        plot_episodes(png, world, eps, reference=refs, robot=prep.robot,
-                      title=f"best {prep.layer} of {prep.config.name} (seed {seed}), stage {stage.name}")
-    if rrd:
-        from subsume.sim.planning import reference_path
-        from subsume.viz.record import record_episodes
-
-        refs = [np.asarray(reference_path(world, s[:2], np.asarray(world.goal)[:2])) for s in starts]
-        record_episodes(rrd, result.stack, world, prep.robot, eps, reference=refs)
-    return eps
-
-
-def write_into_stack(prep: Prepared, result: EvolveResult, stack_path: str | os.PathLike,
-                     layers_dir: str | os.PathLike | None = None, out: str | os.PathLike | None = None
-                     ) -> tuple[Path, Path]:
-    """``--write``: the evolved layer into the layer library, the stack file pointed at it.
-
-    The layer goes to ``LAYERS_DIR/<layer>_evolved.yaml`` (default: the folder of the layer's current
-    file, else ``layers/`` next to the stack); the stack file is rewritten in place (or written to
-    ``out``) with the new geometry's sensors and wires. Its leading comment block is kept, other
-    comments are not.
-    """
-    source = Path(stack_path)
-    stack_path = Path(out) if out else source
-    current = prep.base.layer_files.get(prep.layer)
-    folder = Path(layers_dir) if layers_dir else (Path(current).parent if current else stack_path.parent / "layers")
-    layer_path = folder / f"{prep.layer}_evolved.yaml"
-    result.layer.save(layer_path)
-    stack = result.stack
-    refs = layer_refs_from(prep.base, stack_path.parent, {prep.layer: os.path.relpath(layer_path, stack_path.parent)})
-    refs = {n: refs.get(n) for n in stack.layers}
-    header_lines = []
-    if out:
-        # a new file: the source's comments and notes describe the stack before evolution
-        header_lines.append(f"{source.name} with layer {prep.layer} evolved by `subsume evolve` (run {result.run_dir.name}).")
-        stack = replace(stack, notes=f"{prep.base.name} with layer {prep.layer} evolved: {result.layer.notes}",
-                        graph=None)
-        stack.layer_files, stack.robot = dict(result.stack.layer_files), result.stack.robot
-    else:
-        for line in source.read_text(encoding="utf-8").splitlines():
-            if not line.startswith("#"):
-                break
-            header_lines.append(line[2:] if line.startswith("# ") else line[1:])
-    note = f"layer {prep.layer}: evolved, see {os.path.relpath(layer_path, stack_path.parent)}"
-    if note not in header_lines:   # writing again does not pile up notes
-        header_lines.append(note)
-    write_stack(stack_path, stack, refs, header="\n".join(header_lines))
-    return layer_path, stack_path

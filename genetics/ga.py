@@ -157,14 +157,32 @@ class GA:
         return GAState(state.generation + 1, pop, fit, rng.bit_generator.state,
                        state.best_history + [float(fit[0])], state.evaluations + len(children))
 
-    def should_stop(self, state: GAState, generations: int | None = None) -> bool:
-        """After the stage's generations, or when the best gained < epsilon over ``patience`` generations."""
+    def rescore(self, state: GAState, evaluate: Evaluate) -> GAState:
+        """The same population, generation and RNG, scored by a resampled fitness (a new training set).
+
+        The best-so-far history is kept: the stop rule then compares scores across samples,
+        which is what a user asks of "no gain over G generations" on a moving target.
+        """
+        fit = np.asarray(evaluate(state.population), dtype=np.float64)
+        pop, fit = rank(state.population, fit)
+        return GAState(state.generation, pop, fit, state.rng_state, state.best_history[:-1] + [float(fit[0])],
+                       state.evaluations + len(pop))
+
+    def should_stop(self, state: GAState, generations: int | None = None, epsilon: float | None | object = ...,
+                    patience: int | None = None) -> bool:
+        """After ``generations``, or when the best gained < ``epsilon`` over ``patience`` generations.
+
+        The one stop rule of a run: the driver passes each curriculum stage's own budget and
+        settings; left out, they are this GA's parameters.
+        """
         p = self.params
+        eps = p.epsilon if epsilon is ... else epsilon
+        pat = p.patience if patience is None else patience
         if state.generation >= (p.generations if generations is None else generations):
             return True
-        if p.epsilon is not None and len(state.best_history) > p.patience:
-            gain = state.best_history[-1] - state.best_history[-1 - p.patience]
-            return gain < p.epsilon
+        if eps is not None and len(state.best_history) > pat:
+            gain = state.best_history[-1] - state.best_history[-1 - pat]
+            return gain < eps
         return False
 
     # operators ------------------------------------------------------------------------

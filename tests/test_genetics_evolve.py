@@ -130,6 +130,10 @@ def test_run_directory_pictures_and_write(tmp_path):
     evolved = load_stack(run / "stack.yaml")
     assert set(evolved.sensors) == {"FL", "FR", "L", "R"}
     assert evolved.layers["avoider"].n_states == 4
+    # the run's stack describes the evolved layer, not the hand-designed one it replaced (issue 8)
+    hand = load_stack(PAPER_STACK).notes.strip().splitlines()[0]
+    assert "evolved by `subsume evolve`" in evolved.notes and hand not in evolved.notes
+    assert hand not in (run / "layers/avoider.yaml").read_text()
     # --write: the layer in the library form, and the stack pointed at it with the new wiring
     written = work / "layers/avoider_evolved.yaml"
     assert written.exists()
