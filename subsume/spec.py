@@ -19,7 +19,7 @@ from subsume.yamlio import SpecError, Where, YList, YMap
 
 __all__ = [
     "IDENT", "MAX_ADDRESS_BITS", "MAX_HOLD", "MAX_STATES", "WIDTH_MAX", "WIDTH_MIN", "WIRE_RE", "as_spec",
-    "check_keys", "finite", "is_name", "number", "numbers",
+    "check_keys", "finite", "is_name", "number", "numbers", "real",
 ]
 
 # names are ASCII identifiers everywhere (parts, ports, fields), so a name accepted in a
@@ -58,11 +58,24 @@ def finite(value: Any) -> float | None:
     return x if math.isfinite(x) else None
 
 
-def numbers(value: Any, n: int | None = None) -> list[float] | None:
-    """A list of ``n`` (any number if None) finite numbers, else None."""
+def real(value: Any) -> float | None:
+    """``value`` as a float if it is a real number (not a bool), NaN and infinities included."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return None
+    try:
+        return float(value)
+    except OverflowError:
+        return None
+
+
+def numbers(value: Any, n: int | None = None, *, finite_only: bool = True) -> list[float] | None:
+    """A list of ``n`` (any number if None) numbers, else None.
+
+    With ``finite_only=False`` NaN and infinities pass, for a caller that names them itself.
+    """
     if not isinstance(value, (list, tuple)) or (n is not None and len(value) != n):
         return None
-    out = [finite(x) for x in value]
+    out = [(finite if finite_only else real)(x) for x in value]
     return None if any(x is None for x in out) else out  # type: ignore[return-value]
 
 

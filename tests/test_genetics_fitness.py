@@ -17,7 +17,7 @@ from genetics.parallel import EvalContext, evaluate_words
 from genetics.stacks import replace_layer
 from subsume.layer import TableLayer
 from subsume.sim.robot import load_robot
-from subsume.sim.world import load_world
+from subsume.sim.world_spec import load_world
 from subsume.stack_spec import load_stack
 
 

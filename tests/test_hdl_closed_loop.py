@@ -9,7 +9,7 @@ import numpy as np
 
 from hdl.verify.closed_loop import run_closed_loop
 from subsume.sim.episodes import run_episodes
-from subsume.sim.world import load_world
+from subsume.sim.world_spec import load_world
 from subsume.stack_spec import load_stack
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -12,7 +12,7 @@ from subsume.sim.episodes import RobotEnv, run_episodes
 from subsume.sim.laser import pymunk_space
 from subsume.sim.motion import sweep_query
 from subsume.sim.robot import load_robot
-from subsume.sim.world import load_world
+from subsume.sim.world_spec import load_world
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -49,7 +49,7 @@ def assert_same(ep, b, traj, counters, dist):
 def test_batch_equals_single_robots_step_for_step(world, stack_file):
     stack = load_stack(ROOT / stack_file)
     robot = load_robot("paper")
-    starts = np.array(world.starts + [(2.2, 1.0, 0.1), (2.0, 1.7, -0.3)])
+    starts = np.array(list(world.starts) + [(2.2, 1.0, 0.1), (2.0, 1.7, -0.3)])
     seeds = np.arange(len(starts)) * 7 + 3
     ep = run_episodes(stack, world, robot, starts, seeds, max_steps=120)
     assert ep.n_stuck.sum() > 0 and ep.n_back.sum() > 0      # contacts and backing up were exercised

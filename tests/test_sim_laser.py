@@ -9,7 +9,7 @@ import pytest
 from subsume.sim.laser import Laser, pymunk_space, reference_scan, region_means, scan
 from subsume.sim.noise import STREAM_RANGE, as_seeds, sample
 from subsume.sim.robot import load_robot
-from subsume.sim.world import load_world
+from subsume.sim.world_spec import load_world
 
 ROOT = Path(__file__).resolve().parent.parent
 LAB = ROOT / "examples" / "lab"   # the lab's own world files

@@ -15,7 +15,7 @@ from subsume.cli.main import main
 from subsume.sim.episodes import run_episodes
 from subsume.sim.planning import reference_path
 from subsume.sim.robot import load_robot
-from subsume.sim.world import load_world
+from subsume.sim.world_spec import load_world
 from subsume.viz.plot import plot_episodes
 from subsume.viz.record import record_episodes
 

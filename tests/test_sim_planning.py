@@ -15,7 +15,7 @@ from subsume.sim.planning import (
     topological_map,
     visible,
 )
-from subsume.sim.world import load_world
+from subsume.sim.world_spec import load_world
 
 ROOT = Path(__file__).resolve().parent.parent
 LAB = ROOT / "examples" / "lab"   # the lab's own world files

@@ -5,12 +5,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from subsume.sim.world import (
-    load_top,
-    load_world,
-    segments_intersect,
-    self_intersection,
-)
+from subsume.sim.lab import load_top
+from subsume.sim.world import segments_intersect, self_intersection
+from subsume.sim.world_spec import load_world
 from subsume.yamlio import SpecErrors
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -72,7 +69,7 @@ map:
   edges: [[a, b]]
 """)
     w = load_world(p)
-    assert w.goal == (0.8, 0.45) and w.starts == [(0.2, 0.45, 0.0)]
+    assert w.goal == (0.8, 0.45) and w.starts == ((0.2, 0.45, 0.0),)
     assert w.topo.edges["a", "b"]["weight"] == pytest.approx(0.4)
     assert len(w.segments) == 20
 

@@ -43,6 +43,7 @@ from typing import Any
 import numpy as np
 
 from subsume.sim.noise import NOISE_KINDS
+from subsume.spec import check_keys, finite
 from subsume.yamlio import SpecError, SpecErrors, Where, YMap, load_file
 
 ROBOT_KEYS = {"robot", "notes", "diameter", "laser", "motion", "noise", "goal_sensor", "inputs"}
@@ -177,24 +178,35 @@ def load_robot(path_or_preset: str | os.PathLike | Robot | None = None) -> Robot
     return parse_robot(load_file(path), str(path))
 
 
-def robot_for(stack: Any, override: str | os.PathLike | Robot | None = None) -> Robot:
-    """The robot a run uses: the override (a CLI flag), else the stack's ``robot:``, else ``paper``."""
-    return load_robot(override if override is not None else (stack.robot or "paper"))
+RobotRef = str | os.PathLike | Robot
 
 
-def _num(v: Any) -> float | None:
-    return None if isinstance(v, bool) or not isinstance(v, (int, float)) else float(v)
+def resolve_robot(flag: RobotRef | None = None, config: RobotRef | None = None, stack: Any = None
+                  ) -> tuple[Robot, str]:
+    """The robot a command uses, and how it was named: the one precedence of every command.
+
+    The first of these that is given wins: the command line (``--robot``), the evolve
+    config's ``robot:``, the stack's ``robot:``, and finally the ``paper`` preset. Names
+    are preset names or robot file paths (a stack's path is already resolved from its file).
+    """
+    stack_ref = getattr(stack, "robot", None)
+    for ref in (flag, config, stack_ref):
+        if ref is not None and ref != "":
+            name = ref.name if isinstance(ref, Robot) else str(ref)
+            return load_robot(ref), name
+    return load_robot("paper"), "paper"
 
 
-def _check_keys(doc: YMap, allowed: set[str], errors: list[SpecError]) -> None:
-    for k in doc:
-        if k not in allowed:
-            errors.append(doc.key_at(k).error(f"unknown key (expected one of {', '.join(sorted(allowed))})", str(k)))
+def robot_for(stack: Any, override: RobotRef | None = None) -> Robot:
+    """The robot a run of ``stack`` uses (:func:`resolve_robot` with the command-line ``override``)."""
+    return resolve_robot(flag=override, stack=stack)[0]
+
+
 
 
 def _positive(doc: YMap, key: str, default: float, errors: list[SpecError]) -> float:
     v = doc.get(key, default)
-    x = _num(v)
+    x = finite(v)
     if x is None or not math.isfinite(x) or x <= 0:
         errors.append(doc.at(key).error("must be a positive number", key))
         return default
@@ -206,7 +218,7 @@ def parse_robot(doc: Any, file: str | None = None) -> Robot:
     if not isinstance(doc, YMap):
         raise SpecErrors([top.error("a robot file must be a mapping with keys: " + ", ".join(sorted(ROBOT_KEYS)))])
     errors: list[SpecError] = []
-    _check_keys(doc, ROBOT_KEYS, errors)
+    check_keys(doc, ROBOT_KEYS, errors)
     name = str(doc.get("robot", Path(file).stem if file else "robot"))
     diameter = _positive(doc, "diameter", 0.10, errors)
 
@@ -215,7 +227,7 @@ def parse_robot(doc: Any, file: str | None = None) -> Robot:
     if not isinstance(laser, YMap):
         errors.append(doc.at("laser").error("laser is {rays:, step_deg:, max_range:}", "laser"))
     else:
-        _check_keys(laser, {"rays", "step_deg", "max_range"}, errors)
+        check_keys(laser, {"rays", "step_deg", "max_range"}, errors)
         r = laser.get("rays", 682)
         if isinstance(r, bool) or not isinstance(r, int) or not 1 <= r <= 100000:
             errors.append(laser.at("rays").error("rays must be a positive integer", "rays"))
@@ -232,7 +244,7 @@ def parse_robot(doc: Any, file: str | None = None) -> Robot:
     if not isinstance(motion, YMap):
         errors.append(doc.at("motion").error("motion is {advance:, turn_deg:|turn:}", "motion"))
     else:
-        _check_keys(motion, {"advance", "turn", "turn_deg"}, errors)
+        check_keys(motion, {"advance", "turn", "turn_deg"}, errors)
         if "advance" in motion:
             advance = _scale_map(motion, "advance", 1.0, errors) or advance
         if "turn" in motion and "turn_deg" in motion:
@@ -248,7 +260,7 @@ def parse_robot(doc: Any, file: str | None = None) -> Robot:
     if not isinstance(noise, YMap):
         errors.append(doc.at("noise").error("noise is {range:, advance:, turn:} each {type:, scale:}", "noise"))
     else:
-        _check_keys(noise, set(noises), errors)
+        check_keys(noise, set(noises), errors)
         for key in noises:
             if key in noise:
                 noises[key] = _parse_noise(noise[key], noise.at(key), key, errors)
@@ -258,7 +270,7 @@ def parse_robot(doc: Any, file: str | None = None) -> Robot:
     if not isinstance(gs, YMap):
         errors.append(doc.at("goal_sensor").error("goal_sensor is {ahead_deg:, behind_deg:}", "goal_sensor"))
     else:
-        _check_keys(gs, {"ahead_deg", "behind_deg"}, errors)
+        check_keys(gs, {"ahead_deg", "behind_deg"}, errors)
         ahead = math.radians(_positive(gs, "ahead_deg", 15.0, errors))
         behind = math.radians(_positive(gs, "behind_deg", 135.0, errors))
         if not ahead < behind <= math.pi:
@@ -276,7 +288,7 @@ def parse_robot(doc: Any, file: str | None = None) -> Robot:
 def _scale_map(doc: YMap, key: str, unit: float, errors: list[SpecError]) -> tuple[float, ...] | None:
     v = doc[key]
     if isinstance(v, list):
-        vals = [_num(x) for x in v]
+        vals = [finite(x) for x in v]
         if len(vals) != 16 or any(x is None or not math.isfinite(x) or x < 0 for x in vals):
             errors.append(doc.at(key).error("a calibration is 16 non-negative numbers, magnitude 0 to 15", key))
             return None
@@ -284,7 +296,7 @@ def _scale_map(doc: YMap, key: str, unit: float, errors: list[SpecError]) -> tup
             errors.append(doc.at(key).error("magnitude 0 means no movement: the first entry must be 0", key))
             return None
         return tuple(x * unit for x in vals)  # type: ignore[operator]
-    x = _num(v)
+    x = finite(v)
     if x is None or not math.isfinite(x) or x <= 0:
         errors.append(doc.at(key).error("give the full-scale (magnitude 15) value or a list of 16", key))
         return None
@@ -297,8 +309,8 @@ def _parse_noise(v: Any, at: Where, key: str, errors: list[SpecError]) -> NoiseS
     if not isinstance(v, YMap) or v.get("type") not in NOISE_KINDS:
         errors.append(at.error("noise is {type: gaussian|uniform|none, scale: S}", key))
         return NoiseSpec()
-    _check_keys(v, {"type", "scale"}, errors)
-    scale = _num(v.get("scale", 0.0))
+    check_keys(v, {"type", "scale"}, errors)
+    scale = finite(v.get("scale", 0.0))
     if scale is None or not math.isfinite(scale) or scale < 0:
         errors.append(v.at("scale").error("scale must be a non-negative number", "scale"))
         return NoiseSpec()
@@ -328,7 +340,7 @@ def _parse_inputs(spec: Any, where: Where, rays: int, step: float, errors: list[
             errors.append(at.error("a region input is {region: [start, count] | degrees: [from, to], threshold: M}",
                                    name))
             continue
-        _check_keys(v, {"region", "degrees", "threshold", "reduce"}, errors)
+        check_keys(v, {"region", "degrees", "threshold", "reduce"}, errors)
         if ("region" in v) == ("degrees" in v):
             errors.append(at.error("give exactly one of region: [start, count] or degrees: [from, to]", name))
             continue
@@ -341,7 +353,7 @@ def _parse_inputs(spec: Any, where: Where, rays: int, step: float, errors: list[
             start, count = r
         else:
             d = v["degrees"]
-            nums = [_num(x) for x in d] if isinstance(d, list) and len(d) == 2 else None
+            nums = [finite(x) for x in d] if isinstance(d, list) and len(d) == 2 else None
             if nums is None or None in nums or nums[0] >= nums[1]:  # type: ignore[operator]
                 errors.append(v.at("degrees").error("degrees is [from, to] with from < to", name))
                 continue
@@ -352,7 +364,7 @@ def _parse_inputs(spec: Any, where: Where, rays: int, step: float, errors: list[
         if count < 1 or start < 0 or start + count > rays:
             errors.append(at.error(f"region [{start}, {count}] does not fit rays 0..{rays - 1}", name))
             continue
-        thr = _num(v.get("threshold"))
+        thr = finite(v.get("threshold"))
         if thr is None or not math.isfinite(thr) or thr <= 0:
             errors.append(v.at("threshold").error("threshold must be a positive number of metres", name))
             continue
@@ -367,7 +379,7 @@ def _parse_reduce(v: YMap, name: str, errors: list[SpecError]) -> tuple[str, flo
     if r in ("mean", "min"):
         return r, 0.0 if r == "min" else 0.5
     if isinstance(r, YMap) and set(r) == {"quantile"}:
-        q = _num(r["quantile"])
+        q = finite(r["quantile"])
         if q is not None and 0.0 <= q <= 1.0:
             return ("min", 0.0) if q == 0.0 else ("quantile", q)
         errors.append(r.at("quantile").error("quantile is a number from 0 to 1", name))

@@ -22,7 +22,7 @@ from cocotb.triggers import Timer
 from subsume.engine import Machine
 from subsume.layer import unpack_fields
 from subsume.sim.episodes import RobotEnv, require_motor
-from subsume.sim.world import load_world
+from subsume.sim.world_spec import load_world
 from subsume.stack_spec import load_stack
 
 
