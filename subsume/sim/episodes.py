@@ -38,6 +38,16 @@ from subsume.stack import Stack, motor_actuator
 from subsume.yamlio import SpecError
 
 
+class _NoStack:
+    """What a controller run has instead of a stack: no layers, no nodes (for record=True)."""
+
+    layers: dict = {}
+    nodes: dict = {}
+
+
+_NO_STACK = _NoStack()
+
+
 def require_motor(stack: Stack) -> str:
     """The motor actuator the simulator drives (:func:`subsume.stack.motor_actuator`)."""
     motor = motor_actuator(stack)
@@ -88,10 +98,10 @@ class Episodes:
                 for b in range(self.batch)]
 
 
-def run_episodes(stack: Stack, world: World, robot: Robot | str | None, starts: np.ndarray, seeds: np.ndarray, *,
-                 max_steps: int, tables: Mapping[str, np.ndarray] | None = None, noise: bool = True,
-                 record: bool = False, parallel: bool = False, cast_all: bool = False,
-                 progress: Callable[[int, int], None] | None = None) -> Episodes:
+def run_episodes(stack: Stack | None, world: World, robot: Robot | str | None, starts: np.ndarray,
+                 seeds: np.ndarray, *, max_steps: int, tables: Mapping[str, np.ndarray] | None = None,
+                 noise: bool = True, record: bool = False, parallel: bool = False, cast_all: bool = False,
+                 progress: Callable[[int, int], None] | None = None, controller: Any = None) -> Episodes:
     """Run B = len(starts) episodes of at most ``max_steps`` ticks; see the module docstring.
 
     ``tables`` goes to ``BatchMachine(stack, B, tables)`` (a (B, W) array gives each robot
@@ -101,6 +111,12 @@ def run_episodes(stack: Stack, world: World, robot: Robot | str | None, starts: 
     Only the rays of regions the stack reads are cast unless ``record`` or ``cast_all``
     (the bits do not change: each reading depends on its own ray and noise draw only).
     ``progress(tick, max_steps)`` is called after every tick.
+
+    ``controller`` replaces the stack (pass ``stack=None``): an object with
+    ``reset(world, robot, starts)``, ``wants`` (robot input names it reads, may be empty) and
+    ``act(rows, poses, bits, tick) -> (dir, mag, valid)`` arrays over all B robots (only
+    ``rows`` are read). It moves under the same motion model, noise draws and hit counting
+    as a stack: a baseline on the same starts, goals and seeds (:mod:`subsume.sim.baselines`).
     """
     robot = load_robot(robot)
     if world.goal is None:
@@ -112,8 +128,13 @@ def run_episodes(stack: Stack, world: World, robot: Robot | str | None, starts: 
         raise ValueError(f"seeds must be ({bsz},), got {seeds.shape}")
     check_starts(world, robot, starts)
     k = int(max_steps)
-    cols = robot.input_columns(stack)
-    motor = require_motor(stack)
+    if controller is None:
+        cols = robot.input_columns(stack)
+        motor = require_motor(stack)
+    else:
+        cols = [robot.input_names.index(n) for n in controller.wants]
+        controller.reset(world, robot, starts)
+        stack = _NO_STACK
     want = np.zeros(len(robot.inputs), bool)
     want[cols] = True
     if record:
@@ -122,9 +143,10 @@ def run_episodes(stack: Stack, world: World, robot: Robot | str | None, starts: 
     if record or cast_all:
         laser.set_span((0, robot.rays))
     motion = Motion(world, robot)
-    machine = BatchMachine(stack, bsz, tables)
-    sensor_names = list(stack.sensors)
-    fields = stack.actuators[motor]
+    if controller is None:
+        machine = BatchMachine(stack, bsz, tables)
+        sensor_names = list(stack.sensors)
+        fields = stack.actuators[motor]
 
     poses = starts.copy()
     poses[:, 2] = (poses[:, 2] + math.pi) % (2 * math.pi) - math.pi
@@ -158,9 +180,13 @@ def run_episodes(stack: Stack, world: World, robot: Robot | str | None, starts: 
             traj[:, t + 1:] = poses[:, None, :]
             break
         laser.sense(poses, seeds, t, noise=noise, rows=active, rays_out=rays, bits_out=bits)
-        out = machine.step({n: bits[:, c] for n, c in zip(sensor_names, cols)})[motor]
-        f = unpack_fields(fields, out.data)
-        hit, back = motion.move(active, poses, seeds, t, f["dir"], f["mag"], out.valid, noise)
+        if controller is None:
+            out = machine.step({n: bits[:, c] for n, c in zip(sensor_names, cols)})[motor]
+            f = unpack_fields(fields, out.data)
+            dirs, mags, valid = f["dir"], f["mag"], out.valid
+        else:
+            dirs, mags, valid = controller.act(active, poses, bits, t)
+        hit, back = motion.move(active, poses, seeds, t, dirs, mags, valid, noise)
         n_stuck += hit
         n_back += back
         n_steps[active] += 1
@@ -170,7 +196,7 @@ def run_episodes(stack: Stack, world: World, robot: Robot | str | None, starts: 
         if ticks is not None:
             ticks["rays"][:, t] = rays
             ticks["bits"][:, t] = bits
-            ticks["dir"][:, t], ticks["mag"][:, t], ticks["valid"][:, t] = f["dir"], f["mag"], out.valid
+            ticks["dir"][:, t], ticks["mag"][:, t], ticks["valid"][:, t] = dirs, mags, valid
             ticks["hit"][:, t] = hit
             for n in stack.layers:
                 ticks[f"state/{n}"][:, t] = machine.state[n]
