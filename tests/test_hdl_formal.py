@@ -87,3 +87,12 @@ def test_a_pass_is_an_induction_proof(tmp_path):
     res = prove(NodeCheck("inhibit", 2, 20), tmp_path, name="node", depth=3)
     assert res.passed and res.induction
     assert "returned pass for induction" in res.log and "successful proof by k-induction" in res.log
+
+
+def test_cli_prove(tmp_path, capsys):
+    from subsume.cli.main import main
+
+    assert main(["hdl", str(ROOT / "examples/avoid.yaml"), "--prove", "-o", str(tmp_path / "out")]) == 0
+    text = capsys.readouterr().out
+    assert "avoider: proved for all states" in text and "stack: proved for all states" in text
+    assert (tmp_path / "out" / "proof" / "stack.sby").exists()

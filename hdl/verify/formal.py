@@ -156,3 +156,15 @@ def _fresh_node(hw):
     from hdl.gateware.components import NodeHW
 
     return NodeHW(hw.kind, hw.width, hw.hold)
+
+
+def prove_report(stack: Stack, rom: str, work_dir: str | os.PathLike) -> bool:
+    """``subsume hdl --prove``: prove the stack, one line per proof on stdout; True if all passed."""
+    # a writable table ("ram") has the "bram" read path; its contents are the loader's
+    # business, so the proof is of the read path holding the stack's table
+    style = "bram" if rom == "ram" else rom
+    print(f"formal proof ({style} ROMs, k-induction, solver {SOLVER}):", flush=True)
+    results = prove_stack(stack, work_dir, rom=style, progress=lambda r: print("  " + r.summary(), flush=True))
+    ok = all(r.passed for r in results)
+    print(f"proof: {'every part and the top equal the reference semantics in every state' if ok else 'FAILED'}")
+    return ok
