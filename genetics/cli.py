@@ -145,7 +145,10 @@ def cmd_evolve(args: argparse.Namespace) -> int:
                        fit=f"best {row['best']:.3f}  mean {row['mean']:.3f}")
         console.print(f"  [dim]{row['stage_name']:>10}[/] gen {row['generation']:>3}  best [bold]{row['best']:.4f}[/]"
                       f"  mean {row['mean']:.4f}  worst {row['worst']:.4f}  div {row['diversity']:.3f}"
-                      f"  best reached {row['best_reached']:.0%}  new {row['new_evaluations']:>3}"
+                      f"  best reached {row['best_reached']:.0%}"
+                      + (f"  validation {row['validation']:.4f} ({row['validation_reached']:.0%})"
+                         if row.get("validation") not in (None, "") else "")
+                      + f"  new {row['new_evaluations']:>3}"
                       f"  {row['wall_s']:.2f}s")
 
     if resume_dir is not None and not args.quiet and (run_dir / "checkpoint.npz").exists():

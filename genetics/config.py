@@ -3,7 +3,9 @@ the fitness constants and the curriculum. Every problem is reported at its line.
 
 ```yaml
 evolve: paper-avoid              # a name for run directories
-world: world.yaml                # relative to this file
+world: world.yaml                # relative to this file (optional with train:)
+train: {generate: {family: all, count: 10, seed: 7}, resample: 1}   # optional: many worlds
+validation: {worlds: ../worlds/val/}                                 # optional: picks the champion
 robot: paper                     # optional: a preset or a robot file (default: the stack's robot)
 layer:                           # optional: the evolved layer's geometry (default: the stack's layer)
   states: 8
@@ -36,7 +38,7 @@ from subsume.spec import check_keys, number
 from subsume.layer_spec import parse_fields, parse_ports
 from subsume.yamlio import SpecError, SpecErrors, Where, YList, YMap, load_file
 
-TOP_KEYS = {"evolve", "notes", "world", "robot", "layer", "ga", "fitness", "curriculum", "seed"}
+TOP_KEYS = {"evolve", "notes", "world", "robot", "layer", "ga", "fitness", "curriculum", "seed", "train", "validation"}
 LAYER_KEYS = {"states", "inputs", "outputs", "valid", "fixed", "allowed", "range", "directions", "magnitude",
               "init"}
 GA_KEYS = {"selection", "population", "generations", "crossover", "mutation", "mutation_mode",
@@ -114,6 +116,8 @@ class EvolveConfig:
     seed: int | None = None
     source: str | None = None
     text: str = ""
+    train: Any = None             # genetics.worldsets.WorldSetSpec: evolve over many worlds
+    validation: Any = None        # genetics.worldsets.WorldSetSpec: the set that picks the champion
 
     @property
     def total_generations(self) -> int:
@@ -151,7 +155,10 @@ def parse_config(doc: Any, file: str | None = None) -> EvolveConfig:
         name = "evolve"
     world = doc.get("world")
     world_path = ""
-    if not isinstance(world, str):
+    sets = _parse_world_sets(doc, base, errors)
+    if world is None and sets[0] is not None:
+        pass   # the training set's worlds replace the single world
+    elif not isinstance(world, str):
         errors.append((doc.at("world") if "world" in doc else top).error(
             "world must be the path of a world file", "world"))
     else:
@@ -177,7 +184,15 @@ def parse_config(doc: Any, file: str | None = None) -> EvolveConfig:
     if errors:
         raise SpecErrors(errors)
     return EvolveConfig(str(name), world_path, robot, layer, ga, tuple(stages), int(fit_opts.get("chunk", 0)),
-                        bool(fit_opts.get("noise", True)), seed, file)
+                        bool(fit_opts.get("noise", True)), seed, file, train=sets[0], validation=sets[1])
+
+
+def _parse_world_sets(doc: YMap, base: Path, errors: list[SpecError]) -> tuple[Any, Any]:
+    """``train:`` and ``validation:`` (see :mod:`genetics.worldsets`)."""
+    from genetics.worldsets import parse_world_set
+
+    return tuple(parse_world_set(doc[k], doc.at(k), base, k, errors) if k in doc else None  # type: ignore[return-value]
+                 for k in ("train", "validation"))
 
 
 def _parse_layer_spec(spec: Any, where: Where, errors: list[SpecError]) -> LayerSpec:

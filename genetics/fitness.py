@@ -67,7 +67,7 @@ def episode_terms(episodes: Any, scenario_index: np.ndarray, scenarios: Scenario
     lengths = np.asarray(episodes.lengths)            # valid rows of poses (n_steps + 1)
     poses = np.asarray(episodes.poses)
     start_of = scenarios.start_index[np.asarray(scenario_index)]
-    path = np.empty(len(lengths))
+    path = np.zeros(len(lengths))   # no reference paths (K5 = 0): Path is 0
     for k, ref in enumerate(scenarios.references):   # one batched call per reference path
         rows = np.flatnonzero(start_of == k)
         if len(rows):

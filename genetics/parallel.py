@@ -62,6 +62,9 @@ def evaluate_words(ctx: EvalContext, words: np.ndarray) -> ChunkResult:
     """Score tables ``words`` (P, W) of ``ctx.layer`` on every scenario of ``ctx.scenarios``."""
     from subsume.sim.episodes import run_episodes
 
+    parts = getattr(ctx, "parts", None)
+    if parts is not None:   # a genetics.worldsets.MultiContext: one batch per world, episodes weighted alike
+        return _merge_parts([evaluate_words(part, words) for part in parts], [p.scenarios.size for p in parts])
     words = np.asarray(words, dtype=np.int64)
     p, s = len(words), ctx.scenarios.size
     sc = ctx.scenarios
@@ -80,6 +83,14 @@ def evaluate_words(ctx: EvalContext, words: np.ndarray) -> ChunkResult:
 def _merge(results: list[ChunkResult]) -> ChunkResult:
     return ChunkResult(np.concatenate([r.fitness for r in results]),
                        {k: np.concatenate([r.terms[k] for r in results]) for k in TERMS},
+                       sum(r.sim_seconds for r in results), sum(r.fitness_seconds for r in results),
+                       sum(r.robot_steps for r in results))
+
+
+def _merge_parts(results: list[ChunkResult], sizes: list[int]) -> ChunkResult:
+    w = np.asarray(sizes, dtype=np.float64) / max(sum(sizes), 1)
+    return ChunkResult(sum(wi * r.fitness for wi, r in zip(w, results)),
+                       {k: sum(wi * r.terms[k] for wi, r in zip(w, results)) for k in TERMS},
                        sum(r.sim_seconds for r in results), sum(r.fitness_seconds for r in results),
                        sum(r.robot_steps for r in results))
 
