@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 from subsume.errors import UserError
@@ -27,6 +28,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--states", help="comma-separated states to print (default: all)")
     p.add_argument("--format", choices=["text", "hex", "bin"], default="text",
                    help="text: Table I layout; hex/bin: one word per address (all addresses)")
+    p.add_argument("--minimise", "--minimize", action="store_true",
+                   help="remove unreachable states, merge equivalent ones; print the effective number of states "
+                        "and the minimal table")
+    p.add_argument("-o", "--output", help="with --minimise: write the minimal layer (same behaviour) to this file")
     p.set_defaults(func=table)
 
     p = sub.add_parser("schema", help="print the JSON Schema of the stack (or layer) format")
@@ -92,6 +97,22 @@ def table(args: argparse.Namespace) -> int:
         if not _is_layer_file(args.file):
             raise SpecError("this is a stack file: name the layer with --layer", args.file)
         layer = load_layer(args.file)
+    if args.output and not args.minimise:
+        raise UserError("-o writes the minimal layer: give --minimise too")
+    if args.minimise:
+        from subsume.minimise import minimise
+
+        result = minimise(layer)
+        print(result.summary())
+        if result.states < result.reachable or result.reachable < layer.n_states:
+            print("new state <- original states: " + ", ".join(
+                f"{k} <- {'+'.join(map(str, g))}" for k, g in enumerate(result.classes)))
+        layer = result.layer
+        if args.output:
+            note = f"minimised from {args.file}: {result.original_states} -> {result.states} states, same behaviour"
+            layer = replace(layer, notes=(layer.notes + "\n" if layer.notes else "") + note)
+            layer.save(args.output)
+            print(f"wrote {args.output}")
     if args.format != "text":
         digits = -(-layer.word_bits // 4)
         for word in layer.words:
