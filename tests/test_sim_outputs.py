@@ -89,7 +89,8 @@ def test_run_command(tmp_path, monkeypatch, capsys):
     assert [str(png.name), str(rrd.name)] == [Path(p).name for p in out["files"]]
     png_shape(png)
     rrd_ok(rrd)
-    # the table form, other output paths, a lab world given by flag
+    # the table form, other output paths (in a directory that exists: a missing one is refused)
+    (tmp_path / "a").mkdir()
     rc = main(["run", str(PAPER / "stack.yaml"), "--world", str(PAPER / "world.yaml"), "--trials", "2",
                "--steps", "20", "--png", "a/b.png", "--no-rrd", "--no-noise"])
     assert rc == 0 and (tmp_path / "a/b.png").exists()

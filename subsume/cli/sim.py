@@ -9,6 +9,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from subsume.cli import args as A
+
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("run", help="run a stack in a world: metrics table, PNG picture, rerun recording",
@@ -17,61 +19,88 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("stack", help="stack file (YAML)")
     p.add_argument("--world", required=True, help="world file (YAML, or a lab .wrl)")
     p.add_argument("--robot", help="robot file or preset (default: the stack's robot:, else paper)")
-    p.add_argument("--trials", type=int, help="number of episodes (default: one per start pose)")
-    p.add_argument("--seed", type=int, default=1, help="seed of trial 0; trial i uses seed + i (default 1)")
-    p.add_argument("--steps", type=int, default=300, help="step limit K (default 300)")
-    p.add_argument("--start", type=float, nargs=3, metavar=("X", "Y", "THETA"), action="append",
+    p.add_argument("--trials", type=A.trials, help="number of episodes (default: one per start pose)")
+    p.add_argument("--seed", type=A.seed, default=1, help="seed of trial 0; trial i uses seed + i (default 1)")
+    p.add_argument("--steps", type=A.steps, default=300, help="step limit K (default 300)")
+    p.add_argument("--start", type=A.finite_float, nargs=3, metavar=("X", "Y", "THETA"), action="append",
                    help="start pose (repeatable); default: the world's starts")
     p.add_argument("--no-noise", action="store_true", help="switch all noise off")
     p.add_argument("--png", help="picture path (default STACK-WORLD.png)")
     p.add_argument("--rrd", help="rerun recording path (default STACK-WORLD.rrd)")
     p.add_argument("--no-png", action="store_true")
     p.add_argument("--no-rrd", action="store_true")
-    p.add_argument("--rays-at", type=int, nargs="*", default=None, metavar="T",
+    p.add_argument("--rays-at", type=A.nonneg_int, nargs="*", default=None, metavar="T",
                    help="ticks at which the picture shows robot 0's laser (default: 0 and the first contact)")
     p.add_argument("--json", action="store_true", help="print the metrics as JSON")
-    p.set_defaults(func=cmd_run)
+    p.set_defaults(func=cmd_run, extras=("sim", "viz"))
 
     p = sub.add_parser("scan", help="the 682 laser readings and input bits at a pose",
                        description="Cast the robot's laser at one pose and show every reading, the region means "
                                    "and the input bits.")
     p.add_argument("world", help="world file")
-    p.add_argument("--pose", type=float, nargs=3, required=True, metavar=("X", "Y", "THETA"),
+    p.add_argument("--pose", type=A.finite_float, nargs=3, required=True, metavar=("X", "Y", "THETA"),
                    help="pose, THETA in radians")
     p.add_argument("--robot", default="paper", help="robot file or preset (default paper)")
     p.add_argument("--noise", action="store_true", help="add the robot's range noise (seeded)")
-    p.add_argument("--seed", type=int, default=1)
-    p.add_argument("--tick", type=int, default=0)
+    p.add_argument("--seed", type=A.seed, default=1, help="noise seed (default 1)")
+    p.add_argument("--tick", type=A.ticks, default=0, help="tick of the noise draw (default 0)")
     p.add_argument("--png", help="also draw the scan into this PNG")
     p.add_argument("--json", action="store_true", help="print JSON (readings, means, bits)")
-    p.set_defaults(func=cmd_scan)
+    p.set_defaults(func=cmd_scan, extras=("sim", "viz"))
 
     p = sub.add_parser("plan", help="potential fields, topological map and Dijkstra path of a world",
                        description="Potential fields from start to goal (paper Fig. 7), the topological map with "
                                    "its Dijkstra waypoints and potential fields between them (Fig. 8).")
     p.add_argument("world", help="world file")
-    p.add_argument("--start", type=float, nargs=2, metavar=("X", "Y"), help="default: the world's first start")
-    p.add_argument("--goal", type=float, nargs=2, metavar=("X", "Y"), help="default: the world's goal")
+    p.add_argument("--start", type=A.finite_float, nargs=2, metavar=("X", "Y"),
+                   help="default: the world's first start")
+    p.add_argument("--goal", type=A.finite_float, nargs=2, metavar=("X", "Y"), help="default: the world's goal")
     p.add_argument("-o", "--output", help="picture path (default WORLD-plan.png)")
     p.add_argument("--json", action="store_true")
-    p.set_defaults(func=cmd_plan)
+    p.set_defaults(func=cmd_plan, extras=("sim", "viz"))
 
 
 def _world(path: str):
-    from subsume.sim.world import load_world
+    from subsume.sim.world_spec import load_world
 
     return load_world(path)
 
 
-def _default_trial_starts(world: Any, args: argparse.Namespace) -> list[tuple[float, float, float]]:
+def _output(path: str | None, flag: str) -> None:
+    """Refuse an output path whose directory is missing (a typo must not create directories)."""
+    from subsume.errors import UserError
+
+    if path is None:
+        return
+    p = Path(path)
+    if p.is_dir():
+        raise UserError(f"{flag} {p}: is a directory; give a file name")
+    parent = p.parent
+    if not parent.exists():
+        raise UserError(f"{flag} {p}: the directory {parent} does not exist (create it first)")
+    if not parent.is_dir():
+        raise UserError(f"{flag} {p}: {parent} is not a directory")
+
+
+def _place(world: Any, p: Any, what: str, radius: float) -> Any:
+    from subsume.sim.planning import check_place
+
+    return check_place(world, p, what, radius)
+
+
+def _default_trial_starts(world: Any, args: argparse.Namespace, radius: float) -> list[tuple[float, float, float]]:
     from subsume.yamlio import SpecError
 
-    starts = [tuple(s) for s in args.start] if args.start else list(world.starts)
+    given = bool(args.start)
+    starts = [tuple(s) for s in args.start] if given else list(world.starts)
     if not starts:
         raise SpecError("the world has no start poses: give --start X Y THETA", world.source)
+    for i, s in enumerate(starts):
+        what = ("--start" if len(starts) == 1 else f"--start number {i + 1}") if given else \
+            f"start {i} of world {world.name}"
+        _place(world, s, what, radius)
     n = args.trials if args.trials is not None else len(starts)
-    if n < 1:
-        raise SpecError("--trials must be at least 1")
+    A.check_budget(n, args.steps)
     return [starts[i % len(starts)] for i in range(n)]
 
 
@@ -87,23 +116,33 @@ def cmd_run(args: argparse.Namespace) -> int:
     from subsume.stack_spec import load_stack
     from subsume.yamlio import SpecError
 
+    from subsume.cli.outputs import check_outputs
+    from subsume.errors import UserError
+
     stack = load_stack(args.stack)
     world = _world(args.world)
     if world.goal is None:
         raise SpecError("the world has no goal (a YAML world with goal: {at: [x, y]})", world.source)
     robot = robot_for(stack, args.robot)
     robot.input_columns(stack)
-    starts = np.array(_default_trial_starts(world, args), float)
+    starts = np.array(_default_trial_starts(world, args, robot.radius), float)
+    if args.rays_at and max(args.rays_at) >= args.steps:
+        raise UserError(f"--rays-at {max(args.rays_at)}: the ticks are 0..{args.steps - 1} (--steps {args.steps})")
+    stem = f"{stack.name}-{world.name}"
+    png = None if args.no_png else (args.png or f"{stem}.png")
+    rrd = None if args.no_rrd else (args.rrd or f"{stem}.rrd")
+    check_outputs(png=png, rrd=rrd)
+    _output(png, "--png")
+    _output(rrd, "--rrd")
     seeds = args.seed + np.arange(len(starts))
     record = len(starts) <= 50
     from subsume.viz.progress import progress_bar
 
-    try:
-        with progress_bar() as report:
-            ep = run_episodes(stack, world, robot, starts, seeds, max_steps=args.steps, noise=not args.no_noise,
-                              record=record, progress=lambda t, k: report(f"{len(starts)} episodes, ticks", t, k))
-    except ValueError as exc:
-        raise SpecError(str(exc), args.stack) from None
+    # the starts were checked above: an error from here on is not the user's
+    with progress_bar() as report:
+        ep = run_episodes(stack, world, robot, starts, seeds, max_steps=args.steps, noise=not args.no_noise,
+                          record=record, progress=lambda t, k: report(f"{len(starts)} episodes, ticks", t, k))
+    # one reference path per start; the map is built only for a start that does not see the goal
     refs: dict[tuple, Any] = {}
     path_sim = np.empty(ep.batch)
     for b in range(ep.batch):
@@ -120,14 +159,13 @@ def cmd_run(args: argparse.Namespace) -> int:
     for b, row in enumerate(rows):
         row.update(start=[float(v) for v in starts[b]], seed=int(seeds[b]), path=float(path_sim[b]))
 
-    stem = f"{stack.name}-{world.name}"
     written = []
-    if not (args.no_png and args.no_rrd):
+    if png or rrd:
         pic = ep
         if not record:  # too many trials to keep every tick: re-run the first ten, recorded (same results)
             pic = run_episodes(stack, world, robot, starts[:10], seeds[:10], max_steps=args.steps,
                                noise=not args.no_noise, record=True)
-        if not args.no_png:
+        if png:
             from subsume.viz.plot import plot_episodes
 
             rays_at = args.rays_at
@@ -135,14 +173,14 @@ def cmd_run(args: argparse.Namespace) -> int:
                 hits = np.flatnonzero(pic.ticks["bits"][0, :, :].any(axis=1))
                 rays_at = [0] + ([int(hits[0])] if len(hits) else [])
             shown = list(range(min(pic.batch, 10)))
-            written.append(plot_episodes(args.png or f"{stem}.png", world, pic, list(refs.values()),
+            written.append(plot_episodes(png, world, pic, list(refs.values()),
                                          rays_at=rays_at, robot=robot, robots=shown,
                                          title=f"{stack.name} in {world.name}: {summary['reached']}/{ep.batch} "
                                                f"reached"))
-        if not args.no_rrd:
+        if rrd:
             from subsume.viz.record import record_episodes
 
-            written.append(record_episodes(args.rrd or f"{stem}.rrd", stack, world, robot, pic,
+            written.append(record_episodes(rrd, stack, world, robot, pic,
                                            reference=list(refs.values()), ray_robots=range(min(pic.batch, 3))))
     if args.json:
         print(json.dumps(dict(stack=stack.name, world=world.name, robot=robot.name, steps=args.steps,
@@ -174,13 +212,11 @@ def cmd_scan(args: argparse.Namespace) -> int:
     from subsume.sim.laser import region_means, scan
     from subsume.sim.robot import load_robot
 
+    _output(args.png, "--png")
     world = _world(args.world)
     robot = load_robot(args.robot)
     pose = np.array(args.pose, float)
-    if world.inside_obstacle(pose) is not None:
-        from subsume.yamlio import SpecError
-
-        raise SpecError(f"pose ({pose[0]:g}, {pose[1]:g}) is inside obstacle {world.inside_obstacle(pose)}")
+    _place(world, pose, "--pose", robot.radius)
     rays, bits = scan(world, robot, pose, seeds=args.seed, tick=args.tick, noise=args.noise)
     means = region_means(robot, rays)
     bitmap = {n: int(v) for n, v in zip(robot.input_names, bits)}
@@ -219,6 +255,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
     import numpy as np
 
     from subsume.sim.planning import (
+        ROBOT_RADIUS,
         dijkstra_waypoints,
         potential_field_path,
         reference_path,
@@ -228,16 +265,20 @@ def cmd_plan(args: argparse.Namespace) -> int:
     from subsume.yamlio import SpecError
 
     world = _world(args.world)
+    out = Path(args.output or f"{world.name}-plan.png")
+    _output(str(out), "-o")
     start = np.array(args.start if args.start else (world.starts[0][:2] if world.starts else []), float)
     goal = np.array(args.goal if args.goal else (world.goal if world.goal is not None else []), float)
     if start.shape != (2,) or goal.shape != (2,):
         raise SpecError("need a start and a goal: from the world file or --start X Y --goal X Y", world.source)
+    # the planner's robot: a disc of ROBOT_RADIUS (the paper robot's)
+    start = _place(world, start, "--start" if args.start else f"the first start of world {world.name}", ROBOT_RADIUS)
+    goal = _place(world, goal, "--goal" if args.goal else f"the goal of world {world.name}", ROBOT_RADIUS)
     pf = potential_field_path(world, start, goal, tol=world.goal_tolerance)
     graph = topological_map(world)
     wps = dijkstra_waypoints(world, start, goal, graph)
     ref = reference_path(world, start, goal, graph=graph)
     length = float(np.sum(np.hypot(*np.diff(ref, axis=0).T)))
-    out = Path(args.output or f"{world.name}-plan.png")
     plot_plan(out, world, graph, wps, pf.path, ref, start, pf_stuck=pf.stuck,
               title=f"{world.name}: start ({start[0]:g}, {start[1]:g}) -> goal ({goal[0]:g}, {goal[1]:g})")
     src = "from the world file" if world.topo is not None else "built from the obstacles"

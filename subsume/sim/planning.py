@@ -21,12 +21,22 @@ the one the fitness's ``Path`` term compares the robot with.
 from __future__ import annotations
 
 import math
+import threading
+import weakref
 from dataclasses import dataclass
+from typing import Any
 
 import networkx as nx
 import numpy as np
 
+from subsume.errors import UserError
+from subsume.sim.roadmap import SegmentGrid, clear_from, clear_pairs
 from subsume.sim.world import World, closest_points, point_segments_d2
+
+__all__ = [
+    "CLEARANCE", "EPS1", "ETA", "INFLUENCE", "ROBOT_RADIUS", "STEP", "FieldPath", "build_map", "check_place",
+    "dijkstra_waypoints", "force", "potential_field_path", "reference_path", "topological_map", "visible",
+]
 
 EPS1 = 1.0          # attraction gain
 ETA = 0.0025        # repulsion gain: balances the attraction 1.4 m out at 0.12 m from a face
@@ -61,6 +71,21 @@ def force(world: World, q: np.ndarray, target: np.ndarray, *, eps1: float = EPS1
         return f
     cps = closest_points(q, world.segments)
     d2 = np.einsum("ij,ij->i", q - cps, q - cps)
+    if influence is not None:
+        # only obstacles with a segment within reach push; take each one's nearest segment among
+        # those (the nearest of all when it is in reach), obstacles in order: the sums of the loop below
+        near = np.flatnonzero(np.sqrt(d2) < influence)
+        if len(near) == 0:
+            return f
+        own = world.segment_owner[near]
+        cuts = np.flatnonzero(np.diff(own)) + 1
+        for grp in np.split(near, cuts):
+            k = int(grp[np.argmin(d2[grp])])
+            d = math.sqrt(d2[k])
+            if d == 0:
+                continue
+            f = f + eta * (q - cps[k]) / d ** 4
+        return f
     for sl in _slices if _slices is not None else _owner_slices(world):
         k = sl.start + int(np.argmin(d2[sl]))
         d = math.sqrt(d2[k])
@@ -158,35 +183,132 @@ def _corner_offsets(world: World) -> list[tuple[np.ndarray, np.ndarray]]:
     return out
 
 
+# one map and one segment grid per world, built on first use and dropped with the world; the
+# fingerprint (the segments' bytes) notices a world whose obstacles were changed in place
+_CACHE: dict[int, tuple[bytes, dict[Any, Any]]] = {}
+_LOCK = threading.RLock()    # the map is borrowed for a query (start and goal nodes added, then removed)
+
+
+def _cached(world: World, key: Any, make: Any) -> Any:
+    finger = world.segments.tobytes()
+    with _LOCK:
+        entry = _CACHE.get(id(world))
+        if entry is None or entry[0] != finger:
+            fresh = entry is None
+            entry = (finger, {})
+            try:
+                if fresh:
+                    weakref.finalize(world, _CACHE.pop, id(world), None)
+                _CACHE[id(world)] = entry
+            except TypeError:       # not weak-referenceable: build every time
+                return make()
+        if key not in entry[1]:
+            entry[1][key] = make()
+        return entry[1][key]
+
+
+def _grid(world: World, radius: float) -> SegmentGrid:
+    return _cached(world, ("grid", float(radius)), lambda: SegmentGrid(world.segments, radius))
+
+
+def _closed_edges(world: World) -> tuple[np.ndarray, np.ndarray]:
+    """(E, 4) edges of the closed obstacles as :func:`point_in_polygon` walks them, and their owners."""
+    rows, own = [], []
+    for k, ob in enumerate(world.obstacles):
+        if ob.closed and len(ob.points):
+            p = np.asarray(ob.points, float)
+            rows.append(np.hstack([p, np.roll(p, -1, axis=0)]))
+            own.extend([k] * len(p))
+    if not rows:
+        return np.zeros((0, 4)), np.zeros(0, np.int64)
+    return np.vstack(rows), np.asarray(own, np.int64)
+
+
+def _inside_any(edges: tuple[np.ndarray, np.ndarray], p: np.ndarray) -> bool:
+    """``world.inside_obstacle(p) is not None``, with numpy over every edge (crossing parity per polygon)."""
+    e, own = edges
+    if len(e) == 0:
+        return False
+    x, y = float(p[0]), float(p[1])
+    x1, y1, x2, y2 = e[:, 0], e[:, 1], e[:, 2], e[:, 3]
+    spans = (y1 > y) != (y2 > y)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        xc = x1 + (y - y1) * (x2 - x1) / (y2 - y1)
+    hits = own[spans & (x < xc)]
+    return bool(len(hits)) and bool(np.any(np.bincount(hits) % 2))
+
+
+def _clearance(world: World, grid: SegmentGrid, p: np.ndarray) -> float:
+    """``world.clearance(p)`` where it is below the grid's radius, else at least that radius."""
+    idx = grid.near(p)
+    if len(idx) == 0:
+        return math.inf
+    return float(np.sqrt(point_segments_d2(np.asarray(p, float), world.segments[idx]).min()))
+
+
 def build_map(world: World, clearance: float = CLEARANCE, robot_radius: float = ROBOT_RADIUS) -> nx.Graph:
     """A map from the obstacles: a node off each convex corner, edges between nodes that see each other.
 
     A node stands ``clearance`` off both edges of its corner; where that is too close to
     something else (a wall, another obstacle) the offset halves, down to 1.2 robot radii.
+    Edges join every pair a disc of ``robot_radius`` slides between (the visibility graph of
+    the nodes, so Dijkstra's paths are the shortest the nodes allow), tested through a
+    segment grid: thousands of segments take about a second.
     """
     g = nx.Graph()
+    edges = _closed_edges(world)
+    wide = _grid(world, clearance)
+    pts: list[tuple[float, float]] = []
+    taken: dict[tuple[int, int], list[int]] = {}   # 1e-6 m buckets: a node is not added twice
     for corner, direction in _corner_offsets(world):
         c_try = clearance
         while c_try >= 1.2 * robot_radius:
             c = corner + c_try * direction
-            if world.in_arena(c, robot_radius) and world.inside_obstacle(c) is None and \
-                    world.clearance(c) >= 0.999 * c_try:
-                if all(np.hypot(*(c - np.array(g.nodes[m]["pos"]))) > 1e-6 for m in g.nodes):
-                    g.add_node(len(g), pos=(float(c[0]), float(c[1])))
+            if world.in_arena(c, robot_radius) and not _inside_any(edges, c) and \
+                    _clearance(world, wide, c) >= 0.999 * c_try:
+                bx, by = int(math.floor(c[0] * 1e6)), int(math.floor(c[1] * 1e6))
+                near = [m for i in (-1, 0, 1) for j in (-1, 0, 1) for m in taken.get((bx + i, by + j), ())]
+                if all(np.hypot(*(c - np.array(pts[m]))) > 1e-6 for m in near):
+                    taken.setdefault((bx, by), []).append(len(pts))
+                    g.add_node(len(pts), pos=(float(c[0]), float(c[1])))
+                    pts.append((float(c[0]), float(c[1])))
                 break
             c_try /= 2
-    nodes = list(g.nodes)
-    for i, u in enumerate(nodes):
-        for v in nodes[i + 1:]:
-            pu, pv = np.array(g.nodes[u]["pos"]), np.array(g.nodes[v]["pos"])
-            if visible(world, pu, pv, robot_radius):
-                g.add_edge(u, v, weight=float(np.hypot(*(pu - pv))))
+    if len(pts) > 1:
+        p = np.array(pts)
+        pairs = clear_pairs(_grid(world, robot_radius), p)
+        u, v = pairs[:, 0], pairs[:, 1]
+        w = np.hypot(p[u, 0] - p[v, 0], p[u, 1] - p[v, 1])
+        g.add_weighted_edges_from(zip(u.tolist(), v.tolist(), w.tolist()))
     return g
 
 
 def topological_map(world: World) -> nx.Graph:
-    """The world's own map when it has one, else one built from its obstacles."""
-    return world.topo if world.topo is not None else build_map(world)
+    """The world's own map when it has one, else one built from its obstacles (once per world).
+
+    The built map is shared between calls: treat it as read-only.
+    """
+    if world.topo is not None:
+        return world.topo
+    return _cached(world, "map", lambda: build_map(world))
+
+
+def check_place(world: World, p: Any, what: str = "start", robot_radius: float = ROBOT_RADIUS) -> np.ndarray:
+    """``p[:2]`` as a float array, or a :class:`UserError` saying why a robot cannot stand there:
+    a NaN or infinite coordinate, outside the arena, inside an obstacle, or closer than its radius
+    to one."""
+    q = np.asarray(p, float).reshape(-1)
+    shown = ", ".join(f"{v:g}" for v in q)
+    if not np.all(np.isfinite(q)):
+        raise UserError(f"{what} ({shown}) has a NaN or infinite coordinate")
+    if not world.in_arena(q):
+        raise UserError(f"{what} ({shown}) is outside the arena [0, {world.width:g}] x [0, {world.height:g}]")
+    if (name := world.inside_obstacle(q)) is not None:
+        raise UserError(f"{what} ({shown}) is inside obstacle {name}")
+    if (c := world.clearance(q)) < robot_radius - 1e-9:
+        raise UserError(f"{what} ({shown}) is {c:.3f} m from an obstacle: less than the robot's radius "
+                        f"{robot_radius:g} m")
+    return q[:2].copy()
 
 
 def dijkstra_waypoints(world: World, start: np.ndarray, goal: np.ndarray, graph: nx.Graph | None = None,
@@ -194,25 +316,39 @@ def dijkstra_waypoints(world: World, start: np.ndarray, goal: np.ndarray, graph:
     """Start, the Dijkstra node sequence, goal: (k, 2).
 
     Start and goal join the map through every node they can see (the nearest node when
-    they see none); a straight line is used when start sees the goal.
+    they see none); a straight line is used when start sees the goal. With the built map
+    (distances as costs) a start that sees the goal needs no map at all, and none is built.
     """
     start, goal = np.asarray(start, float)[:2], np.asarray(goal, float)[:2]
-    g = (graph if graph is not None else topological_map(world)).copy()
-    for name, p in (("__start__", start), ("__goal__", goal)):
-        pos = {n: np.asarray(d["pos"], float) for n, d in g.nodes(data=True) if not str(n).startswith("__")}
-        g.add_node(name, pos=tuple(p))
-        seen = [n for n, q in pos.items() if visible(world, p, q, robot_radius)]
-        if not seen and pos:
-            seen = [min(pos, key=lambda n: np.hypot(*(pos[n] - p)))]
-        for n in seen:
-            g.add_edge(name, n, weight=float(np.hypot(*(pos[n] - p))))
-    if visible(world, start, goal, robot_radius):
-        g.add_edge("__start__", "__goal__", weight=float(np.hypot(*(goal - start))))
-    try:
-        nodes = nx.dijkstra_path(g, "__start__", "__goal__", weight="weight")
-    except nx.NetworkXNoPath:
-        nodes = ["__start__", "__goal__"]
-    return np.array([g.nodes[n]["pos"] for n in nodes], float)
+    direct = visible(world, start, goal, robot_radius)
+    built = graph is None and world.topo is None
+    if built and direct:
+        return np.array([start, goal])     # no path through nodes is shorter than the straight line
+    base = graph if graph is not None else topological_map(world)
+    # a given map is copied (as it always was); the built one is borrowed under the lock and
+    # restored: copying a map of 10^5 edges per query would cost more than the query
+    with _LOCK:
+        g = base if built else base.copy()
+        try:
+            for name, p in (("__start__", start), ("__goal__", goal)):
+                names = [n for n in g.nodes if not str(n).startswith("__")]
+                pos = np.array([g.nodes[n]["pos"] for n in names], float).reshape(-1, 2)
+                g.add_node(name, pos=tuple(p))
+                seen = np.flatnonzero(clear_from(_grid(world, robot_radius), p, pos)) if len(pos) else []
+                if not len(seen) and len(pos):
+                    seen = [int(np.argmin(np.hypot(pos[:, 0] - p[0], pos[:, 1] - p[1])))]
+                for i in seen:
+                    g.add_edge(name, names[i], weight=float(np.hypot(*(pos[i] - p))))
+            if direct:
+                g.add_edge("__start__", "__goal__", weight=float(np.hypot(*(goal - start))))
+            try:
+                nodes = nx.dijkstra_path(g, "__start__", "__goal__", weight="weight")
+            except nx.NetworkXNoPath:
+                nodes = ["__start__", "__goal__"]
+            return np.array([g.nodes[n]["pos"] for n in nodes], float)
+        finally:
+            if built:
+                g.remove_nodes_from(["__start__", "__goal__"])
 
 
 def reference_path(world: World, start: np.ndarray, goal: np.ndarray | None = None, *, graph: nx.Graph | None = None,

@@ -1,0 +1,191 @@
+"""The automatic topological map's machinery: a uniform grid over the world's segments and
+compiled visibility tests, so a map of a world with thousands of segments builds in a second.
+
+A disc of radius ``r`` slides from ``a`` to ``b`` when no world segment comes closer than
+``r`` to the segment ``a-b`` (the test :func:`subsume.sim.planning.visible` states with
+numpy over every segment). Here each segment is listed in every grid cell whose centre lies
+within ``r + (half a cell diagonal) + (half a sample step)`` of it; a query walks sample
+points along ``a-b`` half a cell apart and tests only the segments listed in the cells it
+meets. Every segment within ``r`` of a point of ``a-b`` is within that margin of the centre
+of the cell holding the nearest sample point, so the grid never skips a segment that could
+block: the answers are those of the all-segments test (the same arithmetic per pair).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+__all__ = ["SegmentGrid", "clear_pairs", "clear_from"]
+
+
+@njit(cache=True)
+def _pt_seg_d2(px: float, py: float, ax: float, ay: float, bx: float, by: float) -> float:
+    # the arithmetic of subsume.sim.world.point_segments_d2, one segment at a time
+    ex, ey = bx - ax, by - ay
+    l2 = ex * ex + ey * ey
+    t = ((px - ax) * ex + (py - ay) * ey) / (l2 if l2 > 0 else 1.0)
+    t = min(max(t, 0.0), 1.0)
+    dx, dy = ax + t * ex - px, ay + t * ey - py
+    return dx * dx + dy * dy
+
+
+@njit(cache=True)
+def _blocks(ax: float, ay: float, bx: float, by: float, s: np.ndarray, lim: float) -> bool:
+    """True when world segment ``s`` (x1 y1 x2 y2) comes closer than sqrt(lim) to a-b."""
+    c1x, c1y, c2x, c2y = s[0], s[1], s[2], s[3]
+    ex, ey = bx - ax, by - ay
+    fx, fy = c2x - c1x, c2y - c1y
+    d1 = fx * (ay - c1y) - fy * (ax - c1x)
+    d2 = fx * (by - c1y) - fy * (bx - c1x)
+    d3 = ex * (c1y - ay) - ey * (c1x - ax)
+    d4 = ex * (c2y - ay) - ey * (c2x - ax)
+    if d1 * d2 < 0 and d3 * d4 < 0:
+        return True          # they cross
+    if _pt_seg_d2(ax, ay, c1x, c1y, c2x, c2y) < lim or _pt_seg_d2(bx, by, c1x, c1y, c2x, c2y) < lim:
+        return True
+    return _pt_seg_d2(c1x, c1y, ax, ay, bx, by) < lim or _pt_seg_d2(c2x, c2y, ax, ay, bx, by) < lim
+
+
+@njit(cache=True)
+def _fill(segs: np.ndarray, x0: float, y0: float, h: float, nx: int, ny: int, margin: float,
+          count_only: bool, starts: np.ndarray, items: np.ndarray, fill: np.ndarray) -> None:
+    m2 = margin * margin
+    for k in range(segs.shape[0]):
+        ax, ay, bx, by = segs[k, 0], segs[k, 1], segs[k, 2], segs[k, 3]
+        i0 = max(int(math.floor((min(ax, bx) - margin - x0) / h)), 0)
+        i1 = min(int(math.floor((max(ax, bx) + margin - x0) / h)), nx - 1)
+        j0 = max(int(math.floor((min(ay, by) - margin - y0) / h)), 0)
+        j1 = min(int(math.floor((max(ay, by) + margin - y0) / h)), ny - 1)
+        for i in range(i0, i1 + 1):
+            cx = x0 + (i + 0.5) * h
+            for j in range(j0, j1 + 1):
+                cy = y0 + (j + 0.5) * h
+                if _pt_seg_d2(cx, cy, ax, ay, bx, by) <= m2:
+                    c = i * ny + j
+                    if count_only:
+                        starts[c + 1] += 1
+                    else:
+                        items[starts[c] + fill[c]] = k
+                        fill[c] += 1
+
+
+@njit(cache=True)
+def _clear(ax: float, ay: float, bx: float, by: float, segs: np.ndarray, x0: float, y0: float, h: float,
+           nx: int, ny: int, starts: np.ndarray, items: np.ndarray, lim: float, stamp: np.ndarray,
+           tag: int) -> bool:
+    length = math.hypot(bx - ax, by - ay)
+    n = int(math.ceil(length / (0.5 * h))) + 1
+    last = -1
+    for s in range(n + 1):
+        t = s / n if n > 0 else 0.0
+        px, py = ax + t * (bx - ax), ay + t * (by - ay)
+        i = int(math.floor((px - x0) / h))
+        j = int(math.floor((py - y0) / h))
+        if i < 0 or j < 0 or i >= nx or j >= ny:
+            continue     # outside the grid, which holds every segment with its margin: nothing there
+        c = i * ny + j
+        if c == last:
+            continue
+        last = c
+        for q in range(starts[c], starts[c + 1]):
+            k = items[q]
+            if stamp[k] == tag:
+                continue
+            stamp[k] = tag
+            if _blocks(ax, ay, bx, by, segs[k], lim):
+                return False
+    return True
+
+
+@njit(cache=True)
+def _clear_pairs(pts: np.ndarray, segs: np.ndarray, x0: float, y0: float, h: float, nx: int, ny: int,
+                 starts: np.ndarray, items: np.ndarray, lim: float) -> np.ndarray:
+    n = pts.shape[0]
+    stamp = np.full(segs.shape[0], -1, np.int64)
+    out = np.empty((max(min(n * (n - 1) // 2, 16 * n), 1), 2), np.int64)
+    m = 0
+    tag = 0
+    for u in range(n):
+        for v in range(u + 1, n):
+            if _clear(pts[u, 0], pts[u, 1], pts[v, 0], pts[v, 1], segs, x0, y0, h, nx, ny, starts, items, lim,
+                      stamp, tag):
+                if m == out.shape[0]:     # grow: open worlds see far, cluttered ones do not
+                    more = np.empty((2 * m, 2), np.int64)
+                    more[:m] = out
+                    out = more
+                out[m, 0] = u
+                out[m, 1] = v
+                m += 1
+            tag += 1
+    return out[:m].copy()
+
+
+@njit(cache=True)
+def _clear_from(p: np.ndarray, pts: np.ndarray, segs: np.ndarray, x0: float, y0: float, h: float, nx: int,
+                ny: int, starts: np.ndarray, items: np.ndarray, lim: float) -> np.ndarray:
+    stamp = np.full(segs.shape[0], -1, np.int64)
+    out = np.zeros(pts.shape[0], np.bool_)
+    for v in range(pts.shape[0]):
+        out[v] = _clear(p[0], p[1], pts[v, 0], pts[v, 1], segs, x0, y0, h, nx, ny, starts, items, lim, stamp, v)
+    return out
+
+
+class SegmentGrid:
+    """Segments binned into square cells, for disc-of-radius-``radius`` sweeps."""
+
+    def __init__(self, segments: np.ndarray, radius: float, cell: float | None = None) -> None:
+        segs = np.ascontiguousarray(segments, dtype=np.float64).reshape(-1, 4)
+        self.segments, self.radius = segs, float(radius)
+        if len(segs) == 0:
+            lo, hi = np.zeros(2), np.ones(2)
+        else:
+            pts = segs.reshape(-1, 2)
+            lo, hi = pts.min(axis=0), pts.max(axis=0)
+        extent = float(max(hi[0] - lo[0], hi[1] - lo[1], 1e-9))
+        # about one segment per cell: the area over the count, bounded so the grid stays small
+        h = cell if cell is not None else max(extent / math.sqrt(max(len(segs), 1)), 2 * self.radius, extent / 512)
+        self.h = float(h)
+        margin_out = self.radius + self.h
+        self.x0, self.y0 = float(lo[0] - margin_out), float(lo[1] - margin_out)
+        self.nx = int(math.ceil((hi[0] - lo[0] + 2 * margin_out) / self.h)) + 1
+        self.ny = int(math.ceil((hi[1] - lo[1] + 2 * margin_out) / self.h)) + 1
+        # margin: the radius, half a cell diagonal, half a sample step (and rounding to spare)
+        margin = self.radius + self.h * (math.sqrt(0.5) + 0.25) + 1e-9
+        starts = np.zeros(self.nx * self.ny + 1, np.int64)
+        empty = np.zeros(0, np.int64)
+        _fill(segs, self.x0, self.y0, self.h, self.nx, self.ny, margin, True, starts, empty, empty)
+        np.cumsum(starts, out=starts)
+        items = np.zeros(int(starts[-1]), np.int64)
+        _fill(segs, self.x0, self.y0, self.h, self.nx, self.ny, margin, False, starts, items,
+              np.zeros(self.nx * self.ny, np.int64))
+        self.starts, self.items = starts, items
+
+    def near(self, p: np.ndarray) -> np.ndarray:
+        """Indices of the segments listed in ``p``'s cell: every segment within ``radius`` of ``p``
+        (and some farther)."""
+        i, j = int(math.floor((p[0] - self.x0) / self.h)), int(math.floor((p[1] - self.y0) / self.h))
+        if not (0 <= i < self.nx and 0 <= j < self.ny):
+            return self.items[:0]
+        c = i * self.ny + j
+        return self.items[self.starts[c]:self.starts[c + 1]]
+
+    def _args(self) -> tuple:
+        return (self.segments, self.x0, self.y0, self.h, self.nx, self.ny, self.starts, self.items,
+                self.radius * self.radius)
+
+
+def clear_pairs(grid: SegmentGrid, points: np.ndarray) -> np.ndarray:
+    """(k, 2) index pairs ``u < v``, in order, of the points a disc of the grid's radius slides between."""
+    pts = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
+    if len(pts) < 2:
+        return np.zeros((0, 2), np.int64)
+    return _clear_pairs(pts, *grid._args())
+
+
+def clear_from(grid: SegmentGrid, p: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Which of ``points`` a disc of the grid's radius slides to from ``p``: (n,) bool."""
+    pts = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
+    return _clear_from(np.asarray(p, np.float64)[:2].copy(), pts, *grid._args())
