@@ -9,7 +9,10 @@ File problems with a position are :class:`subsume.yamlio.SpecError` (a ``UserErr
 
 from __future__ import annotations
 
-__all__ = ["MissingExtra", "UserError", "require"]
+import importlib.util
+from typing import Iterable
+
+__all__ = ["MissingExtra", "UserError", "missing_extras", "require"]
 
 
 class UserError(Exception):
@@ -20,12 +23,24 @@ class UserError(Exception):
 
 
 class MissingExtra(UserError):
-    """An optional part (``[sim]``, ``[viz]``, ``[hdl]``, ``[dask]``) is not installed."""
+    """Optional parts (``[sim]``, ``[viz]``, ``[hdl]``, ``[dask]``, ``[gym]``) that are not installed."""
 
-    def __init__(self, extra: str, module: str):
-        self.extra, self.module = extra, module
-        super().__init__(f"this needs the '{extra}' extra (module {module!r} is missing): "
-                         f"pip install 'subsume-afsm[{extra}]'")
+    def __init__(self, extras: str | Iterable[str], module: str = ""):
+        self.extras = (extras,) if isinstance(extras, str) else tuple(extras)
+        self.module = module
+        names = " and ".join(f"'{e}'" for e in self.extras)
+        why = f" (module {module!r} is missing)" if module else ""
+        super().__init__(f"this needs the {names} extra{'s' if len(self.extras) > 1 else ''}{why}: "
+                         f"pip install 'subsume-afsm[{','.join(self.extras)}]'")
+
+
+# the module that tells whether an extra is installed
+EXTRA_PROBE = {"sim": "pymunk", "viz": "matplotlib", "hdl": "amaranth", "dask": "distributed", "gym": "gymnasium"}
+
+
+def missing_extras(extras: Iterable[str]) -> list[str]:
+    """The extras among ``extras`` whose packages are not installed (without importing them)."""
+    return [e for e in extras if importlib.util.find_spec(EXTRA_PROBE[e]) is None]
 
 
 # top-level import name -> the extra that installs it

@@ -17,8 +17,20 @@ import sys
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent.parent
-PAPER = Path(os.path.relpath(ROOT / "examples" / "paper"))   # relative, so the printed commands read well
+def _paper_example() -> Path:
+    """The paper experiment's files, as package data (``subsume/data`` links the repository's
+    ``examples/`` and ``layers/``, and a wheel carries copies), so the demo runs from a wheel too."""
+    from importlib.resources import files
+
+    path = Path(str(files("subsume") / "data" / "examples" / "paper"))
+    try:
+        rel = Path(os.path.relpath(path))   # relative when it is near, so the printed commands read well
+    except ValueError:
+        return path
+    return rel if not str(rel).startswith("../../..") else path
+
+
+PAPER = _paper_example()
 # the GA experiment's world: the paper world's arena and obstacle, the goal where "get
 # around the obstacle and go on" leads (the evolved layer has no goal sense)
 STACK, WORLD, CONFIG = PAPER / "stack.yaml", PAPER / "world_evolve.yaml", PAPER / "evolve.yaml"
@@ -32,7 +44,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--trials", type=int, default=100, help="noisy evaluation trials (default 100)")
     p.add_argument("--target", default="ice40-up5k", help="synthesis target (default ice40-up5k)")
     p.add_argument("--resume", action="store_true", help="continue an interrupted evolution in OUT/evolve")
-    p.set_defaults(func=demo)
+    p.set_defaults(func=demo, extras=("sim", "viz", "hdl"))
 
 
 class StepFailed(Exception):

@@ -7,7 +7,8 @@ commands reach this parser through their entry points. Heavy imports (Amaranth, 
 Dask) stay inside the command functions, so ``subsume check`` starts fast and works with
 the core install alone.
 
-Every user mistake ends here as ``error: ...`` on standard error and exit status 2:
+A command module declares the extras its commands need with ``set_defaults(extras=(...))``;
+a missing one is named before the command starts. Every user mistake ends here as ``error: ...`` on standard error and exit status 2:
 :class:`~subsume.yamlio.SpecError` (a file position), :class:`~subsume.errors.UserError`,
 a missing optional extra, and I/O errors on the paths a user named. A closed pipe
 (``subsume table ... | head -1``) ends quietly.
@@ -20,7 +21,7 @@ import os
 import sys
 from importlib.metadata import entry_points
 
-from subsume.errors import UserError, require
+from subsume.errors import MissingExtra, UserError, missing_extras, require
 from subsume.yamlio import SpecError, SpecErrors
 
 GROUP = "subsume.commands"
@@ -75,6 +76,10 @@ def main(argv: list[str] | None = None) -> int:
         parser.print_help()
         return 0
     try:
+        # a command names the extras it needs (``set_defaults(extras=...)``): say all of them up front
+        missing = missing_extras(getattr(args, "extras", ()))
+        if missing:
+            raise MissingExtra(missing)
         return int(args.func(args) or 0)
     except (SpecError, SpecErrors, UserError) as exc:
         report(exc)
