@@ -35,13 +35,22 @@ def register(sub: Any) -> None:
                    help="noisy trials to evaluate the best on (0: skip)")
     p.add_argument("--no-pictures", action="store_true", help="skip fitness.png, paths.png and best.rrd")
     p.add_argument("--quiet", action="store_true", help="no per-generation progress")
-    p.set_defaults(func=cmd_evolve)
+    p.set_defaults(func=cmd_evolve, extras=("sim", "viz"))
 
     e = sub.add_parser("evaluate", help="success rate (95%% CI), steps, hits, backward moves of stacks",
                        description="Run each stack on the same noisy trials and print success rate with a "
                                    "95%% Wilson interval, mean steps, hits and backward moves.")
-    e.add_argument("stacks", nargs="+", help="stack files")
-    e.add_argument("--world", required=True, help="world file")
+    e.add_argument("stacks", nargs="*", help="stack files")
+    e.add_argument("--world", help="world file")
+    e.add_argument("--worlds", action="append", default=[], metavar="DIR|GLOB",
+                   help="evaluate across many worlds: a folder or glob of world files (repeatable); "
+                        "--trials is then per world, and rates are broken down per family")
+    e.add_argument("--goal", nargs=2, type=float, metavar=("X", "Y"), help="the goal, for worlds without one (.wrl)")
+    e.add_argument("--baseline", action="append", default=[], metavar="potential-fields[+map]",
+                   help="also run a potential-field controller on the same trials (repeatable)")
+    e.add_argument("--perturb", metavar="noise=2x,advance=+10%%,...",
+                   help="run every row on a perturbed robot: noise, advance, turn (Nx or ±P%%), max_range, "
+                        "threshold (a number, Nx or ±P%%)")
     e.add_argument("--trials", type=types.trials, default=100)
     e.add_argument("--seed", type=types.seed, default=0)
     e.add_argument("--noise", choices=("on", "off"), default="on", help="sensor and motion noise (default on)")
@@ -53,7 +62,7 @@ def register(sub: Any) -> None:
     e.add_argument("--json", action="store_true", help="print JSON instead of a table")
     e.add_argument("--save", metavar="FILE.json", help="also write the results as JSON (and FILE.md as a table)")
     e.add_argument("--force", action="store_true", help="with --save: replace a FILE.md that evaluate did not write")
-    e.set_defaults(func=cmd_evaluate)
+    e.set_defaults(func=cmd_evaluate, extras=("sim", "viz"))
 
 
 def _console() -> Any:
@@ -216,6 +225,14 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     from subsume.stack_spec import load_stack
     from subsume.yamlio import SpecError
 
+    from subsume.errors import UserError
+
+    if not args.stacks and not args.baseline:
+        raise UserError("evaluate needs stack files (or --baseline NAME)")
+    if bool(args.world) == bool(args.worlds):
+        raise UserError("evaluate needs --world FILE or --worlds DIR|GLOB (one of them)")
+    if args.worlds or args.baseline or args.perturb or args.goal:
+        return _evaluate_worlds(args)
     types.check_budget(args.trials * (len(args.stacks) + len(args.random)), args.max_steps,
                        "--trials x --max-steps over every stack")
     save = _save_targets(args.save, args.force) if args.save else None
@@ -236,6 +253,9 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         entries.append((f"random {layer} table", stack.with_layer(layer, stack.layers[layer].with_words(words)),
                         robot))
     starts = _parse_starts(args.starts) if args.starts else None
+    from genetics.worldeval import load_cases
+
+    load_cases([args.world], None, starts)   # a goal, and starts outside every obstacle: said plainly
     from subsume.viz.progress import progress_bar
 
     with progress_bar() as report:
@@ -258,6 +278,85 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
                       f"at most {args.max_steps} steps); rate = reached the goal tolerance; 95% Wilson interval")
         console.print(format_reports(reports))
     return 0
+
+
+def _evaluate_worlds(args: argparse.Namespace) -> int:
+    """``evaluate --worlds``: every row on the same trials of every world, per family."""
+    from genetics.worldeval import evaluate_rows, format_rows, load_cases, markdown_rows, parse_perturb
+    from genetics.worldsets import world_files
+    from subsume.errors import UserError
+    from subsume.sim.baselines import BASELINES
+    from subsume.sim.robot import resolve_robot
+
+    perturb = parse_perturb(args.perturb) if args.perturb else None
+    names = [b.strip() for item in args.baseline for b in item.split(",") if b.strip()]
+    for b in names:
+        if b not in BASELINES:
+            raise UserError(f"--baseline {b}: one of {', '.join(BASELINES)}")
+    paths = world_files(args.worlds, Path.cwd()) if args.worlds else [str(Path(args.world).resolve())]
+    if not paths:
+        raise UserError(f"--worlds {' '.join(args.worlds)}: no world files found")
+    save = _save_targets(args.save, args.force) if args.save else None
+    entries = _stack_entries(args)
+    robot = entries[0][2] if entries else resolve_robot(flag=args.robot)[0]
+    entries += [(b, None, robot, b) for b in names]
+    types.check_budget(args.trials * len(paths) * len(entries), args.max_steps,
+                       "--trials x worlds x --max-steps over every row")
+    starts = _parse_starts(args.starts) if args.starts else None
+    cases = load_cases(paths, args.goal, starts, robot.diameter)
+    from subsume.viz.progress import progress_bar
+
+    with progress_bar() as report:
+        rows = evaluate_rows(entries, cases, args.trials, args.seed, args.noise == "on", args.max_steps, perturb,
+                             progress=lambda name, t, k: report(f"{len(entries)} rows x {args.trials} trials, {name}",
+                                                                t, k))
+    doc = {"worlds": len(cases), "trials_per_world": args.trials, "seed": args.seed, "noise": args.noise,
+           "max_steps": args.max_steps, "perturb": args.perturb or None,
+           "families": {f: sum(c.family == f for c in cases) for f in sorted({c.family for c in cases})},
+           "rows": [r.as_dict(cases) for r in rows]}
+    if save:
+        from subsume.yamlio import atomic_write_many
+
+        json_path, md_path = save
+        atomic_write_many({json_path: json.dumps(doc, indent=2) + "\n",
+                           md_path: f"{MD_MARK}{json_path.name} -->\n" + markdown_rows(rows, cases) + "\n"},
+                          make_parents=False)
+    if args.json:
+        print(json.dumps(doc, indent=2))
+    else:
+        console = _console()
+        console.print(f"{len(cases)} worlds x {args.trials} trials (noise {args.noise}, seed {args.seed}, at most "
+                      f"{args.max_steps} steps{', perturbed ' + args.perturb if args.perturb else ''}); rate = "
+                      f"reached the goal tolerance, 95% Wilson interval; last columns: rate per family")
+        console.print(format_rows(rows, cases))
+    return 0
+
+
+def _stack_entries(args: argparse.Namespace) -> list:
+    """(name, stack, robot, None) for each stack file, plus --random tables of the last one."""
+    import numpy as np
+
+    from genetics.encoding import Encoding
+    from subsume.sim.robot import resolve_robot
+    from subsume.stack_spec import load_stack
+    from subsume.yamlio import SpecError
+
+    entries: list = []
+    for path, name in zip(args.stacks, _short_names(args.stacks) if args.stacks else []):
+        stack = load_stack(path)
+        entries.append((name, stack, resolve_robot(flag=args.robot, stack=stack)[0], None))
+    for layer in args.random:
+        if not entries:
+            raise SpecError("--random needs a stack", key="--random")
+        _, stack, robot, _ = entries[-1]
+        if layer not in stack.layers:
+            raise SpecError(f"--random: the stack has no layer {layer!r}", args.stacks[-1], key="--random")
+        enc = Encoding(stack.layers[layer])
+        rng = np.random.default_rng(np.random.SeedSequence([args.seed, 0x524E]))
+        words = enc.decode(enc.random(rng, 1))[0]
+        entries.append((f"random {layer} table", stack.with_layer(layer, stack.layers[layer].with_words(words)),
+                        robot, None))
+    return entries
 
 
 # first line of the table evaluate derives from --save: a FILE.md without it is the user's, not ours
