@@ -1,19 +1,21 @@
 """JSON Schema of the stack and layer formats, for editors (YAML language servers read it).
 
-Kept next to the parser's key lists so a key added to the parser and not here fails a test.
+Kept next to the parser's key lists so a key added to the parser and not here fails a test;
+names, widths and limits are the parser's own constants (:mod:`subsume.spec`).
 """
 
 from __future__ import annotations
 
 from typing import Any
 
+from subsume import spec
 from subsume.layer import VALID_MODES
 from subsume.layer_spec import LAYER_KEYS
 from subsume.stack import NODE_KINDS
 from subsume.stack_spec import LAYER_ENTRY_KEYS, NODE_KEYS, STACK_KEYS
 
-IDENT = "^[A-Za-z_][A-Za-z0-9_]*$"
-WIDTH = {"type": "integer", "minimum": 1, "maximum": 16}
+IDENT = f"^{spec.IDENT}$"
+WIDTH = {"type": "integer", "minimum": spec.WIDTH_MIN, "maximum": spec.WIDTH_MAX}
 
 
 def _ports(what: str) -> dict:
@@ -54,7 +56,7 @@ ENTRY = {
 def layer_schema() -> dict[str, Any]:
     props = {
         "layer": {"type": "string", "pattern": IDENT},
-        "states": {"type": "integer", "minimum": 1, "maximum": 4096},
+        "states": {"type": "integer", "minimum": 1, "maximum": spec.MAX_STATES},
         "inputs": _ports("inputs"),
         "outputs": FIELDS,
         "valid": {"enum": list(VALID_MODES),
@@ -76,7 +78,7 @@ def stack_schema() -> dict[str, Any]:
     layer = layer_schema()
     entry_props = {"file": {"type": "string"}, "frozen": {"type": "boolean"}}
     assert set(entry_props) == LAYER_ENTRY_KEYS
-    node_props = {"type": {"enum": list(NODE_KINDS)}, "hold": {"type": "integer", "minimum": 0, "maximum": 65535}}
+    node_props = {"type": {"enum": list(NODE_KINDS)}, "hold": {"type": "integer", "minimum": 0, "maximum": spec.MAX_HOLD}}
     assert set(node_props) == NODE_KEYS
     props = {
         "stack": {"type": "string", "description": "the stack's name"},
@@ -93,7 +95,7 @@ def stack_schema() -> dict[str, Any]:
             "type": "object", "required": ["type"], "properties": node_props, "additionalProperties": False}},
             "additionalProperties": False},
         "wires": {"type": "array", "items": {
-            "type": "string", "pattern": r"^\s*[A-Za-z_]\w*(\.[A-Za-z_]\w*)?\s*->\s*[A-Za-z_]\w*(\.[A-Za-z_]\w*)?\s*$",
+            "type": "string", "pattern": spec.WIRE_RE.pattern,
             "description": "'SOURCE -> SINK': sources are sensors, layers (or L.out), nodes; sinks are L.INPUT, "
                            "N.in, N.by, actuators"}},
     }

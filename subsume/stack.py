@@ -80,11 +80,12 @@ class Stack:
     nodes: Mapping[str, Node]
     wires: tuple[Wire, ...]
     frozen: Mapping[str, bool] = field(default_factory=dict)
-    layer_files: Mapping[str, str | None] = field(default_factory=dict)
+    # where things came from: not part of what a stack is, so two equal stacks may differ here
+    layer_files: Mapping[str, str | None] = field(default_factory=dict, compare=False)
     robot: str | None = None
     notes: str = ""
-    source: str | None = None
-    warnings: tuple[SpecError, ...] = ()
+    source: str | None = field(default=None, compare=False)
+    warnings: tuple[SpecError, ...] = field(default=(), compare=False)
     graph: nx.DiGraph = field(default=None, repr=False, compare=False)  # type: ignore[assignment]
 
     def __post_init__(self) -> None:
