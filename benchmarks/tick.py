@@ -22,6 +22,9 @@ sys.path.insert(0, str(ROOT / "tests"))   # the random sensor streams the tests 
 from support.randstack import random_sensor_stream  # noqa: E402
 
 
+FLOOR = 30   # batched robot-ticks/s over the per-robot loop, at B = 1000
+
+
 def measure(batch: int, ticks: int, loop_robots: int, seed: int = 1) -> dict[str, float]:
     stack = load_stack(ROOT / "examples" / "three_layers.yaml")
     rng = np.random.default_rng(seed)
@@ -52,12 +55,12 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="tiny sizes, for the smoke test")
     args = ap.parse_args()
     if args.quick:
-        args.batch, args.ticks, args.loop_robots = 20, 10, 5
+        args.batch, args.ticks, args.loop_robots = 1000, 20, 5   # big enough a batch for the floor to hold
     r = measure(args.batch, args.ticks, args.loop_robots)
     print(f"three-layer stack, batch {args.batch}, {args.ticks} ticks")
     print(f"  batched engine  : {r['batched']:>14,.0f} robot-ticks/s")
     print(f"  per-robot loop  : {r['loop']:>14,.0f} robot-ticks/s")
-    print(f"  ratio           : {r['ratio']:>14.1f} x   (floor 30 x)")
+    print(f"  ratio           : {r['ratio']:>14.1f} x   (floor {FLOOR} x: {'ok' if r['ratio'] >= FLOOR else 'FAIL'})")
 
 
 if __name__ == "__main__":

@@ -96,6 +96,8 @@ class Machine:
         self._order = stack.node_order()
         self._drivers = {(w.sink, w.port): w.source for w in stack.wires}
         self._decoded = {n: tuple(map(np.ndarray.tolist, layer.decoded())) for n, layer in stack.layers.items()}
+        self._feeds = {n: tuple(self._drivers[(n, port)] for port, _ in layer.inputs)
+                       for n, layer in stack.layers.items()}
         self.reset()
 
     def reset(self) -> None:
@@ -137,9 +139,9 @@ class Machine:
     def layer_address(self, layer: str, msgs: Mapping[str, Message]) -> int:
         """The memory address ``layer`` reads at the next edge, given the network's messages."""
         lay = self.stack.layers[layer]
-        values = [msgs[self._drivers[(layer, port)]] for port, _ in lay.inputs]
         # an invalid message reads as zero on a layer input
-        return lay.address(self.state[layer], lay.pack_inputs([m.data if m.valid else 0 for m in values]))
+        values = [m.data if m.valid else 0 for m in map(msgs.__getitem__, self._feeds[layer])]
+        return lay.address(self.state[layer], lay.pack_inputs(values))
 
     def step(self, sensors: Mapping[str, int]) -> dict[str, Message]:
         """Apply this tick's sensor bits, one clock edge, and return the actuators' messages."""

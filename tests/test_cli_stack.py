@@ -1,11 +1,13 @@
 """The stack commands from a user's side: check, graph, table, schema, and the tick benchmark."""
 
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
 
 import jsonschema
+import pytest
 
 from subsume.cli.main import main
 from subsume.yamlio import load_file
@@ -83,4 +85,9 @@ def test_tick_benchmark_smoke():
     proc = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "tick.py"), "--quick"],
                           capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
-    assert "robot-ticks/s" in proc.stdout and "ratio" in proc.stdout
+    figures = {m.group(1): float(m.group(2).replace(",", ""))
+               for m in re.finditer(r"^\s+(batched engine|per-robot loop|ratio)\s+:\s+([\d,.]+)", proc.stdout, re.M)}
+    assert set(figures) == {"batched engine", "per-robot loop", "ratio"}, proc.stdout
+    assert figures["batched engine"] > 0 and figures["per-robot loop"] > 0
+    assert figures["ratio"] == pytest.approx(figures["batched engine"] / figures["per-robot loop"], rel=0.01)
+    assert figures["ratio"] >= 30 and "FAIL" not in proc.stdout, proc.stdout   # the floor holds at B = 1000
