@@ -29,6 +29,9 @@ def test_paper_layer_fits_one_ice40_bram(tmp_path: Path) -> None:
     assert bram.ok, bram.error
     assert bram.bram == 1 and bram.cells.get("SB_RAM40_4K") == 1
     assert bram.lcs is not None and bram.lcs < 20      # the table is the BRAM, not logic
+    # the read register (with an initial value for simulators) is the BRAM's own output
+    # register, not a flip-flop emulating that initial value
+    assert not [c for c in bram.cells if c.startswith("SB_DFF")]
     assert bram.fmax_mhz and bram.fmax_mhz > 50
     lut = synthesize(TableLayerHW(lay, rom="lut"), "paper_layer", "ice40-up5k", tmp_path / "lut")
     assert lut.ok and lut.bram == 0 and lut.lcs > bram.lcs   # the asynchronous ROM becomes LUTs

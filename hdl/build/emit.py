@@ -114,8 +114,7 @@ def register_map(top: StackTop, verilog_text: str, name: str) -> dict:
     """Where a Verilog testbench finds each register of each layer and node.
 
     ``instances`` maps a layer or node to its Verilog instance name (its own name unless
-    Amaranth had to rename it), ``deposit`` to {register: Verilog name}. The BRAM word register is a temporary Yosys names itself (``_0_``); it is
-    found as the one register the module loads from ``rom[...]``. ``read`` lists the
+    Amaranth had to rename it), ``deposit`` to {register: Verilog name}. ``read`` lists the
     observed signals (state/data/valid/count); a name missing there is a constant 0
     (a node with hold 0 has no counter).
     """
@@ -135,14 +134,8 @@ def register_map(top: StackTop, verilog_text: str, name: str) -> dict:
         module, instances[inst] = insts[inst]
         text = mods[module]
         deposit[inst] = {}
-        for reg in hw.register_signals():
-            if reg == "word":
-                found = re.findall(r"^\s*(\S+)\s*<=\s*rom\[", text, re.M)
-                if len(found) != 1:
-                    raise RuntimeError(f"{inst}: expected one register loaded from rom, found {found}")
-                deposit[inst]["word"] = found[0]
-            else:
-                deposit[inst][reg] = _register_for(text, reg, inst)
+        for reg, sig in hw.register_signals().items():
+            deposit[inst][reg] = _register_for(text, sig.name, inst)
         sigs = ("state", "data", "valid") if inst in top.layer_hw else ("count",)
         read[inst] = {s: (s if _declared(text, s) else None) for s in sigs}
     return {"instances": instances, "deposit": deposit, "read": read}

@@ -26,10 +26,16 @@ from typing import Any, Callable
 from amaranth.back import rtlil
 
 from hdl.build.emit import layer_module_name, top_name
-from hdl.gateware.components import TableLayerHW
+from hdl.gateware.components import ROM_WORD_ATTR, TableLayerHW
 from hdl.gateware.top import RegisteredTop, StackTop
 from subsume.stack import Stack
 from subsume.yamlio import atomic_write
+
+
+# A BRAM layer's read register has an initial value for simulators; a block RAM's output
+# register has none, and keeping it would make Yosys emulate it in logic after the RAM.
+# The hardware gets the same 0 from the reset edge (the reset reads the zero half).
+DROP_SIM_INIT = f"setattr -unset init a:{ROM_WORD_ATTR}"
 
 
 @dataclass(frozen=True)
@@ -117,7 +123,7 @@ def synthesize(design: Any, name: str, target: str | Target, work_dir: str | os.
     res = SynthResult(name, t.name)
     say = progress or (lambda msg: None)
     say(f"[synth] {name}: yosys ({t.name})")
-    script = (f"read_rtlil {name}.il; {t.yosys_synth} -top {name} -json {name}.json; "
+    script = (f"read_rtlil {name}.il; {DROP_SIM_INIT}; {t.yosys_synth} -top {name} -json {name}.json; "
               f"tee -q -o {name}.stat.json stat -json")
     proc = _run([tool("yosys"), "-q", "-p", script], work, f"{name}.yosys.log")
     if proc.returncode != 0:
@@ -262,7 +268,7 @@ def build_board(stack: Stack, board: str, work_dir: str | os.PathLike, *, motor:
     design = BoardTop(stack, platform_clk_hz=12e6, motor=motor, rom=rom, decision_hz=decision_hz)
     name = top_name(stack)
     work = Path(work_dir)
-    plan = platform.build(design, name=name, do_build=False)
+    plan = platform.build(design, name=name, do_build=False, script_after_read=DROP_SIM_INIT)
     plan.execute_local(str(work), env=yowasp_env())
     bitstream = work / f"{name}.bin"
     summary = {"board": board, "bitstream": str(bitstream), "pins": design.pin_map, "motor_driver": motor}

@@ -37,6 +37,8 @@ from amaranth.lib.wiring import In, Out
 from subsume.layer import TableLayer
 
 ROM_STYLES = ("bram", "lut")
+# attribute on a BRAM layer's read register: its initial value is for simulators only
+ROM_WORD_ATTR = "subsume_rom_word"
 NODE_KINDS = ("suppress", "inhibit")
 
 
@@ -118,14 +120,25 @@ class TableLayerHW(wiring.Component):
         # Built here, not in elaborate, so a testbench can reach the registers before elaboration.
         if rom == "bram":
             image = bram_image(layer, self.words)
-            self.rom = Memory(shape=layer.n_state_bits + layer.data_bits + 1, depth=len(image), init=image)
-            self.rd = self.rom.read_port(domain="sync")
+            width = layer.n_state_bits + layer.data_bits + 1
+            self.rom = Memory(shape=width, depth=len(image), init=image)
+            self.rd = self.rom.read_port(domain="comb")
+            # The read register, written out so it can have an initial value: a simulator
+            # then never sees x, even before the first reset edge (Amaranth leaves a
+            # synchronous read port's register undefined). Synthesis merges it into the
+            # block RAM; a BRAM output register has no initial value, so the build drops
+            # this one (ROM_WORD_ATTR marks it) and the hardware gets 0 from the reset edge.
+            self.word = Signal(width, init=0, reset_less=True, attrs={ROM_WORD_ATTR: 1})
         else:
             # without the attribute Yosys folds the output flip-flops into the read port and
             # puts the "LUT" ROM into a block RAM after all
             self.rom = Memory(shape=layer.word_bits, depth=layer.n_words, init=self.words,
                               attrs={"rom_style": "logic"})
             self.rd = self.rom.read_port(domain="comb")
+            # reset by hand (see elaborate): no Verilog process that stays x at time 0
+            self.state_r = Signal(layer.n_state_bits, init=0, reset_less=True)
+            self.data_r = Signal(layer.data_bits, init=0, reset_less=True)
+            self.valid_r = Signal(init=0, reset_less=True)
 
     @property
     def stored_valid(self) -> bool:
@@ -142,25 +155,32 @@ class TableLayerHW(wiring.Component):
         v = 1 if self.stored_valid else 0
         ob = lay.out_bits
         if self.rom_style == "bram":
-            word = self.rd.data
+            word = self.word
             db = lay.data_bits
             rst = ResetSignal("sync")
+            m.d.sync += word.eq(self.rd.data)
             m.d.comb += [
                 # rst selects the zero half: a reset edge loads the reset state. The state
-                # bits are gated too, so the reset address is one known word even while the
-                # register is still unknown (X in a Verilog simulator at power-up).
-                self.rd.addr.eq(Cat(*self.input_bits(), Mux(rst, 0, word[1 + db:]), rst)),
+                # and input bits are gated too, so a reset edge reads one known word whatever
+                # the inputs are doing (a testbench may leave its sensors x until reset ends).
+                self.rd.addr.eq(Cat(*([Mux(rst, 0, Cat(*self.input_bits()))] if lay.inputs else []),
+                                    Mux(rst, 0, word[1 + db:]), rst)),
                 self.state.eq(word[1 + db:]),
                 self.data.eq(word[1:1 + db]),
                 self.valid.eq(word[0]),
             ]
         else:
-            m.d.comb += self.rd.addr.eq(Cat(*self.input_bits(), self.state))
+            # A register reset through Amaranth's domain becomes a Verilog `always @*` with
+            # `if (rst)` that simulators may never run at time 0 (SystemVerilog semantics:
+            # declaration initialisers raise no event); a mux on rst is a plain assign.
+            rst = ResetSignal("sync")
+            m.d.comb += self.rd.addr.eq(Cat(*self.input_bits(), self.state_r))
             m.d.sync += [
-                self.state.eq(self.rd.data[ob:]),
-                self.data.eq(self.rd.data[v:ob]),
-                self.valid.eq(self.rd.data[0] if self.stored_valid else 1),
+                self.state_r.eq(Mux(rst, 0, self.rd.data[ob:])),
+                self.data_r.eq(Mux(rst, 0, self.rd.data[v:ob])),
+                self.valid_r.eq(~rst & (self.rd.data[0] if self.stored_valid else 1)),
             ]
+            m.d.comb += [self.state.eq(self.state_r), self.data.eq(self.data_r), self.valid.eq(self.valid_r)]
         return m
 
     # registers as Machine sees them -----------------------------------------------------
@@ -169,8 +189,8 @@ class TableLayerHW(wiring.Component):
 
     def register_signals(self) -> dict[str, Signal]:
         if self.rom_style == "bram":
-            return {"word": self.rd.data}
-        return {"state": self.state, "data": self.data, "valid": self.valid}
+            return {"word": self.word}
+        return {"state": self.state_r, "data": self.data_r, "valid": self.valid_r}
 
 
 class NodeHW(wiring.Component):
@@ -205,7 +225,11 @@ class NodeHW(wiring.Component):
         if chained:
             members.update(down_free_next=In(1), own_free_next=Out(1), free=Out(1, init=1))
         super().__init__(members)
-        self.held = Signal(init=0)
+        # The registers, reset by hand (see _reset) so no Verilog process is left whose
+        # value is x until an input changes. count and free are their copies on the ports.
+        self.count_r = Signal(_bits_for(hold), init=0, reset_less=True, name="count_r")
+        self.held = Signal(init=0, reset_less=True, name="held")
+        self.free_r = Signal(init=1, reset_less=True, name="free_r") if chained else None
         # chained: 1 when this node and every later node of its chain are not holding
         # (the product of ~held along the chain), registered so the flattened chain mux
         # in the top reads one flip-flop per node instead of an AND of all held flags
@@ -214,21 +238,23 @@ class NodeHW(wiring.Component):
 
     def elaborate(self, platform) -> Module:
         m = Module()
+        rst = ResetSignal("sync")
+        m.d.comb += self.count.eq(self.count_r)
         if self.hold > 0:
             # count' = hold if by valid else max(count - 1, 0), held' = count' != 0. Written
             # without an enable (held is 1 exactly when count is non-zero, so count - held
             # is the saturating decrement): one LUT level from `by` to each flip-flop.
             m.d.sync += [
-                self.count.eq(Mux(self.by_valid, self.hold, self.count - self.held)),
-                self.held.eq(self.by_valid | (self.count > 1)),
+                self.count_r.eq(Mux(rst, 0, Mux(self.by_valid, self.hold, self.count_r - self.held))),
+                self.held.eq(~rst & (self.by_valid | (self.count_r > 1))),
             ]
         if self.chained:
             # free' = ~held' & (AND of ~held' of the later chain nodes, from the top): the
             # same next values as held, so free always equals the AND of ~held over the
             # rest of the chain
-            own = ~(self.by_valid | (self.count > 1)) if self.hold > 0 else Const(1)
-            m.d.comb += self.own_free_next.eq(own)
-            m.d.sync += self.free.eq(own & self.down_free_next)
+            own = ~(self.by_valid | (self.count_r > 1)) if self.hold > 0 else Const(1)
+            m.d.comb += [self.own_free_next.eq(own), self.free.eq(self.free_r)]
+            m.d.sync += self.free_r.eq(rst | (own & self.down_free_next))
         held = self.held if self.hold > 0 else Const(0)
         pass_in = ~self.by_valid & ~held
         # AND-OR form instead of muxes: an invalid message carries zero data (the model's
@@ -252,7 +278,7 @@ class NodeHW(wiring.Component):
         return node_register_values(self.hold, count, free if self.chained else None)
 
     def register_signals(self) -> dict[str, Signal]:
-        regs = {} if self.hold == 0 else {"count": self.count, "held": self.held}
+        regs = {} if self.hold == 0 else {"count": self.count_r, "held": self.held}
         if self.chained:
-            regs["free"] = self.free
+            regs["free"] = self.free_r
         return regs

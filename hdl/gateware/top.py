@@ -16,7 +16,6 @@ Reset: every layer in state 0 with data 0 and valid 0, every hold counter 0.
 from __future__ import annotations
 
 import operator
-import re
 from typing import Mapping, Sequence
 
 import numpy as np
@@ -25,6 +24,7 @@ from amaranth.lib import wiring
 from amaranth.lib.wiring import In, Out
 
 from hdl.gateware.components import NodeHW, TableLayerHW
+from hdl.gateware.names import safe_module_name
 from subsume.layer import fields_width
 from subsume.stack import Stack
 from subsume.yamlio import SpecError
@@ -33,9 +33,9 @@ RESERVED_PORTS = {"clk", "rst"}
 
 
 def module_name(name: str) -> str:
-    """A Verilog identifier from a stack or layer name ("paper-avoider" -> "paper_avoider")."""
-    out = re.sub(r"\W", "_", name)
-    return out if out and not out[0].isdigit() else "m_" + out
+    """A Verilog identifier from a stack or layer name ("paper-avoider" -> "paper_avoider",
+    a reserved word such as "const" -> "const_")."""
+    return safe_module_name(name)
 
 
 def top_ports(stack: Stack) -> dict[str, tuple[str, int]]:

@@ -10,25 +10,26 @@ from __future__ import annotations
 import numpy as np
 import yaml
 
-from subsume.layer import MOTOR_FIELDS, TableLayer
-from subsume.stack import Stack, loads_stack
+from subsume.layer import MOTOR_FIELDS, Field, TableLayer
+from subsume.stack import Stack
+from subsume.stack_spec import loads_stack
 
 PAPER_SENSORS = {"F1": 1, "F2": 1, "L": 1, "R": 1}  # 2 front, left, right (paper §VI)
 
 
 def random_layer(name: str, n_states: int, inputs: list[tuple[str, int]], valid: str,
-                 rng: np.random.Generator) -> TableLayer:
+                 rng: np.random.Generator, fields: tuple[Field, ...] = MOTOR_FIELDS) -> TableLayer:
     """A layer with a random table: random next states (< n_states), data and valid bits."""
-    lay = TableLayer(name, n_states, tuple(inputs), MOTOR_FIELDS, valid)
+    lay = TableLayer(name, n_states, tuple(inputs), fields, valid)
     words = np.zeros(lay.n_words, dtype=np.int64)
     for addr in range(n_states << lay.n_input_bits):
-        values = {f.name: int(rng.integers(0, 1 << f.width)) for f in MOTOR_FIELDS}
+        values = {f.name: int(rng.integers(0, 1 << f.width)) for f in fields}
         words[addr] = lay.make_word(int(rng.integers(0, n_states)), values, bool(rng.integers(0, 2)))
     return lay.with_words(words)
 
 
 def _inline(lay: TableLayer) -> dict:
-    d = lay.to_yaml_dict()
+    d = lay.to_dict()
     d.pop("layer", None)
     return d
 
@@ -102,3 +103,76 @@ def random_stack(seed: int, holds: tuple[int, ...] = (0, 1, 2, 3, 5, 7)) -> Stac
     doc = {"stack": f"random{seed}", "sensors": sensors, "actuators": actuators, "layers": layers,
            "nodes": nodes, "wires": wires}
     return loads_stack(yaml.safe_dump(doc, sort_keys=False), f"<random{seed}>")
+
+
+# ---------------------------------------------------------------------------------------
+# stress stacks: the shapes where an undefined register would show (issue 9, item 1)
+
+STRESS_FIELDS = (Field("m", 2),)   # a 2-bit message, so layers can read each other cheaply
+STRESS = ("loop", "chain", "deep16", "tiny")
+
+
+def _stress_doc(kind: str, rng: np.random.Generator) -> dict:
+    msg = STRESS_FIELDS[0].width
+    layers: dict = {}
+    nodes: dict = {}
+    wires: list[str] = []
+    sensors = {"s0": 1, "s1": 1}
+    actuators: dict = {"act": {"m": msg}}
+
+    def layer(name: str, n_states: int, inputs: dict[str, tuple[str, int]], valid: str = "stored") -> None:
+        lay = random_layer(name, n_states, [(p, w) for p, (_, w) in inputs.items()], valid, rng, STRESS_FIELDS)
+        layers[name] = _inline(lay)
+        wires.extend(f"{src} -> {name}.{p}" for p, (src, _) in inputs.items())
+
+    def node(name: str, kind_: str, hold: int, inp: str, by: str) -> None:
+        nodes[name] = {"type": kind_, "hold": hold}
+        wires.extend([f"{inp} -> {name}.in", f"{by} -> {name}.by"])
+
+    if kind == "loop":
+        # A and B read each other (a loop through registers); B reads A through an inhibitor
+        # driven by a sensor; the output inhibitor's `by` is another node's output
+        layer("A", 3, {"b": ("B", msg), "s": ("s0", 1)})
+        layer("B", 2, {"a": ("gate", msg)})
+        node("gate", "inhibit", 1, "A", "s1")
+        node("sup", "suppress", 2, "B", "A")
+        node("quiet", "inhibit", 3, "sup", "gate")
+        wires.append("quiet -> act")
+        actuators["raw"] = {"m": msg}
+        wires.append("A -> raw")
+    elif kind in ("chain", "deep16"):
+        # a chain of suppressors (and inhibitors) whose output the lowest layer reads back
+        n = 6 if kind == "chain" else 16
+        layer("l0", 2, {"fb": ("n" + str(n - 1), msg), "s": ("s0", 1)}, valid="always")
+        for i in range(1, n):
+            layer(f"l{i}", 2, {"s": (("s1", "s0")[i % 2], 1)})
+        below = "l0"
+        for i in range(1, n):
+            kind_ = "inhibit" if kind == "chain" and i % 3 == 2 else "suppress"
+            node(f"n{i}", kind_, int(rng.integers(0, 4)), below, f"l{i}")
+            below = f"n{i}"
+        wires[wires.index(f"n{n - 1} -> l0.fb")] = f"{below} -> l0.fb"
+        wires.append(f"{below} -> act")
+    elif kind == "tiny":
+        # 1-state layers and layers with no inputs (a constant and an oscillator)
+        layer("const0", 1, {})
+        layer("osc", 2, {})
+        layer("one", 1, {"x": ("s0", 1)})
+        layer("echo", 1, {"y": ("osc", msg)}, valid="always")
+        node("n1", "suppress", 1, "const0", "osc")
+        node("n2", "inhibit", 0, "n1", "one")
+        node("n3", "suppress", 2, "n2", "echo")
+        wires.append("n3 -> act")
+    else:
+        raise ValueError(f"unknown stress stack {kind!r} (one of {', '.join(STRESS)})")
+    return {"stack": f"stress-{kind}", "sensors": sensors, "actuators": actuators, "layers": layers,
+            "nodes": nodes, "wires": wires}
+
+
+def stress_stack(kind: str, seed: int = 0) -> Stack:
+    """One of :data:`STRESS`: ``loop`` (layers reading each other, an inhibitor whose ``by``
+    is a node, a node on a layer input), ``chain`` (six layers, suppressors and inhibitors,
+    the chain's output read back by the lowest layer), ``deep16`` (the same with sixteen
+    layers) and ``tiny`` (1-state and 0-input layers). Random tables from ``seed``."""
+    doc = _stress_doc(kind, np.random.default_rng(seed))
+    return loads_stack(yaml.safe_dump(doc, sort_keys=False), f"<stress-{kind}>")
