@@ -184,7 +184,30 @@ def cmd_evolve(args: argparse.Namespace) -> int:
                       f"({result.wall_seconds:.1f} s; simulation {result.timing.sim_seconds:.1f} s, fitness "
                       f"{result.timing.fitness_seconds:.1f} s this session)")
         console.print(f"layer written to {run_dir / 'layers' / (layer + '.yaml')}; stack {run_dir / 'stack.yaml'}")
-    if args.trials > 0:
+        if result.validation:
+            v = result.validation
+            console.print(f"champion: generation {v['total_generation']} by the validation set (score "
+                          f"{v['score']:.4f}, reached {v['terms']['reached']:.0%} of its scenarios)")
+        if result.effective_states is not None:
+            console.print(f"effective states of the champion: {result.effective_states} of {result.layer.n_states} "
+                          f"(reachable, inequivalent: subsume table --minimise)")
+    if args.trials > 0 and prep.training is not None and prep.training.validation_worlds():
+        from genetics.worldeval import WorldCase, evaluate_rows, family_name, format_rows
+        import numpy as np
+
+        # over many worlds the check is on the validation set (the run never trained on it)
+        vworlds = prep.training.validation_worlds()
+        cases = [WorldCase(w, w.source or w.name, family_name(w), np.asarray(w.starts, float).reshape(-1, 3))
+                 for w in vworlds]
+        per = max(1, round(args.trials / len(cases)))
+        rows = evaluate_rows([(f"evolved {layer}", result.stack, prep.robot, None)], cases, per, seed + 1,
+                             config.noise, config.stages[-1].max_steps)
+        console.print(f"{len(cases)} validation worlds x {per} trials:")
+        console.print(format_rows(rows, cases))
+        from subsume.yamlio import atomic_write
+
+        atomic_write(run_dir / "evaluation.json", json.dumps([r.as_dict(cases) for r in rows], indent=2))
+    elif args.trials > 0:
         from genetics.evaluate import evaluate_stacks, format_reports
 
         stage = config.stages[-1]

@@ -44,13 +44,12 @@ from genetics.rundir import (
     write_history,
 )
 from genetics.schedule import StageSchedule, stage_scenarios, stage_starts, stage_world
-from genetics.stacks import replace_layer, stack_yaml
 from subsume.layer import TableLayer
 from subsume.stack import Stack
-from subsume.stack_spec import load_stack
-from subsume.yamlio import SpecError
+from subsume.stack_spec import dump_stack, load_stack
+from subsume.yamlio import SpecError, SpecErrors
 
-__all__ = ["Prepared", "prepare", "Evolution", "EvolveResult", "digest_text", "chromosome_key",
+__all__ = ["Prepared", "prepare", "wire_layer", "Evolution", "EvolveResult", "digest_text", "chromosome_key",
            "DETERMINISTIC_FIELDS", "HISTORY_FIELDS", "RunState", "load_checkpoint", "save_checkpoint",
            "write_history", "stage_world", "stage_starts", "stage_scenarios"]
 
@@ -94,10 +93,10 @@ def prepare(stack_path: str | os.PathLike, layer: str, config: EvolveConfig | st
         raise SpecError(f"gene constraints: {exc}", cfg.source, key="layer") from None
     robot, robot_name = load_robot_for(cfg, base)
     _check_robot_inputs(robot, geometry, cfg)
-    stack = replace_layer(base, layer, geometry.with_words(np.zeros(geometry.n_words, np.int64)), frozen=False)
+    stack = wire_layer(base, layer, geometry.with_words(np.zeros(geometry.n_words, np.int64)), frozen=False)
     world = load_world(cfg.world) if cfg.world else None
     encoding = Encoding(geometry, constraints)
-    text = stack_yaml(stack)
+    text = dump_stack(stack)
     training = None
     world_text = Path(cfg.world).read_text(encoding="utf-8") if cfg.world and Path(cfg.world).exists() else ""
     if getattr(cfg, "train", None) is not None or getattr(cfg, "validation", None) is not None:
@@ -110,6 +109,23 @@ def prepare(stack_path: str | os.PathLike, layer: str, config: EvolveConfig | st
     env = digest_text(world_text + "\n" + repr(robot))
     return Prepared(cfg, base, stack, layer, geometry, encoding, world, robot, robot_name, digest_text(text), env,
                     training)
+
+
+def wire_layer(stack: Stack, name: str, layer: TableLayer, frozen: bool = False) -> Stack:
+    """``stack`` with layer ``name`` replaced by ``layer`` of the evolved geometry, inputs wired from sensors
+    (:meth:`subsume.stack.Stack.replace_layer`), mistakes said in the evolve config's terms."""
+    old = stack.layers[name]
+    if layer.data_bits != old.data_bits:
+        raise SpecError(f"layer {name}: the evolved outputs are {layer.data_bits} bits, the stack wires "
+                        f"{old.data_bits}-bit messages from it", stack.source)
+    for port, width in layer.inputs:
+        have = stack.sensors.get(port)
+        if have is not None and have != width:
+            raise SpecError(f"layer {name}: input {port} is {width} bits but sensor {port} is {have}", stack.source)
+    try:
+        return stack.replace_layer(name, layer, frozen=frozen)
+    except SpecErrors as exc:
+        raise SpecError(f"layer {name}: the stack with the evolved layer is not valid: {exc}", stack.source) from None
 
 
 def load_robot_for(config: EvolveConfig, stack: Stack) -> tuple[Any, str]:
@@ -250,7 +266,7 @@ class Evolution:
                 "ga": {k: getattr(p.config.ga, k) for k in p.config.ga.__dataclass_fields__}}
         if p.training is not None:
             info["world_sets"] = p.training.describe()
-        base = stack_yaml(p.stack, header=f"the stack evolved by this run: layer {p.layer} with a fresh "
+        base = dump_stack(p.stack, header=f"the stack evolved by this run: layer {p.layer} with a fresh "
                                           f"table of the config's geometry")
         self.dir.write_inputs(info, p.config.text, base)
 

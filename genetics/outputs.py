@@ -17,7 +17,7 @@ from subsume.stack import Stack
 from subsume.stack_spec import layer_refs_from, write_stack
 from subsume.yamlio import atomic_write
 
-__all__ = ["plot_fitness", "show_best", "write_into_stack", "write_run_outputs", "effective_states_of",
+__all__ = ["plot_fitness", "show_best", "write_into_stack", "write_targets", "write_run_outputs", "effective_states_of",
            "evolved_stack"]
 
 SHOW_STREAM = 0x5348
@@ -141,6 +141,16 @@ def show_best(prep: Any, result: Any, seed: int, stage_index: int | None = None,
     return eps
 
 
+def write_targets(prep: Any, stack_path: str | os.PathLike, layers_dir: str | os.PathLike | None = None,
+                  out: str | os.PathLike | None = None) -> tuple[Path, Path]:
+    """The files ``--write`` would write: (the layer file, the stack file)."""
+    source = Path(stack_path)
+    stack_path = Path(out) if out else source
+    current = prep.base.layer_files.get(prep.layer)
+    folder = Path(layers_dir) if layers_dir else (Path(current).parent if current else stack_path.parent / "layers")
+    return folder / f"{prep.layer}_evolved.yaml", stack_path
+
+
 def write_into_stack(prep: Any, result: Any, stack_path: str | os.PathLike,
                      layers_dir: str | os.PathLike | None = None, out: str | os.PathLike | None = None
                      ) -> tuple[Path, Path]:
@@ -152,10 +162,7 @@ def write_into_stack(prep: Any, result: Any, stack_path: str | os.PathLike,
     comments are not.
     """
     source = Path(stack_path)
-    stack_path = Path(out) if out else source
-    current = prep.base.layer_files.get(prep.layer)
-    folder = Path(layers_dir) if layers_dir else (Path(current).parent if current else stack_path.parent / "layers")
-    layer_path = folder / f"{prep.layer}_evolved.yaml"
+    layer_path, stack_path = write_targets(prep, source, layers_dir, out)
     result.layer.save(layer_path)
     stack = result.stack
     refs = layer_refs_from(prep.base, stack_path.parent, {prep.layer: os.path.relpath(layer_path, stack_path.parent)})
@@ -166,8 +173,12 @@ def write_into_stack(prep: Any, result: Any, stack_path: str | os.PathLike,
         header_lines.append(f"{source.name} with layer {prep.layer} evolved by `subsume evolve` (run {result.run_dir.name}).")
         stack = _restack(stack, notes=f"{prep.base.name} with layer {prep.layer} evolved: {result.layer.notes}")
     else:
-        # rewritten in place: the user's own notes stay
-        stack = _restack(stack, notes=prep.base.notes)
+        # rewritten in place: the user's notes stay, with one line saying which layer is evolved now
+        mark = f"Layer {prep.layer} is evolved:"
+        kept = [ln for ln in (prep.base.notes or "").splitlines() if not ln.startswith(mark)]
+        said = (f"{mark} {os.path.relpath(layer_path, stack_path.parent)} ({result.layer.describe()}), "
+                f"run {result.run_dir.name}.")
+        stack = _restack(stack, notes="\n".join(kept).rstrip() + ("\n" if kept else "") + said)
         for line in source.read_text(encoding="utf-8").splitlines():
             if not line.startswith("#"):
                 break

@@ -14,7 +14,7 @@ from genetics.encoding import Encoding
 from genetics.evaluate import evaluate_stacks, trial_set, wilson
 from genetics.fitness import combine, make_scenarios
 from genetics.parallel import EvalContext, evaluate_words
-from genetics.stacks import replace_layer
+from genetics.evolve import wire_layer
 from subsume.layer import TableLayer
 from subsume.sim.robot import load_robot
 from subsume.sim.world_spec import load_world
@@ -38,7 +38,7 @@ def _tables() -> tuple:
 def _context(starts, draws=2) -> EvalContext:
     geom, _, _ = _tables()
     world = load_world(EVOLVE_WORLD)
-    stack = replace_layer(load_stack(PAPER_STACK), "avoider", geom)
+    stack = wire_layer(load_stack(PAPER_STACK), "avoider", geom)
     sc = make_scenarios(world, np.array(starts), draws, [1, 2], max_steps=60, noise=True)
     return EvalContext(stack, "avoider", world, load_robot("paper"), sc, Weights(K1=10, K2=200, K3=3, K4=0.5, K5=1))
 
