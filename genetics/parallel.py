@@ -147,6 +147,34 @@ def _worker_eval(token: str, blob: bytes | None, words: np.ndarray) -> ChunkResu
     return evaluate_words(ctx, words)
 
 
+def die_with_parent(parent: int, poll_s: float = 0.5) -> None:
+    """Make this (worker) process end when ``parent`` does, however the parent ends.
+
+    A SIGKILLed parent runs no clean-up, so a worker cannot rely on being told. On Linux
+    the kernel signals it (``PR_SET_PDEATHSIG``); everywhere, a daemon thread sees the
+    parent id change (the worker is re-parented) and exits.
+    """
+    import signal
+    import threading
+
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, int(signal.SIGKILL), 0, 0, 0)   # 1 = PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+    if os.getppid() != parent:       # the parent died before the call above took effect
+        os._exit(1)
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(poll_s)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="die-with-parent", daemon=True).start()
+
+
 class Processes:
     """``--workers N``: N local processes, each scoring a share of the population."""
 
@@ -158,7 +186,8 @@ class Processes:
         self.workers = workers
         self.chunk = chunk
         # spawn: a fresh interpreter per worker, no inherited threads or locks
-        self.pool = ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"))
+        self.pool = ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"),
+                                        initializer=die_with_parent, initargs=(os.getpid(),))
         self.token = ""
         self.blob: bytes | None = None
 
