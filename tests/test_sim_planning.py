@@ -1,13 +1,18 @@
 """Planning: potential fields stuck in front of the obstacle (Fig. 7); map + Dijkstra reach the goal (Fig. 8)."""
 
+import dataclasses
 from pathlib import Path
 
 import networkx as nx
 import numpy as np
 import pytest
 
+from subsume.errors import UserError
 from subsume.sim.planning import (
+    ROBOT_RADIUS,
     build_map,
+    built_map,
+    check_place,
     dijkstra_waypoints,
     force,
     potential_field_path,
@@ -15,6 +20,8 @@ from subsume.sim.planning import (
     topological_map,
     visible,
 )
+from subsume.sim.roadmap import SegmentGrid, clear_from, clear_pairs
+from subsume.sim.world import Obstacle, World, arena_walls
 from subsume.sim.world_spec import load_world
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -87,3 +94,95 @@ def test_built_map_for_a_lab_world_without_one():
     assert g.number_of_nodes() == 4 and g.number_of_edges() >= 4
     ref = reference_path(w, np.array([0.2, 0.45]), np.array([0.8, 0.45]), graph=g, influence=0.08, eta=1e-5)
     assert np.allclose(ref[-1], [0.8, 0.45]) and min(w.clearance(p) for p in ref) > 0.03
+
+
+# -------------------------------------------------------------------------------------
+# the map at scale (issue 12): grid visibility, lazy and once-per-world maps, bad places
+
+
+def clutter(n_boxes: int, seed: int = 0, box: float = 0.12) -> World:
+    rng = np.random.default_rng(seed)
+    side = max(3.0, np.sqrt(n_boxes) * 0.5)
+    obs = []
+    for i in range(n_boxes):
+        x, y = rng.uniform(0.3, side - 0.3 - box, 2)
+        w, h = rng.uniform(0.3 * box, box, 2)
+        obs.append(Obstacle(f"b{i}", "obstacle", np.array([[x, y], [x + w, y], [x + w, y + h], [x, y + h]]), True))
+    obs.append(Obstacle("fence", "segment", np.array([[1.0, 2.2], [2.2, 1.0]]), False))   # a diagonal one
+    return World("clutter", (side, side), tuple(obs) + tuple(arena_walls(side, side)), goal=(side - .15, side - .15))
+
+
+def test_grid_visibility_answers_as_the_all_segments_test():
+    w = clutter(25, seed=3)
+    rng = np.random.default_rng(0)
+    pts = rng.uniform(0.05, w.width - 0.05, (24, 2))
+    # and points just off segments: where a wrong grid would skip a segment that blocks
+    k = rng.integers(0, len(w.segments), 12)
+    t = rng.uniform(0, 1, 12)[:, None]
+    on = w.segments[k, :2] + t * (w.segments[k, 2:] - w.segments[k, :2])
+    pts = np.vstack([pts, on + rng.normal(0, 0.06, on.shape)])
+    for radius in (0.05, 0.2):
+        grid = SegmentGrid(w.segments, radius)
+        got = {tuple(e) for e in clear_pairs(grid, pts).tolist()}
+        want = {(u, v) for u in range(len(pts)) for v in range(u + 1, len(pts))
+                if visible(w, pts[u], pts[v], radius)}
+        assert got == want and 0 < len(want) < len(pts) * (len(pts) - 1) // 2
+        assert clear_from(grid, pts[0], pts).tolist() == [visible(w, pts[0], q, radius) for q in pts]
+
+
+def test_a_cluttered_world_plans_around_every_obstacle():
+    w = clutter(200)                                                     # 805 segments
+    g = topological_map(w)
+    assert g.number_of_nodes() > 500 and nx.is_connected(g)
+    for u, v in list(g.edges)[::97]:
+        assert visible(w, g.nodes[u]["pos"], g.nodes[v]["pos"])
+    start = np.array([0.15, 0.15])
+    wps = dijkstra_waypoints(w, start, w.goal)
+    assert len(wps) > 3 and not visible(w, start, np.array(w.goal))
+    assert all(visible(w, a, b) for a, b in zip(wps[:-1], wps[1:]))
+    ref = reference_path(w, start)
+    assert np.allclose(ref[-1], w.goal) and min(w.clearance(p) for p in ref) >= ROBOT_RADIUS
+
+
+def test_the_map_is_built_only_when_needed_and_once():
+    w = load_world(ROOT / "examples/paper/world.yaml")
+    reference_path(w, np.array([2.0, 1.7]))                             # sees the goal: no map
+    assert built_map(w) is None
+    reference_path(w, np.array([0.4, 1.0]))                             # behind the box
+    g = built_map(w)
+    assert g is not None and topological_map(w) is g and g.number_of_nodes() == 4
+    dijkstra_waypoints(w, np.array([0.4, 0.3]), np.array(w.goal), g)    # borrowed and given back
+    assert sorted(g.nodes) == [0, 1, 2, 3] and g.number_of_edges() == 4
+    other = dataclasses.replace(w, obstacles=w.obstacles[1:])           # no box: a world of its own
+    assert built_map(other) is None and topological_map(other).number_of_nodes() == 0
+
+
+@pytest.mark.parametrize("place, message", [
+    ((1.5, 1.0), "inside obstacle box"), ((-5, -5), "outside the arena"), ((np.nan, 1.0), "NaN or infinite"),
+    ((0.03, 1.0), "less than the robot's radius"), ((3.5, 1.0), "outside the arena")])
+def test_check_place_refuses(world, place, message):
+    with pytest.raises(UserError, match=message):
+        check_place(world, place, "start")
+    assert np.allclose(check_place(world, (0.4, 1.0, 0.3)), [0.4, 1.0])
+
+
+def test_planning_benchmark_smoke():
+    import subprocess
+    import sys
+
+    res = subprocess.run([sys.executable, str(ROOT / "benchmarks/planning.py"), "--quick"], capture_output=True,
+                         text=True, timeout=300)
+    assert res.returncode == 0, res.stdout + res.stderr
+    rows = {}
+    for line in res.stdout.splitlines():
+        cells = line.split()
+        if cells and cells[0].isdigit():
+            rows[int(cells[0])] = cells
+    assert sorted(rows) == [8, 100, 500]
+    for segs, c in rows.items():
+        nodes, edges, plan_s, ratio, clearance = int(c[1]), int(c[2]), float(c[5]), float(c[8]), float(c[11])
+        assert c[9:11] == ["yes", "yes"]                       # the grid agrees with the reference; goal reached
+        assert nodes > 0 and edges >= nodes - 1 and plan_s > 0 and clearance >= ROBOT_RADIUS
+        if segs >= 100:
+            assert ratio >= 10, c                              # the grid beats testing every segment per pair
+    assert res.stdout.rstrip().endswith("result: PASS")

@@ -34,8 +34,9 @@ from subsume.sim.roadmap import SegmentGrid, clear_from, clear_pairs
 from subsume.sim.world import World, closest_points, point_segments_d2
 
 __all__ = [
-    "CLEARANCE", "EPS1", "ETA", "INFLUENCE", "ROBOT_RADIUS", "STEP", "FieldPath", "build_map", "check_place",
-    "dijkstra_waypoints", "force", "potential_field_path", "reference_path", "topological_map", "visible",
+    "CLEARANCE", "EPS1", "ETA", "INFLUENCE", "ROBOT_RADIUS", "STEP", "FieldPath", "build_map", "built_map",
+    "check_place", "dijkstra_waypoints", "force", "potential_field_path", "reference_path", "topological_map",
+    "visible",
 ]
 
 EPS1 = 1.0          # attraction gain
@@ -149,9 +150,12 @@ def visible(world: World, a: np.ndarray, b: np.ndarray, clearance: float = ROBOT
     lim = clearance * clearance
     if point_segments_d2(a, segs).min() < lim or point_segments_d2(b, segs).min() < lim:
         return False
-    one = np.array([[a[0], a[1], b[0], b[1]]])
+    # every segment end's distance to a-b (point_segments_d2's arithmetic, all ends at once)
+    l2 = float(np.einsum("i,i->", e, e))
     for c in (c1, c2):
-        if min(point_segments_d2(pt, one)[0] for pt in c) < lim:
+        t = np.clip(np.einsum("ij,ij->i", c - a, np.broadcast_to(e, c.shape)) / (l2 if l2 > 0 else 1.0), 0.0, 1.0)
+        d = a + t[:, None] * e - c
+        if np.einsum("ij,ij->i", d, d).min() < lim:
             return False
     return True
 
@@ -207,6 +211,14 @@ def _cached(world: World, key: Any, make: Any) -> Any:
         return entry[1][key]
 
 
+def built_map(world: World) -> nx.Graph | None:
+    """The map :func:`topological_map` built for ``world``, if it has built one (nothing is built here)."""
+    entry = _CACHE.get(id(world))
+    if entry is None or entry[0] != world.segments.tobytes():
+        return None
+    return entry[1].get("map")
+
+
 def _grid(world: World, radius: float) -> SegmentGrid:
     return _cached(world, ("grid", float(radius)), lambda: SegmentGrid(world.segments, radius))
 
@@ -230,11 +242,11 @@ def _inside_any(edges: tuple[np.ndarray, np.ndarray], p: np.ndarray) -> bool:
     if len(e) == 0:
         return False
     x, y = float(p[0]), float(p[1])
-    x1, y1, x2, y2 = e[:, 0], e[:, 1], e[:, 2], e[:, 3]
-    spans = (y1 > y) != (y2 > y)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        xc = x1 + (y - y1) * (x2 - x1) / (y2 - y1)
-    hits = own[spans & (x < xc)]
+    k = np.flatnonzero((e[:, 1] > y) != (e[:, 3] > y))      # edges spanning the point's height
+    if len(k) == 0:
+        return False
+    x1, y1, x2, y2 = e[k, 0], e[k, 1], e[k, 2], e[k, 3]
+    hits = own[k[x < x1 + (y - y1) * (x2 - x1) / (y2 - y1)]]
     return bool(len(hits)) and bool(np.any(np.bincount(hits) % 2))
 
 
@@ -321,7 +333,7 @@ def dijkstra_waypoints(world: World, start: np.ndarray, goal: np.ndarray, graph:
     """
     start, goal = np.asarray(start, float)[:2], np.asarray(goal, float)[:2]
     direct = visible(world, start, goal, robot_radius)
-    built = graph is None and world.topo is None
+    built = world.topo is None and (graph is None or graph is built_map(world))
     if built and direct:
         return np.array([start, goal])     # no path through nodes is shorter than the straight line
     base = graph if graph is not None else topological_map(world)
