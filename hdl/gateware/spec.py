@@ -23,19 +23,29 @@ runs them.
 
 from __future__ import annotations
 
-from typing import Mapping
+from collections.abc import Mapping
 
-from amaranth import Array, Cat, Const, Elaboratable, Module, Mux, ResetSignal, Signal, Value
+from amaranth import (
+    Array,
+    Cat,
+    Const,
+    Elaboratable,
+    Module,
+    Mux,
+    ResetSignal,
+    Signal,
+    Value,
+)
 from amaranth.hdl import Assert, Assume
 from amaranth.lib import wiring
-from amaranth.lib.wiring import In, Out
+from amaranth.lib.wiring import In
 
 from hdl.gateware.components import NodeHW, TableLayerHW
 from hdl.gateware.top import StackTop
 from subsume.layer import TableLayer, fields_width
 from subsume.stack import Stack
 
-__all__ = ["LayerSpec", "NodeSpec", "StackSpec", "LayerCheck", "NodeCheck", "StackCheck"]
+__all__ = ["LayerCheck", "LayerSpec", "NodeCheck", "NodeSpec", "StackCheck", "StackSpec"]
 
 
 class LayerSpec(Elaboratable):

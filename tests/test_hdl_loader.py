@@ -1,0 +1,246 @@
+"""Tables loadable at run time: the UART, the frame loader against its Python model, the host's
+``subsume load`` against a socket peer, and the whole path in cocotb (cocotbext-uart): load the
+tables into a design built with zeros, then a closed-loop episode equal to Python's."""
+
+from __future__ import annotations
+
+import random
+import socket
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from amaranth.sim import Simulator
+
+from hdl.gateware.components import bram_image, rom_words
+from hdl.gateware.loader import FrameLoader, LoadableTop, divisor_for
+from hdl.gateware.uart import UartRx, UartTx
+from hdl.host.protocol import (
+    ACK,
+    NAK,
+    LoaderModel,
+    control_frame,
+    crc8,
+    frame,
+    geometry_of,
+    hardware_words,
+    stack_frames,
+)
+from hdl.verify.stacks import random_stack
+from subsume.stack_spec import load_stack
+
+ROOT = Path(__file__).resolve().parents[1]
+THREE = ROOT / "examples/three_layers.yaml"
+
+
+def test_crc_and_words():
+    assert crc8(b"123456789") == 0xF4            # the CRC-8/SMBUS check value
+    f = frame(2, 0x1234, 0x0ABC)
+    assert f[:5] == bytes([2, 0x12, 0x34, 0x0A, 0xBC]) and crc8(f) == 0   # a good frame checks to 0
+    for stack in (load_stack(THREE), random_stack(3)):
+        for lay in stack.layers.values():
+            # the words the host sends are the ones the BRAM image holds
+            assert hardware_words(lay) == bram_image(lay, rom_words(lay))[:lay.n_words]
+
+
+def test_model_refuses_and_recovers():
+    stack = load_stack(THREE)
+    geo = geometry_of(stack)
+    model = LoaderModel(geo)
+    bad = bytearray(frame(0, 1, 3))
+    bad[3] ^= 0x10
+    assert model.feed_all(bytes(bad)) == bytes([NAK]) and model.memories[0][1] == 0
+    assert model.feed_all(frame(len(geo), 0, 1) + frame(0, geo[0].n_words, 1)
+                          + frame(0, 0, 1 << geo[0].word_bits)) == bytes([NAK]) * 3
+    model.feed_all(frame(0, 1, 3)[:4])
+    model.gap()                                   # a pause drops the half frame
+    assert model.feed_all(frame(0, 1, 3) + control_frame(True)) == bytes([ACK, ACK])
+    assert model.memories[0][1] == 3 and model.halt
+
+
+def _loader_stimulus(stack) -> bytes:
+    geo = geometry_of(stack)
+    rng = random.Random(7)
+    out = []
+    for f in stack_frames(stack)[:40]:
+        g = bytearray(f)
+        if rng.random() < 0.2:
+            g[rng.randrange(6)] ^= 1 << rng.randrange(8)     # a bit error: NAK, nothing written
+        out.append(bytes(g))
+    out += [control_frame(True), frame(len(geo), 0, 0), frame(0, 0xFFFF, 0), control_frame(False)]
+    return b"".join(out)
+
+
+def test_frame_loader_equals_its_model():
+    stack = random_stack(4)
+    geo = geometry_of(stack)
+    dut = FrameLoader(geo, gap_cycles=20)
+    data = _loader_stimulus(stack)
+    model = LoaderModel(geo)
+    expected = model.feed_all(data)
+    got, mem, halts = [], [dict() for _ in geo], []
+
+    async def bench(ctx):
+        for i, b in enumerate(data):
+            if i == 30:
+                # a lost byte in the middle of a frame: after the gap the frame starts again
+                ctx.set(dut.in_data, 0xAA)
+                ctx.set(dut.in_valid, 1)
+                await ctx.tick()
+                ctx.set(dut.in_valid, 0)
+                await ctx.tick().repeat(25)
+            ctx.set(dut.in_data, b)
+            ctx.set(dut.in_valid, 1)
+            await ctx.tick()
+            ctx.set(dut.in_valid, 0)
+            for _ in range(2):
+                if ctx.get(dut.ack_valid):
+                    got.append(ctx.get(dut.ack_data))
+                en = ctx.get(dut.wr_en)
+                for k in range(len(geo)):
+                    if en >> k & 1:
+                        mem[k][ctx.get(dut.wr_addr)] = ctx.get(dut.wr_data)
+                await ctx.tick()
+        halts.append(ctx.get(dut.halt))
+
+    sim = Simulator(dut)
+    sim.add_clock(1e-8)
+    sim.add_testbench(bench)
+    sim.run()
+    assert bytes(got) == expected and expected.count(bytes([NAK])) >= 3
+    assert [[mem[k].get(a, 0) for a in range(g.n_words)] for k, g in enumerate(geo)] == model.memories
+    assert halts == [int(model.halt)]
+
+
+@pytest.mark.parametrize("divisor", [4, 7])
+def test_uart_loopback(divisor):
+    from amaranth import Module
+
+    m = Module()
+    m.submodules.tx = tx = UartTx(divisor)
+    m.submodules.rx = rx = UartRx(divisor)
+    m.d.comb += rx.rx.eq(tx.tx)
+    sent = [0x00, 0xFF, 0x55, 0xA5, 0x3C] + [random.Random(divisor).randrange(256) for _ in range(5)]
+    got = []
+
+    async def bench(ctx):
+        for b in sent:
+            while ctx.get(tx.busy):
+                await ctx.tick()
+            ctx.set(tx.data, b)
+            ctx.set(tx.start, 1)
+            await ctx.tick()
+            ctx.set(tx.start, 0)
+            for _ in range(10 * divisor + 4):
+                if ctx.get(rx.valid):
+                    got.append(ctx.get(rx.data))
+                await ctx.tick()
+        for _ in range(12 * divisor):
+            if ctx.get(rx.valid):
+                got.append(ctx.get(rx.data))
+            await ctx.tick()
+
+    sim = Simulator(m)
+    sim.add_clock(1e-8)
+    sim.add_testbench(bench)
+    sim.run()
+    assert got == sent
+
+
+def test_divisor_and_port_names():
+    assert divisor_for(12e6, 115200) == 104
+    with pytest.raises(ValueError):
+        divisor_for(12e6, 5e6)
+    LoadableTop(load_stack(THREE), divisor=8)      # builds
+
+
+# the host side ------------------------------------------------------------------------------
+
+class _Peer:
+    """A TCP peer on 127.0.0.1 that is the loader (its Python model); ``corrupt`` flips a bit of
+    those received frames (by frame number), so the host sees a NAK and must send again."""
+
+    def __init__(self, stack, corrupt=(), silent=False):
+        self.model = LoaderModel(geometry_of(stack))
+        self.corrupt, self.silent = set(corrupt), silent
+        self.server = socket.create_server(("127.0.0.1", 0))
+        self.port = self.server.getsockname()[1]
+        self.thread = threading.Thread(target=self._serve, daemon=True)
+        self.thread.start()
+
+    def _serve(self):
+        conn, _ = self.server.accept()
+        n = 0
+        with conn:
+            while True:
+                data = conn.recv(6)
+                if not data:
+                    return
+                for b in data:
+                    if self.silent:
+                        continue
+                    if n // 6 in self.corrupt and n % 6 == 2:
+                        b ^= 0x01
+                    n += 1
+                    answer = self.model.feed(b)
+                    if answer:
+                        conn.sendall(answer)
+
+    def close(self):
+        self.server.close()
+
+
+def test_subsume_load_over_a_socket(capsys):
+    from subsume.cli.main import main
+
+    stack = load_stack(THREE)
+    peer = _Peer(stack, corrupt={5, 6})
+    try:
+        code = main(["load", str(THREE), "--port", f"socket://127.0.0.1:{peer.port}", "--timeout", "1"])
+    finally:
+        peer.thread.join(timeout=5)
+        peer.close()
+    assert code == 0, capsys.readouterr()
+    assert peer.model.memories == [hardware_words(lay) for lay in stack.layers.values()]
+    assert not peer.model.halt and peer.model.naks == 2
+    out = capsys.readouterr().out
+    assert f"{sum(lay.n_words for lay in stack.layers.values())} words" in out and "2 sent again" in out
+
+
+def test_subsume_load_no_answer_is_a_user_error(capsys):
+    from subsume.cli.main import main
+
+    stack = load_stack(THREE)
+    peer = _Peer(stack, silent=True)
+    t0 = time.monotonic()
+    try:
+        code = main(["load", str(THREE), "--port", f"socket://127.0.0.1:{peer.port}", "--timeout", "0.1",
+                     "--retries", "1"])
+    finally:
+        peer.close()
+    assert code == 2 and time.monotonic() - t0 < 10
+    err = capsys.readouterr().err
+    assert err.startswith("error: halt: no answer") and "Traceback" not in err
+
+
+# end to end in cocotb ------------------------------------------------------------------------
+
+def test_load_then_closed_loop_equals_python(tmp_path):
+    from hdl.verify.loader import run_load_loop
+    from subsume.sim.world_spec import load_world
+
+    world = load_world(ROOT / "examples/paper/world.yaml")
+    stack = load_stack(THREE)
+    zeros = {n: np.zeros(lay.n_words, dtype=np.int64) for n, lay in stack.layers.items()}
+    res = run_load_loop(THREE, ROOT / "examples/paper/world.yaml", tmp_path, start=world.starts[0], seed=1,
+                        max_steps=120, initial=zeros)
+    rep = res.report
+    assert res.passed, (rep.get("answer_mismatches"), rep.get("first_difference"))
+    assert rep["answers"][:2] == ["15", "15"] and set(rep["answers"][2:]) == {"06"}
+    assert rep["memories_equal_stack"] and rep["halted_while_loading"]
+    hw = np.array(rep["hw_trajectory"])
+    assert np.array_equal(hw, np.array(rep["ref_trajectory"])) and rep["steps"] > 50
+    # the design was built with empty tables: only the loaded ones make it move and back off
+    assert np.hypot(*(hw[-1, :2] - hw[0, :2])) > 0.2 and rep["hw_counters"]["n_back"] > 0
