@@ -38,7 +38,7 @@ def register(sub: Any) -> None:
                    help="before writing, prove by k-induction (sby + yosys-smtbmc + yices) that every layer, every "
                         "S/I node and the whole top equal the reference semantics from every state; a failed proof "
                         "writes its counterexample as a VCD under OUT/proof")
-    p.set_defaults(func=hdl)
+    p.set_defaults(func=hdl, extras=("hdl",))
 
     p = sub.add_parser("load", help="send a stack's tables to a running --rom ram design (UART or socket://)",
                        description="Hold the design's stack in reset, write every table word of STACK through "
@@ -59,7 +59,8 @@ def register(sub: Any) -> None:
                                    "a Markdown report (LUT4s, LCs, FFs, BRAM, IOs, Fmax). With --board: a "
                                    "bitstream through amaranth-boards, motor driver included unless --no-motor.")
     p.add_argument("stack")
-    p.add_argument("--target", default="ice40-up5k", choices=["ice40-up5k", "ice40-hx8k", "ecp5-25k"])
+    p.add_argument("--target", default=None, choices=["ice40-up5k", "ice40-hx8k", "ecp5-25k"],
+                   help="device of the report (default ice40-up5k); with --board only the board's own device")
     p.add_argument("--board", choices=["icebreaker"], help="build a bitstream for this board instead of a report")
     p.add_argument("--no-motor", action="store_true", help="with --board: actuator ports on pins, no motor driver")
     p.add_argument("--decision-hz", type=types.float_range(0, 1e6, lo_open=True), default=10.0, help="with --board: decisions per second (default 10)")
@@ -75,7 +76,7 @@ def register(sub: Any) -> None:
                                                      "build/<board>)")
     p.add_argument("--json", dest="json_path", help="JSON report path (default: OUT/report.json)")
     p.add_argument("--md", dest="md_path", help="Markdown report path (default: OUT/report.md)")
-    p.set_defaults(func=synth)
+    p.set_defaults(func=synth, extras=("hdl",))
 
 
 def hdl(args: argparse.Namespace) -> int:
@@ -168,7 +169,7 @@ def synth(args: argparse.Namespace) -> int:
     if args.board:
         out = Path(args.out or f"build/{args.board}")
         summary = build_board(stack, args.board, out, motor=not args.no_motor, rom=args.rom,
-                              decision_hz=args.decision_hz)
+                              decision_hz=args.decision_hz, target=args.target)
         print(f"bitstream: {summary['bitstream']}")
         for k, v in summary.get("utilization", {}).items():
             print(f"  {k}: {v}")
@@ -180,8 +181,9 @@ def synth(args: argparse.Namespace) -> int:
         return 0
     if args.rom == "ram":
         raise UserError("--rom ram needs --board: the loader sits on the board's UART pins")
-    out = Path(args.out or f"build/synth-{args.target}")
-    report = synth_stack(stack, args.target, out, rom=args.rom, registered_outputs=not args.bare,
+    target = args.target or "ice40-up5k"
+    out = Path(args.out or f"build/synth-{target}")
+    report = synth_stack(stack, target, out, rom=args.rom, registered_outputs=not args.bare,
                          per_layer=not args.no_layers, freq_mhz=args.freq, seed=args.seed, seeds=args.seeds,
                          progress=lambda msg: print(msg, file=sys.stderr, flush=True))
     json_path, md_path = write_reports(report, args.json_path or out / "report.json", args.md_path or out / "report.md")

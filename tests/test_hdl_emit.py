@@ -7,10 +7,13 @@ import shutil
 import subprocess
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from hdl.build.emit import emit, hex_image, mif_image, top_name
+from hdl.gateware.components import rom_words
 from hdl.gateware.top import StackTop, top_ports
+from hdl.verify.stacks import random_layer
 from subsume.cli.main import main
 from subsume.engine import Machine
 from subsume.layer import unpack_fields
@@ -50,13 +53,22 @@ def test_memory_images_match_the_table() -> None:
     assert mif.rstrip().endswith("END;")
 
 
-def test_invalid_entries_are_zero_in_the_image() -> None:
-    stack = load_stack(ROOT / "examples" / "three_layers.yaml")
-    lay = stack.layers["avoid"]
-    words = [int(h, 16) for h in hex_image(lay).splitlines()[1:]]
-    for w in words:
-        if not w & 1:
-            assert (w >> 1) & 0x3F == 0
+def test_hex_image_equals_subsume_table_hex(tmp_path: Path, capsys) -> None:
+    """The .hex image keeps the stored word bits, data of invalid words included: the same
+    lines as `subsume table --format hex`. Only the Verilog's ROM clears those data bits."""
+    lay = random_layer("evolved", 3, [("a", 1), ("b", 2)], "stored", np.random.default_rng(2))
+    words = np.asarray(lay.words)
+    assert ((words & 1) == 0).any() and (words[(words & 1) == 0] >> 1 & 0x3F).any()   # invalid, with data
+    path = lay.save(tmp_path / "evolved.yaml")
+    assert main(["table", str(path), "--format", "hex"]) == 0
+    printed = capsys.readouterr().out.split()
+    image = [ln for ln in hex_image(lay).splitlines() if not ln.startswith("//")]
+    assert image == printed and len(image) == lay.n_words
+    assert "valid 0 keeps its stored data" in hex_image(lay).splitlines()[0]
+    mif_words = [int(ln.split(":")[1].strip(" ;"), 16) for ln in mif_image(lay).splitlines() if " : " in ln]
+    assert mif_words == [int(w) for w in words]
+    rom = rom_words(lay)
+    assert all(r == w if w & 1 else r == w & ~(0x3F << 1) for r, w in zip(rom, words))
 
 
 def test_port_name_clash_is_a_spec_error() -> None:

@@ -63,9 +63,20 @@ def test_cli_synth_ecp5(tmp_path: Path) -> None:
 
 def test_cli_board_bitstream(tmp_path: Path) -> None:
     out = tmp_path / "icebreaker"
-    assert main(["synth", str(ROOT / "examples" / "avoid.yaml"), "--board", "icebreaker", "-o", str(out)]) == 0
+    # the board's own device may be named; it is what gets built
+    assert main(["synth", str(ROOT / "examples" / "avoid.yaml"), "--board", "icebreaker", "--target", "ice40-up5k",
+                 "-o", str(out)]) == 0
     bitstream = out / "paper_avoider.bin"
     assert bitstream.exists() and bitstream.stat().st_size > 100_000   # a full UP5K image
     summary = json.loads((out / "board.json").read_text())
     assert summary["motor_driver"] and summary["pins"]["left_pwm"] == "PMOD1B.1"
-    assert summary["pins"]["LS"] == "PMOD1A.1"
+    assert summary["pins"]["LS"] == "PMOD1A.1" and summary["target"] == "ice40-up5k"
+
+
+def test_cli_board_with_another_target_is_refused(tmp_path: Path, capsys) -> None:
+    out = tmp_path / "icebreaker"
+    assert main(["synth", str(ROOT / "examples" / "avoid.yaml"), "--board", "icebreaker", "--target", "ecp5-25k",
+                 "-o", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error:") and "ice40-up5k" in err and "ecp5-25k" in err and "Traceback" not in err
+    assert not out.exists()

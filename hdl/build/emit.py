@@ -25,7 +25,7 @@ from typing import Mapping, Sequence
 import numpy as np
 from amaranth.back import rtlil, verilog
 
-from hdl.gateware.components import TableLayerHW, rom_words
+from hdl.gateware.components import TableLayerHW
 from hdl.gateware.top import StackTop, module_name, top_ports
 from subsume.layer import TableLayer
 from subsume.stack import Stack
@@ -48,23 +48,30 @@ def to_rtlil(top, name: str) -> str:
     return rtlil.convert(top, name=name, emit_src=False)
 
 
+# The images keep the stored word bits, as `subsume table --format hex` prints them. The
+# Verilog's own ROM clears the data of a word whose valid bit is 0 (see rom_words), so a
+# flow that loads an image into its own memory must treat data as zero when valid is 0.
+INVALID_NOTE = "a word with valid 0 keeps its stored data bits: read its data as 0"
+
+
 def hex_image(layer: TableLayer, words: Sequence[int] | np.ndarray | None = None) -> str:
-    """The ROM as $readmemh text: one hex word per line, address 0 first."""
-    w = rom_words(layer) if words is None else words
+    """The table as $readmemh text: one hex word per line, address 0 first, the stored word
+    bits (the lines ``subsume table --format hex`` prints)."""
+    w = layer.words if words is None else words
     digits = max(1, math.ceil(layer.word_bits / 4))
     head = (f"// {layer.name}: {layer.n_words} words x {layer.word_bits} bits, address = state[{layer.n_state_bits}]"
             f" || inputs[{layer.n_input_bits}], word = next_state || data"
-            + (" || valid" if layer.valid == "stored" else "") + "\n")
+            + (f" || valid; {INVALID_NOTE}" if layer.valid == "stored" else "") + "\n")
     return head + "".join(f"{int(x):0{digits}x}\n" for x in w)
 
 
 def mif_image(layer: TableLayer, words: Sequence[int] | np.ndarray | None = None) -> str:
-    """The ROM as an Altera/Intel Memory Initialization File."""
-    w = rom_words(layer) if words is None else words
+    """The table as an Altera/Intel Memory Initialization File (stored word bits, as :func:`hex_image`)."""
+    w = layer.words if words is None else words
     adigits = max(1, math.ceil(layer.n_address_bits / 4))
     ddigits = max(1, math.ceil(layer.word_bits / 4))
     lines = [f"-- {layer.name}: address = state || inputs, word = next_state || data"
-             + (" || valid" if layer.valid == "stored" else ""),
+             + (f" || valid; {INVALID_NOTE}" if layer.valid == "stored" else ""),
              f"WIDTH={layer.word_bits};", f"DEPTH={layer.n_words};", "ADDRESS_RADIX=HEX;", "DATA_RADIX=HEX;",
              "CONTENT BEGIN"]
     lines += [f"    {a:0{adigits}X} : {int(x):0{ddigits}X};" for a, x in enumerate(w)]
@@ -72,11 +79,27 @@ def mif_image(layer: TableLayer, words: Sequence[int] | np.ndarray | None = None
     return "\n".join(lines) + "\n"
 
 
-def port_list(stack: Stack) -> dict:
-    """The top's ports and reset state, as written to <top>.ports.json."""
+def verilog_port_names(verilog_text: str, module: str) -> dict[str, str]:
+    """Port name -> the identifier as ``module``'s header in ``verilog_text`` writes it
+    (``\\logic `` for a port named after a reserved word)."""
+    m = re.search(r"^module\s+\\?" + re.escape(module) + r"\s*\((.*?)\);", verilog_text, re.S | re.M)
+    if not m:
+        raise RuntimeError(f"module {module} not found in the emitted Verilog")
+    out = {}
+    for tok in re.findall(r"\\\S+ |[A-Za-z_][\w$]*", m.group(1)):
+        out[tok[1:-1] if tok.startswith("\\") else tok] = tok
+    return out
+
+
+def port_list(stack: Stack, verilog_text: str | None = None) -> dict:
+    """The top's ports and reset state, as written to <top>.ports.json. With the emitted
+    Verilog, each port also gets ``verilog``: its identifier as the Verilog spells it."""
+    module = top_name(stack)
+    spelled = verilog_port_names(verilog_text, module) if verilog_text is not None else {}
     return {
-        "module": top_name(stack),
-        "ports": [{"name": n, "dir": d, "width": w} for n, (d, w) in top_ports(stack).items()],
+        "module": module,
+        "ports": [{"name": n, "dir": d, "width": w, **({"verilog": spelled[n]} if n in spelled else {})}
+                  for n, (d, w) in top_ports(stack).items()],
         "clock": "clk, rising edge; one edge = one tick of subsume.engine.Machine",
         "reset": "rst: synchronous, active high; every layer to state 0 with data 0 and valid 0, "
                  "every hold counter to 0",
@@ -151,7 +174,7 @@ def emit(stack: Stack, out_dir: str | os.PathLike, *, rom: str = "bram",
     v = to_verilog(top, name)
     files["verilog"] = atomic_write(out / f"{name}.v", v)
     files["rtlil"] = atomic_write(out / f"{name}.il", to_rtlil(StackTop(stack, rom=rom, tables=tables), name))
-    files["ports"] = atomic_write(out / f"{name}.ports.json", json.dumps(port_list(stack), indent=2) + "\n")
+    files["ports"] = atomic_write(out / f"{name}.ports.json", json.dumps(port_list(stack, v), indent=2) + "\n")
     files["regmap"] = atomic_write(out / f"{name}.regmap.json", json.dumps(register_map(top, v, name), indent=2) + "\n")
     for lname, layer in stack.layers.items():
         words = (tables or {}).get(lname)

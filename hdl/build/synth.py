@@ -28,6 +28,7 @@ from amaranth.back import rtlil
 from hdl.build.emit import layer_module_name, top_name
 from hdl.gateware.components import ROM_WORD_ATTR, TableLayerHW
 from hdl.gateware.top import RegisteredTop, StackTop
+from subsume.errors import UserError
 from subsume.stack import Stack
 from subsume.yamlio import atomic_write
 
@@ -242,6 +243,7 @@ def write_reports(report: dict, json_path: str | os.PathLike, md_path: str | os.
 # boards
 
 BOARDS = ("icebreaker",)
+BOARD_TARGETS = {"icebreaker": "ice40-up5k"}    # the device on each board
 
 
 def yowasp_env() -> dict[str, str]:
@@ -256,10 +258,16 @@ def yowasp_env() -> dict[str, str]:
 
 
 def build_board(stack: Stack, board: str, work_dir: str | os.PathLike, *, motor: bool = True,
-                rom: str = "bram", decision_hz: float = 10.0) -> dict:
-    """Bitstream for ``board``: the stack, sensor pins, optional motor driver. Returns a summary."""
+                rom: str = "bram", decision_hz: float = 10.0, target: str | None = None) -> dict:
+    """Bitstream for ``board``: the stack, sensor pins, optional motor driver. Returns a summary.
+
+    ``target`` may name the board's own device (then it is what is built); any other
+    device is refused, since a board fixes its device."""
     if board not in BOARDS:
         raise ValueError(f"unknown board {board!r} (known: {', '.join(BOARDS)})")
+    if target is not None and target != BOARD_TARGETS[board]:
+        raise UserError(f"--board {board} carries an {BOARD_TARGETS[board]}: it cannot be built for --target "
+                        f"{target} (drop --target, or drop --board for a {target} report)")
     from amaranth_boards.icebreaker import ICEBreakerPlatform
 
     from hdl.gateware.board import BoardTop
@@ -271,7 +279,8 @@ def build_board(stack: Stack, board: str, work_dir: str | os.PathLike, *, motor:
     plan = platform.build(design, name=name, do_build=False, script_after_read=DROP_SIM_INIT)
     plan.execute_local(str(work), env=yowasp_env())
     bitstream = work / f"{name}.bin"
-    summary = {"board": board, "bitstream": str(bitstream), "pins": design.pin_map, "motor_driver": motor}
+    summary = {"board": board, "target": BOARD_TARGETS[board], "bitstream": str(bitstream), "pins": design.pin_map,
+               "motor_driver": motor}
     tim = work / f"{name}.tim"
     if tim.exists():
         m = re.findall(r"Max frequency for clock\s+'([^']+)':\s+([\d.]+) MHz", tim.read_text())
