@@ -186,3 +186,29 @@ def test_planning_benchmark_smoke():
         if segs >= 100:
             assert ratio >= 10, c                              # the grid beats testing every segment per pair
     assert res.stdout.rstrip().endswith("result: PASS")
+
+
+# (start, points, length, sum of y) of each reference path, from the planner before the grid map:
+# the fitness's Path term compares robots with these, so they must not move
+PAPER_PATHS = {
+    "world.yaml": [((0.4, 1.0), 147, 2.920937271229855, 73.5), ((0.4, 0.8), 140, 2.774409665419913, 64.8345164333503),
+                   ((0.4, 1.2), 140, 2.7744096654199133, 215.16548356664975),
+                   ((0.4, 0.6), 136, 2.701283961158773, 63.591100474738894),
+                   ((0.4, 1.4), 136, 2.7012839611587722, 208.40889952526118),
+                   ((0.3, 1.0), 150, 2.986382862049087, 75.4744910008416)],
+    "world_evolve.yaml": [((0.4, 1.0), 129, 2.560468635614927, 207.36640034103476),
+                          ((0.4, 0.8), 137, 2.7236102527122115, 212.5910582133539),
+                          ((0.4, 1.2), 122, 2.4139410298049855, 202.03188390768452),
+                          ((0.4, 0.6), 146, 2.897112177107285, 217.6319296004829),
+                          ((0.4, 1.4), 118, 2.3408153255438453, 195.27529986629594)],
+}
+
+
+@pytest.mark.parametrize("name", list(PAPER_PATHS))
+def test_the_paper_reference_paths_are_unchanged(name):
+    w = load_world(ROOT / "examples/paper" / name)
+    for start, points, length, ysum in PAPER_PATHS[name]:
+        ref = reference_path(w, np.array(start))
+        assert len(ref) == points
+        assert np.hypot(*np.diff(ref, axis=0).T).sum() == pytest.approx(length, rel=1e-12, abs=0)
+        assert ref[:, 1].sum() == pytest.approx(ysum, rel=1e-12, abs=0)   # the same side of the box
