@@ -80,7 +80,7 @@ def test_frame_loader_equals_its_model():
     data = _loader_stimulus(stack)
     model = LoaderModel(geo)
     expected = model.feed_all(data)
-    got, mem, halts = [], [dict() for _ in geo], []
+    got, mem, halts = [], [{} for _ in geo], []
 
     async def bench(ctx):
         for i, b in enumerate(data):
@@ -244,3 +244,44 @@ def test_load_then_closed_loop_equals_python(tmp_path):
     assert np.array_equal(hw, np.array(rep["ref_trajectory"])) and rep["steps"] > 50
     # the design was built with empty tables: only the loaded ones make it move and back off
     assert np.hypot(*(hw[-1, :2] - hw[0, :2])) > 0.2 and rep["hw_counters"]["n_back"] > 0
+
+
+# the CLI and the board ------------------------------------------------------------------------
+
+def test_cli_hdl_rom_ram(tmp_path):
+    import json
+    import subprocess
+
+    from subsume.cli.main import main
+
+    out = tmp_path / "out"
+    assert main(["hdl", str(THREE), "--rom", "ram", "--clock-hz", "12e6", "--baud", "115200", "-o", str(out)]) == 0
+    ports = json.loads((out / "arrive_avoid_seek.ports.json").read_text())
+    names = {p["name"]: p["dir"] for p in ports["ports"]}
+    assert names["uart_rx"] == "in" and names["uart_tx"] == "out" and "104 cycles per bit" in ports["loader"]["uart"]
+    assert [g["name"] for g in ports["loader"]["layers"]] == ["seek", "avoid", "arrive"]
+    for g in ("-g2005", "-g2012"):      # plain Icarus takes the Verilog in both modes
+        subprocess.run(["iverilog", g, "-o", str(tmp_path / "a.out"), str(out / "arrive_avoid_seek.v")], check=True)
+
+
+def test_cli_rom_ram_needs_a_board(capsys):
+    from subsume.cli.main import main
+
+    assert main(["synth", str(THREE), "--rom", "ram", "--no-layers"]) == 2
+    assert "--rom ram needs --board" in capsys.readouterr().err
+
+
+def test_cli_board_bitstream_with_the_loader(tmp_path):
+    import json
+
+    from subsume.cli.main import main
+
+    out = tmp_path / "icebreaker"
+    assert main(["synth", str(ROOT / "examples/avoid.yaml"), "--board", "icebreaker", "--rom", "ram",
+                 "-o", str(out)]) == 0
+    assert (out / "paper_avoider.bin").stat().st_size > 100_000
+    summary = json.loads((out / "board.json").read_text())
+    assert "table loader" in summary["pins"]["uart"]
+    used, _ = summary["utilization"]["ICESTORM_RAM"].split("/")
+    assert int(used) >= 1          # the writable table is still a block RAM
+    assert summary["fmax_mhz"] > 12

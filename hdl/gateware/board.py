@@ -8,6 +8,9 @@ Pins (iCEBreaker PMOD connectors, pin numbers as printed on the connector):
   4 ``right_dir``; without it, the motor actuator's fields and valid bit on PMOD1B;
 * other actuators' ports on the PMOD pins left over; the green LED shows the motor
   message's valid bit, the red LED that the driver is busy.
+* with ``rom="ram"``: the table loader (:mod:`hdl.gateware.loader`) on the board's UART
+  (the FTDI's second channel): ``subsume load STACK --port /dev/ttyUSB1`` then writes new
+  tables into the running design; the stack and the driver are held in reset meanwhile.
 
 The stack steps on a clock enable, not on every 12 MHz cycle: one decision per
 ``1/decision_hz`` seconds (10 Hz = the paper's laser scan rate), and never while the
@@ -48,13 +51,26 @@ IO = Attrs(IO_STANDARD="SB_LVCMOS")
 
 class BoardTop(Elaboratable):
     def __init__(self, stack: Stack, *, platform_clk_hz: float = 12e6, motor: bool = True, rom: str = "bram",
-                 decision_hz: float = 10.0, params: MotorParams | None = None):
+                 decision_hz: float = 10.0, params: MotorParams | None = None, baud: int = 115200):
         self.stack = stack
         self.motor = motor
         self.params = params or MotorParams.for_clock(platform_clk_hz)
         self.period = max(1, round(platform_clk_hz / decision_hz))
         self.motor_actuator = motor_actuator_of(stack, motor)
-        self.paced = PacedStack(stack, period=self.period, params=self.params, motor=motor, rom=rom)
+        self.paced = PacedStack(stack, period=self.period, params=self.params, motor=motor,
+                                rom="bram" if rom == "ram" else rom)
+        # --rom ram: the paced stack (driver included) behind the table loader on the UART
+        self.loadable = None
+        if rom == "ram":
+            from hdl.gateware.loader import Loadable, divisor_for
+            from hdl.host.protocol import geometry_of
+
+            try:
+                geometry = geometry_of(stack)
+            except ValueError as exc:
+                raise SpecError(str(exc), stack.source) from None
+            self.loadable = Loadable(self.paced, list(self.paced.top.layer_hw.values()), geometry,
+                                     divisor=divisor_for(platform_clk_hz, baud))
         bits = sum(stack.sensors.values())
         if bits > len(SENSOR_PINS):
             raise SpecError(f"{bits} sensor bits do not fit the board's {len(SENSOR_PINS)} input pins", stack.source)
@@ -82,6 +98,8 @@ class BoardTop(Elaboratable):
             self.pin_map[n] = " ".join(f"PMOD{_name(c)}.{p}" for c, p in self._out_pins[n])
         self.pin_map["led_g"] = f"{self.motor_actuator}_valid" if self.motor_actuator else "-"
         self.pin_map["led_r"] = "motor driver busy" if motor else "-"
+        if rom == "ram":
+            self.pin_map["uart"] = f"table loader, {baud} baud 8N1 on the FTDI UART (rx pin 6, tx pin 9)"
 
     def elaborate(self, platform) -> Module:
         m = Module()
@@ -91,7 +109,12 @@ class BoardTop(Elaboratable):
             bits = _pmod_bits(m, platform, f"sensor_{s}", f"pin_{s}", pins, "i")
             m.submodules[f"sync_{s}"] = FFSynchronizer(bits, sensed[s])
         outs = {n: _pmod_bits(m, platform, f"out_{n}", f"pin_{n}", pins, "o") for n, pins in self._out_pins.items()}
-        m.submodules.paced = paced = self.paced
+        m.submodules.paced = paced = self.loadable or self.paced
+        if self.loadable is not None:
+            uart = platform.request("uart", 0, dir="-")
+            m.submodules.uart_rx = rx = io.Buffer("i", uart.rx)
+            m.submodules.uart_tx = tx = io.Buffer("o", uart.tx)
+            m.d.comb += [paced.uart_rx.eq(rx.i), tx.o.eq(paced.uart_tx)]
         for s in self.stack.sensors:
             m.d.comb += getattr(paced, s).eq(sensed[s])
         for n, o in outs.items():
