@@ -285,3 +285,76 @@ def test_cli_board_bitstream_with_the_loader(tmp_path):
     used, _ = summary["utilization"]["ICESTORM_RAM"].split("/")
     assert int(used) >= 1          # the writable table is still a block RAM
     assert summary["fmax_mhz"] > 12
+
+
+def test_board_logic_loaded_over_the_uart_equals_the_model():
+    """The board's paced stack (motor driver included) behind the loader: built with empty
+    tables, loaded bit by bit through uart_rx, then cycle for cycle equal to PacedStackModel
+    of the loaded stack. The decision pace's clock enable must not gate the loader's writes."""
+    from amaranth import ClockDomain, Module
+
+    from hdl.gateware.board import PacedStack, PacedStackModel
+    from hdl.gateware.loader import Loadable
+    from hdl.gateware.motor import MotorParams, linear_durations
+
+    stack = load_stack(THREE)
+    empty = stack
+    for n, lay in stack.layers.items():
+        empty = empty.with_layer(n, lay.with_words(np.zeros(lay.n_words, dtype=np.int64)))
+    params = MotorParams(linear_durations(3), linear_durations(2), period=4, duty=3)
+    paced = PacedStack(empty, period=7, params=params)
+    div = 4
+    dut = Loadable(paced, list(paced.top.layer_hw.values()), geometry_of(stack), divisor=div)
+    wrapper = Module()
+    wrapper.domains.sync = sync = ClockDomain()
+    wrapper.submodules.dut = dut
+    model = PacedStackModel(stack, period=7, params=params)
+    data = control_frame(True) + b"".join(stack_frames(stack)) + control_frame(False)
+    rng = np.random.default_rng(5)
+    bad, answers, halted = [], [], []
+
+    async def bench(ctx):
+        ctx.set(dut.uart_rx, 1)
+        for b in data:
+            for bit in [0] + [(b >> i) & 1 for i in range(8)] + [1]:
+                ctx.set(dut.uart_rx, bit)
+                await ctx.tick().repeat(div)
+            halted.append(ctx.get(dut.loader_halt))
+        await ctx.tick().repeat(12 * div)
+        halted.append(ctx.get(dut.loader_halt))
+        ctx.set(sync.rst, 1)        # the board's reset: the loader's tables stay
+        await ctx.tick()
+        ctx.set(sync.rst, 0)
+        sensors = {s: 0 for s in stack.sensors}
+        for cycle in range(3000):
+            if rng.random() < 0.03:
+                sensors[str(rng.choice(list(sensors)))] ^= 1
+            for s, v in sensors.items():
+                ctx.set(getattr(dut, s), v)
+            await ctx.tick()
+            want = model.step(sensors)
+            got = {k: ctx.get(getattr(dut, k)) for k in want}
+            if got != want:
+                bad.append((cycle, want, got))
+
+    async def listen(ctx):
+        # the answers on uart_tx, decoded at the bit middles
+        while True:
+            await ctx.negedge(dut.uart_tx)
+            await ctx.tick().repeat(div // 2)
+            byte = 0
+            for i in range(8):
+                await ctx.tick().repeat(div)
+                byte |= ctx.get(dut.uart_tx) << i
+            await ctx.tick().repeat(div)
+            answers.append(byte)
+
+    sim = Simulator(wrapper)
+    sim.add_clock(1e-6)
+    sim.add_testbench(bench)
+    sim.add_testbench(listen, background=True)
+    sim.run()
+    assert answers == [ACK] * (len(data) // 6)
+    assert halted[10] == 1 and halted[-1] == 0
+    assert not bad, bad[:3]
+    assert model.decisions > 100
