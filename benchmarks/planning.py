@@ -12,7 +12,9 @@ other, so the reference path needs the map. For each size this run measures
   sample of pairs in this run and scaled to all pairs; ``ratio`` is brute over the grid's
   edge time, and ``agree`` says whether the sampled pairs got the same answers both ways.
 
-The floor (issue 12): 2,000 segments plan in at most 2 s.
+The floor (issue 12): 2,000 segments plan in at most 2 s, judged on the process's CPU
+seconds (``cpu s``; the planner is single-threaded, so on an idle machine that is the wall
+time, while on the shared 2 cores the wall time ``plan s`` also counts other jobs' turns).
 
     python benchmarks/planning.py [--quick] [--sizes N ...]
 """
@@ -73,11 +75,11 @@ def brute_time(world: World, pts: np.ndarray, sample: int, rng: np.random.Genera
 def measure(segments: int, sample: int, seed: int = 0) -> dict:
     world = clutter(segments, seed)
     start = np.array([0.15, 0.15])
-    t0 = time.perf_counter()
+    c0, t0 = time.process_time(), time.perf_counter()
     g = planning.topological_map(world)
     t1 = time.perf_counter()
     ref = planning.reference_path(world, start)
-    t2 = time.perf_counter()
+    c2, t2 = time.process_time(), time.perf_counter()
     pts = np.array([g.nodes[n]["pos"] for n in g.nodes], float).reshape(-1, 2)
     # the grid's share of the map: the edge tests alone, on a fresh grid
     t3 = time.perf_counter()
@@ -86,7 +88,7 @@ def measure(segments: int, sample: int, seed: int = 0) -> dict:
     brute, agree = brute_time(world, pts, sample, np.random.default_rng(seed)) if len(pts) > 1 else (0.0, True)
     clear = min(world.clearance(p) for p in ref)
     return dict(segments=len(world.segments), nodes=g.number_of_nodes(), edges=g.number_of_edges(),
-                map_s=t1 - t0, path_s=t2 - t1, plan_s=t2 - t0, edge_s=edge_s, brute_s=brute,
+                map_s=t1 - t0, path_s=t2 - t1, plan_s=t2 - t0, plan_cpu=c2 - c0, edge_s=edge_s, brute_s=brute,
                 ratio=brute / edge_s if edge_s > 0 else float("inf"), agree=agree,
                 reached=bool(np.allclose(ref[-1], world.goal)), clearance=clear)
 
@@ -100,19 +102,19 @@ def main(argv: list[str] | None = None) -> int:
     sizes = a.sizes or (QUICK if a.quick else SIZES)
     measure(100, 10)          # compile (or load) the grid's kernels outside the timings
     print("planning: automatic map + reference path in generated clutter; reference = all-segments test per pair")
-    print(f"{'segments':>8} {'nodes':>6} {'edges':>7} {'map s':>7} {'path s':>7} {'plan s':>7} "
+    print(f"{'segments':>8} {'nodes':>6} {'edges':>7} {'map s':>7} {'path s':>7} {'plan s':>7} {'cpu s':>7} "
           f"{'edges s':>8} {'brute s':>8} {'ratio':>7} agree reached clearance")
     ok = True
     for n in sizes:
         r = measure(n, a.sample)
         print(f"{r['segments']:8d} {r['nodes']:6d} {r['edges']:7d} {r['map_s']:7.3f} {r['path_s']:7.3f} "
-              f"{r['plan_s']:7.3f} {r['edge_s']:8.3f} {r['brute_s']:8.2f} {r['ratio']:7.1f} "
+              f"{r['plan_s']:7.3f} {r['plan_cpu']:7.3f} {r['edge_s']:8.3f} {r['brute_s']:8.2f} {r['ratio']:7.1f} "
               f"{'yes' if r['agree'] else 'NO':>5} {'yes' if r['reached'] else 'NO':>7} {r['clearance']:9.3f}")
         ok &= r["agree"] and r["reached"] and r["clearance"] >= planning.ROBOT_RADIUS - 1e-9
         if r["segments"] >= FLOOR_SEGMENTS and r["segments"] <= 1.1 * FLOOR_SEGMENTS:
-            met = r["plan_s"] <= FLOOR_SECONDS
-            print(f"floor: {r['segments']} segments plan in {r['plan_s']:.3f} s (<= {FLOOR_SECONDS:g} s): "
-                  f"{'PASS' if met else 'FAIL'}")
+            met = r["plan_cpu"] <= FLOOR_SECONDS
+            print(f"floor: {r['segments']} segments plan in {r['plan_cpu']:.3f} s of CPU ({r['plan_s']:.3f} s wall) "
+                  f"(<= {FLOOR_SECONDS:g} s): {'PASS' if met else 'FAIL'}")
             ok &= met
     print("result: " + ("PASS" if ok else "FAIL"))
     return 0 if ok else 1

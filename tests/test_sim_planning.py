@@ -180,8 +180,8 @@ def test_planning_benchmark_smoke():
             rows[int(cells[0])] = cells
     assert sorted(rows) == [8, 100, 500]
     for segs, c in rows.items():
-        nodes, edges, plan_s, ratio, clearance = int(c[1]), int(c[2]), float(c[5]), float(c[8]), float(c[11])
-        assert c[9:11] == ["yes", "yes"]                       # the grid agrees with the reference; goal reached
+        nodes, edges, plan_s, ratio, clearance = int(c[1]), int(c[2]), float(c[5]), float(c[9]), float(c[12])
+        assert c[10:12] == ["yes", "yes"]                       # the grid agrees with the reference; goal reached
         assert nodes > 0 and edges >= nodes - 1 and plan_s > 0 and clearance >= ROBOT_RADIUS
         if segs >= 100:
             assert ratio >= 10, c                              # the grid beats testing every segment per pair

@@ -70,15 +70,19 @@ def force(world: World, q: np.ndarray, target: np.ndarray, *, eps1: float = EPS1
     f = -eps1 * (q - np.asarray(target, float))
     if len(world.segments) == 0:
         return f
-    cps = closest_points(q, world.segments)
-    d2 = np.einsum("ij,ij->i", q - cps, q - cps)
     if influence is not None:
-        # only obstacles with a segment within reach push; take each one's nearest segment among
-        # those (the nearest of all when it is in reach), obstacles in order: the sums of the loop below
+        # only obstacles with a segment within reach push, and the grid lists every segment within
+        # reach of q's cell; each obstacle's nearest segment among those is its nearest of all, and
+        # the obstacles come in order: the sums of the loop below, from a few segments
+        idx = _grid(world, influence).near(q)
+        if len(idx) == 0:
+            return f
+        cps = closest_points(q, world.segments[idx])
+        d2 = np.einsum("ij,ij->i", q - cps, q - cps)
         near = np.flatnonzero(np.sqrt(d2) < influence)
         if len(near) == 0:
             return f
-        own = world.segment_owner[near]
+        own = world.segment_owner[idx[near]]
         cuts = np.flatnonzero(np.diff(own)) + 1
         for grp in np.split(near, cuts):
             k = int(grp[np.argmin(d2[grp])])
@@ -87,6 +91,8 @@ def force(world: World, q: np.ndarray, target: np.ndarray, *, eps1: float = EPS1
                 continue
             f = f + eta * (q - cps[k]) / d ** 4
         return f
+    cps = closest_points(q, world.segments)
+    d2 = np.einsum("ij,ij->i", q - cps, q - cps)
     for sl in _slices if _slices is not None else _owner_slices(world):
         k = sl.start + int(np.argmin(d2[sl]))
         d = math.sqrt(d2[k])
@@ -378,7 +384,8 @@ def reference_path(world: World, start: np.ndarray, goal: np.ndarray | None = No
     for q, wp in zip(wps[:-1], wps[1:]):
         leg = potential_field_path(world, q, wp, step=step, tol=1.5 * step, **field)
         pts = leg.path[1:]
-        if not leg.reached or (len(pts) and min(world.clearance(p) for p in pts) < robot_radius):
+        if not leg.reached or (len(pts) and min(_clearance(world, _grid(world, robot_radius), p)
+                                                for p in pts) < robot_radius):
             n = max(int(np.ceil(np.hypot(*(wp - q)) / step)), 1)
             pts = np.array([q + (wp - q) * k / n for k in range(1, n)]).reshape(-1, 2)
         out.extend(pts)

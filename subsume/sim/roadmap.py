@@ -4,11 +4,12 @@ compiled visibility tests, so a map of a world with thousands of segments builds
 A disc of radius ``r`` slides from ``a`` to ``b`` when no world segment comes closer than
 ``r`` to the segment ``a-b`` (the test :func:`subsume.sim.planning.visible` states with
 numpy over every segment). Here each segment is listed in every grid cell whose centre lies
-within ``r + (half a cell diagonal) + (half a sample step)`` of it; a query walks sample
-points along ``a-b`` half a cell apart and tests only the segments listed in the cells it
-meets. Every segment within ``r`` of a point of ``a-b`` is within that margin of the centre
-of the cell holding the nearest sample point, so the grid never skips a segment that could
-block: the answers are those of the all-segments test (the same arithmetic per pair).
+within ``r + (half a cell diagonal) + (a quarter cell)`` of it; a query walks the cells
+``a-b`` passes through and tests only the segments listed there, each once. A segment within
+``r`` of a point of ``a-b`` is within ``r`` plus half a diagonal of the centre of the cell
+holding that point (the quarter cell absorbs rounding where the walk passes a cell corner),
+so the grid never skips a segment that could block: the answers are those of the
+all-segments test (the same arithmetic per pair; ``tests/test_sim_planning.py`` compares).
 """
 
 from __future__ import annotations
@@ -76,27 +77,35 @@ def _fill(segs: np.ndarray, x0: float, y0: float, h: float, nx: int, ny: int, ma
 def _clear(ax: float, ay: float, bx: float, by: float, segs: np.ndarray, x0: float, y0: float, h: float,
            nx: int, ny: int, starts: np.ndarray, items: np.ndarray, lim: float, stamp: np.ndarray,
            tag: int) -> bool:
-    length = math.hypot(bx - ax, by - ay)
-    n = int(math.ceil(length / (0.5 * h))) + 1
-    last = -1
-    for s in range(n + 1):
-        t = s / n if n > 0 else 0.0
-        px, py = ax + t * (bx - ax), ay + t * (by - ay)
-        i = int(math.floor((px - x0) / h))
-        j = int(math.floor((py - y0) / h))
-        if i < 0 or j < 0 or i >= nx or j >= ny:
-            continue     # outside the grid, which holds every segment with its margin: nothing there
-        c = i * ny + j
-        if c == last:
-            continue
-        last = c
-        for q in range(starts[c], starts[c + 1]):
-            k = items[q]
-            if stamp[k] == tag:
-                continue
-            stamp[k] = tag
-            if _blocks(ax, ay, bx, by, segs[k], lim):
-                return False
+    # the cells a-b passes through, each once, from a's to b's (Amanatides & Woo's walk); near a
+    # cell corner rounding may pick the neighbour cell, which the margin's quarter cell covers
+    fx, fy = (ax - x0) / h, (ay - y0) / h
+    gx, gy = (bx - x0) / h, (by - y0) / h
+    i, j = int(math.floor(fx)), int(math.floor(fy))
+    i_end, j_end = int(math.floor(gx)), int(math.floor(gy))
+    dx, dy = gx - fx, gy - fy
+    si = 1 if i_end > i else -1
+    sj = 1 if j_end > j else -1
+    tdx = abs(1.0 / dx) if dx != 0 else math.inf
+    tdy = abs(1.0 / dy) if dy != 0 else math.inf
+    tx = ((i + 1 - fx) if dx > 0 else (fx - i)) * tdx if dx != 0 else math.inf
+    ty = ((j + 1 - fy) if dy > 0 else (fy - j)) * tdy if dy != 0 else math.inf
+    for _ in range(abs(i_end - i) + abs(j_end - j) + 1):
+        if 0 <= i < nx and 0 <= j < ny:   # outside the grid no segment is within reach
+            c = i * ny + j
+            for q in range(starts[c], starts[c + 1]):
+                k = items[q]
+                if stamp[k] == tag:
+                    continue
+                stamp[k] = tag
+                if _blocks(ax, ay, bx, by, segs[k], lim):
+                    return False
+        if j == j_end or (i != i_end and tx < ty):
+            tx += tdx
+            i += si
+        else:
+            ty += tdy
+            j += sj
     return True
 
 
@@ -152,7 +161,7 @@ class SegmentGrid:
         self.x0, self.y0 = float(lo[0] - margin_out), float(lo[1] - margin_out)
         self.nx = int(math.ceil((hi[0] - lo[0] + 2 * margin_out) / self.h)) + 1
         self.ny = int(math.ceil((hi[1] - lo[1] + 2 * margin_out) / self.h)) + 1
-        # margin: the radius, half a cell diagonal, half a sample step (and rounding to spare)
+        # margin: the radius and half a cell diagonal, a quarter cell to spare for rounding
         margin = self.radius + self.h * (math.sqrt(0.5) + 0.25) + 1e-9
         starts = np.zeros(self.nx * self.ny + 1, np.int64)
         empty = np.zeros(0, np.int64)
