@@ -193,17 +193,17 @@ def _corner_offsets(world: World) -> list[tuple[np.ndarray, np.ndarray]]:
     return out
 
 
-# one map and one segment grid per world, built on first use and dropped with the world; the
-# fingerprint (the segments' bytes) notices a world whose obstacles were changed in place
-_CACHE: dict[int, tuple[bytes, dict[Any, Any]]] = {}
+# one map and segment grids per world, built on first use and dropped with the world; a world
+# is frozen and its segments read-only, so the segments array itself tells a world apart
+_CACHE: dict[int, tuple[np.ndarray, dict[Any, Any]]] = {}
 _LOCK = threading.RLock()    # the map is borrowed for a query (start and goal nodes added, then removed)
 
 
 def _cached(world: World, key: Any, make: Any) -> Any:
-    finger = world.segments.tobytes()
+    finger = world.segments
     with _LOCK:
         entry = _CACHE.get(id(world))
-        if entry is None or entry[0] != finger:
+        if entry is None or entry[0] is not finger:
             fresh = entry is None
             entry = (finger, {})
             try:
@@ -220,7 +220,7 @@ def _cached(world: World, key: Any, make: Any) -> Any:
 def built_map(world: World) -> nx.Graph | None:
     """The map :func:`topological_map` built for ``world``, if it has built one (nothing is built here)."""
     entry = _CACHE.get(id(world))
-    if entry is None or entry[0] != world.segments.tobytes():
+    if entry is None or entry[0] is not world.segments:
         return None
     return entry[1].get("map")
 
