@@ -84,17 +84,36 @@ def _sigterm_as_exit() -> None:
 
 
 def cmd_evolve(args: argparse.Namespace) -> int:
+    from genetics.rundir import RunLock
+
+    locks: list[RunLock] = []
+
+    def hold(run_dir: Path) -> None:
+        # before any file of the run directory is read for a decision or touched; released on any exit
+        locks.append(RunLock(run_dir).acquire())
+
+    try:
+        return _evolve(args, hold)
+    finally:
+        for lock in locks:
+            lock.release()
+
+
+def _evolve(args: argparse.Namespace, hold: Any) -> int:
     import yaml
 
     from genetics.config import load_config
     from genetics.evolve import Evolution, prepare
-    from genetics.outputs import plot_fitness, show_best, write_into_stack
+    from genetics.outputs import plot_fitness, show_best, write_into_stack, write_targets
     from genetics.rundir import RunDir
     from genetics.parallel import make_backend
     from subsume.yamlio import SpecError
 
     resume_dir = Path(args.resume) if args.resume else None
     if resume_dir is not None:
+        if not resume_dir.is_dir():
+            raise SpecError("not a run directory", str(resume_dir), key="--resume")
+        hold(resume_dir)
         info_path = resume_dir / "run.yaml"
         if not info_path.exists():
             raise SpecError("not a run directory (no run.yaml)", str(resume_dir), key="--resume")
@@ -117,12 +136,21 @@ def cmd_evolve(args: argparse.Namespace) -> int:
         seed = args.seed if args.seed is not None else (config.seed if config.seed is not None else 1)
     if run_dir is None:
         run_dir = Path(args.out) if args.out else Path("runs") / f"{config.name}-{layer}-seed{seed}"
-        if (run_dir / "checkpoint.npz").exists() and not args.force:
+        if run_dir.exists() and not run_dir.is_dir():
+            raise SpecError("is a file; --out names a run directory", str(run_dir), key="--out")
+        hold(run_dir)
+        if RunDir(run_dir).holds_run() and not args.force:
             raise SpecError("the run directory already holds a run: continue it with --resume, or pass --force "
                             "to start afresh (or --out elsewhere)", str(run_dir), key="--out")
         if args.force:
             RunDir(run_dir).clear()
     prep = prepare(stack_path, layer, config)
+    if args.write:
+        # refused now, not after the run: the layer library file may be another stack's
+        target, _ = write_targets(prep, stack_path, args.layers_dir, None if args.write is True else args.write)
+        if target.exists() and not args.force:
+            raise SpecError(f"--write would replace {target}, which exists (another stack may use it): pass --force "
+                            "to replace it, or --layers-dir to write it elsewhere", str(target), key="--write")
     console = _console()
     _sigterm_as_exit()
 

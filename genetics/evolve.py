@@ -39,6 +39,7 @@ from genetics.rundir import (
     RunState,
     bits_to_hex,
     hex_to_bits,
+    input_digests,
     load_checkpoint,
     save_checkpoint,
     write_history,
@@ -76,6 +77,7 @@ class Prepared:
     stack_digest: str
     env_digest: str = ""        # world file(s) + robot description
     training: Any = None        # genetics.worldsets.TrainingPlan, when the config names world sets
+    inputs: dict = field(default_factory=dict)   # {file: digest} of every file read (rundir.input_digests)
 
 
 def prepare(stack_path: str | os.PathLike, layer: str, config: EvolveConfig | str | os.PathLike) -> Prepared:
@@ -108,7 +110,7 @@ def prepare(stack_path: str | os.PathLike, layer: str, config: EvolveConfig | st
     # what the fitness depends on besides the stack and config: a resume refuses if these changed
     env = digest_text(world_text + "\n" + repr(robot))
     return Prepared(cfg, base, stack, layer, geometry, encoding, world, robot, robot_name, digest_text(text), env,
-                    training)
+                    training, input_digests(base, cfg, robot, stack_path))
 
 
 def wire_layer(stack: Stack, name: str, layer: TableLayer, frozen: bool = False) -> Stack:
@@ -216,7 +218,8 @@ class Evolution:
     def meta(self) -> dict:
         p = self.prep
         return {"seed": self.seed, "layer": p.layer, "stack_digest": p.stack_digest,
-                "config_digest": p.config.digest(), "env_digest": p.env_digest, "length": p.encoding.length}
+                "config_digest": p.config.digest(), "env_digest": p.env_digest, "length": p.encoding.length,
+                "inputs": p.inputs}
 
     # recording -------------------------------------------------------------------------
     def _clock(self) -> tuple[float, float, float]:
@@ -277,6 +280,8 @@ class Evolution:
         if resume and self.dir.has_checkpoint():
             rs = self.dir.resume(self.meta())
         else:
+            if resume:
+                self.dir.check_restart()
             self.write_inputs()
             rs = self._fresh()
         while not rs.done:
