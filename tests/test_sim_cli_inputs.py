@@ -87,6 +87,7 @@ SCAN_PROBES = {
     "seed negative": (["--pose", "0.5", "1", "0", "--seed", "-7"], "argument --seed"),
     "png in a missing directory": (["--pose", "0.5", "1", "0", "--png", "/nonexistent-subsume-probe/s.png"],
                                    "does not exist"),
+    "png is a directory": (["--pose", "0.5", "1", "0", "--png", "."], "is a directory"),
 }
 
 
@@ -107,6 +108,7 @@ PLAN_PROBES = {
     "goal nan": (["--goal", "nan", "1"], "not a finite number"),
     "goal 401 digits": (["--goal", "1" * 401, "1"], "argument --goal"),
     "output in a missing directory": (["-o", "/nonexistent-subsume-probe/p.png"], "does not exist"),
+    "output is a directory": (["-o", "."], "is a directory"),
 }
 
 
