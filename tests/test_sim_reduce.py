@@ -54,3 +54,13 @@ def test_paper_presets_keep_the_mean_and_bad_reductions_are_located():
         parse_robot(load_text("inputs:\n  A: {region: [0, 10], threshold: 0.2,\n      reduce: median}\n"))
     with pytest.raises(SpecErrors, match="quantile is a number from 0 to 1"):
         parse_robot(load_text("inputs:\n  A: {region: [0, 10], threshold: 0.2, reduce: {quantile: 1.5}}\n"))
+
+
+def test_nav_preset_uses_min_regions_and_sees_the_corner():
+    nav = load_robot("nav")
+    assert [i.name for i in nav.inputs] == ["F", "L", "R", "GL", "GR", "AT"]
+    assert all(i.reduce == "min" for i in nav.inputs if i.kind == "region")
+    world = parse_world(load_text(WORLD))
+    # heading for the box corner, 12 cm from it: the front region's min fires
+    _, bits = scan(world, nav, np.array([0.915, 0.915, math.radians(45)]))
+    assert bits[0] == 1

@@ -28,7 +28,8 @@ A robot file (YAML) or a preset name gives:
   ±0.039 rad. Every draw is seeded per robot episode (see :mod:`subsume.noise`).
 
 Presets (files in ``subsume/sim/robots/``): ``paper`` (inputs LS RS FL FR L R GL GR AT), ``paper2``
-(LS RS: the paper's 2-input robot) and ``paper4`` (FL FR L R: its 4-input robot). A stack
+(LS RS: the paper's 2-input robot), ``paper4`` (FL FR L R: its 4-input robot) and ``nav``
+(F L R GL GR AT with ``min`` regions: the navigator of ``examples/navigate``). A stack
 uses the subset of a robot's inputs it declares as sensors, matched by name.
 """
 
@@ -51,7 +52,7 @@ INPUT_KINDS = ("region", "goal_left", "goal_right", "at_goal")
 REDUCTIONS = ("mean", "min", "quantile")
 REGION, GOAL_LEFT, GOAL_RIGHT, AT_GOAL = range(4)
 PRESET_DIR = Path(__file__).resolve().parent / "robots"   # package data: presets ship with the wheel
-PRESETS = ("paper", "paper2", "paper4")
+PRESETS = ("paper", "paper2", "paper4", "nav")
 FULL_SCALE = 15
 
 

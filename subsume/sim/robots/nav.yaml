@@ -1,0 +1,26 @@
+# A robot for navigation in unseen worlds (issue 8): min-reduced regions, so a box corner is seen.
+# Why min: a region *mean* is blind to corners. A corner fills a few rays of a wide region,
+# the far readings beside it lift the mean above the threshold, and the robot pushes against
+# the corner for hundreds of ticks. The nearest reading (min) sees it; with 682 rays and
+# 1 cm range noise a single short reading is rare enough that min needs no quantile guard.
+robot: nav
+diameter: 0.10                 # m; the laser sits at the centre
+laser:
+  rays: 682                    # Hokuyo URG-04LX: 682 steps of 360/1024 deg = 239.8 deg
+  step_deg: 0.3515625
+  max_range: 4.0
+motion:
+  advance: 0.10                # m at magnitude 15
+  turn_deg: 90
+noise:                         # the lab simulator's settings
+  range: {type: gaussian, scale: 0.01}
+  advance: {type: uniform, scale: 0.004}
+  turn: {type: uniform, scale: 0.039}
+goal_sensor: {ahead_deg: 15, behind_deg: 135}
+inputs:
+  F: {degrees: [-25, 25], threshold: 0.22, reduce: min}     # something within one full step ahead
+  L: {degrees: [30, 100], threshold: 0.20, reduce: min}     # a wall beside, left
+  R: {degrees: [-100, -30], threshold: 0.20, reduce: min}   # a wall beside, right
+  GL: goal_left
+  GR: goal_right
+  AT: at_goal
