@@ -148,7 +148,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     for b in range(ep.batch):
         key = tuple(np.round(starts[b, :2], 9))
         if key not in refs:
-            refs[key] = reference_path(world, starts[b, :2])
+            refs[key] = reference_path(world, starts[b, :2], robot_radius=robot.radius)
         path_sim[b] = path_similarity(ep.trajectory(b), refs[key])
 
     summary = dict(trials=ep.batch, reached=int(ep.reached.sum()), reached_rate=float(ep.reached.mean()),

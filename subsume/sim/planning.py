@@ -217,12 +217,12 @@ def _cached(world: World, key: Any, make: Any) -> Any:
         return entry[1][key]
 
 
-def built_map(world: World) -> nx.Graph | None:
+def built_map(world: World, robot_radius: float = ROBOT_RADIUS) -> nx.Graph | None:
     """The map :func:`topological_map` built for ``world``, if it has built one (nothing is built here)."""
     entry = _CACHE.get(id(world))
     if entry is None or entry[0] is not world.segments:
         return None
-    return entry[1].get("map")
+    return entry[1].get(("map", float(robot_radius)))
 
 
 def _grid(world: World, radius: float) -> SegmentGrid:
@@ -301,14 +301,15 @@ def build_map(world: World, clearance: float = CLEARANCE, robot_radius: float = 
     return g
 
 
-def topological_map(world: World) -> nx.Graph:
-    """The world's own map when it has one, else one built from its obstacles (once per world).
+def topological_map(world: World, robot_radius: float = ROBOT_RADIUS) -> nx.Graph:
+    """The world's own map when it has one, else one built from its obstacles for a robot of
+    ``robot_radius`` (once per world and radius).
 
     The built map is shared between calls: treat it as read-only.
     """
     if world.topo is not None:
         return world.topo
-    return _cached(world, "map", lambda: build_map(world))
+    return _cached(world, ("map", float(robot_radius)), lambda: build_map(world, robot_radius=robot_radius))
 
 
 def check_place(world: World, p: Any, what: str = "start", robot_radius: float = ROBOT_RADIUS) -> np.ndarray:
@@ -336,13 +337,14 @@ def dijkstra_waypoints(world: World, start: np.ndarray, goal: np.ndarray, graph:
     Start and goal join the map through every node they can see (the nearest node when
     they see none); a straight line is used when start sees the goal. With the built map
     (distances as costs) a start that sees the goal needs no map at all, and none is built.
+    The built map is the one for a robot of ``robot_radius``.
     """
     start, goal = np.asarray(start, float)[:2], np.asarray(goal, float)[:2]
     direct = visible(world, start, goal, robot_radius)
-    built = world.topo is None and (graph is None or graph is built_map(world))
+    built = world.topo is None and (graph is None or graph is built_map(world, robot_radius))
     if built and direct:
         return np.array([start, goal])     # no path through nodes is shorter than the straight line
-    base = graph if graph is not None else topological_map(world)
+    base = graph if graph is not None else topological_map(world, robot_radius)
     # a given map is copied (as it always was); the built one is borrowed under the lock and
     # restored: copying a map of 10^5 edges per query would cost more than the query
     with _LOCK:
