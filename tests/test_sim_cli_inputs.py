@@ -130,3 +130,13 @@ def test_good_inputs_still_run(tmp_path, monkeypatch, capsys):
     out = capsys.readouterr().out
     assert "reached" in out and "inputs:" in out and "Dijkstra waypoints" in out
     assert (tmp_path / "p.png").exists()
+
+
+def test_plan_says_when_the_map_has_no_way(tmp_path, capsys):
+    world = tmp_path / "walled.yaml"
+    world.write_text("world: walled\narena: [3.0, 2.0]\nobstacles:\n  - {name: wall, rect: [1.4, 0.0, 1.6, 2.0]}\n"
+                     "starts: [[0.4, 1.0, 0.0]]\ngoal: {at: [2.6, 1.0]}\n")
+    assert main(["plan", str(world), "-o", str(tmp_path / "p.png")]) == 0
+    assert "no way from the start to the goal" in capsys.readouterr().out
+    assert main(["plan", str(PAPER / "world.yaml"), "-o", str(tmp_path / "p.png")]) == 0
+    assert "no way" not in capsys.readouterr().out

@@ -260,6 +260,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
         potential_field_path,
         reference_path,
         topological_map,
+        visible,
     )
     from subsume.viz.plot import plot_plan
     from subsume.yamlio import SpecError
@@ -277,6 +278,8 @@ def cmd_plan(args: argparse.Namespace) -> int:
     pf = potential_field_path(world, start, goal, tol=world.goal_tolerance)
     graph = topological_map(world)
     wps = dijkstra_waypoints(world, start, goal, graph)
+    # the planner falls back to the straight line when the map has no way through: say so
+    found = len(wps) > 2 or visible(world, start, goal)
     ref = reference_path(world, start, goal, graph=graph)
     length = float(np.sum(np.hypot(*np.diff(ref, axis=0).T)))
     plot_plan(out, world, graph, wps, pf.path, ref, start, pf_stuck=pf.stuck,
@@ -287,7 +290,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
                               potential_fields=dict(steps=len(pf.path) - 1, reached=pf.reached, stuck=pf.stuck,
                                                     end=pf.path[-1].tolist()),
                               map=dict(source=src, nodes=graph.number_of_nodes(), edges=graph.number_of_edges()),
-                              waypoints=wps.tolist(), reference=dict(points=len(ref), length=length),
+                              found=found, waypoints=wps.tolist(), reference=dict(points=len(ref), length=length),
                               picture=str(out)), indent=2))
         return 0
     state = "reached the goal" if pf.reached else ("stuck in a local minimum" if pf.stuck else "ran out of steps")
@@ -295,6 +298,8 @@ def cmd_plan(args: argparse.Namespace) -> int:
           f"{pf.path[-1][1]:.3f})")
     print(f"topological map ({src}): {graph.number_of_nodes()} nodes, {graph.number_of_edges()} edges")
     print("Dijkstra waypoints: " + " -> ".join(f"({x:.2f}, {y:.2f})" for x, y in wps))
+    if not found:
+        print("no way from the start to the goal through the map for the robot: the straight line is shown")
     print(f"potential fields between waypoints: {len(ref)} points, {length:.3f} m, ends at "
           f"({ref[-1][0]:.3f}, {ref[-1][1]:.3f})")
     print(f"wrote {out}")
