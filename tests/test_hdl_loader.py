@@ -235,7 +235,7 @@ def test_load_then_closed_loop_equals_python(tmp_path):
     stack = load_stack(THREE)
     zeros = {n: np.zeros(lay.n_words, dtype=np.int64) for n, lay in stack.layers.items()}
     res = run_load_loop(THREE, ROOT / "examples/paper/world.yaml", tmp_path, start=world.starts[0], seed=1,
-                        max_steps=120, initial=zeros)
+                        max_steps=120, initial=zeros, divisor=4)
     rep = res.report
     assert res.passed, (rep.get("answer_mismatches"), rep.get("first_difference"))
     assert rep["answers"][:2] == ["15", "15"] and set(rep["answers"][2:]) == {"06"}

@@ -28,6 +28,7 @@ from amaranth import (
     Module,
     Mux,
     ResetSignal,
+    Shape,
     Signal,
     Value,
 )
@@ -153,8 +154,10 @@ class Loadable(wiring.Component):
         if clash:
             raise ValueError(f"port names {sorted(clash)} are the loader's: rename those sensors or actuators")
         for hw, g in zip(layer_hws, geometry, strict=True):
-            if hw.rom_style != "bram" or hw.rom.depth < g.n_words:
-                raise ValueError(f"layer {g.name}: the loader needs a BRAM-style layer memory")
+            # the BRAM style's memory: the table, then the zero half read in reset
+            if hw.rom_style != "bram" or hw.rom.depth != 2 * g.n_words or Shape.cast(hw.rom.shape).width != g.word_bits:
+                raise ValueError(f"layer {g.name}: the loader needs a BRAM-style layer memory of "
+                                 f"{2 * g.n_words} x {g.word_bits} bits")
         self.inner, self.divisor, self.geometry = inner, divisor, list(geometry)
         # the write ports exist before anything elaborates the memories
         self.write_ports = [hw.rom.write_port(domain="load") for hw in layer_hws]
