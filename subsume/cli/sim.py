@@ -109,15 +109,14 @@ def cmd_run(args: argparse.Namespace) -> int:
     from rich.console import Console
     from rich.table import Table
 
+    from subsume.cli.outputs import check_outputs
+    from subsume.errors import UserError
     from subsume.sim.episodes import run_episodes
     from subsume.sim.metrics import path_similarity
     from subsume.sim.planning import reference_path
     from subsume.sim.robot import robot_for
     from subsume.stack_spec import load_stack
     from subsume.yamlio import SpecError
-
-    from subsume.cli.outputs import check_outputs
-    from subsume.errors import UserError
 
     stack = load_stack(args.stack)
     world = _world(args.world)
