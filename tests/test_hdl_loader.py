@@ -19,8 +19,11 @@ from hdl.gateware.loader import FrameLoader, LoadableTop, divisor_for
 from hdl.gateware.uart import UartRx, UartTx
 from hdl.host.protocol import (
     ACK,
+    CHECK,
+    COUNT,
     NAK,
     LoaderModel,
+    check_frames,
     control_frame,
     crc8,
     frame,
@@ -58,12 +61,18 @@ def test_model_refuses_and_recovers():
     model.gap()                                   # a pause drops the half frame
     assert model.feed_all(frame(0, 1, 3) + control_frame(True)) == bytes([ACK, ACK])
     assert model.memories[0][1] == 3 and model.halt
+    # geometry questions: the right answers are acknowledged, wrong ones refused, nothing written
+    before = [list(m) for m in model.memories]
+    assert model.feed_all(b"".join(check_frames(stack))) == bytes([ACK]) * (len(geo) + 1)
+    assert model.feed_all(frame(CHECK, COUNT, len(geo) + 1) + frame(CHECK, 1, geo[1].check_word + 1)
+                          + frame(CHECK, len(geo), geo[0].check_word)) == bytes([NAK]) * 3
+    assert model.memories == before
 
 
 def _loader_stimulus(stack) -> bytes:
     geo = geometry_of(stack)
     rng = random.Random(7)
-    out = []
+    out = list(check_frames(stack)) + [frame(CHECK, COUNT, len(geo) + 1), frame(CHECK, 0, geo[0].check_word ^ 1)]
     for f in stack_frames(stack)[:40]:
         g = bytearray(f)
         if rng.random() < 0.2:
@@ -222,7 +231,21 @@ def test_subsume_load_no_answer_is_a_user_error(capsys):
         peer.close()
     assert code == 2 and time.monotonic() - t0 < 10
     err = capsys.readouterr().err
-    assert err.startswith("error: halt: no answer") and "Traceback" not in err
+    assert err.startswith("error: layer count: no answer") and "Traceback" not in err
+
+
+def test_subsume_load_refuses_a_design_of_another_geometry(capsys):
+    from subsume.cli.main import main
+
+    peer = _Peer(load_stack(ROOT / "examples/paper/stack.yaml"))     # one 12-state layer
+    try:
+        code = main(["load", str(THREE), "--port", f"socket://127.0.0.1:{peer.port}", "--retries", "0"])
+    finally:
+        peer.thread.join(timeout=5)
+        peer.close()
+    assert code == 2
+    assert "the design does not have 3 layers" in capsys.readouterr().err
+    assert peer.model.frames == 1 and not peer.model.halt     # asked, nothing halted or written
 
 
 # end to end in cocotb ------------------------------------------------------------------------

@@ -40,7 +40,9 @@ from hdl.gateware.top import StackTop
 from hdl.gateware.uart import UartRx, UartTx
 from hdl.host.protocol import (
     ACK,
+    CHECK,
     CONTROL,
+    COUNT,
     FRAME_BYTES,
     GAP_BITS,
     NAK,
@@ -112,7 +114,11 @@ class FrameLoader(wiring.Component):
                 ctrl = (layer == CONTROL) & (address == 0) & (word <= 1)
                 fits = [(layer == i) & (address < g.n_words) & (word < (1 << g.word_bits))
                         for i, g in enumerate(self.layers)]
-                ok = good & (ctrl | _any(fits))
+                # a geometry question: answered, nothing written
+                asks = (layer == CHECK) & (((address == COUNT) & (word == len(self.layers)))
+                                           | _any([(address == i) & (word == g.check_word)
+                                                   for i, g in enumerate(self.layers)]))
+                ok = good & (ctrl | asks | _any(fits))
                 m.d.sync += [self.wr_addr.eq(address), self.wr_data.eq(word),
                              self.wr_en.eq(Const(0) if not fits else
                                            _cat_bits([good & f for f in fits])),

@@ -13,7 +13,11 @@ Layer ids count the stack's layers in declaration order. Addresses are the table
 (``state ‖ inputs``); words are the hardware word: ``next state ‖ data ‖ valid``, where
 valid is the stored bit of a ``valid: stored`` layer and 1 for a ``valid: always`` one.
 Layer id ``CONTROL`` (0xFF), address 0 is the run control: word 1 holds the stack in
-reset (halt), word 0 lets it run from reset. A pause longer than ``gap_bits`` bit times
+reset (halt), word 0 lets it run from reset. Layer id ``CHECK`` (0xFE) asks, without
+writing anything, whether the design has the stack's geometry: address ``COUNT``
+(0xFFFF) with word N is acknowledged when the design has N layers, address i with word
+``address bits << 8 | word bits`` when its layer i has that table size and word width.
+A pause longer than ``GAP_BITS`` bit times
 inside a frame drops the bytes received so far, so a host that lost sync waits and sends
 the frame again.
 """
@@ -25,12 +29,15 @@ from dataclasses import dataclass
 
 __all__ = [
     "ACK",
+    "CHECK",
     "CONTROL",
+    "COUNT",
     "FRAME_BYTES",
     "GAP_BITS",
     "NAK",
     "LayerGeometry",
     "LoaderModel",
+    "check_frames",
     "control_frame",
     "crc8",
     "frame",
@@ -42,6 +49,8 @@ __all__ = [
 ACK = 0x06
 NAK = 0x15
 CONTROL = 0xFF
+CHECK = 0xFE
+COUNT = 0xFFFF
 FRAME_BYTES = 6
 GAP_BITS = 40   # four byte times of silence inside a frame restart it
 POLY = 0x07
@@ -70,6 +79,12 @@ def control_frame(halt: bool) -> bytes:
     return frame(CONTROL, 0, int(bool(halt)))
 
 
+def check_frames(stack) -> list[bytes]:
+    """The geometry questions for ``stack``: its layer count, then each layer's size."""
+    geometry = geometry_of(stack)
+    return [frame(CHECK, COUNT, len(geometry))] + [frame(CHECK, i, g.check_word) for i, g in enumerate(geometry)]
+
+
 @dataclass(frozen=True)
 class LayerGeometry:
     """What the loader knows of one layer memory: its name, words and word width."""
@@ -77,6 +92,15 @@ class LayerGeometry:
     name: str
     n_words: int
     word_bits: int
+
+    @property
+    def address_bits(self) -> int:
+        return self.n_words.bit_length() - 1
+
+    @property
+    def check_word(self) -> int:
+        """The word a ``CHECK`` frame carries for this layer: address bits ‖ word bits."""
+        return (self.address_bits << 8) | self.word_bits
 
 
 def geometry_of(stack) -> list[LayerGeometry]:
@@ -88,8 +112,8 @@ def geometry_of(stack) -> list[LayerGeometry]:
             raise ValueError(f"layer {name}: {g.word_bits}-bit words at {lay.n_address_bits} address bits do not "
                              f"fit the loader's frame ({MAX_WORD_BITS}-bit words, {MAX_ADDRESS_BITS}-bit addresses)")
         out.append(g)
-    if len(out) >= CONTROL:
-        raise ValueError(f"{len(out)} layers: the loader addresses at most {CONTROL}")
+    if len(out) >= CHECK:
+        raise ValueError(f"{len(out)} layers: the loader addresses at most {CHECK}")
     return out
 
 
@@ -138,6 +162,9 @@ class LoaderModel:
             ok = address == 0 and word <= 1
             if ok:
                 self.halt = bool(word)
+        elif ok and layer == CHECK:
+            ok = (word == len(self.layers)) if address == COUNT else \
+                (address < len(self.layers) and word == self.layers[address].check_word)
         elif ok:
             ok = layer < len(self.layers) and address < self.layers[layer].n_words \
                 and word < 1 << self.layers[layer].word_bits

@@ -7,7 +7,8 @@ noise, divisor, clk_ns, initial — the hardware words the design was built with
 
 The clock runs freely (the UART needs it). First, frames go in one at a time, each answer
 byte compared with :class:`hdl.host.protocol.LoaderModel` fed the same bytes: a frame with a
-bad CRC and one for a layer that does not exist (both refused), halt, every word of the
+bad CRC and one for a layer that does not exist (both refused), the geometry questions
+(``check_frames``), halt, every word of the
 stack, release. Then an episode as in the closed-loop bench: a reset edge, and per step
 the sensor bits set half a cycle before a rising edge and the motor ports read half a cycle
 after it.
@@ -26,6 +27,7 @@ from cocotbext.uart import UartSink, UartSource
 
 from hdl.host.protocol import (
     LoaderModel,
+    check_frames,
     control_frame,
     frame,
     geometry_of,
@@ -71,8 +73,8 @@ async def load_then_episode(dut) -> None:
     model = LoaderModel(geometry, cfg["initial"])
     bad = bytearray(frame(0, 1, 1))
     bad[-1] ^= 0x5A
-    frames = [bytes(bad), frame(len(geometry), 0, 1), control_frame(True), *stack_frames(stack),
-              control_frame(False)]
+    frames = [bytes(bad), frame(len(geometry), 0, 1), *check_frames(stack), control_frame(True),
+              *stack_frames(stack), control_frame(False)]
     answers, mismatches, halted_while_loading = [], [], True
     for i, f in enumerate(frames):
         await source.write(f)
@@ -82,7 +84,7 @@ async def load_then_episode(dut) -> None:
         answers.append(got.hex())
         if got != want:
             mismatches.append({"frame": i, "sent": f.hex(), "hw": got.hex(), "model": want.hex()})
-        if 2 <= i < len(frames) - 1:
+        if 2 + len(geometry) + 1 <= i < len(frames) - 1:
             halted_while_loading &= int(dut.loader_halt.value) == 1
 
     motor = require_motor(stack)
