@@ -271,7 +271,8 @@ def _parse_ga(spec: Any, where: Where, errors: list[SpecError]) -> tuple[GAParam
     kw["generations"] = number(spec, "generations", errors, d.generations, integer=True, lo=0, hi=100000)
     kw["crossover"] = number(spec, "crossover", errors, d.crossover, lo=0, hi=1)
     kw["mutation"] = number(spec, "mutation", errors, d.mutation, lo=0, hi=1)
-    kw["tournament"] = number(spec, "tournament", errors, d.tournament, integer=True, lo=1, hi=1000)
+    kw["tournament"] = number(spec, "tournament", errors, d.tournament, integer=True, lo=1,
+                              hi=max(1, min(1000, kw["population"])))   # a tournament draws from the population
     kw["elitism"] = number(spec, "elitism", errors, d.elitism, integer=True, lo=0, hi=kw["population"])
     stop: dict = {}
     if "stop" in spec:

@@ -97,6 +97,8 @@ def prepare(stack_path: str | os.PathLike, layer: str, config: EvolveConfig | st
     _check_robot_inputs(robot, geometry, cfg)
     stack = wire_layer(base, layer, geometry.with_words(np.zeros(geometry.n_words, np.int64)), frozen=False)
     world = load_world(cfg.world) if cfg.world else None
+    if world is not None:
+        _check_stage_poses(cfg, world, robot)
     encoding = Encoding(geometry, constraints)
     text = dump_stack(stack)
     training = None
@@ -111,6 +113,31 @@ def prepare(stack_path: str | os.PathLike, layer: str, config: EvolveConfig | st
     env = digest_text(world_text + "\n" + repr(robot))
     return Prepared(cfg, base, stack, layer, geometry, encoding, world, robot, robot_name, digest_text(text), env,
                     training, input_digests(base, cfg, robot, stack_path))
+
+
+def _check_stage_poses(cfg: EvolveConfig, world: Any, robot: Any) -> None:
+    """Each curriculum stage's starts and goal fit its world: refused before any generation runs."""
+    from subsume.sim.episodes import check_starts
+
+    width, height = world.size
+    for stage in cfg.stages:
+        if stage.goal is not None:
+            x, y = stage.goal[:2]
+            if not (0 <= x <= width and 0 <= y <= height):
+                raise SpecError(f"curriculum stage {stage.name}: goal ({x:g}, {y:g}) is outside the arena "
+                                f"{width:g} x {height:g}", cfg.source, key="goal")
+            if (inside := world.inside_obstacle((x, y))) is not None:
+                raise SpecError(f"curriculum stage {stage.name}: goal ({x:g}, {y:g}) is inside obstacle {inside}",
+                                cfg.source, key="goal")
+        starts = stage_starts(world, stage)
+        for k, (x, y, _) in enumerate(starts):
+            if not (0 <= x <= width and 0 <= y <= height):
+                raise SpecError(f"curriculum stage {stage.name}: start {k} ({x:g}, {y:g}) is outside the arena "
+                                f"{width:g} x {height:g}", cfg.source, key="starts")
+        try:
+            check_starts(stage_world(world, stage), robot, starts)
+        except ValueError as exc:
+            raise SpecError(f"curriculum stage {stage.name}: {exc}", cfg.source, key="starts") from None
 
 
 def wire_layer(stack: Stack, name: str, layer: TableLayer, frozen: bool = False) -> Stack:

@@ -40,6 +40,12 @@ def hostile(tmp_path_factory: pytest.TempPathFactory) -> dict[str, str]:
     nan = tiny_config(d, name="nan_config.yaml")
     nan.write_text(nan.read_text().replace("K1: 10", "K1: .nan"))
     assert "K1: .nan" in nan.read_text()
+    for name, old, new in [("tournament", "population: 16,", "population: 16, tournament: 500,"),
+                           ("inside", "starts: [[0.4, 1.75, 0.0]]", "starts: [[1.5, 1.0, 0.0]]"),
+                           ("far_goal", "starts: [[0.4, 1.75, 0.0]]", "starts: [[0.4, 1.75, 0.0]], goal: [9.0, 9.0]")]:
+        p = tiny_config(d, name=f"{name}.yaml")
+        assert old in p.read_text()
+        p.write_text(p.read_text().replace(old, new))
     inputs = ", ".join(f"i{k}" for k in range(40))
     (d / "wide.yaml").write_text(f"layer: wide\nstates: 2\ninputs: [{inputs}]\n"
                                  "table:\n  0: {any: {next: 0, dir: forward, mag: 0}}\n"
@@ -47,7 +53,8 @@ def hostile(tmp_path_factory: pytest.TempPathFactory) -> dict[str, str]:
     (d / "adir").mkdir()
     return {k: str(v) for k, v in {
         "fifo": fifo, "bomb": d / "bomb.yaml", "deep": d / "deep.yaml", "digits": d / "digits.yaml",
-        "nan_config": d / "nan_config.yaml", "wide": d / "wide.yaml", "dir": d / "adir"}.items()}
+        "nan_config": d / "nan_config.yaml", "tournament": d / "tournament.yaml", "inside": d / "inside.yaml",
+        "far_goal": d / "far_goal.yaml", "wide": d / "wide.yaml", "dir": d / "adir"}.items()}
 
 
 def run(argv: list[str], capsys: pytest.CaptureFixture) -> tuple[int, str]:
@@ -83,6 +90,12 @@ PROBES = [
     ("config /dev/zero", ["evolve", STACK, "--layer", "avoider", "--config", "/dev/zero", "--out", "{dir}/r"],
      "not a regular file"),
     ("config K1 nan", ["evolve", STACK, "--layer", "avoider", "--config", "{nan_config}", "--out", "{dir}/r"], "K1"),
+    ("config tournament > population", ["evolve", STACK, "--layer", "avoider", "--config", "{tournament}",
+                                        "--out", "{dir}/r"], "tournament"),
+    ("curriculum start in obstacle", ["evolve", STACK, "--layer", "avoider", "--config", "{inside}",
+                                      "--out", "{dir}/r"], "inside obstacle"),
+    ("curriculum goal outside", ["evolve", STACK, "--layer", "avoider", "--config", "{far_goal}",
+                                 "--out", "{dir}/r"], "outside the arena"),
     ("evaluate world fifo", ["evaluate", STACK, "--world", "{fifo}", "--trials", "1"], "not a regular file"),
     # numbers out of range
     ("evaluate negative trials", ["evaluate", STACK, "--world", WORLD, "--trials", "-1"], "--trials"),
