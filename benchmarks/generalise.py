@@ -68,26 +68,35 @@ def silenced(stack, keep: str):
     return stack
 
 
-def run_rows(rows: dict, cases, trials: int, seed: int, max_steps: int) -> dict:
-    """name -> (stack or None, robot, baseline name or None, perturb dict or None): per-world results."""
+def run_groups(groups: list[dict], cases, trials: int, seed: int, max_steps: int) -> dict:
+    """Rows, run group by group: a group's rows share a stack geometry, robot and perturbation and differ
+    only in their tables, so they run as one simulator batch (rows x trials robots) per world."""
     from genetics.worldeval import Row, perturb_robot
     from subsume.sim.baselines import baseline
     from subsume.sim.episodes import run_episodes
 
-    out = {name: Row(name) for name in rows}
+    out = {name: Row(name) for g in groups for name in g["names"]}
     for w, case in enumerate(cases):
         poses = case.starts[np.arange(trials) % len(case.starts)]
         seeds = np.random.SeedSequence([seed, 0x4556, w]).generate_state(trials, dtype=np.uint32).astype(np.int64)
-        for name, (stack, robot, ctrl, perturb) in rows.items():
-            rb = perturb_robot(robot, perturb) if perturb else robot
-            eps = run_episodes(stack, case.world, rb, poses, seeds, max_steps=max_steps, noise=True,
-                               controller=baseline(ctrl) if ctrl else None)
-            r = out[name]
-            r.reached.append(np.asarray(eps.reached, bool))
-            r.hits.append(np.asarray(eps.n_stuck, float))
-            r.steps.append(np.asarray(eps.n_steps, float))
-            r.dist.append(np.asarray(eps.dist_dest, float))
-            r.backs.append(np.asarray(eps.n_back, float))
+        for g in groups:
+            k = len(g["names"])
+            rb = perturb_robot(g["robot"], g["perturb"]) if g.get("perturb") else g["robot"]
+            tables = None
+            if g.get("tables"):
+                tables = {layer: np.repeat(np.stack([t[layer] for t in g["tables"]]), trials, axis=0)
+                          for layer in g["tables"][0]}
+            eps = run_episodes(g["stack"], case.world, rb, np.tile(poses, (k, 1)), np.tile(seeds, k),
+                               max_steps=max_steps, noise=True, tables=tables,
+                               controller=baseline(g["ctrl"]) if g.get("ctrl") else None)
+            for j, name in enumerate(g["names"]):
+                sl = slice(j * trials, (j + 1) * trials)
+                r = out[name]
+                r.reached.append(np.asarray(eps.reached, bool)[sl])
+                r.hits.append(np.asarray(eps.n_stuck, float)[sl])
+                r.steps.append(np.asarray(eps.n_steps, float)[sl])
+                r.dist.append(np.asarray(eps.dist_dest, float)[sl])
+                r.backs.append(np.asarray(eps.n_back, float)[sl])
     return out
 
 
@@ -140,19 +149,23 @@ def main() -> int:
     hand = first.replace_layer("avoid", hand_layer)
     enc = Encoding(first.layers["avoid"])
     rnd_words = enc.decode(enc.random(np.random.default_rng([TEST_SEED, 0x524E]), 1))[0]
-    rows: dict = {f"navigator seed {s}": (evolved[s], robot, None, None) for s in seeds}
+    # the seeds' navigators share the geometry: one batch of every seed's tables
+    nav_tables = [{n: np.asarray(evolved[s].layers[n].words) for n in first.layers} for s in seeds]
+    nav_names = [f"navigator seed {s}" for s in seeds]
+    groups = [{"names": nav_names, "stack": first, "robot": robot, "tables": nav_tables}]
     for layer in first.layers:
-        rows[f"{layer} alone (seed {seeds[0]})"] = (silenced(first, layer), robot, None, None)
-    rows["potential-fields"] = (None, robot, "potential-fields", None)
-    rows["potential-fields+map"] = (None, robot, "potential-fields+map", None)
-    rows["hand avoider over seek"] = (hand, robot, None, None)
-    rows["random avoid table"] = (first.with_layer("avoid", first.layers["avoid"].with_words(rnd_words)), robot,
-                                  None, None)
+        groups.append({"names": [f"{layer} alone (seed {seeds[0]})"], "stack": silenced(first, layer), "robot": robot})
+    for b in ("potential-fields", "potential-fields+map"):
+        groups.append({"names": [b], "stack": None, "robot": robot, "ctrl": b})
+    groups.append({"names": ["hand avoider over seek"], "stack": hand, "robot": robot})
+    groups.append({"names": ["random avoid table"], "robot": robot,
+                   "stack": first.with_layer("avoid", first.layers["avoid"].with_words(rnd_words))})
     for p in PERTURBATIONS:
-        for s in seeds:
-            rows[f"navigator seed {s} | {p}"] = (evolved[s], robot, None, parse_perturb(p))
+        groups.append({"names": [f"{n} | {p}" for n in nav_names], "stack": first, "robot": robot,
+                       "tables": nav_tables, "perturb": parse_perturb(p)})
+    rows = [n for g in groups for n in g["names"]]
     t0 = time.perf_counter()
-    res = run_rows(rows, cases, args.trials, 0, args.max_steps)
+    res = run_groups(groups, cases, args.trials, 0, args.max_steps)
     t_eval = time.perf_counter() - t0
 
     nav = pooled([res[f"navigator seed {s}"] for s in seeds], f"navigator ({len(seeds)} seeds)")
