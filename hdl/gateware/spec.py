@@ -190,10 +190,17 @@ class NodeCheck(wiring.Component):
         return m
 
 
-def _node_registers(m: Module, hw: NodeHW, spec: NodeSpec) -> None:
-    """The node's registers stand for the spec's age: ``count`` is the model's counter, ``held`` is count != 0."""
-    if hw.hold > 0:
-        m.d.comb += [Assert(hw.count == spec.count()), Assert(hw.held == (hw.count != 0))]
+def _node_registers(m: Module, hw: NodeHW, spec: NodeSpec, free: Value | None = None) -> None:
+    """The node's registers (as ``register_signals`` names them) stand for the spec's age:
+    ``count`` is the model's counter, ``held`` is count != 0, a chained node's ``free`` is
+    ``free`` (no node from here to the chain's end holding)."""
+    regs = hw.register_signals()
+    if "count" in regs:
+        m.d.comb += Assert(regs["count"] == spec.count())
+    if "held" in regs:
+        m.d.comb += Assert(regs["held"] == spec.recent)
+    if "free" in regs and free is not None:
+        m.d.comb += Assert(regs["free"] == free)
 
 
 class StackSpec(Elaboratable):
@@ -266,14 +273,15 @@ class StackCheck(wiring.Component):
             for n, hw in self.top.layer_hw.items():
                 spec = self.spec.layers[n]
                 m.d.comb += [Assert(hw.state == spec.state), Assert(hw.data == spec.data), Assert(hw.valid == spec.valid)]
-            for n, hw in self.top.node_hw.items():
-                _node_registers(m, hw, self.spec.nodes[n])
+            free: dict[str, Value] = {}
             for chain in self.top.chains:
                 for i, n in enumerate(chain):
-                    free = Const(1)
+                    f = Const(1)
                     for later in chain[i:]:
-                        free = free & ~self.spec.nodes[later].recent
-                    m.d.comb += Assert(self.top.node_hw[n].free == free)
+                        f = f & ~self.spec.nodes[later].recent
+                    free[n] = f
+            for n, hw in self.top.node_hw.items():
+                _node_registers(m, hw, self.spec.nodes[n], free.get(n))
         return m
 
 
