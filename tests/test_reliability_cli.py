@@ -119,7 +119,11 @@ PROBES = [
     ("plan start outside", ["plan", WORLD, "--start", "-5", "-5"], "outside"),
     # output paths
     ("graph unknown format", ["graph", STACK, "-o", "{dir}/g.xyz"], "format"),
-    ("graph into a directory", ["graph", STACK, "-o", "{dir}"], "format"),
+    ("graph into a directory", ["graph", STACK, "-o", "{dir}"], "is a directory"),
+    ("graph into a missing directory", ["graph", STACK, "-o", "/nonexistent-subsume/d/g.png"], "does not exist"),
+    ("schema into a missing directory", ["schema", "-o", "/nonexistent-subsume/d/s.json"], "does not exist"),
+    ("table -o into a missing directory", ["table", LAYER, "--minimise", "-o", "/nonexistent-subsume/d/l.yaml"],
+     "does not exist"),
     ("schema into /proc", ["schema", "-o", "/proc/subsume-schema.json"], "/proc"),
     ("hdl -o a file", ["hdl", STACK, "-o", LAYER], "is a file"),
     ("synth -o a file", ["synth", STACK, "-o", LAYER], "is a file"),
@@ -138,6 +142,7 @@ def test_probe_is_a_clear_error(argv, says, hostile, capsys):
     before = {p: p.read_bytes() for p in (Path(STACK), Path(WORLD), Path(LAYER))}
     refused([a.format(**hostile) for a in argv], capsys, *[s for s in says if s])
     assert {p: p.read_bytes() for p in before} == before
+    assert not Path("/nonexistent-subsume").exists()
 
 
 def test_broken_pipe_is_quiet(tmp_path):

@@ -24,7 +24,7 @@ from pathlib import Path
 from subsume.errors import UserError
 from subsume.yamlio import atomic_write
 
-__all__ = ["MANIFEST", "OwnedDir", "check_outputs"]
+__all__ = ["MANIFEST", "OwnedDir", "check_outputs", "output_file"]
 
 MANIFEST = ".subsume-manifest.json"
 _STAGING = ".subsume-staging-"
@@ -44,6 +44,22 @@ def check_outputs(**paths: str | os.PathLike | None) -> None:
         if key in seen:
             raise UserError(f"{flag} and {seen[key]} name one file ({p}): give each output its own path")
         seen[key] = flag
+
+
+def output_file(path: str | os.PathLike, option: str = "-o") -> Path:
+    """A file path a user typed for a command to write: not a directory, in a directory that exists.
+
+    Refused before any work is done; a missing directory is not created (a typo such as
+    ``/nonexistent/dir/x.png`` must not make folders at the filesystem root).
+    """
+    p = Path(path)
+    if p.is_dir():
+        raise UserError(f"{option} {p}: is a directory; give a file name")
+    parent = p.parent
+    if not parent.is_dir():
+        raise UserError(f"{option} {p}: the directory {parent} does not exist"
+                        if not parent.exists() else f"{option} {p}: {parent} is not a directory")
+    return p
 
 
 class OwnedDir:

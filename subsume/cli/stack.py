@@ -70,7 +70,9 @@ def graph(args: argparse.Namespace) -> int:
     from subsume.dot import to_dot
     from subsume.stack_spec import load_stack
 
-    out = Path(args.output)
+    from subsume.cli.outputs import output_file
+
+    out = output_file(args.output)
     if out.suffix.lower() not in GRAPH_FORMATS:
         raise UserError(f"{out}: unknown picture format {out.suffix or '(none)'!r}; use one of "
                         + ", ".join(GRAPH_FORMATS))
@@ -111,7 +113,9 @@ def table(args: argparse.Namespace) -> int:
         if args.output:
             note = f"minimised from {args.file}: {result.original_states} -> {result.states} states, same behaviour"
             layer = replace(layer, notes=(layer.notes + "\n" if layer.notes else "") + note)
-            layer.save(args.output)
+            from subsume.cli.outputs import output_file
+
+            layer.save(output_file(args.output))
             print(f"wrote {args.output}")
     if args.format != "text":
         digits = -(-layer.word_bits // 4)
@@ -137,7 +141,9 @@ def schema(args: argparse.Namespace) -> int:
 
     text = json.dumps(layer_schema() if args.layer else stack_schema(), indent=2) + "\n"
     if args.output:
-        atomic_write(Path(args.output), text)
+        from subsume.cli.outputs import output_file
+
+        atomic_write(output_file(args.output), text)
         print(f"wrote {args.output}")
     else:
         sys.stdout.write(text)
