@@ -51,10 +51,15 @@ def hostile(tmp_path_factory: pytest.TempPathFactory) -> dict[str, str]:
                                  "table:\n  0: {any: {next: 0, dir: forward, mag: 0}}\n"
                                  "  1: {any: {next: 0, dir: forward, mag: 0}}\n")
     (d / "adir").mkdir()
+    robot = (ROOT / "subsume/sim/robots/paper.yaml").read_text()
+    assert "rays: 682" in robot
+    (d / "rays.yaml").write_text(robot.replace("rays: 682", "rays: 1000000000"))
+    (d / "unicode.yaml").write_text("layer: u\nstates: 1\ninputs: [\u00e9]\n"
+                                    "table:\n  0: {any: {next: 0, dir: forward, mag: 0}}\n")
     return {k: str(v) for k, v in {
         "fifo": fifo, "bomb": d / "bomb.yaml", "deep": d / "deep.yaml", "digits": d / "digits.yaml",
         "nan_config": d / "nan_config.yaml", "tournament": d / "tournament.yaml", "inside": d / "inside.yaml",
-        "far_goal": d / "far_goal.yaml", "wide": d / "wide.yaml", "dir": d / "adir"}.items()}
+        "far_goal": d / "far_goal.yaml", "rays": d / "rays.yaml", "unicode": d / "unicode.yaml", "wide": d / "wide.yaml", "dir": d / "adir"}.items()}
 
 
 def run(argv: list[str], capsys: pytest.CaptureFixture) -> tuple[int, str]:
@@ -87,6 +92,8 @@ PROBES = [
     ("world /dev/zero", ["scan", "/dev/zero", "--pose", "1", "1", "0"], "not a regular file"),
     ("world 401 digits", ["scan", "{digits}", "--pose", "1", "1", "0"], "arena"),
     ("robot /dev/zero", ["scan", WORLD, "--pose", "1", "1", "0", "--robot", "/dev/zero"], "not a regular file"),
+    ("robot 10^9 rays", ["scan", WORLD, "--pose", "1", "1", "0", "--robot", "{rays}"], "rays"),
+    ("layer unicode name", ["check", "{unicode}"], "identifier"),
     ("config /dev/zero", ["evolve", STACK, "--layer", "avoider", "--config", "/dev/zero", "--out", "{dir}/r"],
      "not a regular file"),
     ("config K1 nan", ["evolve", STACK, "--layer", "avoider", "--config", "{nan_config}", "--out", "{dir}/r"], "K1"),
