@@ -289,7 +289,7 @@ class Evolution:
                 "stack": str(Path(self.stack_path).resolve()) if self.stack_path else p.base.source,
                 "config": str(Path(self.config_path).resolve()) if self.config_path else p.config.source,
                 "world": p.config.world, "robot": p.robot_name,
-                "stack_digest": p.stack_digest, "config_digest": p.config.digest(),
+                "stack_digest": p.stack_digest, "config_digest": p.config.digest(), "inputs": dict(p.inputs),
                 "geometry": p.geometry.describe(), "chromosome": p.encoding.describe(),
                 "stages": [{"name": s.name, "generations": s.generations, "max_steps": s.max_steps,
                             "noise_draws": s.noise_draws} for s in p.config.stages],
