@@ -5,6 +5,12 @@ segment query per laser ray (682), the region means in numpy, the stack stepped 
 plain ``Machine``, the move swept by a pymunk query. Both run the paper's world, the
 paper robot with all 682 rays cast, noise on, the hand-designed avoider, in this run.
 
+The segments sweep (issue 11) runs the same at B = 300 on all numba threads in the paper
+world (8 segments) and in clutter worlds of about 100, 500, 2,000 and 10,000 segments
+(random rotated boxes, built here from data at a fixed density, so a bigger world is a
+bigger floor plan, not a denser one), each against the pymunk reference in the same world.
+Last, ``RobotEnv`` (B = 1, stepped from Python) in the paper world.
+
     python benchmarks/sim.py [--quick]
 """
 
@@ -26,10 +32,82 @@ from subsume.layer import unpack_fields  # noqa: E402
 from subsume.sim.episodes import run_episodes  # noqa: E402
 from subsume.sim.laser import pymunk_space, reference_scan  # noqa: E402
 from subsume.sim.robot import load_robot  # noqa: E402
-from subsume.sim.world import load_world  # noqa: E402
+from subsume.sim.world_spec import load_world  # noqa: E402
 
 FLOOR_RATE = 100_000     # robot-steps/s at B = 100 (issue 3)
 FLOOR_RATIO = 100.0      # x the reference
+SWEEP = (8, 100, 500, 2000, 10_000)
+SWEEP_FLOORS = {8: 400_000, 2000: 100_000, 10_000: 40_000}   # robot-steps/s at B = 300 on 2 cores (issue 11)
+ENV_FLOOR = 50_000       # RobotEnv steps/s at B = 1 (issue 11)
+
+
+def clutter_world(n_segments: int, seed: int = 0, side: float = 0.25, per_box: float = 0.64):
+    """About n_segments segments: boxes of ``side`` m at one per ``per_box`` m^2, none overlapping, walls."""
+    from dataclasses import replace
+
+    from subsume.sim.world import Obstacle, World, arena_walls
+
+    nb = max((n_segments - 4) // 4, 1)
+    size = math.sqrt(nb * per_box)
+    rng = np.random.default_rng(seed)
+    centres: list[np.ndarray] = []
+    arr = np.zeros((0, 2))
+    while len(centres) < nb:
+        p = rng.uniform(side, size - side, 2)
+        if len(centres) == 0 or ((arr - p) ** 2).sum(axis=1).min() >= (1.8 * side) ** 2:
+            centres.append(p)
+            arr = np.vstack([arr, p])
+    obstacles = []
+    for k, (cx, cy) in enumerate(centres):
+        a = rng.uniform(0, math.pi / 2)
+        c, s = math.cos(a) * side / 2, math.sin(a) * side / 2
+        pts = np.array([[cx + c - s, cy + s + c], [cx - c - s, cy - s + c], [cx - c + s, cy - s - c],
+                        [cx + c + s, cy + s - c]])
+        obstacles.append(Obstacle(f"box{k}", "obstacle", pts))
+    world = World(f"clutter{n_segments}", (size, size), tuple(obstacles) + tuple(arena_walls(size, size)),
+                  goal=(size / 2, size / 2))
+    starts = []
+    while len(starts) < 64:
+        p = (rng.uniform(0.1, size - 0.1), rng.uniform(0.1, size - 0.1), rng.uniform(-math.pi, math.pi))
+        if world.inside_obstacle(p) is None and world.clearance(p) > 0.06:
+            starts.append(p)
+    return replace(world, starts=tuple(starts))
+
+
+def env_rate(world, robot, steps: int) -> float:
+    """RobotEnv steps/s: sense() then act() from Python, B = 1, a fixed forward/turn pattern."""
+    from subsume.sim.episodes import RobotEnv
+
+    env = RobotEnv(world, robot, world.starts[0], seed=1)
+    cmds = [(0, 15), (0, 15), (1, 8), (0, 15), (2, 8), (3, 4)]
+    env.sense()
+    env.act(0, 15)
+    t0 = time.perf_counter()
+    for i in range(steps):
+        env.sense()
+        d, m = cmds[i % len(cmds)]
+        env.act(d, m)
+    return steps / (time.perf_counter() - t0)
+
+
+def sweep(stack, robot, paper_world, batch: int, steps: int, repeats: int, ref_robots: int, ref_steps: int,
+          sizes: tuple[int, ...], check: bool) -> bool:
+    ok = True
+    print(f"segments sweep: B = {batch}, {robot.rays} rays cast, noise on, K = {steps}, numba threads on")
+    for n in sizes:
+        world = paper_world if n == 8 else clutter_world(n)
+        base = np.array(world.starts)
+        starts = base[np.arange(batch) % len(base)]
+        ref = reference_rate(stack, world, robot, base[np.arange(ref_robots) % len(base)], ref_steps)
+        rate, total = fast_rate(stack, world, robot, starts, steps, repeats, parallel=True)
+        line = (f"segments {len(world.segments):6d}: batched {rate:12,.0f} robot-steps/s  reference {ref:10,.0f}  "
+                f"ratio {rate / ref:8.1f}x")
+        if check and n in SWEEP_FLOORS:
+            good = rate >= SWEEP_FLOORS[n]
+            ok &= good
+            line += f"   floor >= {SWEEP_FLOORS[n]:,}/s: {'PASS' if good else 'FAIL'}"
+        print(line)
+    return ok
 
 
 def reference_rate(stack, world, robot, starts: np.ndarray, steps: int, seed: int = 0) -> float:
@@ -69,7 +147,7 @@ def reference_rate(stack, world, robot, starts: np.ndarray, steps: int, seed: in
 def fast_rate(stack, world, robot, starts: np.ndarray, steps: int, repeats: int, parallel: bool = False
               ) -> tuple[float, int]:
     seeds = np.arange(len(starts))
-    run_episodes(stack, world, robot, starts[:2], seeds[:2], max_steps=2, cast_all=True)  # compile/load
+    run_episodes(stack, world, robot, starts[:2], seeds[:2], max_steps=2, cast_all=True, parallel=parallel)  # compile
     best, total = 0.0, 0
     for _ in range(repeats):
         t0 = time.perf_counter()
@@ -110,6 +188,18 @@ def main(argv: list[str] | None = None) -> int:
                 ok &= good
                 line += f"   floors >= {FLOOR_RATE:,}/s and >= {FLOOR_RATIO:.0f}x: {'PASS' if good else 'FAIL'}"
             print(line)
+    if args.quick:
+        ok &= sweep(stack, robot, world, 30, 10, 2, 1, 2, (8, 100, 500), False)
+    else:
+        ok &= sweep(stack, robot, world, 300, 100, 3, 4, 10, SWEEP, True)
+    env_steps = 300 if args.quick else 20_000
+    er = env_rate(world, robot, env_steps)
+    line = f"RobotEnv B = 1: {er:12,.0f} steps/s  ({env_steps:,} steps of sense + act)"
+    if not args.quick:
+        good = er >= ENV_FLOOR
+        ok &= good
+        line += f"   floor >= {ENV_FLOOR:,}/s: {'PASS' if good else 'FAIL'}"
+    print(line)
     return 0 if ok else 1
 
 

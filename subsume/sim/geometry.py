@@ -1,8 +1,28 @@
-"""Compiled geometry shared by the simulator's motion and the path metrics."""
+"""Compiled geometry shared by the simulator's laser, its motion and the path metrics.
+
+:class:`SegmentGrid` is the spatial index over a world's segments: a uniform grid whose
+cells list every segment that comes within half a cell diagonal of the cell's centre (a
+superset of the segments crossing the cell). Queries only *skip* segments that cannot
+matter; they test the rest with the same arithmetic as a loop over all segments, so
+readings and moves are bit for bit those of the plain loop. A world with few segments gets
+a single cell, and the kernels then loop over everything as before.
+"""
 
 from __future__ import annotations
 
+import math
+from collections import OrderedDict
+from dataclasses import dataclass
+from hashlib import blake2b
+
+import numpy as np
 from numba import njit
+
+__all__ = ["SegmentGrid", "pt_seg_d2", "segment_grid"]
+
+GRID_MIN_SEGMENTS = 48   # below this a flat loop is as fast as any index
+_CACHE: OrderedDict[bytes, "SegmentGrid"] = OrderedDict()
+_CACHE_SIZE = 16
 
 
 @njit(inline="always", cache=True)
@@ -16,3 +36,95 @@ def pt_seg_d2(px: float, py: float, ax: float, ay: float, bx: float, by: float) 
         t = min(max(t, 0.0), 1.0)
     dx, dy = ax + t * ex - px, ay + t * ey - py
     return dx * dx + dy * dy
+
+
+@njit(cache=True)
+def _fill(segs, ox, oy, cs, nx, ny, counts, starts, items, fill):  # pragma: no cover - compiled
+    # two passes with one body: fill=False counts per cell, fill=True writes the items
+    half2 = 0.5 * cs * cs * (1.0 + 1e-6)  # (half diagonal)^2, generous by ~1e-7 cell (see laser._INSET)
+    for j in range(segs.shape[0]):
+        ax, ay, bx, by = segs[j, 0], segs[j, 1], segs[j, 2], segs[j, 3]
+        i0 = max(int(math.floor((min(ax, bx) - ox) / cs)), 0)
+        i1 = min(int(math.floor((max(ax, bx) - ox) / cs)), nx - 1)
+        j0 = max(int(math.floor((min(ay, by) - oy) / cs)), 0)
+        j1 = min(int(math.floor((max(ay, by) - oy) / cs)), ny - 1)
+        for cj in range(j0, j1 + 1):
+            for ci in range(i0, i1 + 1):
+                px, py = ox + (ci + 0.5) * cs, oy + (cj + 0.5) * cs
+                if pt_seg_d2(px, py, ax, ay, bx, by) <= half2:
+                    c = cj * nx + ci
+                    if fill:
+                        items[starts[c] + counts[c]] = j
+                    counts[c] += 1
+
+
+@dataclass(frozen=True, eq=False)
+class SegmentGrid:
+    """Cells of side ``cell`` from ``origin``; cell (i, j) lists ``items[starts[c]:starts[c+1]]``, c = j*nx+i."""
+
+    origin: tuple[float, float]
+    cell: float
+    nx: int
+    ny: int
+    starts: np.ndarray   # (nx*ny + 1,) int64
+    items: np.ndarray    # segment indices, ascending within a cell
+    n_segments: int
+
+    @property
+    def flat(self) -> bool:
+        """One cell holding everything: the kernels loop over all segments."""
+        return self.nx * self.ny == 1
+
+    def arrays(self) -> tuple[float, float, float, int, int, np.ndarray, np.ndarray]:
+        """The tuple the compiled kernels take."""
+        return (self.origin[0], self.origin[1], self.cell, self.nx, self.ny, self.starts, self.items)
+
+
+def _build(segs: np.ndarray, cell: float | None) -> SegmentGrid:
+    m = len(segs)
+    if m == 0:
+        return SegmentGrid((0.0, 0.0), 1.0, 1, 1, np.array([0, 0], np.int64), np.zeros(0, np.int64), 0)
+    lo = np.minimum(segs[:, :2], segs[:, 2:]).min(axis=0)
+    hi = np.maximum(segs[:, :2], segs[:, 2:]).max(axis=0)
+    ext = np.maximum(hi - lo, 1e-9)
+    if cell is None:
+        if m < GRID_MIN_SEGMENTS:
+            cell = float(max(ext)) * (1.0 + 1e-9) + 1e-9
+        else:
+            # about one segment per cell, but cells no smaller than 1/256 of the extent
+            cell = max(math.sqrt(float(ext[0] * ext[1]) / m), float(max(ext)) / 256.0)
+    cell = float(cell)
+    nx = max(int(math.floor(ext[0] / cell)) + 1, 1)
+    ny = max(int(math.floor(ext[1] / cell)) + 1, 1)
+    if m < GRID_MIN_SEGMENTS and cell >= max(ext):
+        nx = ny = 1
+    ox, oy = float(lo[0]), float(lo[1])
+    counts = np.zeros(nx * ny, np.int64)
+    starts = np.zeros(nx * ny + 1, np.int64)
+    segs = np.ascontiguousarray(segs, dtype=np.float64)
+    if nx * ny == 1:
+        counts[0] = m
+        items = np.arange(m, dtype=np.int64)
+    else:
+        _fill(segs, ox, oy, cell, nx, ny, counts, starts, np.zeros(0, np.int64), False)
+        starts[1:] = np.cumsum(counts)
+        items = np.zeros(int(starts[-1]), np.int64)
+        counts[:] = 0
+        _fill(segs, ox, oy, cell, nx, ny, counts, starts, items, True)
+    starts[1:] = np.cumsum(counts)
+    return SegmentGrid((ox, oy), cell, nx, ny, starts, items, m)
+
+
+def segment_grid(segments: np.ndarray, cell: float | None = None) -> SegmentGrid:
+    """The grid over ``segments`` (M, 4), built once per distinct segment set and cell size (cached)."""
+    segs = np.ascontiguousarray(segments, dtype=np.float64).reshape(-1, 4)
+    key = blake2b(segs.tobytes() + repr(cell).encode(), digest_size=16).digest()
+    g = _CACHE.get(key)
+    if g is None:
+        g = _build(segs, cell)
+        _CACHE[key] = g
+        while len(_CACHE) > _CACHE_SIZE:
+            _CACHE.popitem(last=False)
+    else:
+        _CACHE.move_to_end(key)
+    return g

@@ -2,11 +2,13 @@
 
 Turns are in place (a circle cannot collide by turning). A translation is swept as a
 circle of the robot's diameter: compiled code proves most moves free (the swept path
-stays farther than the radius from every segment); any other move is resolved by pymunk
-(a circle-radius segment query against each static segment it comes near), which stops
-the robot at contact (1e-9 m short of it) and counts a hit. Advance and turn noise are
-keyed by (seed, tick), so a robot moves the same alone or in any batch.
-"""
+stays farther than the radius from every segment near it in the world's
+:class:`~subsume.sim.geometry.SegmentGrid`); any other move is resolved by pymunk (a
+circle-radius segment query against each static segment it comes near), which stops the
+robot at contact (1e-9 m short of it) and counts a hit. A robot whose start touches a
+segment is free to move away from it or along it (pymunk alone would report contact at
+alpha 0 whatever the direction). Advance and turn noise are keyed by (seed, tick), so a
+robot moves the same alone or in any batch."""
 
 from __future__ import annotations
 
@@ -16,7 +18,7 @@ from typing import Any, Callable
 import numpy as np
 from numba import njit
 
-from subsume.sim.geometry import pt_seg_d2
+from subsume.sim.geometry import pt_seg_d2, segment_grid
 from subsume.sim.laser import pymunk_space, wrap_angle
 from subsume.sim.noise import (
     GAUSS_SLOPE,
@@ -51,10 +53,62 @@ def _seg_seg_d2(x1: float, y1: float, x2: float, y2: float, ax: float, ay: float
                min(pt_seg_d2(ax, ay, x1, y1, x2, y2), pt_seg_d2(bx, by, x1, y1, x2, y2)))
 
 
+@njit(inline="always", cache=True)
+def _consider(j: int, x: float, y: float, ex: float, ey: float, segs: np.ndarray, lim: float, touch: float,
+              out: np.ndarray, nc: int) -> int:
+    ax, ay, bx, by = segs[j, 0], segs[j, 1], segs[j, 2], segs[j, 3]
+    if _seg_seg_d2(x, y, ex, ey, ax, ay, bx, by) > lim:
+        return nc
+    if pt_seg_d2(x, y, ax, ay, bx, by) <= touch:
+        # the start touches this segment (pymunk reports contact at alpha 0 whatever the
+        # direction): distance to a segment is convex along the move, so a move whose start
+        # does not head towards the nearest point never gets closer, and cannot be stopped by it
+        ux, uy = bx - ax, by - ay
+        l2 = ux * ux + uy * uy
+        t = 0.0
+        if l2 > 0.0:
+            t = min(max(((x - ax) * ux + (y - ay) * uy) / l2, 0.0), 1.0)
+        nx_, ny_ = x - (ax + t * ux), y - (ay + t * uy)
+        if (nx_ != 0.0 or ny_ != 0.0) and (ex - x) * nx_ + (ey - y) * ny_ >= 0.0:
+            return nc
+    if nc < out.shape[0]:
+        out[nc] = j
+    return nc + 1
+
+
+@njit(cache=True)
+def _collect(x: float, y: float, ex: float, ey: float, segs: np.ndarray, grid, radius: float, out: np.ndarray,
+             stamp: np.ndarray) -> int:
+    """Segments a circle of ``radius`` swept from (x, y) to (ex, ey) may touch, into out; returns how many."""
+    lim = (radius + FREE_MARGIN) * (radius + FREE_MARGIN)
+    touch = radius * radius
+    ox, oy, cs, gnx, gny, cstart, citems = grid
+    nc = 0
+    if gnx * gny == 1:
+        for j in range(segs.shape[0]):
+            nc = _consider(j, x, y, ex, ey, segs, lim, touch, out, nc)
+        return nc
+    sid = stamp[stamp.shape[0] - 1] + 1
+    stamp[stamp.shape[0] - 1] = sid
+    pad = radius + 2.0 * FREE_MARGIN
+    i0 = max(int(math.floor((min(x, ex) - pad - ox) / cs)), 0)
+    i1 = min(int(math.floor((max(x, ex) + pad - ox) / cs)), gnx - 1)
+    j0 = max(int(math.floor((min(y, ey) - pad - oy) / cs)), 0)
+    j1 = min(int(math.floor((max(y, ey) + pad - oy) / cs)), gny - 1)
+    for cj in range(j0, j1 + 1):
+        for ci in range(i0, i1 + 1):
+            c = cj * gnx + ci
+            for q in range(cstart[c], cstart[c + 1]):
+                j = citems[q]
+                if stamp[j] != sid:
+                    stamp[j] = sid
+                    nc = _consider(j, x, y, ex, ey, segs, lim, touch, out, nc)
+    return nc
+
+
 @njit(cache=True)
 def _plan_motion(rows, poses, seeds, tick, dirs, mags, valids, adv, turn, adv_kind, adv_scale, turn_kind, turn_scale,
-                 table, slope, segs, radius, ends, status, back, cand, ncand):  # pragma: no cover - compiled
-    lim = (radius + FREE_MARGIN) * (radius + FREE_MARGIN)
+                 table, slope, segs, grid, radius, ends, status, back, cand, ncand, stamp):  # pragma: no cover
     for r in range(rows.shape[0]):
         b = rows[r]
         status[b] = ST_IDLE
@@ -79,12 +133,7 @@ def _plan_motion(rows, poses, seeds, tick, dirs, mags, valids, adv, turn, adv_ki
         x, y, th = poses[b, 0], poses[b, 1], poses[b, 2]
         ex, ey = x + dist * math.cos(th), y + dist * math.sin(th)
         ends[b, 0], ends[b, 1] = ex, ey
-        nc = 0
-        for j in range(segs.shape[0]):
-            if _seg_seg_d2(x, y, ex, ey, segs[j, 0], segs[j, 1], segs[j, 2], segs[j, 3]) <= lim:
-                if nc < cand.shape[1]:
-                    cand[b, nc] = j
-                nc += 1
+        nc = _collect(x, y, ex, ey, segs, grid, radius, cand[b], stamp)
         ncand[b] = nc
         if nc == 0:
             poses[b, 0], poses[b, 1] = ex, ey
@@ -132,8 +181,9 @@ class Motion:
         self.world, self.robot = world, robot
         self.space, self.shapes = pymunk_space(world, with_shapes=True)
         self._first = sweep_query(self.shapes)
-        self._all = range(len(self.shapes))
         self.segs = np.ascontiguousarray(world.segments, dtype=np.float64)
+        self.grid = segment_grid(self.segs).arrays()
+        self._stamp = np.zeros(len(self.segs) + 1, np.int64)
         self.adv = np.asarray(robot.advance, np.float64)
         self.turn = np.asarray(robot.turn, np.float64)
         self._ends = np.zeros((0, 2))
@@ -141,6 +191,11 @@ class Motion:
         self._back = np.zeros(0, bool)
         self._cand = np.zeros((0, MAX_CANDIDATES), np.int64)
         self._ncand = np.zeros(0, np.int64)
+
+    def _candidates(self, x: float, y: float, ex: float, ey: float) -> list[int]:
+        out = np.zeros(len(self.segs), np.int64)
+        n = _collect(x, y, ex, ey, self.segs, self.grid, self.robot.radius, out, self._stamp)
+        return out[:n].tolist()
 
     def move(self, rows: np.ndarray, poses: np.ndarray, seeds: np.ndarray, tick: int, dirs: np.ndarray,
              mags: np.ndarray, valids: np.ndarray, noise: bool = True) -> tuple[np.ndarray, np.ndarray]:
@@ -158,8 +213,8 @@ class Motion:
         an, tn = (r.advance_noise, r.turn_noise) if noise else (None, None)
         _plan_motion(rows, poses, seeds, int(tick), np.asarray(dirs, np.int64), np.asarray(mags, np.int64),
                      np.asarray(valids, np.bool_), self.adv, self.turn, an.code if an else 0, an.scale if an else 0.0,
-                     tn.code if tn else 0, tn.scale if tn else 0.0, GAUSS_TABLE, GAUSS_SLOPE, self.segs, r.radius,
-                     self._ends, self._status, self._back, self._cand, self._ncand)
+                     tn.code if tn else 0, tn.scale if tn else 0.0, GAUSS_TABLE, GAUSS_SLOPE, self.segs, self.grid,
+                     r.radius, self._ends, self._status, self._back, self._cand, self._ncand, self._stamp)
         hit = np.zeros(b, bool)
         check = np.flatnonzero(self._status == ST_CHECK)
         if len(check):
@@ -167,7 +222,7 @@ class Motion:
             out = []
             for (x, y), (ex, ey), nc, cands in zip(poses[check, :2].tolist(), self._ends[check].tolist(),
                                                    self._ncand[check].tolist(), self._cand[check].tolist()):
-                a = first((x, y), (ex, ey), rad, cands[:nc] if nc <= MAX_CANDIDATES else self._all)
+                a = first((x, y), (ex, ey), rad, cands[:nc] if nc <= MAX_CANDIDATES else self._candidates(x, y, ex, ey))
                 if a is None:
                     out.append((ex, ey, False))
                 else:

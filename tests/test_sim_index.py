@@ -1,0 +1,204 @@
+"""The segment grid: the laser and the motion give bit for bit what a loop over every segment
+gives; poses on edge lines; a robot that starts touching a wall can leave it (issue 11)."""
+
+import math
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from subsume.sim.families import generate
+from subsume.sim.geometry import segment_grid
+from subsume.sim.laser import Laser, pymunk_space, reference_scan, scan
+from subsume.sim.motion import Motion
+from subsume.sim.robot import load_robot
+from subsume.sim.world import Obstacle, World, arena_walls
+from subsume.sim.world_spec import load_world
+
+ROOT = Path(__file__).resolve().parent.parent
+LAB = ROOT / "examples" / "lab"
+
+
+def flat(segs):
+    """The grid with one cell: the kernels loop over every segment (the reference)."""
+    return segment_grid(segs, cell=1e9).arrays()
+
+
+def random_poses(world, n, seed):
+    rng = np.random.default_rng(seed)
+    out = []
+    while len(out) < n:
+        p = (rng.uniform(0, world.width), rng.uniform(0, world.height), rng.uniform(-math.pi, math.pi))
+        if world.inside_obstacle(p) is None:
+            out.append(p)
+    return np.array(out)
+
+
+@pytest.fixture(scope="module")
+def robot():
+    return load_robot("paper")
+
+
+@pytest.fixture(scope="module")
+def clutter():
+    w = generate("clutter", 5, size=[6.0, 4.0], density=0.35)
+    assert len(w.segments) > 150
+    return w
+
+
+def test_grid_is_a_real_index(clutter):
+    g = segment_grid(clutter.segments)
+    assert not g.flat and g.nx * g.ny > 50
+    counts = np.diff(g.starts)
+    assert counts.max() < len(clutter.segments) / 5      # a cell lists a few segments, not all
+    assert segment_grid(clutter.segments) is g            # built once per world
+    assert segment_grid(np.array(clutter.segments)[:8]).flat
+
+
+@pytest.mark.parametrize("span", [None, (0, 682)])
+def test_laser_through_the_grid_is_bit_for_bit_the_flat_loop(clutter, robot, span):
+    poses = random_poses(clutter, 150, seed=1)
+    seeds = np.arange(150, dtype=np.uint64)
+    las = Laser(clutter, robot)
+    las.set_span(span)                                     # None: the regions' rays only
+    a, b = np.zeros((150, robot.rays)), np.zeros((150, robot.rays))
+    bits_a = las.sense(poses, seeds, 4, rays_out=a).copy()
+    las.grid = flat(las.segs)
+    bits_b = las.sense(poses, seeds, 4, rays_out=b)
+    assert np.array_equal(a, b) and np.array_equal(bits_a, bits_b)
+    assert (a[:, 100:500] < robot.max_range).mean() > 0.5 and las.n_cast > 300
+
+
+def test_laser_through_the_grid_matches_pymunk(clutter, robot):
+    poses = random_poses(clutter, 25, seed=2)
+    rays, _ = scan(clutter, robot, poses)
+    space = pymunk_space(clutter)
+    ref = np.array([reference_scan(space, robot, p) for p in poses])
+    assert np.abs(rays - ref).max() < 1e-9
+
+
+def test_motion_through_the_grid_is_bit_for_bit_the_flat_loop(clutter, robot):
+    starts = np.array([p for p in random_poses(clutter, 400, seed=3) if clutter.clearance(p) > robot.radius])[:120]
+    n = len(starts)
+    rng = np.random.default_rng(4)
+    a, b = Motion(clutter, robot), Motion(clutter, robot)
+    b.grid = flat(b.segs)
+    pa, pb = starts.copy(), starts.copy()
+    seeds, rows = np.arange(n, dtype=np.uint64), np.arange(n)
+    hits = 0
+    for t in range(60):
+        dirs, mags = rng.integers(0, 4, n), rng.integers(0, 16, n)
+        ha, _ = a.move(rows, pa, seeds, t, dirs, mags, np.ones(n, bool))
+        hb, _ = b.move(rows, pb, seeds, t, dirs, mags, np.ones(n, bool))
+        assert np.array_equal(pa, pb) and np.array_equal(ha, hb)
+        hits += ha.sum()
+    assert hits > 20                                     # the robots met the boxes
+
+
+def test_issue_example_robot_on_an_edge_line(robot):
+    # the centre lies on the line of edge 16, ray 446 runs along it: the edge is seen end-on
+    # (nothing to cross), the ray meets the shared vertex of the next edge, 0.3 m away
+    world = load_world(LAB / "obstacles.wrl")
+    pose = np.array([0.5978951900809736, 0.5473262148356999, 2.371189757679656])
+    rays, _ = scan(world, robot, pose)
+    assert rays[446] == pytest.approx(0.3, abs=1e-9)
+    ref = reference_scan(pymunk_space(world), robot, pose)
+    others = np.arange(robot.rays) != 446
+    assert np.abs(rays[others] - ref[others]).max() < 1e-9
+
+
+def _edge_oracle(world, robot, pose, ref):
+    """pymunk's readings, with each ray that grazes a vertex read as hitting it (the exact first
+    contact; pymunk's own answer there depends on rounding); rays near a vertex of an edge that
+    is not along the ray are reported as ambiguous unless they are the ray along an edge."""
+    x, y, th = pose
+    ang = th + robot.ray_angles()
+    d = np.stack([np.cos(ang), np.sin(ang)], 1)
+    out, exact = ref.copy(), np.ones(robot.rays, bool)
+    for ax, ay, bx, by in world.segments:
+        e = np.array([bx - ax, by - ay])
+        along = np.abs(d[:, 0] * e[1] - d[:, 1] * e[0]) <= 1e-9 * np.hypot(*e)
+        for vx, vy in ((ax, ay), (bx, by)):
+            v = np.array([vx - x, vy - y])
+            r = math.hypot(*v)
+            if r == 0 or r >= robot.max_range:
+                continue
+            off = np.abs(d[:, 0] * v[1] - d[:, 1] * v[0]) / r
+            front = d @ v > 0
+            graze = front & (off < 1e-12) & ~along
+            out[graze] = np.minimum(out[graze], r)
+            exact &= ~(front & (off < 1e-7) & ~graze & ~along)
+    return out, exact
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
+@given(st.integers(0, 10_000), st.floats(1.02, 4.0), st.booleans(), st.integers(0, 681))
+def test_poses_on_edge_lines_read_like_pymunk(edge, s, flip, ray):
+    world = _EDGE_WORLD
+    rob = _ROBOT
+    segs = world.segments
+    ax, ay, bx, by = segs[edge % len(segs)]
+    if flip:
+        ax, ay, bx, by = bx, by, ax, ay
+    # a point on the edge's line beyond b, looking back along the edge with ray `ray`
+    px, py = ax + s * (bx - ax), ay + s * (by - ay)
+    if not (0 < px < world.width and 0 < py < world.height) or world.inside_obstacle((px, py)) is not None:
+        return
+    th = math.atan2(ay - py, ax - px) - rob.ray_angles()[ray]
+    pose = np.array([px, py, th])
+    rays, _ = scan(world, rob, pose)
+    ref = reference_scan(_SPACE, rob, pose)
+    want, exact = _edge_oracle(world, rob, pose, ref)
+    assert np.abs(rays - want)[exact].max() < 1e-9
+    assert exact[ray]
+
+
+_EDGE_WORLD = load_world(LAB / "obstacles.wrl")
+_ROBOT = load_robot("paper")
+_SPACE = pymunk_space(_EDGE_WORLD)
+
+
+def test_free_segment_seen_end_on_is_invisible(robot):
+    # documented in docs/sim.md: a zero-thickness segment has nothing to cross end-on
+    world = World("end-on", (3.0, 3.0), (Obstacle("s", "segment", np.array([[1.0, 1.5], [2.0, 1.5]]), False),)
+                  + tuple(arena_walls(3.0, 3.0)))
+    k = int(np.argmin(np.abs(robot.ray_angles())))
+    rays, _ = scan(world, robot, np.array([0.5, 1.5, -robot.ray_angles()[k]]))
+    assert rays[k] == pytest.approx(2.5, abs=1e-9)        # the far wall, through the segment
+    ref = reference_scan(pymunk_space(world), robot, np.array([0.5, 1.5, -robot.ray_angles()[k]]))
+    assert ref[k] == pytest.approx(2.5, abs=1e-9)          # pymunk sees through it too
+
+
+def test_a_robot_touching_a_wall_can_leave_it(robot):
+    world = World("box", (2.0, 2.0), tuple(arena_walls(2.0, 2.0)))
+    r = robot.radius
+    for heading, free in ((0.0, True), (math.pi / 2, True), (math.pi, False), (0.3, True), (2.5, False)):
+        mo = Motion(world, robot)
+        p = np.array([[r, 1.0, heading]])              # touching the wall x = 0
+        hit, _ = mo.move(np.zeros(1, np.int64), p, np.zeros(1, np.uint64), 0, np.zeros(1, np.int64),
+                         np.full(1, 15), np.ones(1, bool), noise=False)
+        moved = math.hypot(p[0, 0] - r, p[0, 1] - 1.0)
+        if free:
+            assert not hit[0] and moved == pytest.approx(robot.advance[15], abs=1e-12), heading
+        else:
+            assert hit[0] and moved < 1e-6, heading
+        assert p[0, 0] >= r - 1e-12                    # never into the wall
+
+
+def test_benchmark_smoke_parses_the_sweep():
+    res = subprocess.run([sys.executable, str(ROOT / "benchmarks/sim.py"), "--quick"], capture_output=True,
+                         text=True, timeout=300)
+    assert res.returncode == 0, res.stderr
+    rows = re.findall(r"segments\s+(\d+): batched\s+([\d,]+) robot-steps/s\s+reference\s+([\d,]+)\s+ratio\s+([\d.]+)x",
+                      res.stdout)
+    assert [int(n) for n, *_ in rows][0] == 8 and len(rows) == 3, res.stdout
+    for n, rate, ref, ratio in rows:
+        rate, ref, ratio = (float(v.replace(",", "")) for v in (rate, ref, ratio))
+        assert rate > 0 and ref > 0 and ratio == pytest.approx(rate / ref, rel=0.05, abs=0.1)
+    env = re.search(r"RobotEnv B = 1:\s+([\d,]+) steps/s", res.stdout)
+    assert env and float(env.group(1).replace(",", "")) > 0
