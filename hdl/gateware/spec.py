@@ -247,7 +247,9 @@ class StackCheck(wiring.Component):
 
     Asserted every cycle: each actuator port equals the spec's message, every layer's
     state/data/valid equals the spec's, every node's counter (and ``held``, and a chained
-    node's ``free`` flag) stands for the spec's age.
+    node's ``free`` flag) stands for the spec's age. A pipelined top (``top.pipeline`` =
+    N > 0) is held to its documented contract: its actuator ports equal the spec's
+    messages of N edges before, checked once N edges have passed since the start.
     """
 
     def __init__(self, stack: Stack, top: StackTop | None = None, *, rom: str = "bram"):
@@ -262,14 +264,22 @@ class StackCheck(wiring.Component):
         m.submodules.dut, m.submodules.spec = self.top, self.spec
         for s in st.sensors:
             m.d.comb += [getattr(self.top, s).eq(getattr(self, s)), self.spec.sensors[s].eq(getattr(self, s))]
-        with m.If(_after_reset(m)):
+        lag = int(getattr(self.top, "pipeline", 0) or 0)
+        # the spec's actuator messages `lag` edges late (reset-less, like the pipeline)
+        late = {a: (_delayed(m, d, lag), _delayed(m, v, lag)) for a, (d, v) in self.spec.outputs.items()}
+        edges = Signal(range(lag + 2), init=0, reset_less=True)
+        with m.If(edges <= lag):
+            m.d.sync += edges.eq(edges + 1)
+        checking = _after_reset(m)
+        with m.If(checking & (edges > lag)):
             for a, fs in st.actuators.items():
-                data, valid = self.spec.outputs[a]
+                data, valid = late[a]
                 shift = fields_width(fs)
                 for f in fs:
                     shift -= f.width
                     m.d.comb += Assert(getattr(self.top, f"{a}_{f.name}") == data[shift:shift + f.width])
                 m.d.comb += Assert(getattr(self.top, f"{a}_valid") == valid)
+        with m.If(checking):
             for n, hw in self.top.layer_hw.items():
                 spec = self.spec.layers[n]
                 m.d.comb += [Assert(hw.state == spec.state), Assert(hw.data == spec.data), Assert(hw.valid == spec.valid)]
@@ -283,6 +293,14 @@ class StackCheck(wiring.Component):
             for n, hw in self.top.node_hw.items():
                 _node_registers(m, hw, self.spec.nodes[n], free.get(n))
         return m
+
+
+def _delayed(m: Module, value: Value, stages: int) -> Value:
+    for i in range(stages):
+        r = Signal(len(value), reset_less=True, name=f"spec_late{i}")
+        m.d.sync += r.eq(value)
+        value = r
+    return value
 
 
 def layer_tables(stack: Stack) -> Mapping[str, list[int]]:

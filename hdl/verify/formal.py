@@ -106,13 +106,18 @@ def prove(harness: wiring.Component, work_dir: str | os.PathLike, *, name: str =
     return ProofResult(name, status == "PASS" and proc.returncode == 0, status, depth, work / name, vcd, log)
 
 
-def default_depth(stack: Stack) -> int:
+def default_depth(stack: Stack, pipeline: int = 0) -> int:
     """A base case deep enough to reach every counter value from reset (hold + a few edges).
 
-    The claims are 1-inductive, so the induction step passes at any depth; the depth only
-    decides how far the base case looks for a real counterexample from reset.
+    The default mode's claims are 1-inductive, so the induction step passes at any depth;
+    the depth only decides how far the base case looks for a real counterexample from
+    reset. A pipelined top has registers the claims do not name (its stages, and counter
+    copies one edge late): the induction then needs the pipeline's length plus the
+    longest a wrong counter copy can live (2^bits of the largest hold) on top.
     """
-    return 3 + max((n.hold for n in stack.nodes.values()), default=0)
+    hold = max((n.hold for n in stack.nodes.values()), default=0)
+    extra = pipeline + (1 << max(1, hold.bit_length())) if pipeline else 0
+    return 3 + hold + extra
 
 
 def prove_stack(stack: Stack, work_dir: str | os.PathLike, *, rom: str = "bram", top: StackTop | None = None,
@@ -124,8 +129,8 @@ def prove_stack(stack: Stack, work_dir: str | os.PathLike, *, rom: str = "bram",
     ``stack``. ``parts=False`` proves only the whole top (which implies the parts).
     """
     work = Path(work_dir)
-    depth = default_depth(stack) if depth is None else depth
     design = top if top is not None else StackTop(stack, rom=rom)
+    depth = default_depth(stack, int(getattr(design, "pipeline", 0) or 0)) if depth is None else depth
     jobs: list[tuple[str, wiring.Component]] = []
     if parts:
         for n, layer in stack.layers.items():
