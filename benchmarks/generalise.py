@@ -57,7 +57,9 @@ def evolve_navigator(seed: int, work: Path, quick: bool) -> tuple[Path, float, l
         write_into_stack(prep, res, work / stack_name)
         info.append({"layer": layer, "generations": res.generations, "validation": res.validation and
                      res.validation["score"], "effective_states": res.effective_states})
-    return work / STEPS[-1][0], time.perf_counter() - t0, info
+    wall = time.perf_counter() - t0
+    (work / "done.json").write_text(json.dumps({"wall_s": wall, "steps": info}))
+    return work / STEPS[-1][0], wall, info
 
 
 def silenced(stack, keep: str):
@@ -118,6 +120,8 @@ def main() -> int:
     ap.add_argument("--max-steps", type=int, default=400)
     ap.add_argument("--out", help="keep the runs and write results.json here (default: a temporary folder)")
     ap.add_argument("--quick", action="store_true", help="smoke size: 1 seed, 5 worlds, 1 trial, a 1-generation GA")
+    ap.add_argument("--reuse", action="store_true", help="keep a seed's finished evolution found in --out")
+    ap.add_argument("--evolve-only", action="store_true", help="evolve the seeds' navigators, evaluate nothing")
     args = ap.parse_args()
     if args.quick:
         args.seeds, args.worlds, args.trials, args.max_steps = "1", 5, 1, 200
@@ -134,10 +138,19 @@ def main() -> int:
     evolved, timings, infos = {}, {}, {}
     for s in seeds:
         work = out / f"seed{s}"
-        if work.exists():
-            shutil.rmtree(work)
-        path, wall, info = evolve_navigator(s, work, args.quick)
+        if args.reuse and (work / "done.json").exists():
+            done = json.loads((work / "done.json").read_text())
+            path, wall, info = work / STEPS[-1][0], done["wall_s"], done["steps"]
+        else:
+            if work.exists():
+                shutil.rmtree(work)
+            path, wall, info = evolve_navigator(s, work, args.quick)
         evolved[s], timings[s], infos[s] = load_stack(path), wall, info
+        print(f"seed {s}: evolved in {wall:.0f} s: " + ", ".join(
+            f"{i['layer']} (validation {i['validation'] or 0:.3f}, {i['effective_states']} effective states)"
+            for i in info), flush=True)
+    if args.evolve_only:
+        return 0
 
     worlds = generate_set("all", args.worlds, TEST_SEED)
     cases = [WorldCase(w, w.name, family_name(w), np.asarray(w.starts, float).reshape(-1, 3)) for w in worlds]
