@@ -103,7 +103,7 @@ def test_scan_refuses(name, tmp_path, monkeypatch, capsys):
 PLAN_PROBES = {
     "start outside the arena": (["--start", "-5", "-5"], "--start (-5, -5) is outside the arena"),
     "start inside the box": (["--start", "1.5", "1.0"], "--start (1.5, 1) is inside obstacle box"),
-    "start in a wall": (["--start", "2.0", "1.98"], "less than the robot's radius"),
+    "start just off the arena": (["--start", "3.01", "1.0"], "outside the arena [0, 3] x [0, 2]"),
     "goal inside the box": (["--goal", "1.3", "0.6"], "--goal (1.3, 0.6) is inside obstacle box"),
     "goal nan": (["--goal", "nan", "1"], "not a finite number"),
     "goal 401 digits": (["--goal", "1" * 401, "1"], "argument --goal"),
@@ -127,6 +127,9 @@ def test_good_inputs_still_run(tmp_path, monkeypatch, capsys):
     assert main(RUN + ["--start", "0.4", "1.0", "0", "--seed", str(2**32 - 10), "--trials", "2"]) == 0
     assert main(["scan", WORLD, "--pose", "0.5", "1", "0", "--tick", "3", "--noise"]) == 0
     assert main(["plan", WORLD, "--start", "0.4", "0.3", "--goal", "2.6", "1.7", "-o", "p.png"]) == 0
+    # the lab's documented example: a start nearer a wall than the planner's disc is fine for plan
+    assert main(["plan", str(ROOT / "examples/lab/obstacles.wrl"), "--start", "0.1", "0.1", "--goal", "0.9", "0.9",
+                 "-o", "lab.png"]) == 0
     out = capsys.readouterr().out
     assert "reached" in out and "inputs:" in out and "Dijkstra waypoints" in out
     assert (tmp_path / "p.png").exists()

@@ -254,7 +254,6 @@ def cmd_plan(args: argparse.Namespace) -> int:
     import numpy as np
 
     from subsume.sim.planning import (
-        ROBOT_RADIUS,
         dijkstra_waypoints,
         potential_field_path,
         reference_path,
@@ -271,9 +270,11 @@ def cmd_plan(args: argparse.Namespace) -> int:
     goal = np.array(args.goal if args.goal else (world.goal if world.goal is not None else []), float)
     if start.shape != (2,) or goal.shape != (2,):
         raise SpecError("need a start and a goal: from the world file or --start X Y --goal X Y", world.source)
-    # the planner's robot: a disc of ROBOT_RADIUS (the paper robot's)
-    start = _place(world, start, "--start" if args.start else f"the first start of world {world.name}", ROBOT_RADIUS)
-    goal = _place(world, goal, "--goal" if args.goal else f"the goal of world {world.name}", ROBOT_RADIUS)
+    # refuse what no robot can do (a place inside an obstacle or off the arena); closer to an
+    # obstacle than the planner's disc is allowed: the lab's 1 m worlds are tight for it, and
+    # such a place joins the map through its nearest node
+    start = _place(world, start, "--start" if args.start else f"the first start of world {world.name}", 0.0)
+    goal = _place(world, goal, "--goal" if args.goal else f"the goal of world {world.name}", 0.0)
     pf = potential_field_path(world, start, goal, tol=world.goal_tolerance)
     graph = topological_map(world)
     wps = dijkstra_waypoints(world, start, goal, graph)
