@@ -25,6 +25,9 @@ def register(sub: Any) -> None:
     p.add_argument("--rom", choices=["bram", "lut", "ram"], default="bram",
                    help="bram: synchronous-read ROM = block RAM (default); lut: asynchronous ROM in logic; "
                         "ram: writable block RAM behind a UART loader (subsume load), ports uart_rx/uart_tx")
+    p.add_argument("--pipeline", type=types.int_range(0, 8), default=0, metavar="N",
+                   help="N register stages in the S/I network: actuators show each decision N edges later "
+                        "(latency 1 + N edges at any depth) for a higher Fmax; default 0 (1 edge)")
     p.add_argument("--clock-hz", type=types.float_range(1e3, 1e9), default=12e6,
                    help="with --rom ram: the clk frequency, for the UART's bit time (default 12e6, iCEBreaker)")
     p.add_argument("--baud", type=types.int_range(300, 10_000_000), default=115200,
@@ -69,6 +72,8 @@ def register(sub: Any) -> None:
     p.add_argument("--bare", action="store_true",
                    help="synthesize the top as is (outputs combinational) instead of with registered outputs")
     p.add_argument("--no-layers", action="store_true", help="skip the per-layer synthesis runs")
+    p.add_argument("--pipeline", type=types.int_range(0, 8), default=0, metavar="N",
+                   help="synthesize the pipelined top (see subsume hdl --pipeline); default 0")
     p.add_argument("--freq", type=types.float_range(0, 2000, lo_open=True), default=100.0, help="nextpnr clock constraint in MHz (default 100)")
     p.add_argument("--seed", type=types.seed, default=1, help="nextpnr placement seed (default 1)")
     p.add_argument("--seeds", type=types.int_range(1, 1000), default=1, help="try this many placement seeds from --seed, report the best")
@@ -81,6 +86,7 @@ def register(sub: Any) -> None:
 
 def hdl(args: argparse.Namespace) -> int:
     from hdl.build.emit import emit, top_name
+    from subsume.errors import UserError
     from subsume.stack_spec import load_stack
 
     from subsume.cli.outputs import OwnedDir
@@ -88,9 +94,14 @@ def hdl(args: argparse.Namespace) -> int:
     stack = load_stack(args.stack)
     out = OwnedDir(args.out, "subsume hdl")
     out.claim(args.force)
+    if args.pipeline and args.rom == "ram":
+        raise UserError("--pipeline with --rom ram is not built: leave one out")
+    if args.pipeline and args.cocotb:
+        raise UserError("--cocotb replays the 1-edge design: leave out --pipeline (--check alone checks it)")
     if args.check is not None:
         # a writable table has the BRAM read path: that is what the check simulates
-        ok = _check(stack, "bram" if args.rom == "ram" else args.rom, args.check, out.path, args.cocotb)
+        ok = _check(stack, "bram" if args.rom == "ram" else args.rom, args.check, out.path, args.cocotb,
+                    args.pipeline)
         if not ok:
             return 1
     if args.prove:
@@ -105,12 +116,13 @@ def hdl(args: argparse.Namespace) -> int:
 
             staged = emit_loadable(stack, stage, clk_hz=args.clock_hz, baud=args.baud)
         else:
-            staged = emit(stack, stage, rom=args.rom)
+            staged = emit(stack, stage, rom=args.rom, pipeline=args.pipeline)
         out.publish(stage, keep_dirs={d for d, on in (("cocotb", args.cocotb), ("proof", args.prove)) if on} or None)
     files = {what: out.path / path.relative_to(stage) for what, path in staged.items()}
     name = top_name(stack)
     print(f"{stack.name}: {len(stack.layers)} layers, {len(stack.nodes)} S/I nodes -> module {name} "
-          f"(ROM style {args.rom})")
+          f"(ROM style {args.rom}" + (f", pipeline {args.pipeline}: latency {1 + args.pipeline} edges)"
+                                      if args.pipeline else ")"))
     for what, path in files.items():
         if what != "regmap":
             print(f"  {path}")
@@ -131,7 +143,7 @@ def load(args: argparse.Namespace) -> int:
     return 0
 
 
-def _check(stack, rom: str, ticks: int, out: Path, cocotb: bool) -> bool:
+def _check(stack, rom: str, ticks: int, out: Path, cocotb: bool, pipeline: int = 0) -> bool:
     from hdl.gateware.top import StackTop
     from hdl.verify.check import run_amaranth
     from hdl.verify.vectors import exhaustive_vectors, random_vectors
@@ -144,6 +156,13 @@ def _check(stack, rom: str, ticks: int, out: Path, cocotb: bool) -> bool:
           + ("equal" if not mism else f"{len(mism)} differences, first: {mism[0]}"))
     if mism:
         return False
+    if pipeline:
+        # the pipelined design against the same model, its outputs `pipeline` ticks later
+        mism = run_amaranth(StackTop(stack, rom=rom, pipeline=pipeline), random_vectors(stack, max(ticks, 100), rom))
+        print(f"pipeline {pipeline}: amaranth sim vs Machine, outputs {pipeline} ticks later: "
+              + ("equal" if not mism else f"{len(mism)} differences, first: {mism[0]}"))
+        if mism:
+            return False
     if cocotb:
         from hdl.verify.cosim import replay_verilog
 
@@ -183,7 +202,7 @@ def synth(args: argparse.Namespace) -> int:
         raise UserError("--rom ram needs --board: the loader sits on the board's UART pins")
     target = args.target or "ice40-up5k"
     out = Path(args.out or f"build/synth-{target}")
-    report = synth_stack(stack, target, out, rom=args.rom, registered_outputs=not args.bare,
+    report = synth_stack(stack, target, out, rom=args.rom, registered_outputs=not args.bare, pipeline=args.pipeline,
                          per_layer=not args.no_layers, freq_mhz=args.freq, seed=args.seed, seeds=args.seeds,
                          progress=lambda msg: print(msg, file=sys.stderr, flush=True))
     json_path, md_path = write_reports(report, args.json_path or out / "report.json", args.md_path or out / "report.md")

@@ -10,13 +10,12 @@ import subprocess
 from pathlib import Path
 
 import pytest
-import yaml
 
 from hdl.build.emit import emit
 from hdl.gateware.names import RESERVED, SYSTEMVERILOG_2017, VERILOG_2005, safe_module_name, verilog_name
 from hdl.verify.plain import run_plain
 from hdl.verify.vectors import random_vectors
-from subsume.stack_spec import loads_stack
+from subsume.stack_spec import build_stack
 
 WORDS = sorted(RESERVED)
 CHUNKS = 4
@@ -37,7 +36,7 @@ def _stack(words: list[str], k: int):
            "wires": [f"{s} -> o{i}" for i, s in enumerate(sensors)]
            + [f"{sensors[0]} -> {la}.x", f"{sensors[1]} -> {lb}.x", f"{la} -> {node}.in", f"{lb} -> {node}.by",
               f"{node} -> out"]}
-    return loads_stack(yaml.safe_dump(doc, sort_keys=False), f"<keywords{k}>")
+    return build_stack(doc, file=f"<keywords{k}>")
 
 
 def test_the_lists_are_the_standards() -> None:

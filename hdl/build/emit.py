@@ -165,16 +165,21 @@ def register_map(top: StackTop, verilog_text: str, name: str) -> dict:
 
 
 def emit(stack: Stack, out_dir: str | os.PathLike, *, rom: str = "bram",
-         tables: Mapping[str, Sequence[int] | np.ndarray] | None = None) -> dict[str, Path]:
+         tables: Mapping[str, Sequence[int] | np.ndarray] | None = None, pipeline: int = 0) -> dict[str, Path]:
     """Write the top and every layer; returns {what: path}. ``tables`` overrides tables in hardware only."""
     out = Path(out_dir)
     name = top_name(stack)
     files: dict[str, Path] = {}
-    top = StackTop(stack, rom=rom, tables=tables)
+    top = StackTop(stack, rom=rom, tables=tables, pipeline=pipeline)
     v = to_verilog(top, name)
     files["verilog"] = atomic_write(out / f"{name}.v", v)
-    files["rtlil"] = atomic_write(out / f"{name}.il", to_rtlil(StackTop(stack, rom=rom, tables=tables), name))
-    files["ports"] = atomic_write(out / f"{name}.ports.json", json.dumps(port_list(stack, v), indent=2) + "\n")
+    files["rtlil"] = atomic_write(out / f"{name}.il", to_rtlil(StackTop(stack, rom=rom, tables=tables,
+                                                                        pipeline=pipeline), name))
+    ports = port_list(stack, v)
+    if pipeline:
+        ports["contract"] = (f"apply sensor inputs, one rising edge of clk: {pipeline} edges later the outputs "
+                             f"equal that Machine.step(inputs) (pipeline {pipeline}: latency {1 + pipeline} edges)")
+    files["ports"] = atomic_write(out / f"{name}.ports.json", json.dumps(ports, indent=2) + "\n")
     files["regmap"] = atomic_write(out / f"{name}.regmap.json", json.dumps(register_map(top, v, name), indent=2) + "\n")
     for lname, layer in stack.layers.items():
         words = (tables or {}).get(lname)

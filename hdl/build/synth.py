@@ -108,15 +108,24 @@ class SynthResult:
         return self.error is None
 
 
+PLACERS = ("sa", "heap")
+
+
 def synthesize(design: Any, name: str, target: str | Target, work_dir: str | os.PathLike, *,
                freq_mhz: float = 100.0, seed: int = 1, seeds: int = 1,
-               progress: Callable[[str], None] | None = None) -> SynthResult:
+               progress: Callable[[str], None] | None = None, placer: str = "sa") -> SynthResult:
     """Yosys + nextpnr on one Amaranth design (top module ``name``).
 
     With ``seeds`` > 1 the placement is repeated with seeds ``seed, seed+1, ...``; the
     result is the placement with the best Fmax and ``fmax_by_seed`` lists them all (the
     spread is the placer's, on a device where routing is most of the delay).
+
+    ``placer`` is nextpnr's: "sa" (simulated annealing, the default here: on these designs,
+    where routing between the block RAM columns and the logic is most of the delay, it
+    placed the tried seeds better than "heap") or "heap".
     """
+    if placer not in PLACERS:
+        raise ValueError(f"placer must be one of {PLACERS}")
     t = TARGETS[target] if isinstance(target, str) else target
     work = Path(work_dir)
     work.mkdir(parents=True, exist_ok=True)
@@ -142,7 +151,8 @@ def synthesize(design: Any, name: str, target: str | Target, work_dir: str | os.
         suffix = "" if seeds <= 1 else f".seed{sd}"
         say(f"[synth] {name}: nextpnr place and route, seed {sd} ({k + 1}/{max(1, seeds)})")
         proc = _run([tool(t.pnr_tool), *t.pnr_args, "--json", f"{name}.json", allow, "--freq", str(freq_mhz),
-                     "--seed", str(sd), "--timing-allow-fail", "--report", f"{name}{suffix}.report.json"]
+                     "--seed", str(sd), "--placer", placer, "--timing-allow-fail",
+                     "--report", f"{name}{suffix}.report.json"]
                     + (["--asc", f"{name}{suffix}.asc"] if t.family == "ice40" else []), work,
                     f"{name}{suffix}.nextpnr.log")
         if proc.returncode != 0:
@@ -168,11 +178,13 @@ def synthesize(design: Any, name: str, target: str | Target, work_dir: str | os.
 
 def synth_stack(stack: Stack, target: str, work_dir: str | os.PathLike, *, rom: str = "bram",
                 registered_outputs: bool = True, per_layer: bool = True, freq_mhz: float = 100.0,
-                seed: int = 1, seeds: int = 1, progress: Callable[[str], None] | None = None) -> dict:
+                seed: int = 1, seeds: int = 1, progress: Callable[[str], None] | None = None,
+                pipeline: int = 0) -> dict:
     """Synthesize a stack's top and each of its layers; returns the report as a dict."""
     work = Path(work_dir)
     name = top_name(stack)
-    top = RegisteredTop(stack, rom=rom) if registered_outputs else StackTop(stack, rom=rom)
+    top = (RegisteredTop(stack, rom=rom, pipeline=pipeline) if registered_outputs
+           else StackTop(stack, rom=rom, pipeline=pipeline))
     total = synthesize(top, name, target, work, freq_mhz=freq_mhz, seed=seed, seeds=seeds, progress=progress)
     layers = {}
     if per_layer:
@@ -182,7 +194,8 @@ def synth_stack(stack: Stack, target: str, work_dir: str | os.PathLike, *, rom: 
                                        freq_mhz=freq_mhz, seed=seed, seeds=seeds, progress=progress)
     report: dict = {
         "stack": stack.name, "source": stack.source, "target": target, "device": TARGETS[target].description,
-        "rom": rom, "registered_outputs": registered_outputs, "freq_constraint_mhz": freq_mhz, "seed": seed,
+        "rom": rom, "registered_outputs": registered_outputs, "pipeline": pipeline, "freq_constraint_mhz": freq_mhz,
+        "seed": seed,
         "seeds": seeds,
         "total": asdict(total), "layers": {n: asdict(r) for n, r in layers.items()},
         "memory_bits": {n: layer.memory_bits for n, layer in stack.layers.items()},

@@ -19,7 +19,7 @@ import operator
 from typing import Mapping, Sequence
 
 import numpy as np
-from amaranth import Const, Module, Mux, Value
+from amaranth import Const, Module, Mux, ResetSignal, Signal, Value
 from amaranth.lib import wiring
 from amaranth.lib.wiring import In, Out
 
@@ -30,6 +30,12 @@ from subsume.stack import Stack
 from subsume.yamlio import SpecError
 
 RESERVED_PORTS = {"clk", "rst"}
+MAX_PIPELINE = 8
+# How a chain of suppressors/inhibitors is computed: "flat" (one AND-OR gated by the `by`
+# valid bits and registered free flags), "tree" (priority_tree) or "auto": flat up to
+# FLAT_MAX_NODES nodes, where it measured faster on UP5K, the tree beyond (fewer levels).
+NETWORKS = ("auto", "tree", "flat")
+FLAT_MAX_NODES = 3
 
 
 def module_name(name: str) -> str:
@@ -99,6 +105,101 @@ def _balanced(op, values: list, empty: Value | None = None) -> Value:
     return values[0]
 
 
+def _pipeline_cuts(levels: int, stages: int) -> list[int]:
+    """How many tree levels each of the ``stages + 1`` combinational segments gets: as even
+    as possible, the first segments (which start at the far-away block RAMs) the lighter."""
+    base, extra = divmod(levels, stages + 1)
+    return [base + (1 if k >= stages + 1 - extra else 0) for k in range(stages + 1)]
+
+
+def priority_tree(m: Module, leaves: list[tuple[Value, Value, Value]], stages: int = 0
+                  ) -> tuple[Value, Value]:
+    """The message of the highest leaf whose ``stop`` is set, as a balanced mux tree.
+
+    ``leaves`` run from the chain's ``in`` (stop 1) to its last node, each (data, valid,
+    stop). A chain node stops the search when its ``by`` is valid or it holds; its
+    message is then ``by`` (a suppressor; invalid and zero while it only holds) or
+    nothing (an inhibitor). So the chain's output is the payload of the topmost stop:
+    log2(leaves) levels of 2:1 muxes, each one LUT4 on iCE40 (the first level takes the
+    stop terms, valid | held, straight from the registers).
+
+    ``stages`` > 0 puts that many register stages into the tree (and plain delay stages
+    once the tree has no level left): the output is the same value ``stages`` edges later.
+    """
+    levels, n = 0, len(leaves)
+    while n > 1:
+        n, levels = (n + 1) // 2, levels + 1
+    cuts = _pipeline_cuts(levels, stages)
+    nodes = list(leaves)
+    for seg, count in enumerate(cuts):
+        for _ in range(count):
+            nxt = []
+            for i in range(0, len(nodes), 2):
+                if i + 1 == len(nodes):
+                    nxt.append(nodes[i])
+                    continue
+                (ld, lv, ls), (ud, uv, us) = nodes[i], nodes[i + 1]
+                nxt.append((Mux(us, ud, ld), Mux(us, uv, lv), us | ls))
+            nodes = nxt
+        if seg < stages:
+            # a register stage: every value of this level, not reset (the stream goes on
+            # through a reset, the outputs simply lag the default mode by `stages` edges)
+            regs = []
+            for d, v, stop in nodes:
+                rd = Signal(len(d), reset_less=True)
+                rv, rs = Signal(reset_less=True), Signal(reset_less=True)
+                m.d.sync += [rd.eq(d), rv.eq(v), rs.eq(stop)]
+                regs.append((rd, rv, rs))
+            nodes = regs
+    d, v, _ = nodes[0]
+    return d, v
+
+
+def shadow_leaves(m: Module, hws: list[NodeHW], msg_in: tuple[Value, Value], by: list[tuple[Value, Value]],
+                  by_live: list[Value], width: int) -> list[tuple[Value, Value, Value]]:
+    """A chain's tree leaves one edge late, for the pipeline: every incoming message goes
+    straight from its block RAM into a register (no logic on that long route), and each
+    hold counter is run again on the registered ``by`` valid bits. That copy equals the
+    node's own counter one edge earlier, so the leaves are exactly the default mode's,
+    delayed by one edge, while every register-to-register path is one LUT deep."""
+    rst_d = Signal(reset_less=True)
+    m.d.sync += rst_d.eq(ResetSignal("sync"))
+
+    def reg(value: Value) -> Signal:
+        r = Signal(len(value), reset_less=True)
+        m.d.sync += r.eq(value)
+        return r
+
+    leaves = [(reg(msg_in[0][:width]), reg(msg_in[1]), Const(1))]
+    for hw, (bd, bv), bv_live in zip(hws, by, by_live):
+        bv_r = reg(bv)
+        stop = bv_r
+        if hw.hold > 0:
+            count = Signal(len(hw.count_r), reset_less=True)
+            held = Signal(reset_less=True)
+            # the same recurrence as the node's counter, on its inputs one edge late
+            bl = bv_r if bv_live is bv else reg(bv_live)
+            # reset by masking, not a mux: Yosys turns "rst ? 0 : x" into a flip-flop's
+            # synchronous-reset pin, whose routing is slower than one more LUT input
+            keep = (~rst_d).replicate(len(count))
+            # (count - 1 if count else 0): no `held` term, so a 2-bit counter is one LUT per bit
+            m.d.sync += [count.eq(Mux(bl, hw.hold, Mux(count == 0, 0, count - 1)) & keep),
+                         held.eq(~rst_d & (bl | (count > 1)))]
+            stop = bv_r | held
+        payload = (reg(bd[:width]), bv_r) if hw.kind == "suppress" else (Const(0, width), Const(0))
+        leaves.append((*payload, stop))
+    return leaves
+
+
+def delayed(m: Module, value: Value, stages: int) -> Value:
+    """``value`` through ``stages`` registers (not reset, like the pipeline's)."""
+    for _ in range(stages):
+        r = Signal(len(value), reset_less=True)
+        m.d.sync += r.eq(value)
+        value = r
+    return value
+
+
 def chain_free_values(stack: Stack, count: Mapping[str, int]) -> dict[str, int]:
     """The ``free`` flag of every chained node for hold counters ``count``."""
     free = {}
@@ -116,15 +217,28 @@ class StackTop(wiring.Component):
     ``rom`` is the ROM style of every layer ("bram" or "lut"); ``tables`` replaces
     layer tables in the hardware only (mutation tests). ``layer_hw`` and ``node_hw`` give
     the sub-components, so a testbench can read and deposit their registers.
+
+    ``pipeline=N`` (0..MAX_PIPELINE) is the pipelined mode: every actuator port shows what
+    the default mode shows, N edges later (decision latency 1 + N edges for any depth);
+    the registers and their reset are unchanged. The default (N = 0) keeps the 1-edge
+    latency. ``network`` chooses how chains are computed (see NETWORKS).
     """
 
-    def __init__(self, stack: Stack, *, rom: str = "bram", tables: Mapping[str, Sequence[int] | np.ndarray] | None = None):
+    def __new__(cls, stack: Stack, *args, pipeline: int = 0, network: str = "auto", **kwargs):
+        # Checked before the object exists: a design that cannot be built is never created,
+        # so Amaranth has no unused elaboratable to warn about.
+        if not 0 <= pipeline <= MAX_PIPELINE:
+            raise ValueError(f"pipeline must be 0..{MAX_PIPELINE}")
+        if network not in NETWORKS:
+            raise ValueError(f"network must be one of {NETWORKS}")
+        top_ports(stack)
+        return super().__new__(cls, stack, *args, pipeline=pipeline, network=network, **kwargs)
+
+    def __init__(self, stack: Stack, *, rom: str = "bram", tables: Mapping[str, Sequence[int] | np.ndarray] | None = None,
+                 pipeline: int = 0, network: str = "auto"):
         self.stack = stack
-        try:
-            ports = top_ports(stack)
-        except SpecError:
-            self._MustUse__silence = True   # never built: no "created but never used" warning
-            raise
+        self.pipeline, self.network = pipeline, network
+        ports = top_ports(stack)
         super().__init__({name: (In if d == "in" else Out)(w) for name, (d, w) in ports.items()
                           if name not in RESERVED_PORTS})
         tables = dict(tables or {})
@@ -153,6 +267,7 @@ class StackTop(wiring.Component):
         # free flag of node i+1 says none of them holds: two LUT levels for 4 layers where
         # the node-by-node chain needs one per node.
         order = {n: i for i, n in enumerate(st.node_order())}
+        piped: dict[str, tuple[Value, Value]] = {}
         for chain in sorted(self.chains, key=lambda c: order[c[-1]]):
             hws = [self.node_hw[n] for n in chain]
             for i, hw in enumerate(hws):
@@ -162,6 +277,14 @@ class StackTop(wiring.Component):
                                                            Const(1)))
             width = hws[-1].width
             by = [msgs[st.driver(n, "by")] for n in chain]
+            in_d, in_v = msgs[st.driver(chain[0], "in")]
+            leaves = [(in_d[:width], in_v, Const(1))]
+            for hw, (bd, bv) in zip(hws, by):
+                stop = bv | hw.held if hw.hold > 0 else bv
+                leaves.append((bd[:width], bv, stop) if hw.kind == "suppress" else (Const(0, width), Const(0), stop))
+            if self.network == "tree" or (self.network == "auto" and len(chain) > FLAT_MAX_NODES):
+                msgs[chain[-1]] = priority_tree(m, leaves)
+                continue
             data_terms, valid_terms = [], []
             for i in range(len(chain) + 1):
                 # the message entering at node i (i = len: the chain's `in`) passes when no
@@ -193,14 +316,61 @@ class StackTop(wiring.Component):
             for port, width in st.layers[n].inputs:
                 d, v = msgs[st.driver(n, port)]
                 m.d.comb += getattr(hw, f"in_{port}").eq(Mux(v, d[:width], 0))
+        if self.pipeline:
+            piped = self._pipelined(m, msgs)
         for act, fields in st.actuators.items():
-            d, v = msgs[st.driver(act)]
+            src = st.driver(act)
+            if not self.pipeline:
+                d, v = msgs[src]
+            elif src in piped:
+                d, v = piped[src]
+            else:
+                d, v = (delayed(m, x, self.pipeline) for x in self._late[src])
             shift = fields_width(fields)
             for f in fields:
                 shift -= f.width
                 m.d.comb += getattr(self, f"{act}_{f.name}").eq(d[shift:shift + f.width])
             m.d.comb += getattr(self, f"{act}_valid").eq(v)
         return m
+
+    def _pipelined(self, m: Module, live: dict[str, tuple[Value, Value]]) -> dict[str, tuple[Value, Value]]:
+        """The actuators' messages one edge late (then ``pipeline - 1`` stages more).
+
+        The late network is the live one evaluated on the same registers with the sensors
+        of the last edge (registered), so between edges k and k+1 it shows exactly what the
+        default mode's outputs showed after edge k. A chain on an actuator is the fast
+        case: its leaves are registered and its tree pipelined (:func:`shadow_leaves`)."""
+        st = self.stack
+        late: dict[str, tuple[Value, Value]] = {}
+        for n in st.sensors:
+            r = Signal(st.sensors[n], reset_less=True, name=f"{n}_last")
+            m.d.sync += r.eq(getattr(self, n))
+            late[n] = (r, Const(1))
+        for n in st.layers:
+            late[n] = live[n]
+        for n in st.node_order():
+            hw = self.node_hw[n]
+            (in_d, in_v), (by_d, by_v) = late[st.driver(n, "in")], late[st.driver(n, "by")]
+            held = hw.held if hw.hold > 0 else Const(0)
+            keep = (~by_v & ~held).replicate(hw.width)
+            if hw.kind == "suppress":
+                late[n] = (by_d[:hw.width] | (in_d[:hw.width] & keep), by_v | (~held & in_v))
+            else:
+                late[n] = (in_d[:hw.width] & keep, ~by_v & ~held & in_v)
+        self._late = late
+        piped = {}
+        for chain in self.chains:
+            if not any(st.driver(a) == chain[-1] for a in st.actuators):
+                continue
+            hws = [self.node_hw[n] for n in chain]
+            width = hws[-1].width
+            # payloads and `by` valid bits as the default mode saw them; the counters' own
+            # copy is fed the live `by` valid bits, as the real counters are
+            leaves = shadow_leaves(m, hws, late[st.driver(chain[0], "in")],
+                                   [late[st.driver(n, "by")] for n in chain],
+                                   [live[st.driver(n, "by")][1] for n in chain], width)
+            piped[chain[-1]] = priority_tree(m, leaves, self.pipeline - 1)
+        return piped
 
     def actuator_ports(self) -> dict[str, list[str]]:
         return actuator_ports(self.stack)
@@ -220,8 +390,8 @@ class RegisteredTop(wiring.Component):
     one cycle: a decision reaches the pins two edges after its sensor inputs.
     """
 
-    def __init__(self, stack: Stack, *, rom: str = "bram", tables=None):
-        self.top = StackTop(stack, rom=rom, tables=tables)
+    def __init__(self, stack: Stack, *, rom: str = "bram", tables=None, pipeline: int = 0, network: str = "auto"):
+        self.top = StackTop(stack, rom=rom, tables=tables, pipeline=pipeline, network=network)
         super().__init__(dict(self.top.signature.members))
 
     def elaborate(self, platform) -> Module:

@@ -54,7 +54,15 @@ def _observed(top: StackTop, vectors: Vectors) -> tuple[list, list, dict]:
 
 
 def run_amaranth(top: StackTop, vectors: Vectors, max_mismatches: int = 50) -> list[Mismatch]:
-    """Simulate ``top`` through ``vectors``; returns the first ``max_mismatches`` differences."""
+    """Simulate ``top`` through ``vectors``; returns the first ``max_mismatches`` differences.
+
+    A top built with ``pipeline=N`` shows each tick's actuator values N edges later: its
+    ports are compared with the vectors' outputs N ticks back (from tick N on); the
+    registers are compared on their own tick as always. Such vectors must not deposit
+    registers (the pipeline's copies would not follow)."""
+    lag = getattr(top, "pipeline", 0)
+    if lag and any("dep" in t for t in vectors.ticks):
+        raise ValueError("a pipelined top replays vectors from reset only (no deposits)")
     bench = _Bench(top)
     ins = [getattr(top, s) for s in vectors.inputs]
     outs, regs, targets = _observed(top, vectors)
@@ -70,7 +78,7 @@ def run_amaranth(top: StackTop, vectors: Vectors, max_mismatches: int = 50) -> l
                 ctx.set(sig, v)
             ctx.set(bench.cd.rst, t["rst"])
             await ctx.tick()
-            for name, sig, want in zip(vectors.outputs, outs, t["out"]):
+            for name, sig, want in zip(vectors.outputs, outs, vectors.ticks[k - lag]["out"] if k >= lag else ()):
                 got = ctx.get(sig)
                 if got != want:
                     mismatches.append(Mismatch(k, name, want, got))
@@ -103,7 +111,7 @@ class _Pair(Elaboratable):
         return m
 
 
-def decision_latency(stack: Stack, *, rom: str = "bram", registered: bool = False, trials: int = 40,
+def decision_latency(stack: Stack, *, rom: str = "bram", registered: bool = False, pipeline: int = 0, trials: int = 40,
                      warmup: int = 6, horizon: int = 8, seed: int = 0) -> dict:
     """Clock edges from a sensor change to the first actuator change it causes, in simulation.
 
@@ -114,7 +122,7 @@ def decision_latency(stack: Stack, *, rom: str = "bram", registered: bool = Fals
     trials where the change had an effect (a table can ignore inputs in some states).
     """
     make = RegisteredTop if registered else StackTop
-    a, b = make(stack, rom=rom), make(stack, rom=rom)
+    a, b = make(stack, rom=rom, pipeline=pipeline), make(stack, rom=rom, pipeline=pipeline)
     pair = _Pair(a, b)
     rng = np.random.default_rng(seed)
     outputs = [p for ps in actuator_ports(stack).values() for p in ps]

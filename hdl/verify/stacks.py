@@ -1,6 +1,6 @@
 """Generated stacks for tests and benchmarks: random tables, several hold times.
 
-Every stack goes through :func:`subsume.stack.loads_stack`, so it is validated like a
+Every stack goes through :func:`subsume.stack_spec.build_stack`, so it is validated like a
 user's file. :func:`chain_stack` is the benchmark's shape: N copies of the paper's
 8-state, 4-input layer (with random tables) joined by a suppressor chain.
 """
@@ -8,11 +8,10 @@ user's file. :func:`chain_stack` is the benchmark's shape: N copies of the paper
 from __future__ import annotations
 
 import numpy as np
-import yaml
 
 from subsume.layer import MOTOR_FIELDS, Field, TableLayer
 from subsume.stack import Stack
-from subsume.stack_spec import loads_stack
+from subsume.stack_spec import build_stack
 
 PAPER_SENSORS = {"F1": 1, "F2": 1, "L": 1, "R": 1}  # 2 front, left, right (paper §VI)
 
@@ -28,12 +27,6 @@ def random_layer(name: str, n_states: int, inputs: list[tuple[str, int]], valid:
     return lay.with_words(words)
 
 
-def _inline(lay: TableLayer) -> dict:
-    d = lay.to_dict()
-    d.pop("layer", None)
-    return d
-
-
 def chain_stack(n_layers: int, seed: int = 0, hold: int = 2, n_states: int = 8) -> Stack:
     """``n_layers`` paper-sized layers on the same four sensors; l0 always speaks, each
     higher layer has a stored valid bit and suppresses the chain below it (hold ticks)."""
@@ -42,7 +35,7 @@ def chain_stack(n_layers: int, seed: int = 0, hold: int = 2, n_states: int = 8) 
     layers, nodes, wires = {}, {}, []
     for i in range(n_layers):
         name = f"l{i}"
-        layers[name] = _inline(random_layer(name, n_states, inputs, "always" if i == 0 else "stored", rng))
+        layers[name] = random_layer(name, n_states, inputs, "always" if i == 0 else "stored", rng)
         wires += [f"{s} -> {name}.{s}" for s in PAPER_SENSORS]
     below = "l0"
     for i in range(1, n_layers):
@@ -52,7 +45,7 @@ def chain_stack(n_layers: int, seed: int = 0, hold: int = 2, n_states: int = 8) 
     wires.append(f"{below} -> motors")
     doc = {"stack": f"chain{n_layers}", "sensors": dict(PAPER_SENSORS), "actuators": {"motors": "motor"},
            "layers": layers, "nodes": nodes, "wires": wires}
-    return loads_stack(yaml.safe_dump(doc, sort_keys=False), f"<chain{n_layers}>")
+    return build_stack(doc, file=f"<chain{n_layers}>")
 
 
 def random_stack(seed: int, holds: tuple[int, ...] = (0, 1, 2, 3, 5, 7)) -> Stack:
@@ -73,7 +66,7 @@ def random_stack(seed: int, holds: tuple[int, ...] = (0, 1, 2, 3, 5, 7)) -> Stac
         inputs = [(f"i{j}", sensors[s]) for j, s in enumerate(srcs)]
         n_states = int(rng.choice([1, 2, 3, 5, 8]))
         valid = "always" if i == 0 else "stored"
-        layers[name] = _inline(random_layer(name, n_states, inputs, valid, rng))
+        layers[name] = random_layer(name, n_states, inputs, valid, rng)
         for j, s in enumerate(srcs):
             if i > 0 and j == 0 and inhibited_input is None and rng.random() < 0.6:
                 inhibited_input = (name, f"i{j}", s)
@@ -102,7 +95,7 @@ def random_stack(seed: int, holds: tuple[int, ...] = (0, 1, 2, 3, 5, 7)) -> Stac
         wires.append(f"{s} -> aux")
     doc = {"stack": f"random{seed}", "sensors": sensors, "actuators": actuators, "layers": layers,
            "nodes": nodes, "wires": wires}
-    return loads_stack(yaml.safe_dump(doc, sort_keys=False), f"<random{seed}>")
+    return build_stack(doc, file=f"<random{seed}>")
 
 
 # ---------------------------------------------------------------------------------------
@@ -122,7 +115,7 @@ def _stress_doc(kind: str, rng: np.random.Generator) -> dict:
 
     def layer(name: str, n_states: int, inputs: dict[str, tuple[str, int]], valid: str = "stored") -> None:
         lay = random_layer(name, n_states, [(p, w) for p, (_, w) in inputs.items()], valid, rng, STRESS_FIELDS)
-        layers[name] = _inline(lay)
+        layers[name] = lay
         wires.extend(f"{src} -> {name}.{p}" for p, (src, _) in inputs.items())
 
     def node(name: str, kind_: str, hold: int, inp: str, by: str) -> None:
@@ -175,4 +168,4 @@ def stress_stack(kind: str, seed: int = 0) -> Stack:
     the chain's output read back by the lowest layer), ``deep16`` (the same with sixteen
     layers) and ``tiny`` (1-state and 0-input layers). Random tables from ``seed``."""
     doc = _stress_doc(kind, np.random.default_rng(seed))
-    return loads_stack(yaml.safe_dump(doc, sort_keys=False), f"<stress-{kind}>")
+    return build_stack(doc, file=f"<stress-{kind}>")

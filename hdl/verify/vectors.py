@@ -25,7 +25,7 @@ import numpy as np
 
 from hdl.gateware.components import layer_register_values, node_register_values
 from hdl.gateware.top import actuator_ports, chain_free_values
-from subsume.engine import WON_BY, Machine, Message
+from subsume.engine import WON_BY, Machine, Message, Registers
 from subsume.layer import unpack_fields
 from subsume.stack import Stack
 from subsume.yamlio import atomic_write
@@ -83,23 +83,21 @@ class Recorder:
         return out
 
     def _expect_regs(self) -> list[int]:
-        m = self.machine
+        r = self.machine.registers()
         regs = []
         for n in self.stack.layers:
-            regs += [int(m.state[n]), int(m.out[n].data), int(m.out[n].valid)]
-        regs += [int(m.count[n]) for n in self.stack.nodes]
+            regs += [int(r.state[n]), int(r.out[n].data), int(r.out[n].valid)]
+        regs += [int(r.count[n]) for n in self.stack.nodes]
         return regs
 
     def deposit(self, state: dict[str, int], out: dict[str, Message], count: dict[str, int]) -> dict:
         """Put a register snapshot into the Machine; return the hardware's deposit for it."""
-        m = self.machine
+        self.machine.load_registers(Registers(state, out, count))
         dep: dict[str, dict[str, int]] = {}
         for n, lay in self.stack.layers.items():
-            m.state[n], m.out[n] = int(state[n]), Message(int(out[n].data), bool(out[n].valid))
             dep[n] = layer_register_values(lay, self.rom, int(state[n]), int(out[n].data), bool(out[n].valid))
         free = chain_free_values(self.stack, {n: int(c) for n, c in count.items()})
         for n, node in self.stack.nodes.items():
-            m.count[n] = int(count[n])
             regs = node_register_values(node.hold, int(count[n]), free.get(n))
             if regs:
                 dep[n] = regs
@@ -126,9 +124,10 @@ class Recorder:
         self.vectors.ticks.append(t)
         st = self.vectors.stats
         st["ticks"] += 1
+        count = self.machine.registers().count
         for n in self.stack.nodes:
             # after the edge: a counter running while the dominant wire is silent is the hold at work
-            if self.machine.count[n] > 0 and self.machine.won[n] != WON_BY:
+            if count[n] > 0 and self.machine.won[n] != WON_BY:
                 st["held_ticks"] += 1
             if self.machine.won[n] == WON_BY:
                 st["by_ticks"] += 1
@@ -150,15 +149,6 @@ def random_snapshot(stack: Stack, rng: np.random.Generator) -> tuple[dict, dict,
     for n, node in stack.nodes.items():
         count[n] = int(rng.integers(0, node.hold + 1))
     return state, out, count
-
-
-def _layer_inputs(stack: Stack, machine: Machine, layer: str, sensors: dict[str, int]) -> int:
-    msgs = machine.network(sensors)
-    value = 0
-    for port, width in stack.layers[layer].inputs:
-        m = msgs[stack.driver(layer, port)]
-        value = (value << width) | ((m.data & ((1 << width) - 1)) if m.valid else 0)
-    return value
 
 
 def exhaustive_vectors(stack: Stack, rom: str = "bram", seed: int = 0, tries: int = 400) -> Vectors:
@@ -195,12 +185,12 @@ def exhaustive_vectors(stack: Stack, rom: str = "bram", seed: int = 0, tries: in
                         src = stack.driver(src, "in")
                     if src in stack.sensors and attempt % 2 == 0:
                         sensors[src] = (want_in >> shift) & ((1 << width) - 1)
-                saved = (dict(rec.machine.state), dict(rec.machine.out), dict(rec.machine.count))
+                saved = rec.machine.registers()
                 rec.deposit(state, out, count)
-                if _layer_inputs(stack, rec.machine, name, sensors) == want_in:
+                if rec.machine.layer_address(name, rec.machine.network(sensors)) == addr:
                     found = (state, out, count, sensors)
                     break
-                rec.machine.state, rec.machine.out, rec.machine.count = saved
+                rec.machine.load_registers(saved)
             if found is None:
                 missed += 1
                 continue
