@@ -210,15 +210,38 @@ def _dask_eval(ctx: EvalContext, words: np.ndarray) -> ChunkResult:
     return evaluate_words(ctx, words)
 
 
+DASK_CONNECT_S = 8.0      # s: an unreachable scheduler is reported after this, not after dask's 30 s
+DASK_WORKERS_S = 30.0     # s: how long a reachable scheduler may take to show its first worker
+
+
+def _quiet_dask_logs() -> None:
+    # once the scheduler is gone, distributed logs its reconnect attempts with tracebacks;
+    # the user gets one clear error line instead
+    import logging
+
+    for name in ("distributed", "distributed.client", "distributed.comm", "distributed.batched"):
+        logging.getLogger(name).setLevel(logging.CRITICAL)
+
+
 class DaskBackend:
-    """``--dask local`` (a LocalCluster of this machine's cores) or ``--dask tcp://HOST:PORT``."""
+    """``--dask local`` (a LocalCluster of this machine's cores) or ``--dask tcp://HOST:PORT``.
+
+    A worker lost mid-generation is survived: the scheduler runs its tasks again elsewhere
+    (the context is broadcast to every worker, and a chunk's fitness does not depend on
+    where it ran, so the run is bit for bit the in-process one). The scheduler lost, or never
+    reached, is a :class:`~subsume.errors.UserError`; the last checkpoint stays valid for
+    ``--resume``.
+    """
 
     name = "dask"
 
     def __init__(self, address: str | None = None, client: Any = None, chunk: int = 0, workers: int | None = None):
         from distributed import Client, LocalCluster
 
+        from subsume.errors import UserError
+
         self.cluster = None
+        self.address = address or "local"
         if client is not None:
             self.client = client
             self.own_client = False
@@ -229,8 +252,19 @@ class DaskBackend:
             self.client = Client(self.cluster)
             self.own_client = True
         else:
-            self.client = Client(address)
+            try:
+                self.client = Client(address, timeout=DASK_CONNECT_S)
+            except (OSError, TimeoutError, ValueError) as e:
+                _quiet_dask_logs()
+                raise UserError(f"cannot reach the Dask scheduler at {address}: {e} (start one with "
+                                f"`dask scheduler`, and workers with `dask worker {address}`)") from None
             self.own_client = True
+            try:
+                self.client.wait_for_workers(1, timeout=DASK_WORKERS_S)
+            except (OSError, TimeoutError) as e:
+                self.close()
+                raise UserError(f"the Dask scheduler at {address} has no workers after {DASK_WORKERS_S:g} s "
+                                f"(start some with `dask worker {address}`): {e}") from None
         self.chunk = chunk
         self.ctx_future: Any = None
 
@@ -238,22 +272,52 @@ class DaskBackend:
     def n_workers(self) -> int:
         return max(1, len(self.client.scheduler_info().get("workers", {})))
 
+    def _lost(self, e: BaseException) -> Exception:
+        from subsume.errors import UserError
+
+        _quiet_dask_logs()
+        return UserError(f"lost the Dask scheduler at {self.address} ({type(e).__name__}: {e}); the run stopped "
+                         f"after its last checkpoint: continue it with `subsume evolve --resume RUN_DIR`")
+
+    def _connected(self) -> bool:
+        return self.client.status == "running"
+
     def set_context(self, ctx: EvalContext) -> None:
         # ship the context once per stage; every task then refers to it by key
-        self.ctx_future = self.client.scatter(ctx, broadcast=True, hash=False)
+        try:
+            self.ctx_future = self.client.scatter(ctx, broadcast=True, hash=False)
+        except Exception as e:  # noqa: BLE001 - which one depends on where the connection broke
+            if self._connected() and not isinstance(e, OSError):
+                raise
+            raise self._lost(e) from None
 
     def evaluate(self, words: np.ndarray) -> ChunkResult:
         if len(words) == 0:
             return _empty()
-        slices = split(len(words), self.n_workers, self.chunk)
-        futures = [self.client.submit(_dask_eval, self.ctx_future, words[sl], pure=False) for sl in slices]
-        return _merge(self.client.gather(futures))
+        import concurrent.futures
+
+        try:
+            slices = split(len(words), self.n_workers, self.chunk)
+            futures = [self.client.submit(_dask_eval, self.ctx_future, words[sl], pure=False) for sl in slices]
+            return _merge(self.client.gather(futures))
+        except (concurrent.futures.CancelledError, OSError, TimeoutError) as e:
+            raise self._lost(e) from None
+        except Exception as e:  # noqa: BLE001 - distributed's cancellation types vary by version
+            if self._connected():
+                raise
+            raise self._lost(e) from None
 
     def close(self) -> None:
-        if self.own_client:
-            self.client.close()
-        if self.cluster is not None:
-            self.cluster.close()
+        if not self._connected():
+            _quiet_dask_logs()
+        try:
+            if self.own_client:
+                self.client.close(timeout=5)
+            if self.cluster is not None:
+                self.cluster.close()
+        except Exception:  # noqa: BLE001 - closing a client whose scheduler died may raise anything
+            if self._connected():
+                raise
 
 
 def _empty() -> ChunkResult:
