@@ -10,7 +10,8 @@ References measured in the same run, on a sample of the same episodes:
   reads the table from a file and writes its metrics to a file.
 
 Both are extrapolated to one generation (population x scenarios episodes) and compared
-with the batched generation time. Floor (issue 4): the whole paper experiment <= 60 s.
+with the batched generation time. The same generation then runs on a Dask cluster of two
+worker processes (``--dask ADDRESS`` for a running cluster, ``--no-dask`` to skip it). Floor (issue 4): the whole paper experiment <= 60 s.
 """
 
 from __future__ import annotations
@@ -59,6 +60,9 @@ def main() -> int:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--sample", type=int, default=40, help="episodes sampled for the per-episode reference")
     ap.add_argument("--process-sample", type=int, default=3, help="episodes run as separate processes")
+    ap.add_argument("--dask", metavar="local|tcp://HOST:PORT", default="local",
+                    help="the Dask cluster for the one-generation comparison (default: 2 local worker processes)")
+    ap.add_argument("--no-dask", action="store_true", help="skip the Dask comparison")
     args = ap.parse_args()
 
     from genetics.evolve import Evolution, prepare, stage_scenarios
@@ -146,7 +150,37 @@ def main() -> int:
           f"ratio {proc_gen / t_batch_gen:6.1f}x")
     print(f"  whole experiment as process-per-episode: ~{per_process * episodes / 60:.1f} min "
           f"vs {wall:.1f} s batched")
+    if not args.no_dask:
+        dask_generation(args.dask, ctx, pop_words, t_batch_gen)
     return 0
+
+
+def dask_generation(address: str, ctx, words: np.ndarray, t_local: float) -> None:
+    """The same generation on a 2-worker Dask cluster: first (shipping the context, warm-up), then warm."""
+    try:
+        from genetics.parallel import DaskBackend
+    except ImportError:  # pragma: no cover - the [dask] extra is not installed
+        print("  dask: not installed (pip install 'subsume-afsm[dask]')")
+        return
+    t = time.perf_counter()
+    backend = DaskBackend(address, workers=2)
+    t_up = time.perf_counter() - t
+    try:
+        t = time.perf_counter()
+        backend.set_context(ctx)
+        backend.evaluate(words)
+        t_first = time.perf_counter() - t
+        t = time.perf_counter()
+        res = backend.evaluate(words)
+        t_warm = time.perf_counter() - t
+        n = backend.n_workers
+    finally:
+        backend.close()
+    where = "2 local worker processes" if address == "local" else address
+    print(f"  Dask, {n} workers ({where}): cluster up {t_up:6.2f} s")
+    print(f"    first generation (ships the context) {t_first:9.2f} s   ratio vs in-process {t_first / t_local:6.2f}x")
+    print(f"    next generation                      {t_warm:9.2f} s   ratio vs in-process {t_warm / t_local:6.2f}x  "
+          f"({res.robot_steps:,} robot-steps)")
 
 
 def evo_population(run_dir: Path) -> np.ndarray:
