@@ -107,7 +107,7 @@ def hdl(args: argparse.Namespace) -> int:
     if args.prove:
         from hdl.verify.formal import prove_report
 
-        if not prove_report(stack, args.rom, out.path / "proof"):
+        if not prove_report(stack, args.rom, out.path / "proof", pipeline=args.pipeline):
             return 1
     # the set is written aside and moved in whole: a failure leaves the last run's files as they were
     with out.staging() as stage:

@@ -96,3 +96,15 @@ def test_cli_prove(tmp_path, capsys):
     text = capsys.readouterr().out
     assert "avoider: proved for all states" in text and "stack: proved for all states" in text
     assert (tmp_path / "out" / "proof" / "stack.sby").exists()
+
+
+@pytest.mark.parametrize("pipeline", [2])
+def test_pipelined_top_proved_and_its_mutant_refused(tmp_path, pipeline):
+    # the pipelined mode's contract: the default mode's outputs, `pipeline` edges later
+    stack = chain_stack(5, seed=3, hold=2, n_states=4)
+    res = _only(prove_stack(stack, tmp_path / "ok", top=StackTop(stack, pipeline=pipeline), parts=False))
+    assert res.passed and res.induction and res.depth > pipeline, res.log[-2000:]
+    words = np.array(rom_words(stack.layers["l3"]))
+    words[int(np.flatnonzero(words)[2])] ^= 1 << 1
+    _failed_with_trace(_only(prove_stack(stack, tmp_path / "bad", parts=False,
+                                         top=StackTop(stack, pipeline=pipeline, tables={"l3": words}))))

@@ -163,13 +163,20 @@ def _fresh_node(hw):
     return NodeHW(hw.kind, hw.width, hw.hold)
 
 
-def prove_report(stack: Stack, rom: str, work_dir: str | os.PathLike) -> bool:
-    """``subsume hdl --prove``: prove the stack, one line per proof on stdout; True if all passed."""
+def prove_report(stack: Stack, rom: str, work_dir: str | os.PathLike, *, pipeline: int = 0) -> bool:
+    """``subsume hdl --prove``: prove the stack, one line per proof on stdout; True if all passed.
+
+    With ``pipeline`` N the top proved is the pipelined one, against the spec's messages N
+    edges late (its layers and nodes are the default mode's, proved as parts).
+    """
     # a writable table ("ram") has the "bram" read path; its contents are the loader's
     # business, so the proof is of the read path holding the stack's table
     style = "bram" if rom == "ram" else rom
-    print(f"formal proof ({style} ROMs, k-induction, solver {SOLVER}):", flush=True)
-    results = prove_stack(stack, work_dir, rom=style, progress=lambda r: print("  " + r.summary(), flush=True))
+    top = StackTop(stack, rom=style, pipeline=pipeline) if pipeline else None
+    print(f"formal proof ({style} ROMs" + (f", pipeline {pipeline}" if pipeline else "")
+          + f", k-induction, solver {SOLVER}):", flush=True)
+    results = prove_stack(stack, work_dir, rom=style, top=top,
+                          progress=lambda r: print("  " + r.summary(), flush=True))
     ok = all(r.passed for r in results)
     print(f"proof: {'every part and the top equal the reference semantics in every state' if ok else 'FAILED'}")
     return ok
