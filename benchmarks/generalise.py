@@ -38,13 +38,13 @@ PERTURBATIONS = ("noise=2x", "advance=+10%", "turn=-10%", "max_range=2.0", "thre
 FLOORS = {"reached": 0.90, "hits": 1.0, "seed": 0.85, "perturbed": 0.80}
 
 
-def evolve_navigator(seed: int, work: Path, quick: bool) -> tuple[Path, float, list[dict]]:
+def evolve_navigator(seed: int, work: Path, quick: bool, nav: Path = NAV) -> tuple[Path, float, list[dict]]:
     """The README's steps for one GA seed, in ``work`` (a copy of examples/navigate)."""
     from genetics.config import load_config
     from genetics.evolve import Evolution, prepare
     from genetics.outputs import write_into_stack
 
-    shutil.copytree(NAV, work, ignore=shutil.ignore_patterns("runs", "*.png"))
+    shutil.copytree(nav, work, ignore=shutil.ignore_patterns("runs", "*.png"))
     t0 = time.perf_counter()
     info = []
     for stack_name, layer, cfg_name in STEPS:
@@ -120,6 +120,7 @@ def main() -> int:
     ap.add_argument("--max-steps", type=int, default=400)
     ap.add_argument("--out", help="keep the runs and write results.json here (default: a temporary folder)")
     ap.add_argument("--quick", action="store_true", help="smoke size: 1 seed, 5 worlds, 1 trial, a 1-generation GA")
+    ap.add_argument("--example", default=str(NAV), help="the navigator's folder (default: examples/navigate)")
     ap.add_argument("--reuse", action="store_true", help="keep a seed's finished evolution found in --out")
     ap.add_argument("--evolve-only", action="store_true", help="evolve the seeds' navigators, evaluate nothing")
     args = ap.parse_args()
@@ -144,7 +145,7 @@ def main() -> int:
         else:
             if work.exists():
                 shutil.rmtree(work)
-            path, wall, info = evolve_navigator(s, work, args.quick)
+            path, wall, info = evolve_navigator(s, work, args.quick, Path(args.example))
         evolved[s], timings[s], infos[s] = load_stack(path), wall, info
         print(f"seed {s}: evolved in {wall:.0f} s: " + ", ".join(
             f"{i['layer']} (validation {i['validation'] or 0:.3f}, {i['effective_states']} effective states)"
@@ -158,7 +159,7 @@ def main() -> int:
     from subsume.sim.robot import resolve_robot
 
     robot = resolve_robot(stack=first)[0]
-    hand_layer = replace(load_layer(NAV / "layers/avoid_hand.yaml"), name="avoid")
+    hand_layer = replace(load_layer(Path(args.example) / "layers/avoid_hand.yaml"), name="avoid")
     hand = first.replace_layer("avoid", hand_layer)
     enc = Encoding(first.layers["avoid"])
     rnd_words = enc.decode(enc.random(np.random.default_rng([TEST_SEED, 0x524E]), 1))[0]
