@@ -22,5 +22,9 @@ def test_hdl_scaling_quick(tmp_path: Path) -> None:
         assert r["bram"] == r["layers"]                 # one BRAM per paper-sized layer
         assert r["latency_bare"] == 1 and r["latency_registered"] == 2
         assert r["fmax_mhz"] > 0 and r["machine_per_s"] > 0 and r["batch_per_s"] > 0
+        assert 0 < r["fmax_min_mhz"] <= r["fmax_mhz"]
+        # the pipelined mode: 4 stages, latency 1 + 4 edges whatever the depth
+        assert r["pipeline"] == 4 and r["latency_pipeline"] == 5 and 0 < r["pipe_fmax_min_mhz"] <= r["pipe_fmax_mhz"]
     assert png.stat().st_size > 10_000
     assert "| layers |" in md.read_text() and "latency constant: True" in proc.stdout
+    assert "pipeline latency constant: True ([5] edges; expected 5)" in proc.stdout
