@@ -148,8 +148,12 @@ def plot_plan(path: str | os.PathLike, world: World, graph: Any, waypoints: np.n
         ax1.plot(pf_path[-1, 0], pf_path[-1, 1], "o", mfc="none", mec="#1f77b4", ms=8)
     ax1.set_title("potential fields" + (": stuck in a local minimum" if pf_stuck else ""), fontsize=9)
     pos = {n: d["pos"] for n, d in graph.nodes(data=True)}
-    for u, v in graph.edges():
-        ax2.plot([pos[u][0], pos[v][0]], [pos[u][1], pos[v][1]], color="#7f7f7f", lw=0.7, zorder=2)
+    if graph.number_of_edges():
+        from matplotlib.collections import LineCollection
+
+        # one artist for all edges: a big world's map has 10^4-10^5 of them
+        ax2.add_collection(LineCollection([(pos[u], pos[v]) for u, v in graph.edges()], colors="#7f7f7f",
+                                          linewidths=0.7, zorder=2))
     if pos:
         xy = np.array(list(pos.values()))
         ax2.plot(xy[:, 0], xy[:, 1], "o", color="#7f7f7f", ms=4, zorder=3)
