@@ -152,8 +152,10 @@ def plot_plan(path: str | os.PathLike, world: World, graph: Any, waypoints: np.n
         from matplotlib.collections import LineCollection
 
         # one artist for all edges: a big world's map has 10^4-10^5 of them
+        dense = graph.number_of_edges() > 2000    # thin and faint, or the map hides the world
         ax2.add_collection(LineCollection([(pos[u], pos[v]) for u, v in graph.edges()], colors="#7f7f7f",
-                                          linewidths=0.7, zorder=2))
+                                          linewidths=0.2 if dense else 0.7, alpha=0.4 if dense else 1.0,
+                                          zorder=2))
     if pos:
         xy = np.array(list(pos.values()))
         ax2.plot(xy[:, 0], xy[:, 1], "o", color="#7f7f7f", ms=4, zorder=3)
