@@ -21,7 +21,7 @@ def register(sub: Any) -> None:
     p.add_argument("-o", "--out", default="build", help="output directory (default: build); a manifest in it lists "
                                                          "what hdl wrote, and the next run replaces only those files")
     p.add_argument("--force", action="store_true", help="write into a directory that holds files hdl did not write "
-                                                        "(they are left alone)")
+                                                        "(left alone unless hdl writes a file of the same name)")
     p.add_argument("--rom", choices=["bram", "lut", "ram"], default="bram",
                    help="bram: synchronous-read ROM = block RAM (default); lut: asynchronous ROM in logic; "
                         "ram: writable block RAM behind a UART loader (subsume load), ports uart_rx/uart_tx")

@@ -7,6 +7,7 @@ them away as ``yaml.safe_load`` does.
 
 from __future__ import annotations
 
+import glob
 import os
 import stat
 import tempfile
@@ -260,7 +261,7 @@ def _temp_prefix(path: Path) -> str:
 
 def _sweep_stale_temps(path: Path) -> None:
     try:
-        leftovers = list(path.parent.glob(f".{glob_escape(path.name)}.*.*.tmp"))
+        leftovers = list(path.parent.glob(f".{glob.escape(path.name)}.*.*.tmp"))
     except OSError:
         return
     for tmp in leftovers:
@@ -271,12 +272,6 @@ def _sweep_stale_temps(path: Path) -> None:
             tmp.unlink()
         except OSError:
             pass
-
-
-def glob_escape(name: str) -> str:
-    import glob
-
-    return glob.escape(name)
 
 
 def _alive(pid: int) -> bool:
