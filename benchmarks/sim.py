@@ -74,20 +74,28 @@ def clutter_world(n_segments: int, seed: int = 0, side: float = 0.25, per_box: f
     return replace(world, starts=tuple(starts))
 
 
-def env_rate(world, robot, steps: int) -> float:
-    """RobotEnv steps/s: sense() then act() from Python, B = 1, a fixed forward/turn pattern."""
+def env_rate(stack, world, robot, steps: int) -> float:
+    """RobotEnv steps/s (sense() then act() from Python, B = 1), replaying the avoider's commands.
+
+    The commands come from a recorded ``run_episodes`` of the same start and seed, so the
+    replay drives the same path (checked) with the avoider's real share of wall contacts.
+    """
     from subsume.sim.episodes import RobotEnv
 
-    env = RobotEnv(world, robot, world.starts[0], seed=1)
-    cmds = [(0, 15), (0, 15), (1, 8), (0, 15), (2, 8), (3, 4)]
-    env.sense()
-    env.act(0, 15)
+    start, seed = world.starts[0], 1
+    ep = run_episodes(stack, world, robot, [start], [seed], max_steps=steps, record=True)
+    n = int(ep.n_steps[0])
+    cmds = list(zip(ep.ticks["dir"][0, :n].tolist(), ep.ticks["mag"][0, :n].tolist(),
+                    ep.ticks["valid"][0, :n].tolist()))
+    RobotEnv(world, robot, start, seed=seed).sense()  # load the kernels
+    env = RobotEnv(world, robot, start, seed=seed)
     t0 = time.perf_counter()
-    for i in range(steps):
+    for d, m, v in cmds:
         env.sense()
-        d, m = cmds[i % len(cmds)]
-        env.act(d, m)
-    return steps / (time.perf_counter() - t0)
+        env.act(d, m, v)
+    dt = time.perf_counter() - t0
+    assert np.array_equal(np.array(env.trajectory), ep.poses[0, :n + 1]), "the replay left the recorded path"
+    return n / dt
 
 
 def sweep(stack, robot, paper_world, batch: int, steps: int, repeats: int, ref_robots: int, ref_steps: int,
@@ -193,8 +201,8 @@ def main(argv: list[str] | None = None) -> int:
     else:
         ok &= sweep(stack, robot, world, 300, 100, 3, 4, 10, SWEEP, True)
     env_steps = 300 if args.quick else 20_000
-    er = env_rate(world, robot, env_steps)
-    line = f"RobotEnv B = 1: {er:12,.0f} steps/s  ({env_steps:,} steps of sense + act)"
+    er = env_rate(stack, world, robot, env_steps)
+    line = f"RobotEnv B = 1: {er:12,.0f} steps/s  (up to {env_steps:,} steps of sense + act, the avoider's commands)"
     if not args.quick:
         good = er >= ENV_FLOOR
         ok &= good

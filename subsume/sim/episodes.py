@@ -33,7 +33,7 @@ from subsume.sim.laser import Laser
 from subsume.sim.motion import Motion
 from subsume.sim.noise import as_seeds
 from subsume.sim.robot import Robot, load_robot
-from subsume.sim.world import World
+from subsume.sim.world import World, point_in_polygon
 from subsume.stack import Stack, motor_actuator
 from subsume.yamlio import SpecError
 
@@ -57,10 +57,20 @@ def require_motor(stack: Stack) -> str:
 
 
 def check_starts(world: World, robot: Robot, starts: np.ndarray) -> None:
-    for k, p in enumerate(starts):
+    starts = np.asarray(starts, dtype=np.float64).reshape(-1, 3)
+    # each distinct start once (a GA batch repeats its scenarios' starts for every table), and
+    # only the polygons whose bounding box holds it: outside the box the crossing count is even
+    _, first = np.unique(starts, axis=0, return_index=True)
+    closed = [ob for ob in world.obstacles if ob.closed]
+    lo = np.array([ob.points.min(axis=0) for ob in closed]).reshape(-1, 2) - 1e-9
+    hi = np.array([ob.points.max(axis=0) for ob in closed]).reshape(-1, 2) + 1e-9
+    for k in sorted(first.tolist()):
+        p = starts[k]
         if not np.all(np.isfinite(p)):
             raise ValueError(f"start {k} has a NaN or infinite coordinate: {p}")
-        if (name := world.inside_obstacle(p)) is not None:
+        near = np.flatnonzero(np.all((lo <= p[:2]) & (p[:2] <= hi), axis=1))
+        name = next((closed[j].name for j in near if point_in_polygon(p, closed[j].points)), None)
+        if name is not None:
             raise ValueError(f"start {k} ({p[0]:g}, {p[1]:g}) is inside obstacle {name}")
         if world.clearance(p) < robot.radius - 1e-9:
             raise ValueError(f"start {k} ({p[0]:g}, {p[1]:g}) overlaps an obstacle: clearance "
@@ -237,6 +247,9 @@ class RobotEnv:
         self._seeds = as_seeds([seed])
         self._rows = np.zeros(1, np.int64)
         self._rays = np.full((1, self.robot.rays), self.robot.max_range)
+        self._bits = np.zeros((1, len(self.robot.inputs)), np.int64)
+        self._names = list(self.robot.input_names)
+        self._cmd = (np.zeros(1, np.int64), np.zeros(1, np.int64), np.zeros(1, bool))
         self.tick = 0
         self.counters = {"n_steps": 0, "n_stuck": 0, "n_back": 0, "reached": self._at_goal()}
         self.trajectory = [tuple(self._poses[0])]
@@ -255,21 +268,23 @@ class RobotEnv:
         return bool(math.hypot(self._poses[0, 0] - g[0], self._poses[0, 1] - g[1]) <= self.world.goal_tolerance)
 
     def sense(self) -> dict[str, int]:
-        bits = self._laser.sense(self._poses, self._seeds, self.tick, noise=self.noise, rays_out=self._rays)
-        return {n: int(v) for n, v in zip(self.robot.input_names, bits[0])}
+        bits = self._laser.sense(self._poses, self._seeds, self.tick, noise=self.noise, rows=self._rows,
+                                 rays_out=self._rays, bits_out=self._bits)
+        return dict(zip(self._names, bits[0].tolist()))
 
     def act(self, dir: int, mag: int, valid: bool = True) -> None:
         """Carry out one command (frozen once the goal is reached: then nothing happens)."""
         if self.counters["reached"]:
             return
-        hit, back = self._motion.move(self._rows, self._poses, self._seeds, self.tick, np.array([dir]),
-                                      np.array([mag]), np.array([bool(valid)]), self.noise)
+        d, m, v = self._cmd
+        d[0], m[0], v[0] = dir, mag, bool(valid)
+        hit, back = self._motion.move(self._rows, self._poses, self._seeds, self.tick, d, m, v, self.noise)
         self.tick += 1
         self.counters["n_steps"] += 1
         self.counters["n_stuck"] += int(hit[0])
         self.counters["n_back"] += int(back[0])
         self.counters["reached"] = self._at_goal()
-        self.trajectory.append(tuple(self._poses[0]))
+        self.trajectory.append(tuple(self._poses[0].tolist()))
 
     @property
     def dist_dest(self) -> float:

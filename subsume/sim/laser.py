@@ -313,7 +313,7 @@ def _region_sum(buf: np.ndarray, start: int, count: int) -> float:
 
 
 @njit(cache=True, error_model="numpy")
-def _sense_one(b: int, poses: np.ndarray, seeds: np.ndarray, tick: int, segs: np.ndarray, grid, rc: np.ndarray,
+def _sense_one(b: int, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, segs: np.ndarray, grid, rc: np.ndarray,
                rs: np.ndarray, a0: float, step: float, spans: np.ndarray, max_range: float, noise_kind: int,
                noise_scale: float, table: np.ndarray, slope: np.ndarray, kinds: np.ndarray, starts: np.ndarray,
                counts: np.ndarray, thresholds: np.ndarray, want: np.ndarray, goal: np.ndarray, ahead: float,
@@ -322,7 +322,7 @@ def _sense_one(b: int, poses: np.ndarray, seeds: np.ndarray, tick: int, segs: np
     x, y, th = poses[b, 0], poses[b, 1], poses[b, 2]
     if spans.shape[0] > 0:
         _cast_one(x, y, th, segs, grid, rc, rs, a0, step, spans, max_range, buf, dxs, dys, stamp)
-        key = tick_key(seeds[b], np.uint64(tick))
+        key = tick_key(seeds[b], np.uint64(ticks[b] if ticks.shape[0] > 1 else ticks[0]))
         for m in range(spans.shape[0]):
             lo, hi = spans[m, 0], spans[m, 1]
             if noise_kind != 0:
@@ -432,10 +432,13 @@ class Laser:
         """How many rays a sense() casts per robot."""
         return int(np.sum(self.spans[:, 1] - self.spans[:, 0]))
 
-    def sense(self, poses: np.ndarray, seeds: np.ndarray, tick: int, *, noise: bool = True,
+    def sense(self, poses: np.ndarray, seeds: np.ndarray, tick: int | np.ndarray, *, noise: bool = True,
               rows: np.ndarray | None = None, rays_out: np.ndarray | None = None,
               bits_out: np.ndarray | None = None) -> np.ndarray:
-        """Input bits (B, n_inputs) for the robots in ``rows`` (default all); rays into ``rays_out``."""
+        """Input bits (B, n_inputs) for the robots in ``rows`` (default all); rays into ``rays_out``.
+
+        ``tick`` is one tick for all robots or one per robot (B,): noise is keyed by (seed, tick).
+        """
         poses = np.ascontiguousarray(poses, dtype=np.float64)
         b = poses.shape[0]
         if rows is None:
@@ -451,7 +454,7 @@ class Laser:
             rays_out = np.empty((0, 0))
         nk = self.robot.range_noise.code if noise else 0
         fn = _sense_parallel if self.parallel else _sense_serial
-        fn(rows, poses, seeds, int(tick), self.segs, self.grid, self.rc, self.rs, self.a0, self.robot.ray_step, self.spans,
+        fn(rows, poses, seeds, as_ticks(tick), self.segs, self.grid, self.rc, self.rs, self.a0, self.robot.ray_step, self.spans,
            self.robot.max_range, nk, self.robot.range_noise.scale, GAUSS_TABLE, GAUSS_SLOPE, self.kinds, self.starts,
            self.counts,
            self.thresholds, self.want, self.goal, self.robot.goal_ahead, self.robot.goal_behind, rays_out, store,
@@ -462,6 +465,13 @@ class Laser:
                 v = seg.min(axis=1) if red == "min" else np.quantile(seg, q, axis=1)
                 bits_out[rows, k] = v < thr
         return bits_out
+
+
+def as_ticks(tick: int | np.ndarray) -> np.ndarray:
+    """One tick for all robots as a (1,) array, or one per robot (B,), for the kernels."""
+    if isinstance(tick, (int, np.integer)):
+        return np.array([tick], np.int64)
+    return np.ascontiguousarray(np.asarray(tick, dtype=np.int64).reshape(-1))
 
 
 def scan(world: World, robot: Robot, poses: np.ndarray, *, seeds: np.ndarray | int | None = None, tick: int = 0,

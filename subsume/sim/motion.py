@@ -19,7 +19,7 @@ import numpy as np
 from numba import njit
 
 from subsume.sim.geometry import pt_seg_d2, segment_grid
-from subsume.sim.laser import pymunk_space, wrap_angle
+from subsume.sim.laser import as_ticks, pymunk_space, wrap_angle
 from subsume.sim.noise import (
     GAUSS_SLOPE,
     GAUSS_TABLE,
@@ -107,8 +107,9 @@ def _collect(x: float, y: float, ex: float, ey: float, segs: np.ndarray, grid, r
 
 
 @njit(cache=True)
-def _plan_motion(rows, poses, seeds, tick, dirs, mags, valids, adv, turn, adv_kind, adv_scale, turn_kind, turn_scale,
+def _plan_motion(rows, poses, seeds, ticks, dirs, mags, valids, adv, turn, adv_kind, adv_scale, turn_kind, turn_scale,
                  table, slope, segs, grid, radius, ends, status, back, cand, ncand, stamp):  # pragma: no cover
+    n_check = 0
     for r in range(rows.shape[0]):
         b = rows[r]
         status[b] = ST_IDLE
@@ -116,7 +117,7 @@ def _plan_motion(rows, poses, seeds, tick, dirs, mags, valids, adv, turn, adv_ki
         m = mags[b]
         if not valids[b] or m == 0:
             continue
-        key = tick_key(seeds[b], np.uint64(tick))
+        key = tick_key(seeds[b], np.uint64(ticks[b] if ticks.shape[0] > 1 else ticks[0]))
         d = dirs[b]
         if d == 1 or d == 2:
             a = turn[m] + draw(turn_kind, turn_scale, word32(key, np.uint64(STREAM_TURN), np.uint64(0)), table, slope)
@@ -140,6 +141,8 @@ def _plan_motion(rows, poses, seeds, tick, dirs, mags, valids, adv, turn, adv_ki
             status[b] = ST_MOVED
         else:
             status[b] = ST_CHECK
+            n_check += 1
+    return n_check
 
 
 def sweep_query(shapes: list) -> Callable[[tuple, tuple, float, Any], float | None]:
@@ -185,6 +188,8 @@ class Motion:
         self.grid = segment_grid(self.segs).arrays()
         self._stamp = np.zeros(len(self.segs) + 1, np.int64)
         self.adv = np.asarray(robot.advance, np.float64)
+        an, tn = robot.advance_noise, robot.turn_noise
+        self._noise = (an.code, an.scale, tn.code, tn.scale)
         self.turn = np.asarray(robot.turn, np.float64)
         self._ends = np.zeros((0, 2))
         self._status = np.zeros(0, np.int8)
@@ -197,9 +202,12 @@ class Motion:
         n = _collect(x, y, ex, ey, self.segs, self.grid, self.robot.radius, out, self._stamp)
         return out[:n].tolist()
 
-    def move(self, rows: np.ndarray, poses: np.ndarray, seeds: np.ndarray, tick: int, dirs: np.ndarray,
+    def move(self, rows: np.ndarray, poses: np.ndarray, seeds: np.ndarray, tick: int | np.ndarray, dirs: np.ndarray,
              mags: np.ndarray, valids: np.ndarray, noise: bool = True) -> tuple[np.ndarray, np.ndarray]:
-        """Apply one tick's commands to ``poses`` in place for ``rows``; returns (hit, back) (B,) bools."""
+        """Apply one tick's commands to ``poses`` in place for ``rows``; returns (hit, back) (B,) bools.
+
+        ``tick`` is one tick for all robots or one per robot (B,).
+        """
         b = poses.shape[0]
         if self._ends.shape[0] != b:
             self._ends = np.zeros((b, 2))
@@ -210,14 +218,14 @@ class Motion:
         self._status[:] = ST_IDLE
         self._back[:] = False
         r = self.robot
-        an, tn = (r.advance_noise, r.turn_noise) if noise else (None, None)
-        _plan_motion(rows, poses, seeds, int(tick), np.asarray(dirs, np.int64), np.asarray(mags, np.int64),
-                     np.asarray(valids, np.bool_), self.adv, self.turn, an.code if an else 0, an.scale if an else 0.0,
-                     tn.code if tn else 0, tn.scale if tn else 0.0, GAUSS_TABLE, GAUSS_SLOPE, self.segs, self.grid,
-                     r.radius, self._ends, self._status, self._back, self._cand, self._ncand, self._stamp)
+        ak, asc, tk, tsc = self._noise if noise else (0, 0.0, 0, 0.0)
+        n_check = _plan_motion(rows, poses, seeds, as_ticks(tick), np.asarray(dirs, np.int64), np.asarray(mags, np.int64),
+                     np.asarray(valids, np.bool_), self.adv, self.turn, ak, asc, tk, tsc, GAUSS_TABLE, GAUSS_SLOPE,
+                     self.segs, self.grid, r.radius, self._ends, self._status, self._back, self._cand, self._ncand,
+                     self._stamp)
         hit = np.zeros(b, bool)
-        check = np.flatnonzero(self._status == ST_CHECK)
-        if len(check):
+        if n_check:
+            check = np.flatnonzero(self._status == ST_CHECK)
             first, rad = self._first, r.radius
             out = []
             for (x, y), (ex, ey), nc, cands in zip(poses[check, :2].tolist(), self._ends[check].tolist(),
