@@ -212,3 +212,26 @@ def test_the_paper_reference_paths_are_unchanged(name):
         assert len(ref) == points
         assert np.hypot(*np.diff(ref, axis=0).T).sum() == pytest.approx(length, rel=1e-12, abs=0)
         assert ref[:, 1].sum() == pytest.approx(ysum, rel=1e-12, abs=0)   # the same side of the box
+
+
+def test_run_and_plan_answer_on_a_world_of_200_obstacles(tmp_path, capsys):
+    """The issue's probe: this world gave no answer in 150 s."""
+    import json
+
+    import yaml
+
+    from subsume.cli.main import main
+
+    w = clutter(200, seed=5)
+    boxes = [{"name": o.name, "rect": [float(v) for v in (*o.points[0], *o.points[2])]}
+             for o in w.obstacles if o.kind == "obstacle"]
+    path = tmp_path / "clutter.yaml"
+    path.write_text(yaml.safe_dump({"world": "clutter", "arena": [float(v) for v in w.size], "obstacles": boxes,
+                                    "starts": [[0.15, 0.15, 0.0]], "goal": {"at": [float(v) for v in w.goal]}}))
+    assert main(["run", str(ROOT / "examples/paper/stack.yaml"), "--world", str(path), "--steps", "5",
+                 "--no-png", "--no-rrd", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert 0 < out["trials"][0]["path"] < 1
+    assert main(["plan", str(path), "-o", str(tmp_path / "plan.png"), "--json"]) == 0
+    plan = json.loads(capsys.readouterr().out)
+    assert plan["found"] and plan["map"]["nodes"] > 500 and len(plan["waypoints"]) > 3
