@@ -6,6 +6,7 @@ import argparse
 import glob
 from pathlib import Path
 
+from subsume.cli import args as types
 from subsume.errors import UserError
 
 
@@ -18,8 +19,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                       description="Write COUNT worlds to DIR as NNN-FAMILY.yaml; with several families (repeat "
                                   "--family, or 'all' for clutter, baffles, doors, rooms, u-trap) they take turns.")
     g.add_argument("--family", action="append", help="family name, repeatable, or 'all'")
-    g.add_argument("--count", type=int, help="how many worlds (default 10)")
-    g.add_argument("--seed", type=int, help="set seed (default 1): world i uses seed*100003+i")
+    g.add_argument("--count", type=types.int_range(1, 100_000), help="how many worlds (default 10)")
+    g.add_argument("--seed", type=types.int_range(0, 2**31 - 1),
+                   help="set seed (default 1): world i uses seed*100003+i")
     g.add_argument("--param", action="append", default=[], metavar="K=V",
                    help="family parameter, e.g. density=0.2, size=4,3, gap=0.5 (repeatable); see --list")
     g.add_argument("--spec", help="a YAML generator spec {family:, count:, seed:, params: {}} (flags override)")
@@ -29,8 +31,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     s = ws.add_parser("show", help="draw worlds (a folder, files or globs) on one PNG")
     s.add_argument("worlds", nargs="+", help="folder(s), world files or globs")
     s.add_argument("-o", "--output", default="worlds.png", help="PNG path (default worlds.png)")
-    s.add_argument("--columns", type=int, default=6)
-    s.add_argument("--limit", type=int, default=60, help="draw at most this many worlds (default 60)")
+    s.add_argument("--columns", type=types.int_range(1, 100), default=6)
+    s.add_argument("--limit", type=types.int_range(1, 10_000), default=60,
+                   help="draw at most this many worlds (default 60)")
     s.set_defaults(func=cmd_show)
     p.set_defaults(func=lambda a: (p.print_help(), 2)[1])
 
