@@ -45,7 +45,8 @@ def register(sub: Any) -> None:
     e.add_argument("--worlds", action="append", default=[], metavar="DIR|GLOB",
                    help="evaluate across many worlds: a folder or glob of world files (repeatable); "
                         "--trials is then per world, and rates are broken down per family")
-    e.add_argument("--goal", nargs=2, type=float, metavar=("X", "Y"), help="the goal, for worlds without one (.wrl)")
+    e.add_argument("--goal", nargs=2, type=types.finite_float, metavar=("X", "Y"),
+                   help="the goal, for worlds without one (.wrl)")
     e.add_argument("--baseline", action="append", default=[], metavar="potential-fields[+map]",
                    help="also run a potential-field controller on the same trials (repeatable)")
     e.add_argument("--perturb", metavar="noise=2x,advance=+10%%,...",

@@ -40,8 +40,8 @@ from genetics.ga import GAState
 from subsume.errors import UserError
 from subsume.yamlio import SpecError, atomic_write, load_file
 
-__all__ = ["CHECKPOINT_VERSION", "HISTORY_FIELDS", "DETERMINISTIC_FIELDS", "RESUME_KEYS", "RunState", "RunDir",
-           "save_checkpoint", "load_checkpoint", "write_history", "RunLock", "input_digests", "read_history"]
+__all__ = ["CHECKPOINT_VERSION", "DETERMINISTIC_FIELDS", "HISTORY_FIELDS", "RESUME_KEYS", "RunDir", "RunLock",
+           "RunState", "input_digests", "load_checkpoint", "read_history", "save_checkpoint", "write_history"]
 
 CHECKPOINT_VERSION = 1
 HISTORY_FIELDS = ("stage", "stage_name", "generation", "total_generation", "best", "mean", "worst", "diversity",
@@ -210,7 +210,7 @@ class RunLock:
         self.fd: int | None = None
         self.took_over: str | None = None     # the holder of a lock left by a run that ended without releasing
 
-    def acquire(self) -> "RunLock":
+    def acquire(self) -> RunLock:
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
             fd = os.open(self.path, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
@@ -241,10 +241,10 @@ class RunLock:
                 os.close(self.fd)      # closing releases the flock
                 self.fd = None
 
-    def __enter__(self) -> "RunLock":
+    def __enter__(self) -> RunLock:
         return self.acquire()
 
-    def __exit__(self, *exc: Any) -> None:
+    def __exit__(self, *exc: object) -> None:
         self.release()
 
 

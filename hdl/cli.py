@@ -86,10 +86,9 @@ def register(sub: Any) -> None:
 
 def hdl(args: argparse.Namespace) -> int:
     from hdl.build.emit import emit, top_name
+    from subsume.cli.outputs import OwnedDir
     from subsume.errors import UserError
     from subsume.stack_spec import load_stack
-
-    from subsume.cli.outputs import OwnedDir
 
     stack = load_stack(args.stack)
     out = OwnedDir(args.out, "subsume hdl")
@@ -176,10 +175,9 @@ def _check(stack, rom: str, ticks: int, out: Path, cocotb: bool, pipeline: int =
 
 def synth(args: argparse.Namespace) -> int:
     from hdl.build.synth import build_board, report_markdown, synth_stack, write_reports
+    from subsume.cli.outputs import check_outputs
     from subsume.errors import UserError
     from subsume.stack_spec import load_stack
-
-    from subsume.cli.outputs import check_outputs
 
     check_outputs(json=args.json_path, md=args.md_path)
     if args.out and Path(args.out).exists() and not Path(args.out).is_dir():

@@ -158,7 +158,7 @@ def test_broken_pipe_is_quiet(tmp_path):
 
     # a reader that goes away after one line: no BrokenPipeError traceback, success
     p = subprocess.run(f"{sys.executable} -m subsume.cli.main table {LAYER} --format bin | head -1",
-                       shell=True, capture_output=True, text=True, cwd=ROOT)
+                       shell=True, capture_output=True, text=True, cwd=ROOT, check=False)
     assert p.stdout.count("\n") == 1 and "Traceback" not in p.stderr and "Error" not in p.stderr
 
 

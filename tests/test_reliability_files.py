@@ -9,7 +9,14 @@ import sys
 import pytest
 
 from subsume.errors import UserError
-from subsume.yamlio import MAX_DEPTH, SpecError, atomic_write, atomic_write_many, load_text, read_bytes
+from subsume.yamlio import (
+    MAX_DEPTH,
+    SpecError,
+    atomic_write,
+    atomic_write_many,
+    load_text,
+    read_bytes,
+)
 
 
 def test_read_bytes_refuses_more_than_the_cap(tmp_path):
@@ -55,7 +62,7 @@ def test_a_killed_writers_temp_file_is_removed_by_the_next_write(tmp_path):
             "def die(path, data):\n    real(path, data)\n    os.kill(os.getpid(), signal.SIGKILL)\n"
             "y._write_temp = die\n"
             f"y.atomic_write({str(target)!r}, 'half')\n")
-    r = subprocess.run([sys.executable, "-c", code])
+    r = subprocess.run([sys.executable, "-c", code], check=False)
     assert r.returncode == -9
     left = list(tmp_path.glob(".out.txt.*.tmp"))
     assert len(left) == 1 and not target.exists()

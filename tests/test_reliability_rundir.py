@@ -85,9 +85,9 @@ def test_a_locked_run_directory_is_refused(run_copy, capsys):
 
 
 def test_a_killed_runs_lock_is_taken_over(tmp_path):
-    holder = subprocess.Popen([sys.executable, "-c", "import sys, time\nfrom genetics.rundir import RunLock\n"
-                               f"RunLock({str(tmp_path)!r}).acquire()\nprint('locked', flush=True)\ntime.sleep(60)"],
-                              stdout=subprocess.PIPE, text=True, cwd=ROOT)
+    code = ("import time\nfrom genetics.rundir import RunLock\n"
+            f"RunLock({str(tmp_path)!r}).acquire()\nprint('locked', flush=True)\ntime.sleep(60)")
+    holder = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True, cwd=ROOT)
     try:
         assert holder.stdout.readline().strip() == "locked"
         with pytest.raises(Exception, match="in use"):

@@ -17,6 +17,9 @@ import sys
 import time
 from pathlib import Path
 
+from subsume.cli import args as types
+
+
 def _paper_example() -> Path:
     """The paper experiment's files, as package data (``subsume/data`` links the repository's
     ``examples/`` and ``layers/``, and a wheel carries copies), so the demo runs from a wheel too."""
@@ -40,8 +43,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("demo", help="the main job: evolve the paper's avoider, evaluate it, synthesize the stack",
                        description=__doc__.splitlines()[0])
     p.add_argument("-o", "--out", default="out/demo", help="output folder (default: out/demo)")
-    p.add_argument("--seed", type=int, default=1, help="GA seed (default 1)")
-    p.add_argument("--trials", type=int, default=100, help="noisy evaluation trials (default 100)")
+    p.add_argument("--seed", type=types.seed, default=1, help="GA seed (default 1)")
+    p.add_argument("--trials", type=types.trials, default=100, help="noisy evaluation trials (default 100)")
     p.add_argument("--target", default="ice40-up5k", help="synthesis target (default ice40-up5k)")
     p.add_argument("--resume", action="store_true", help="continue an interrupted evolution in OUT/evolve")
     p.set_defaults(func=demo, extras=("sim", "viz", "hdl"))
