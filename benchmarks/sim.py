@@ -5,13 +5,14 @@ segment query per laser ray (682), the region means in numpy, the stack stepped 
 plain ``Machine``, the move swept by a pymunk query. Both run the paper's world, the
 paper robot with all 682 rays cast, noise on, the hand-designed avoider, in this run.
 
-The segments sweep (issue 11) runs the same at B = 300 on all numba threads in the paper
-world (8 segments) and in clutter worlds of about 100, 500, 2,000 and 10,000 segments
-(random rotated boxes, built here from data at a fixed density, so a bigger world is a
-bigger floor plan, not a denser one), each against the pymunk reference in the same world.
-Last, ``RobotEnv`` (B = 1, stepped from Python) in the paper world.
+The segments sweep (issue 11) runs the same at B = 300 in the paper world (8 segments) and
+in clutter worlds of about 100, 500, 2,000 and 10,000 segments (random rotated boxes, built
+here from data at a fixed density, so a bigger world is a bigger floor plan, not a denser
+one), each against the pymunk reference in the same world, on one thread (``--parallel``:
+the laser on all numba threads). Each line also gives robot-steps per CPU-second, which
+other jobs on shared cores do not dilute. Last, ``RobotEnv`` (B = 1, stepped from Python).
 
-    python benchmarks/sim.py [--quick]
+    python benchmarks/sim.py [--quick] [--parallel]
 """
 
 from __future__ import annotations
@@ -99,17 +100,18 @@ def env_rate(stack, world, robot, steps: int) -> float:
 
 
 def sweep(stack, robot, paper_world, batch: int, steps: int, repeats: int, ref_robots: int, ref_steps: int,
-          sizes: tuple[int, ...], check: bool) -> bool:
+          sizes: tuple[int, ...], check: bool, parallel: bool) -> bool:
     ok = True
-    print(f"segments sweep: B = {batch}, {robot.rays} rays cast, noise on, K = {steps}, numba threads on")
+    print(f"segments sweep: B = {batch}, {robot.rays} rays cast, noise on, K = {steps}, "
+          f"{'laser on all numba threads' if parallel else 'one thread'}; the CPU-second rate counts every thread")
     for n in sizes:
         world = paper_world if n == 8 else clutter_world(n)
         base = np.array(world.starts)
         starts = base[np.arange(batch) % len(base)]
         ref = reference_rate(stack, world, robot, base[np.arange(ref_robots) % len(base)], ref_steps)
-        rate, total = fast_rate(stack, world, robot, starts, steps, repeats, parallel=True)
+        rate, total = fast_rate(stack, world, robot, starts, steps, repeats, parallel=parallel)
         line = (f"segments {len(world.segments):6d}: batched {rate:12,.0f} robot-steps/s  reference {ref:10,.0f}  "
-                f"ratio {rate / ref:8.1f}x")
+                f"ratio {rate / ref:8.1f}x  ({LAST_CPU_RATE:,.0f} per CPU-second)")
         if check and n in SWEEP_FLOORS:
             good = rate >= SWEEP_FLOORS[n]
             ok &= good
@@ -157,19 +159,26 @@ def fast_rate(stack, world, robot, starts: np.ndarray, steps: int, repeats: int,
     seeds = np.arange(len(starts))
     run_episodes(stack, world, robot, starts[:2], seeds[:2], max_steps=2, cast_all=True, parallel=parallel)  # compile
     best, total = 0.0, 0
+    global LAST_CPU_RATE
+    LAST_CPU_RATE = 0.0
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         ep = run_episodes(stack, world, robot, starts, seeds, max_steps=steps, cast_all=True, parallel=parallel)
-        dt = time.perf_counter() - t0
+        dt, dc = time.perf_counter() - t0, time.process_time() - c0
         best = max(best, ep.n_steps.sum() / dt)
+        LAST_CPU_RATE = max(LAST_CPU_RATE, ep.n_steps.sum() / max(dc, 1e-9))
         total = int(ep.n_steps.sum())
     return best, total
+
+
+LAST_CPU_RATE = 0.0   # robot-steps per CPU-second of this process in the last fast_rate (all threads)
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="tiny sizes (a smoke test, no floors checked)")
-    ap.add_argument("--parallel", action="store_true", help="also time the multi-threaded laser")
+    ap.add_argument("--parallel", action="store_true", help="also time the multi-threaded laser (and use it "
+                    "in the segments sweep: on idle cores it pays, on shared ones it can cost)")
     args = ap.parse_args(argv)
     world = load_world(ROOT / "examples/paper/world.yaml")
     robot = load_robot("paper")
@@ -197,9 +206,9 @@ def main(argv: list[str] | None = None) -> int:
                 line += f"   floors >= {FLOOR_RATE:,}/s and >= {FLOOR_RATIO:.0f}x: {'PASS' if good else 'FAIL'}"
             print(line)
     if args.quick:
-        ok &= sweep(stack, robot, world, 30, 10, 2, 1, 2, (8, 100, 500), False)
+        ok &= sweep(stack, robot, world, 30, 10, 2, 1, 2, (8, 100, 500), False, args.parallel)
     else:
-        ok &= sweep(stack, robot, world, 300, 100, 3, 4, 10, SWEEP, True)
+        ok &= sweep(stack, robot, world, 300, 100, 3, 4, 10, SWEEP, True, args.parallel)
     env_steps = 300 if args.quick else 20_000
     er = env_rate(stack, world, robot, env_steps)
     line = f"RobotEnv B = 1: {er:12,.0f} steps/s  (up to {env_steps:,} steps of sense + act, the avoider's commands)"

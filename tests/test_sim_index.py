@@ -113,16 +113,28 @@ def test_issue_example_robot_on_an_edge_line(robot):
 
 
 def _edge_oracle(world, robot, pose, ref):
-    """pymunk's readings, with each ray that grazes a vertex read as hitting it (the exact first
-    contact; pymunk's own answer there depends on rounding); rays near a vertex of an edge that
-    is not along the ray are reported as ambiguous unless they are the ray along an edge."""
+    """The exact first contact: pymunk's readings, except that a ray along an edge ignores that
+    edge (pymunk divides rounding by rounding there and may report a hit short of the edge) and
+    a ray through a vertex hits it (pymunk's answer there depends on rounding). Rays that pass
+    near, not through, a vertex are reported as ambiguous (not exact)."""
+    from pymunk import ShapeFilter
+
     x, y, th = pose
     ang = th + robot.ray_angles()
     d = np.stack([np.cos(ang), np.sin(ang)], 1)
     out, exact = ref.copy(), np.ones(robot.rays, bool)
-    for ax, ay, bx, by in world.segments:
-        e = np.array([bx - ax, by - ay])
-        along = np.abs(d[:, 0] * e[1] - d[:, 1] * e[0]) <= 1e-9 * np.hypot(*e)
+    segs = world.segments
+    lengths = np.hypot(segs[:, 2] - segs[:, 0], segs[:, 3] - segs[:, 1])
+    along_all = np.abs(d[:, :1] * (segs[:, 3] - segs[:, 1]) - d[:, 1:] * (segs[:, 2] - segs[:, 0])) \
+        <= 1e-9 * lengths                                    # (rays, segments)
+    for k in np.flatnonzero(along_all.any(axis=1)):
+        space, shapes = pymunk_space(world, with_shapes=True)
+        space.remove(*[shapes[j] for j in np.flatnonzero(along_all[k])])
+        end = (x + robot.max_range * d[k, 0], y + robot.max_range * d[k, 1])
+        hit = space.segment_query_first((x, y), end, 0.0, ShapeFilter())
+        out[k] = robot.max_range if hit is None else hit.alpha * robot.max_range
+    for j, (ax, ay, bx, by) in enumerate(segs):
+        along = along_all[:, j]
         for vx, vy in ((ax, ay), (bx, by)):
             v = np.array([vx - x, vy - y])
             r = math.hypot(*v)
@@ -136,7 +148,7 @@ def _edge_oracle(world, robot, pose, ref):
     return out, exact
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
+@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
 @given(st.integers(0, 10_000), st.floats(1.02, 4.0), st.booleans(), st.integers(0, 681))
 def test_poses_on_edge_lines_read_like_pymunk(edge, s, flip, ray):
     world = _EDGE_WORLD
