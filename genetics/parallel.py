@@ -58,15 +58,25 @@ class Timing:
         self.episodes += episodes
 
 
-def evaluate_words(ctx: EvalContext, words: np.ndarray) -> ChunkResult:
+# robots in one simulator batch: each costs a laser scan and its state per step, so a population of
+# 100,000 x 25 scenarios is scored in pieces instead of allocating gigabytes (results are the same:
+# a table's fitness does not depend on its batch)
+MAX_BATCH = 50_000
+
+
+def evaluate_words(ctx: EvalContext, words: np.ndarray, max_batch: int = MAX_BATCH) -> ChunkResult:
     """Score tables ``words`` (P, W) of ``ctx.layer`` on every scenario of ``ctx.scenarios``."""
     from subsume.sim.episodes import run_episodes
 
     parts = getattr(ctx, "parts", None)
     if parts is not None:   # a genetics.worldsets.MultiContext: one batch per world, episodes weighted alike
-        return _merge_parts([evaluate_words(part, words) for part in parts], [p.scenarios.size for p in parts])
+        return _merge_parts([evaluate_words(part, words, max_batch) for part in parts],
+                            [p.scenarios.size for p in parts])
     words = np.asarray(words, dtype=np.int64)
     p, s = len(words), ctx.scenarios.size
+    if p > 1 and p * s > max_batch:
+        step = max(1, max_batch // max(s, 1))
+        return _merge([evaluate_words(ctx, words[i:i + step], max_batch) for i in range(0, p, step)])
     sc = ctx.scenarios
     t0 = time.perf_counter()
     eps = run_episodes(ctx.stack, ctx.world, ctx.robot, np.tile(sc.starts, (p, 1)), np.tile(sc.seeds, p),

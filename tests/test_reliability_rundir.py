@@ -15,6 +15,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 from support.genetics_helpers import PAPER_STACK, ROOT, cli
 
@@ -181,3 +182,29 @@ def _alive(pid: int) -> bool:
         return Path(f"/proc/{pid}/stat").read_text().split()[2] != "Z"
     except OSError:
         return False
+
+
+def test_a_big_population_is_scored_in_bounded_batches_with_the_same_fitness():
+    from support.genetics_helpers import EVOLVE_WORLD
+
+    from genetics.config import Weights
+    from genetics.encoding import Encoding
+    from genetics.evolve import wire_layer
+    from genetics.fitness import make_scenarios
+    from genetics.parallel import EvalContext, evaluate_words
+    from subsume.layer import TableLayer
+    from subsume.sim.robot import load_robot
+    from subsume.sim.world_spec import load_world
+    from subsume.stack_spec import load_stack
+
+    geom = TableLayer("avoider", 4, (("FL", 1), ("FR", 1), ("L", 1), ("R", 1)))
+    world = load_world(EVOLVE_WORLD)
+    sc = make_scenarios(world, np.array([[0.4, 1.0, 0.0], [0.4, 1.4, 0.0]]), 2, [1, 2], max_steps=30, noise=True)
+    ctx = EvalContext(wire_layer(load_stack(PAPER_STACK), "avoider", geom), "avoider", world, load_robot("paper"),
+                      sc, Weights(K1=10, K2=200, K3=3, K4=0.5, K5=1))
+    enc = Encoding(geom)
+    words = enc.decode(enc.random(np.random.default_rng(5), 7))
+    whole = evaluate_words(ctx, words, max_batch=10_000)
+    pieces = evaluate_words(ctx, words, max_batch=sc.size * 2)      # 4 batches of <= 2 tables
+    assert np.array_equal(whole.fitness, pieces.fitness)
+    assert whole.robot_steps == pieces.robot_steps
