@@ -235,3 +235,12 @@ def test_run_and_plan_answer_on_a_world_of_200_obstacles(tmp_path, capsys):
     assert main(["plan", str(path), "-o", str(tmp_path / "plan.png"), "--json"]) == 0
     plan = json.loads(capsys.readouterr().out)
     assert plan["found"] and plan["map"]["nodes"] > 500 and len(plan["waypoints"]) > 3
+
+
+def test_the_planner_refuses_a_start_or_goal_no_robot_can_be_at(world):
+    for start, goal, message in (((1.5, 1.0), world.goal, "start .* inside obstacle box"),
+                                 ((0.4, 1.0), (1.3, 0.7), "goal .* inside obstacle box"),
+                                 ((-5.0, -5.0), world.goal, "start .* outside the arena"),
+                                 ((0.4, np.nan), world.goal, "start .* NaN")):
+        with pytest.raises(UserError, match=message):
+            reference_path(world, np.array(start), np.array(goal))

@@ -337,9 +337,12 @@ def dijkstra_waypoints(world: World, start: np.ndarray, goal: np.ndarray, graph:
     Start and goal join the map through every node they can see (the nearest node when
     they see none); a straight line is used when start sees the goal. With the built map
     (distances as costs) a start that sees the goal needs no map at all, and none is built.
-    The built map is the one for a robot of ``robot_radius``.
+    The built map is the one for a robot of ``robot_radius``. A start or goal inside an
+    obstacle, off the arena or not finite is a :class:`UserError` (a path from there would
+    cross a wall).
     """
-    start, goal = np.asarray(start, float)[:2], np.asarray(goal, float)[:2]
+    start = check_place(world, np.asarray(start, float)[:2], "start", 0.0)
+    goal = check_place(world, np.asarray(goal, float)[:2], "goal", 0.0)
     direct = visible(world, start, goal, robot_radius)
     built = world.topo is None and (graph is None or graph is built_map(world, robot_radius))
     if built and direct:
