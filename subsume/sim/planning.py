@@ -16,6 +16,10 @@ the obstacles' corners pushed ``clearance`` outward, edges between nodes that se
 other with a robot radius to spare) gives Dijkstra waypoints, and potential fields run
 from waypoint to waypoint reach the goal (Fig. 8). :func:`reference_path` is that path,
 the one the fitness's ``Path`` term compares the robot with.
+
+Scale: the built map's visibility tests and the repulsion's nearby segments come from a
+segment grid (:mod:`subsume.sim.roadmap`) with the answers of testing every segment; a
+world's map and grids are built once, on first use, and kept while the world lives.
 """
 
 from __future__ import annotations
