@@ -23,8 +23,6 @@ runs them.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-
 from amaranth import (
     Array,
     Cat,
@@ -302,7 +300,3 @@ def _delayed(m: Module, value: Value, stages: int) -> Value:
         value = r
     return value
 
-
-def layer_tables(stack: Stack) -> Mapping[str, list[int]]:
-    """The stack's layer tables as the Python model holds them (for building mutants)."""
-    return {n: [int(w) for w in lay.words] for n, lay in stack.layers.items()}

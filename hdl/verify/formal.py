@@ -27,6 +27,7 @@ from pathlib import Path
 from amaranth.back import rtlil
 from amaranth.lib import wiring
 
+from hdl.gateware.components import NodeHW, TableLayerHW
 from hdl.gateware.spec import LayerCheck, NodeCheck, StackCheck
 from hdl.gateware.top import StackTop
 from subsume.errors import MissingExtra
@@ -149,17 +150,14 @@ def prove_stack(stack: Stack, work_dir: str | os.PathLike, *, rom: str = "bram",
     return results
 
 
-def _fresh_layer(top: StackTop, name: str):
+def _fresh_layer(top: StackTop, name: str) -> TableLayerHW:
     # a component instance belongs to one design: the part proofs get their own copies
-    from hdl.gateware.components import TableLayerHW
-
     hw = top.layer_hw[name]
     return TableLayerHW(hw.layer, rom=hw.rom_style, words=hw.words)
 
 
-def _fresh_node(hw):
-    from hdl.gateware.components import NodeHW
-
+def _fresh_node(hw: NodeHW) -> NodeHW:
+    # the node alone (a chained node's free flag is the top's business, proved there)
     return NodeHW(hw.kind, hw.width, hw.hold)
 
 
