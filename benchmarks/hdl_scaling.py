@@ -77,7 +77,7 @@ def measure(n_layers: int, work: Path, *, with_bare: bool, with_lut: bool, ticks
                seeds=seeds)
     if pipeline:
         pipe = synthesize(RegisteredTop(stack, pipeline=pipeline), f"chain{n_layers}", "ice40-up5k",
-                          work / f"pipe{n_layers}", seeds=seeds)
+                          work / f"pipe{n_layers}", seeds=seeds, abc9_dff=True)
         if not pipe.ok:
             raise RuntimeError(pipe.error)
         row.update(pipeline=pipeline, pipe_lcs=pipe.lcs, pipe_ffs=pipe.ffs, pipe_fmax_mhz=pipe.fmax_mhz,

@@ -113,7 +113,8 @@ PLACERS = ("sa", "heap")
 
 def synthesize(design: Any, name: str, target: str | Target, work_dir: str | os.PathLike, *,
                freq_mhz: float = 100.0, seed: int = 1, seeds: int = 1,
-               progress: Callable[[str], None] | None = None, placer: str = "sa") -> SynthResult:
+               progress: Callable[[str], None] | None = None, placer: str = "sa",
+               abc9_dff: bool = False) -> SynthResult:
     """Yosys + nextpnr on one Amaranth design (top module ``name``).
 
     With ``seeds`` > 1 the placement is repeated with seeds ``seed, seed+1, ...``; the
@@ -122,7 +123,9 @@ def synthesize(design: Any, name: str, target: str | Target, work_dir: str | os.
 
     ``placer`` is nextpnr's: "sa" (simulated annealing, the default here: on these designs,
     where routing between the block RAM columns and the logic is most of the delay, it
-    placed the tried seeds better than "heap") or "heap".
+    placed the tried seeds better than "heap") or "heap". ``abc9_dff`` maps the logic with
+    the flip-flops in view (``synth_ice40 -dff``): it helps a pipelined design (measured:
+    16 layers, pipeline 4, worst of 5 seeds 147 -> 153 MHz) and hurts the 1-edge one.
     """
     if placer not in PLACERS:
         raise ValueError(f"placer must be one of {PLACERS}")
@@ -133,7 +136,8 @@ def synthesize(design: Any, name: str, target: str | Target, work_dir: str | os.
     res = SynthResult(name, t.name)
     say = progress or (lambda msg: None)
     say(f"[synth] {name}: yosys ({t.name})")
-    script = (f"read_rtlil {name}.il; {DROP_SIM_INIT}; {t.yosys_synth} -top {name} -json {name}.json; "
+    dff = " -dff" if abc9_dff else ""
+    script = (f"read_rtlil {name}.il; {DROP_SIM_INIT}; {t.yosys_synth}{dff} -top {name} -json {name}.json; "
               f"tee -q -o {name}.stat.json stat -json")
     proc = _run([tool("yosys"), "-q", "-p", script], work, f"{name}.yosys.log")
     if proc.returncode != 0:
@@ -185,7 +189,8 @@ def synth_stack(stack: Stack, target: str, work_dir: str | os.PathLike, *, rom: 
     name = top_name(stack)
     top = (RegisteredTop(stack, rom=rom, pipeline=pipeline) if registered_outputs
            else StackTop(stack, rom=rom, pipeline=pipeline))
-    total = synthesize(top, name, target, work, freq_mhz=freq_mhz, seed=seed, seeds=seeds, progress=progress)
+    total = synthesize(top, name, target, work, freq_mhz=freq_mhz, seed=seed, seeds=seeds, progress=progress,
+                       abc9_dff=pipeline > 0)
     layers = {}
     if per_layer:
         for lname, layer in stack.layers.items():
