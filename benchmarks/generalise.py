@@ -99,6 +99,8 @@ def run_groups(groups: list[dict], cases, trials: int, seed: int, max_steps: int
                 r.steps.append(np.asarray(eps.n_steps, float)[sl])
                 r.dist.append(np.asarray(eps.dist_dest, float)[sl])
                 r.backs.append(np.asarray(eps.n_back, float)[sl])
+        if (w + 1) % 20 == 0:
+            print(f"  evaluated {w + 1}/{len(cases)} worlds", flush=True)
     return out
 
 
