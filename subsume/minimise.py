@@ -22,7 +22,7 @@ import numpy as np
 
 from subsume.layer import TableLayer
 
-__all__ = ["Minimised", "minimise", "effective_states", "reachable_states"]
+__all__ = ["Minimised", "effective_states", "minimise", "reachable_states"]
 
 
 @dataclass(frozen=True)

@@ -1,7 +1,6 @@
 """Minimisation: the minimal layer gives the same messages as the original on every input stream."""
 
 import numpy as np
-import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 

@@ -10,9 +10,8 @@ from subsume.errors import UserError
 from subsume.sim import families as fam
 from subsume.sim.planning import visible
 from subsume.sim.solvable import free_grid, grid_path_length, solvable
-from subsume.sim.world_spec import load_world
+from subsume.sim.world_spec import load_world, parse_world
 from subsume.yamlio import load_text
-from subsume.sim.world_spec import parse_world
 
 
 @pytest.mark.parametrize("family", fam.FAMILIES)

@@ -27,14 +27,14 @@ def register(sub: argparse._SubParsersAction) -> None:
     g.add_argument("--spec", help="a YAML generator spec {family:, count:, seed:, params: {}} (flags override)")
     g.add_argument("--list", action="store_true", help="print each family's parameters and defaults, then exit")
     g.add_argument("-o", "--output", help="output folder")
-    g.set_defaults(func=cmd_generate)
+    g.set_defaults(func=cmd_generate, extras=("sim",))
     s = ws.add_parser("show", help="draw worlds (a folder, files or globs) on one PNG")
     s.add_argument("worlds", nargs="+", help="folder(s), world files or globs")
     s.add_argument("-o", "--output", default="worlds.png", help="PNG path (default worlds.png)")
     s.add_argument("--columns", type=types.int_range(1, 100), default=6)
     s.add_argument("--limit", type=types.int_range(1, 10_000), default=60,
                    help="draw at most this many worlds (default 60)")
-    s.set_defaults(func=cmd_show)
+    s.set_defaults(func=cmd_show, extras=("sim", "viz"))
     p.set_defaults(func=lambda a: (p.print_help(), 2)[1])
 
 

@@ -20,16 +20,25 @@ same starts, goals and seeds: the comparison is the controllers', not the dice's
 from __future__ import annotations
 
 import math
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
 from subsume.errors import UserError
-from subsume.sim.planning import ETA, EPS1, INFLUENCE, dijkstra_waypoints, force, topological_map, visible
+from subsume.sim.planning import (
+    EPS1,
+    ETA,
+    INFLUENCE,
+    dijkstra_waypoints,
+    force,
+    topological_map,
+    visible,
+)
 from subsume.sim.robot import Robot
 from subsume.sim.world import World
 
-__all__ = ["PotentialFields", "PotentialFieldsMap", "BASELINES", "baseline", "run_baseline"]
+__all__ = ["BASELINES", "PotentialFields", "PotentialFieldsMap", "baseline", "run_baseline"]
 
 FORWARD, LEFT, RIGHT = 0, 1, 2
 

@@ -34,23 +34,37 @@ from __future__ import annotations
 
 import math
 import os
+from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
-from typing import Any, Callable, Iterable, Sequence
+from typing import Any
 
 import numpy as np
-import yaml
 
 from subsume.errors import UserError
 from subsume.sim.planning import visible
 from subsume.sim.solvable import solvable
 from subsume.sim.world import World
-from subsume.sim.world_spec import parse_world
-from subsume.yamlio import atomic_write, load_text
+from subsume.sim.world_spec import build_world
+from subsume.sim.world_write import save_world, world_to_dict, world_yaml
 
-__all__ = ["FAMILIES", "TEST_FAMILIES", "defaults", "generate", "generate_set", "write_set", "world_to_dict",
-           "world_yaml", "world_from_dict", "save_world", "family_of", "parse_params", "set_seed", "from_spec"]
+__all__ = [
+    "FAMILIES",
+    "TEST_FAMILIES",
+    "defaults",
+    "family_of",
+    "from_spec",
+    "generate",
+    "generate_set",
+    "parse_params",
+    "save_world",
+    "set_seed",
+    "world_from_dict",
+    "world_to_dict",
+    "world_yaml",
+    "write_set",
+]
 
-COMMON = dict(size=[3.0, 2.0], starts=5, heading="random", tolerance=0.15, diameter=0.10, blocked=0.9, flip=True)
+COMMON = {"size": [3.0, 2.0], "starts": 5, "heading": "random", "tolerance": 0.15, "diameter": 0.10, "blocked": 0.9, "flip": True}
 ATTEMPTS = 60
 THICK = 0.05    # m: thickness of generated walls
 
@@ -205,12 +219,12 @@ def _maze(L: _Layout, rng: np.random.Generator, p: dict) -> None:
 
 
 _FAMILY: dict[str, tuple[Callable[[_Layout, np.random.Generator, dict], None], dict[str, Any]]] = {
-    "clutter": (_clutter, dict(density=0.12, box=[0.10, 0.40])),
-    "baffles": (_baffles, dict(count=3, gap=0.45)),
-    "doors": (_doors, dict(walls=2, door=0.35)),
-    "rooms": (_rooms, dict(size=[3.0, 3.0], grid=[2, 2], door=0.40, extra=0.3)),
-    "u-trap": (_u_trap, dict(width=0.6, depth=0.5)),
-    "maze": (_maze, dict(cell=0.5, blocked=0.0)),
+    "clutter": (_clutter, {"density": 0.12, "box": [0.10, 0.40]}),
+    "baffles": (_baffles, {"count": 3, "gap": 0.45}),
+    "doors": (_doors, {"walls": 2, "door": 0.35}),
+    "rooms": (_rooms, {"size": [3.0, 3.0], "grid": [2, 2], "door": 0.40, "extra": 0.3}),
+    "u-trap": (_u_trap, {"width": 0.6, "depth": 0.5}),
+    "maze": (_maze, {"cell": 0.5, "blocked": 0.0}),
 }
 FAMILIES = tuple(_FAMILY)
 TEST_FAMILIES = ("clutter", "baffles", "doors", "rooms", "u-trap")   # the issue's floors; maze is extra
@@ -349,8 +363,7 @@ def _free_point(world: World, b: Sequence[float], clear: float, rng: np.random.G
 
 def world_from_dict(doc: dict, file: str | None = None) -> World:
     """A World from plain data in the YAML world format, validated as a file would be."""
-    # through the YAML text, so a generated world is exactly what its written file loads as
-    return parse_world(load_text(world_yaml(doc), file), file)
+    return build_world(doc, file)
 
 
 _world = world_from_dict
@@ -395,72 +408,6 @@ def generate_set(family: str | Sequence[str], count: int, seed: int, **params: A
             raise UserError(f"no family of {', '.join(fams)} has a parameter {k!r}")
     own = {f: {k: v for k, v in params.items() if k in defaults(f)} for f in fams}
     return [generate(fams[i % len(fams)], set_seed(seed, i), **own[fams[i % len(fams)]]) for i in range(int(count))]
-
-
-def world_to_dict(world: World) -> dict[str, Any]:
-    """A world as plain data in the YAML world format (rect where a polygon is an axis-aligned box)."""
-    obs = []
-    for ob in world.obstacles:
-        if ob.kind == "wall" and world.walls:
-            continue           # the arena walls come back from walls: true
-        pts = np.asarray(ob.points, float)
-        if not ob.closed:
-            obs.append({"name": ob.name, "segment": [_r3(v) for v in pts.ravel()[:4]]})
-            continue
-        xs, ys = sorted(set(pts[:, 0])), sorted(set(pts[:, 1]))
-        if len(pts) == 4 and len(xs) == 2 and len(ys) == 2:
-            obs.append({"name": ob.name, "rect": [_r3(xs[0]), _r3(ys[0]), _r3(xs[1]), _r3(ys[1])]})
-        else:
-            obs.append({"name": ob.name, "polygon": [[_r3(x), _r3(y)] for x, y in pts]})
-    doc: dict[str, Any] = {"world": world.name}
-    if world.notes:
-        doc["notes"] = world.notes
-    doc["arena"] = [_r3(world.width), _r3(world.height)]
-    if not world.walls:
-        doc["walls"] = False
-    doc["obstacles"] = obs
-    if world.starts:
-        doc["starts"] = [[_r3(v) for v in s] for s in world.starts]
-    if world.goal is not None:
-        doc["goal"] = {"at": [_r3(world.goal[0]), _r3(world.goal[1])], "tolerance": _r3(world.goal_tolerance)}
-    return doc
-
-
-class _FlowDumper(yaml.SafeDumper):
-    """Block style for the document, flow style for each obstacle, pose and coordinate list."""
-
-
-def _repr_list(dumper: yaml.SafeDumper, data: list) -> yaml.Node:
-    return dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=True)
-
-
-def _repr_dict(dumper: yaml.SafeDumper, data: dict) -> yaml.Node:
-    flow = "name" in data or "at" in data
-    return dumper.represent_mapping("tag:yaml.org,2002:map", data.items(), flow_style=flow)
-
-
-_FlowDumper.add_representer(list, _repr_list)
-_FlowDumper.add_representer(dict, _repr_dict)
-
-
-def world_yaml(doc: dict[str, Any]) -> str:
-    """The YAML text of a world dict, one obstacle per line."""
-    body = {k: v for k, v in doc.items() if k not in ("obstacles", "starts")}
-    text = yaml.dump(body, Dumper=_FlowDumper, sort_keys=False, width=120)
-    for key in ("obstacles", "starts"):
-        if key in doc:
-            items = doc[key]
-            text += f"{key}:" + (" []\n" if not items else "\n" + "".join(
-                "  - " + yaml.dump(it, Dumper=_FlowDumper, width=1000).strip() + "\n" for it in items))
-    if "goal" in doc:   # keep the goal last, after the lists, as hand-written worlds have it
-        lines = text.split("\n")
-        goal = [ln for ln in lines if ln.startswith("goal:")]
-        text = "\n".join(ln for ln in lines if not ln.startswith("goal:")).rstrip("\n") + "\n" + goal[0] + "\n"
-    return text
-
-
-def save_world(world: World, path: str | os.PathLike) -> Path:
-    return atomic_write(path, world_yaml(world_to_dict(world)))
 
 
 def write_set(family: str | Sequence[str], count: int, seed: int, out_dir: str | os.PathLike,

@@ -21,7 +21,7 @@ import numpy as np
 
 from subsume.sim.world import World
 
-__all__ = ["Grid", "free_grid", "reach", "solvable", "grid_path_length", "RES", "MARGIN"]
+__all__ = ["MARGIN", "RES", "Grid", "free_grid", "grid_path_length", "reach", "solvable"]
 
 RES = 0.02       # m per cell
 MARGIN = 0.01    # m of clearance beyond the robot radius
@@ -74,7 +74,7 @@ def _clearance(px: np.ndarray, py: np.ndarray, segs: np.ndarray, chunk: int = 40
 
 def free_grid(world: World, radius: float, res: float = RES, margin: float = MARGIN) -> Grid:
     """The cells a disc of ``radius`` (plus ``margin``) can stand in."""
-    nx_, ny_ = max(1, int(math.ceil(world.width / res))), max(1, int(math.ceil(world.height / res)))
+    nx_, ny_ = max(1, math.ceil(world.width / res)), max(1, math.ceil(world.height / res))
     xs, ys = (np.arange(nx_) + 0.5) * res, (np.arange(ny_) + 0.5) * res
     px, py = np.meshgrid(xs, ys)
     free = _clearance(px, py, world.segments) > radius + margin
