@@ -83,3 +83,15 @@ def test_generate_and_show_commands(tmp_path, capsys):
     assert (tmp_path / "s.png").read_bytes()[:4] == b"\x89PNG"
     assert main(["worlds", "generate", "--family", "clutter", "--param", "bogus", "-o", str(out)]) == 2
     assert "k=v" in capsys.readouterr().err
+
+
+def test_generate_from_a_yaml_spec(tmp_path, capsys):
+    spec = tmp_path / "spec.yaml"
+    spec.write_text("family: [baffles, rooms]\ncount: 2\nseed: 4\nparams: {gap: 0.5}\n")
+    assert main(["worlds", "generate", "--spec", str(spec), "-o", str(tmp_path / "w")]) == 0
+    names = sorted(p.name for p in (tmp_path / "w").iterdir())
+    assert names == ["000-baffles.yaml", "001-rooms.yaml"]
+    assert "gap=0.5" in load_world(tmp_path / "w" / names[0]).notes
+    spec.write_text("family: clutter\ncolour: red\n")
+    assert main(["worlds", "generate", "--spec", str(spec), "-o", str(tmp_path / "w")]) == 2
+    assert "unknown key(s) in world generator spec: colour" in capsys.readouterr().err
