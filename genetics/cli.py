@@ -39,7 +39,7 @@ def register(sub: Any) -> None:
 
     e = sub.add_parser("evaluate", help="success rate (95%% CI), steps, hits, backward moves of stacks",
                        description="Run each stack on the same noisy trials and print success rate with a "
-                                   "95%% Wilson interval, mean steps, hits and backward moves.")
+                                   "95% Wilson interval, mean steps, hits and backward moves.")
     e.add_argument("stacks", nargs="*", help="stack files")
     e.add_argument("--world", help="world file")
     e.add_argument("--worlds", action="append", default=[], metavar="DIR|GLOB",
@@ -49,7 +49,7 @@ def register(sub: Any) -> None:
                    help="the goal, for worlds without one (.wrl)")
     e.add_argument("--baseline", action="append", default=[], metavar="potential-fields[+map]",
                    help="also run a potential-field controller on the same trials (repeatable)")
-    e.add_argument("--perturb", metavar="noise=2x,advance=+10%%,...",
+    e.add_argument("--perturb", metavar="noise=2x,advance=+10%,...",
                    help="run every row on a perturbed robot: noise, advance, turn (Nx or ±P%%), max_range, "
                         "threshold (a number, Nx or ±P%%)")
     e.add_argument("--trials", type=types.trials, default=100)
