@@ -31,7 +31,7 @@ from genetics.cache import FitnessCache, chromosome_key
 from genetics.config import EvolveConfig, load_config
 from genetics.encoding import Encoding
 from genetics.ga import GA, GAState, diversity
-from genetics.parallel import Backend, InProcess, Timing
+from genetics.parallel import MAX_BATCH, Backend, InProcess, Timing
 from genetics.rundir import (
     DETERMINISTIC_FIELDS,
     HISTORY_FIELDS,
@@ -130,6 +130,10 @@ def _check_stage_poses(cfg: EvolveConfig, world: Any, robot: Any) -> None:
                 raise SpecError(f"curriculum stage {stage.name}: goal ({x:g}, {y:g}) is inside obstacle {inside}",
                                 cfg.source, key="goal")
         starts = stage_starts(world, stage)
+        if len(starts) * stage.noise_draws > MAX_BATCH:
+            raise SpecError(f"curriculum stage {stage.name}: {len(starts)} starts x {stage.noise_draws} noise draws = "
+                            f"{len(starts) * stage.noise_draws:,} episodes per table is more than one batch "
+                            f"({MAX_BATCH:,}); use fewer", cfg.source, key="noise_draws")
         for k, (x, y, _) in enumerate(starts):
             if not (0 <= x <= width and 0 <= y <= height):
                 raise SpecError(f"curriculum stage {stage.name}: start {k} ({x:g}, {y:g}) is outside the arena "

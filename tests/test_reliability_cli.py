@@ -42,10 +42,15 @@ def hostile(tmp_path_factory: pytest.TempPathFactory) -> dict[str, str]:
     assert "K1: .nan" in nan.read_text()
     for name, old, new in [("tournament", "population: 16,", "population: 16, tournament: 500,"),
                            ("inside", "starts: [[0.4, 1.75, 0.0]]", "starts: [[1.5, 1.0, 0.0]]"),
-                           ("far_goal", "starts: [[0.4, 1.75, 0.0]]", "starts: [[0.4, 1.75, 0.0]], goal: [9.0, 9.0]")]:
+                           ("far_goal", "starts: [[0.4, 1.75, 0.0]]", "starts: [[0.4, 1.75, 0.0]], goal: [9.0, 9.0]"),
+                           ("draws", "noise_draws: 2", "noise_draws: 10000")]:
         p = tiny_config(d, name=f"{name}.yaml")
         assert old in p.read_text()
         p.write_text(p.read_text().replace(old, new))
+    draws = d / "draws.yaml"     # 6 starts x 10,000 draws: more episodes per table than one batch
+    assert "[0.4, 0.6, 0.0]]" in draws.read_text()
+    draws.write_text(draws.read_text().replace("[0.4, 0.6, 0.0]]", "[0.4, 0.6, 0.0], [0.4, 0.7, 0.0], "
+                                                                   "[0.4, 0.8, 0.0], [0.4, 1.2, 0.0]]"))
     inputs = ", ".join(f"i{k}" for k in range(40))
     (d / "wide.yaml").write_text(f"layer: wide\nstates: 2\ninputs: [{inputs}]\n"
                                  "table:\n  0: {any: {next: 0, dir: forward, mag: 0}}\n"
@@ -59,7 +64,7 @@ def hostile(tmp_path_factory: pytest.TempPathFactory) -> dict[str, str]:
     return {k: str(v) for k, v in {
         "fifo": fifo, "bomb": d / "bomb.yaml", "deep": d / "deep.yaml", "digits": d / "digits.yaml",
         "nan_config": d / "nan_config.yaml", "tournament": d / "tournament.yaml", "inside": d / "inside.yaml",
-        "far_goal": d / "far_goal.yaml", "rays": d / "rays.yaml", "unicode": d / "unicode.yaml", "wide": d / "wide.yaml", "dir": d / "adir"}.items()}
+        "far_goal": d / "far_goal.yaml", "draws": d / "draws.yaml", "rays": d / "rays.yaml", "unicode": d / "unicode.yaml", "wide": d / "wide.yaml", "dir": d / "adir"}.items()}
 
 
 def run(argv: list[str], capsys: pytest.CaptureFixture) -> tuple[int, str]:
@@ -103,6 +108,8 @@ PROBES = [
                                       "--out", "{dir}/r"], "inside obstacle"),
     ("curriculum goal outside", ["evolve", STACK, "--layer", "avoider", "--config", "{far_goal}",
                                  "--out", "{dir}/r"], "outside the arena"),
+    ("curriculum episodes per table", ["evolve", STACK, "--layer", "avoider", "--config", "{draws}",
+                                       "--out", "{dir}/r"], "episodes per table"),
     ("evaluate world fifo", ["evaluate", STACK, "--world", "{fifo}", "--trials", "1"], "not a regular file"),
     # numbers out of range
     ("evaluate negative trials", ["evaluate", STACK, "--world", WORLD, "--trials", "-1"], "--trials"),
