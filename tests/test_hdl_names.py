@@ -12,7 +12,13 @@ from pathlib import Path
 import pytest
 
 from hdl.build.emit import emit
-from hdl.gateware.names import RESERVED, SYSTEMVERILOG_2017, VERILOG_2005, safe_module_name, verilog_name
+from hdl.gateware.names import (
+    RESERVED,
+    SYSTEMVERILOG_2017,
+    VERILOG_2005,
+    safe_module_name,
+    verilog_name,
+)
 from hdl.verify.plain import run_plain
 from hdl.verify.vectors import random_vectors
 from subsume.stack_spec import build_stack
@@ -61,7 +67,7 @@ def test_reserved_words_as_names_compile_and_run(tmp_path: Path, k: int) -> None
     for path in [files["verilog"], *(p for w, p in files.items() if w.endswith(".v") and w != "verilog")]:
         for gen in ("2005", "2012"):
             proc = subprocess.run(["iverilog", f"-g{gen}", "-o", str(tmp_path / "a.out"), str(path)],
-                                  capture_output=True, text=True)
+                                  capture_output=True, text=True, check=False)
             assert proc.returncode == 0, f"{path.name} -g{gen}: {proc.stderr[:400]}"
     vectors = random_vectors(stack, 200, seed=k)
     for (style, gen), res in run_plain(stack, vectors, tmp_path / "bench").items():

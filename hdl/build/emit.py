@@ -31,6 +31,9 @@ from subsume.layer import TableLayer
 from subsume.stack import Stack
 from subsume.yamlio import atomic_write
 
+__all__ = ["emit", "hex_image", "layer_module_name", "mif_image", "port_list", "register_map", "to_rtlil",
+           "to_verilog", "top_name", "verilog_port_names"]
+
 
 def top_name(stack: Stack) -> str:
     return module_name(stack.name)

@@ -32,6 +32,10 @@ from subsume.errors import UserError
 from subsume.stack import Stack
 from subsume.yamlio import atomic_write
 
+__all__ = ["BOARDS", "BOARD_TARGETS", "PLACERS", "TARGETS", "SynthResult", "Target", "build_board",
+           "report_markdown", "synth_stack", "synthesize", "tool", "tool_versions", "write_reports",
+           "yowasp_env"]
+
 
 # A BRAM layer's read register has an initial value for simulators; a block RAM's output
 # register has none, and keeping it would make Yosys emulate it in logic after the RAM.

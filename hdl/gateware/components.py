@@ -36,6 +36,18 @@ from amaranth.lib.wiring import In, Out
 
 from subsume.layer import TableLayer
 
+__all__ = [
+    "NODE_KINDS",
+    "ROM_STYLES",
+    "ROM_WORD_ATTR",
+    "NodeHW",
+    "TableLayerHW",
+    "bram_image",
+    "layer_register_values",
+    "node_register_values",
+    "rom_words",
+]
+
 ROM_STYLES = ("bram", "lut")
 # attribute on a BRAM layer's read register: its initial value is for simulators only
 ROM_WORD_ATTR = "subsume_rom_word"

@@ -29,6 +29,9 @@ from subsume.layer import fields_width
 from subsume.stack import Stack
 from subsume.yamlio import SpecError
 
+__all__ = ["MAX_PIPELINE", "NETWORKS", "RegisteredTop", "StackTop", "actuator_ports", "chain_free_values",
+           "delayed", "module_name", "node_chains", "priority_tree", "shadow_leaves", "top_ports"]
+
 RESERVED_PORTS = {"clk", "rst"}
 MAX_PIPELINE = 8
 # How a chain of suppressors/inhibitors is computed: "flat" (one AND-OR gated by the `by`

@@ -17,6 +17,8 @@ from hdl.gateware.top import RegisteredTop, StackTop, actuator_ports
 from hdl.verify.vectors import Vectors
 from subsume.stack import Stack
 
+__all__ = ["Mismatch", "decision_latency", "run_amaranth"]
+
 
 @dataclass(frozen=True)
 class Mismatch:

@@ -190,13 +190,13 @@ def run_bench(run_dir: Path, top_verilog: Path, generation: str) -> PlainResult:
     res = PlainResult()
     image = f"tb{generation}.vvp"
     comp = subprocess.run(["iverilog", f"-g{generation}", "-o", image, "-s", "tb", "tb.v", str(top_verilog)],
-                          cwd=run_dir, capture_output=True, text=True)
+                          cwd=run_dir, capture_output=True, text=True, check=False)
     if comp.returncode != 0:
         res.log = comp.stdout + comp.stderr
         res.errors = 1
         res.lines = ["iverilog failed: " + res.log.strip()[-800:]]
         return res
-    run = subprocess.run(["vvp", "-n", image], cwd=run_dir, capture_output=True, text=True)
+    run = subprocess.run(["vvp", "-n", image], cwd=run_dir, capture_output=True, text=True, check=False)
     res.log = run.stdout + run.stderr
     res.lines = [ln for ln in res.log.splitlines() if ln.startswith(("DIFF", "XZ"))]
     m = re.search(r"RESULT ticks=(\d+) errors=(\d+) unknown=(\d+)", res.log)

@@ -13,6 +13,8 @@ from subsume.layer import MOTOR_FIELDS, Field, TableLayer
 from subsume.stack import Stack
 from subsume.stack_spec import build_stack
 
+__all__ = ["PAPER_SENSORS", "STRESS", "chain_stack", "random_layer", "random_stack", "stress_stack"]
+
 PAPER_SENSORS = {"F1": 1, "F2": 1, "L": 1, "R": 1}  # 2 front, left, right (paper §VI)
 
 

@@ -30,6 +30,8 @@ from subsume.layer import unpack_fields
 from subsume.stack import Stack
 from subsume.yamlio import atomic_write
 
+__all__ = ["Recorder", "Vectors", "exhaustive_vectors", "random_sensors", "random_snapshot", "random_vectors"]
+
 
 @dataclass
 class Vectors:
