@@ -105,12 +105,13 @@ def run_groups(groups: list[dict], cases, trials: int, seed: int, max_steps: int
 
 
 def pooled(rows: list, name: str):
+    """One row of several rows' trials, world by world (so the per-family breakdown still holds)."""
     from genetics.worldeval import Row
 
     p = Row(name)
-    for r in rows:
-        for k in ("reached", "hits", "steps", "dist", "backs"):
-            getattr(p, k).extend(getattr(r, k))
+    for k in ("reached", "hits", "steps", "dist", "backs"):
+        per_world = zip(*(getattr(r, k) for r in rows))
+        getattr(p, k).extend(np.concatenate(parts) for parts in per_world)
     return p
 
 
@@ -127,7 +128,7 @@ def main() -> int:
     ap.add_argument("--evolve-only", action="store_true", help="evolve the seeds' navigators, evaluate nothing")
     args = ap.parse_args()
     if args.quick:
-        args.seeds, args.worlds, args.trials, args.max_steps = "1", 5, 1, 200
+        args.seeds, args.worlds, args.trials, args.max_steps = "1,2", 5, 1, 200
     seeds = [int(s) for s in args.seeds.split(",")]
 
     from genetics.worldeval import WorldCase, family_name, markdown_rows, perturb_robot, parse_perturb  # noqa: F401
@@ -183,6 +184,10 @@ def main() -> int:
     t0 = time.perf_counter()
     res = run_groups(groups, cases, args.trials, 0, args.max_steps)
     t_eval = time.perf_counter() - t0
+    # the raw per-trial results first: a table is made from them, never the other way round
+    np.savez_compressed(out / "trials.npz", **{f"{name}::{k}": np.stack(getattr(r, k))
+                                                for name, r in res.items()
+                                                for k in ("reached", "hits", "steps", "dist", "backs")})
 
     nav = pooled([res[f"navigator seed {s}"] for s in seeds], f"navigator ({len(seeds)} seeds)")
     table = [nav] + [res[k] for k in rows if "|" not in k]

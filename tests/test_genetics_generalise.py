@@ -23,13 +23,15 @@ def test_generalise_quick_figures_and_verdicts(tmp_path):
         assert verdict == ("OK" if met else "MISSED")
     doc = json.loads((tmp_path / "results.json").read_text())
     names = [row["name"] for row in doc["rows"]]
-    for needle in ("navigator (1 seeds)", "seek alone", "avoid alone", "potential-fields", "potential-fields+map",
+    for needle in ("navigator (2 seeds)", "navigator seed 2", "seek alone", "avoid alone", "potential-fields", "potential-fields+map",
                    "hand avoider over seek", "random avoid table"):
         assert any(needle in n for n in names), needle
     assert len(doc["perturbed"]) == 5
     for row in doc["rows"] + doc["perturbed"]:
-        assert row["trials"] == doc["worlds"] * doc["trials"] == 5
-        assert sum(f["trials"] for f in row["families"].values()) == 5 and len(row["families"]) == 5
+        # pooled rows hold every seed's trials
+        n = 5 * (2 if row["name"].startswith("navigator (") or row["name"].startswith("navigator |") else 1)
+        assert row["trials"] == n and doc["worlds"] * doc["trials"] == 5
+        assert sum(f["trials"] for f in row["families"].values()) == n and len(row["families"]) == 5
         assert 0.0 <= row["rate"] <= 1.0 and row["hits_per_trial"] >= 0
     nav = doc["rows"][0]
     assert f"navigator reached      {nav['rate']:.3f}" in out
