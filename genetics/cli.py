@@ -91,7 +91,11 @@ def cmd_evolve(args: argparse.Namespace) -> int:
 
     def hold(run_dir: Path) -> None:
         # before any file of the run directory is read for a decision or touched; released on any exit
-        locks.append(RunLock(run_dir).acquire())
+        lock = RunLock(run_dir).acquire()
+        locks.append(lock)
+        if lock.took_over and not args.quiet:
+            print(f"note: {run_dir}: the last run here ({lock.took_over}) ended without releasing it; "
+                  "taking it over", file=sys.stderr)
 
     try:
         return _evolve(args, hold)

@@ -208,3 +208,13 @@ def test_a_big_population_is_scored_in_bounded_batches_with_the_same_fitness():
     pieces = evaluate_words(ctx, words, max_batch=sc.size * 2)      # 4 batches of <= 2 tables
     assert np.array_equal(whole.fitness, pieces.fitness)
     assert whole.robot_steps == pieces.robot_steps
+
+
+def test_resume_takes_over_the_lock_of_a_killed_run(run_copy, capsys):
+    code = (f"from genetics.rundir import RunLock\nRunLock({str(run_copy)!r}).acquire()\n"
+            "import os, signal\nos.kill(os.getpid(), signal.SIGKILL)\n")
+    killed = subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=False)
+    assert killed.returncode == -signal.SIGKILL
+    rc = main(["evolve", "--resume", str(run_copy), "--trials", "0", "--no-pictures"])
+    err = capsys.readouterr().err
+    assert rc == 0 and "taking it over" in err, err
