@@ -95,3 +95,14 @@ def test_generate_from_a_yaml_spec(tmp_path, capsys):
     spec.write_text("family: clutter\ncolour: red\n")
     assert main(["worlds", "generate", "--spec", str(spec), "-o", str(tmp_path / "w")]) == 2
     assert "unknown key(s) in world generator spec: colour" in capsys.readouterr().err
+
+
+def test_robot_diameter_sets_the_solvability_check(tmp_path):
+    robot = tmp_path / "big.yaml"
+    robot.write_text("robot: big\ndiameter: 0.42\ninputs:\n  A: {region: [0, 10], threshold: 0.3}\n")
+    out = tmp_path / "w"
+    assert main(["worlds", "generate", "--family", "doors", "--count", "1", "--robot", str(robot), "-o", str(out)]) == 2
+    assert main(["worlds", "generate", "--family", "doors", "--count", "1", "--param", "door=0.6",
+                 "--robot", str(robot), "-o", str(out)]) == 0
+    w = load_world(next(out.iterdir()))
+    assert "diameter=0.42" in w.notes and solvable(w, 0.42)

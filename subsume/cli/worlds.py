@@ -25,6 +25,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     g.add_argument("--param", action="append", default=[], metavar="K=V",
                    help="family parameter, e.g. density=0.2, size=4,3, gap=0.5 (repeatable); see --list")
     g.add_argument("--spec", help="a YAML generator spec {family:, count:, seed:, params: {}} (flags override)")
+    g.add_argument("--robot", help="robot file or preset whose diameter every world must admit (default 0.10 m)")
     g.add_argument("--list", action="store_true", help="print each family's parameters and defaults, then exit")
     g.add_argument("-o", "--output", help="output folder")
     g.set_defaults(func=cmd_generate, extras=("sim",))
@@ -60,6 +61,9 @@ def cmd_generate(args: argparse.Namespace) -> int:
         spec["seed"] = args.seed
     if args.param:
         spec["params"] = {**dict(spec.get("params") or {}), **fam.parse_params(args.param)}
+    if args.robot:
+        from subsume.sim.robot import load_robot
+        spec["params"] = {**dict(spec.get("params") or {}), "diameter": load_robot(args.robot).diameter}
     if "family" not in spec:
         raise UserError("give --family NAME (repeatable, or all) or --spec FILE; --list shows the families")
     if not args.output:
