@@ -14,8 +14,8 @@ import numpy as np
 from genetics.schedule import stage_starts, stage_world
 from subsume.layer import TableLayer
 from subsume.stack import Stack
-from subsume.stack_spec import layer_refs_from, write_stack
-from subsume.yamlio import atomic_write
+from subsume.stack_spec import dump_stack, layer_refs_from, robot_ref
+from subsume.yamlio import atomic_write, atomic_write_many
 
 __all__ = ["plot_fitness", "show_best", "write_into_stack", "write_targets", "write_run_outputs", "effective_states_of",
            "evolved_stack"]
@@ -60,13 +60,14 @@ def write_run_outputs(evo: Any, rs: Any, best: np.ndarray, fitness: float, terms
              f"{terms['reached']:.0%} of its last training scenarios.")
     layer = prep.encoding.decode_layer(best, prep.layer, notes)
     layer_path = evo.dir.layer_path(prep.layer)
-    layer.save(layer_path)
     stack_notes = (f"{prep.base.name} with layer {prep.layer} evolved by `subsume evolve` "
                    f"(run {evo.run_dir.name}, seed {evo.seed}): {layer.describe()}. {notes}")
     stack = evolved_stack(prep, layer, stack_notes)
     refs = layer_refs_from(prep.stack, evo.run_dir, {prep.layer: f"layers/{prep.layer}.yaml"})
-    write_stack(evo.run_dir / "stack.yaml", stack, refs,
-                header=f"{prep.base.name} with layer {prep.layer} evolved (run {evo.run_dir.name})")
+    stack_path = evo.run_dir / "stack.yaml"
+    header = f"{prep.base.name} with layer {prep.layer} evolved (run {evo.run_dir.name})"
+    atomic_write_many({layer_path: layer.to_yaml(),   # the pair together: never a stack.yaml of another layer
+                       stack_path: dump_stack(stack, refs, robot_ref(stack, stack_path.parent), header)})
     stack = _restack(stack, layer_files={**stack.layer_files, prep.layer: str(layer_path.resolve())})
     return layer, stack
 
@@ -163,7 +164,6 @@ def write_into_stack(prep: Any, result: Any, stack_path: str | os.PathLike,
     """
     source = Path(stack_path)
     layer_path, stack_path = write_targets(prep, source, layers_dir, out)
-    result.layer.save(layer_path)
     stack = result.stack
     refs = layer_refs_from(prep.base, stack_path.parent, {prep.layer: os.path.relpath(layer_path, stack_path.parent)})
     refs = {n: refs.get(n) for n in stack.layers}
@@ -186,5 +186,8 @@ def write_into_stack(prep: Any, result: Any, stack_path: str | os.PathLike,
     note = f"layer {prep.layer}: evolved, see {os.path.relpath(layer_path, stack_path.parent)}"
     if note not in header_lines:   # writing again does not pile up notes
         header_lines.append(note)
-    write_stack(stack_path, stack, refs, header="\n".join(header_lines))
+    # both or neither: a stack pointing at a layer file that was not written, or the reverse, is never left
+    atomic_write_many({layer_path: result.layer.to_yaml(),
+                       stack_path: dump_stack(stack, refs, robot_ref(stack, stack_path.parent),
+                                              "\n".join(header_lines))})
     return layer_path, stack_path
