@@ -54,6 +54,10 @@ def test_potential_fields_reach_an_open_goal_and_stick_in_a_u_trap():
     pfm = run_baseline("potential-fields+map", trap, "paper", starts, seeds, max_steps=250)
     assert pf.reached.sum() == 0                   # the local minimum inside the U (paper Fig. 7)
     assert pfm.reached.sum() >= 4                  # waypoints lead around it (Fig. 8)
+    rec = run_baseline("potential-fields", trap, "paper", starts[:2], seeds[:2], max_steps=30, record=True)
+    assert np.array_equal(rec.poses, run_baseline("potential-fields", trap, "paper", starts[:2], seeds[:2],
+                                                  max_steps=30).poses)
+    assert rec.ticks["valid"][:, :rec.n_steps.min()].all() and set(np.unique(rec.ticks["dir"])) <= {0, 1, 2}
 
 
 def test_unknown_baseline_is_a_user_error():
