@@ -25,25 +25,36 @@ from support.randstack import random_sensor_stream  # noqa: E402
 FLOOR = 30   # batched robot-ticks/s over the per-robot loop, at B = 1000
 
 
-def measure(batch: int, ticks: int, loop_robots: int, seed: int = 1) -> dict[str, float]:
+def measure(batch: int, ticks: int, loop_robots: int, seed: int = 1, repeat: int = 5) -> dict[str, float]:
     stack = load_stack(ROOT / "examples" / "three_layers.yaml")
     rng = np.random.default_rng(seed)
     stream = random_sensor_stream(rng, stack, ticks, batch)
 
+    # best of `repeat` runs of each side: a burst of load elsewhere on the machine slows one
+    # run, not the figure
     bm = BatchMachine(stack, batch)
-    t0 = time.perf_counter()
-    for sensors in stream:
-        bm.step(sensors)
-    batched = batch * ticks / (time.perf_counter() - t0)
+    best = float("inf")
+    for _ in range(repeat):
+        bm.reset()
+        t0 = time.perf_counter()
+        for sensors in stream:
+            bm.step(sensors)
+        best = min(best, time.perf_counter() - t0)
+    batched = batch * ticks / best
 
     # the loop is slow: time it on a slice of the robots, same ticks, same stream
     machines = [Machine(stack) for _ in range(loop_robots)]
     per_robot = [[{n: int(v[b]) for n, v in sensors.items()} for sensors in stream] for b in range(loop_robots)]
-    t0 = time.perf_counter()
-    for t in range(ticks):
-        for b, m in enumerate(machines):
-            m.step(per_robot[b][t])
-    loop = loop_robots * ticks / (time.perf_counter() - t0)
+    best = float("inf")
+    for _ in range(repeat):
+        for m in machines:
+            m.reset()
+        t0 = time.perf_counter()
+        for t in range(ticks):
+            for b, m in enumerate(machines):
+                m.step(per_robot[b][t])
+        best = min(best, time.perf_counter() - t0)
+    loop = loop_robots * ticks / best
     return {"batched": batched, "loop": loop, "ratio": batched / loop}
 
 
