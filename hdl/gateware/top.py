@@ -235,7 +235,8 @@ class StackTop(wiring.Component):
         if network not in NETWORKS:
             raise ValueError(f"network must be one of {NETWORKS}")
         top_ports(stack)
-        return super().__new__(cls, stack, *args, pipeline=pipeline, network=network, **kwargs)
+        # src_loc_at=1: Amaranth's notes about this object name the caller's line, not this one
+        return super().__new__(cls, stack, *args, pipeline=pipeline, network=network, src_loc_at=1, **kwargs)
 
     def __init__(self, stack: Stack, *, rom: str = "bram", tables: Mapping[str, Sequence[int] | np.ndarray] | None = None,
                  pipeline: int = 0, network: str = "auto"):
