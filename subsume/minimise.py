@@ -38,9 +38,13 @@ class Minimised:
 
     def summary(self) -> str:
         merged = self.reachable - self.states
-        return (f"{self.layer.name}: {self.original_states} states declared, {self.reachable} reachable from "
-                f"state 0, {self.states} after merging {merged} equivalent "
-                f"state{'s' if merged != 1 else ''}: effective states {self.states}")
+
+        def n(k: int, what: str) -> str:
+            return f"{k} {what}" + ("" if k == 1 else "s")
+
+        return (f"{self.layer.name}: {n(self.original_states, 'state')} declared, {self.reachable} reachable from "
+                f"state 0, {self.states} after merging {n(merged, 'equivalent state')}: "
+                f"effective states {self.states}")
 
 
 def _rows(layer: TableLayer) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
