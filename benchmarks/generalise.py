@@ -131,8 +131,14 @@ def main() -> int:
         args.seeds, args.worlds, args.trials, args.max_steps = "1,2", 5, 1, 200
     seeds = [int(s) for s in args.seeds.split(",")]
 
-    from genetics.worldeval import WorldCase, family_name, markdown_rows, perturb_robot, parse_perturb  # noqa: F401
     from genetics.encoding import Encoding
+    from genetics.worldeval import (  # noqa: F401
+        WorldCase,
+        family_name,
+        markdown_rows,
+        parse_perturb,
+        perturb_robot,
+    )
     from subsume.layer_spec import load_layer
     from subsume.sim.families import generate_set
     from subsume.stack_spec import load_stack
@@ -215,7 +221,7 @@ def main() -> int:
           f"{'OK' if worst_p >= FLOORS['perturbed'] else 'MISSED'}")
     print(f"potential fields       {pf:.3f}   navigator / potential fields = "
           f"{d['rate'] / pf if pf else float('inf'):.2f}x")
-    print(f"evolution wall time per seed (all steps): " + ", ".join(f"seed {s} {t:.0f} s" for s, t in timings.items())
+    print("evolution wall time per seed (all steps): " + ", ".join(f"seed {s} {t:.0f} s" for s, t in timings.items())
           + f"; evaluation {t_eval:.0f} s for {len(rows)} rows")
     doc = {"test_seed": TEST_SEED, "worlds": len(cases), "trials": args.trials, "max_steps": args.max_steps,
            "seeds": seeds, "evolution_s": timings, "steps": infos,

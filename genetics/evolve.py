@@ -21,16 +21,17 @@ from __future__ import annotations
 import hashlib
 import os
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
 from genetics.cache import FitnessCache, chromosome_key
 from genetics.config import EvolveConfig, load_config
 from genetics.encoding import Encoding
-from genetics.ga import GA, GAState, diversity
+from genetics.ga import GA, diversity
 from genetics.parallel import MAX_BATCH, Backend, InProcess, Timing
 from genetics.rundir import (
     DETERMINISTIC_FIELDS,
@@ -50,9 +51,9 @@ from subsume.stack import Stack
 from subsume.stack_spec import dump_stack, load_stack
 from subsume.yamlio import SpecError, SpecErrors
 
-__all__ = ["Prepared", "prepare", "wire_layer", "Evolution", "EvolveResult", "digest_text", "chromosome_key",
-           "DETERMINISTIC_FIELDS", "HISTORY_FIELDS", "RunState", "load_checkpoint", "save_checkpoint",
-           "write_history", "stage_world", "stage_starts", "stage_scenarios"]
+__all__ = ["DETERMINISTIC_FIELDS", "HISTORY_FIELDS", "Evolution", "EvolveResult", "Prepared", "RunState",
+           "chromosome_key", "digest_text", "load_checkpoint", "prepare", "save_checkpoint", "stage_scenarios",
+           "stage_starts", "stage_world", "wire_layer", "write_history"]
 
 GA_STREAM = 0x4741
 

@@ -17,8 +17,8 @@ from subsume.stack import Stack
 from subsume.stack_spec import dump_stack, layer_refs_from, robot_ref
 from subsume.yamlio import atomic_write, atomic_write_many
 
-__all__ = ["plot_fitness", "show_best", "write_into_stack", "write_targets", "write_run_outputs", "effective_states_of",
-           "evolved_stack"]
+__all__ = ["effective_states_of", "evolved_stack", "plot_fitness", "show_best", "write_into_stack",
+           "write_run_outputs", "write_targets"]
 
 SHOW_STREAM = 0x5348
 

@@ -19,7 +19,7 @@ from genetics.config import Stage
 from genetics.fitness import ScenarioSet, make_scenarios
 from genetics.parallel import EvalContext
 
-__all__ = ["SCENARIO_STREAM", "StageSchedule", "stage_world", "stage_starts", "stage_scenarios"]
+__all__ = ["SCENARIO_STREAM", "StageSchedule", "stage_scenarios", "stage_starts", "stage_world"]
 
 SCENARIO_STREAM = 0x5343
 

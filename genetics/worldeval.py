@@ -13,16 +13,17 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
-from typing import Any, Callable, Sequence
+from typing import Any
 
 import numpy as np
 
 from genetics.evaluate import wilson
 from subsume.errors import UserError
 
-__all__ = ["PERTURB_KEYS", "parse_perturb", "perturb_robot", "WorldCase", "load_cases", "Row", "evaluate_rows",
-           "format_rows", "markdown_rows", "family_name"]
+__all__ = ["PERTURB_KEYS", "Row", "WorldCase", "evaluate_rows", "family_name", "format_rows", "load_cases",
+           "markdown_rows", "parse_perturb", "perturb_robot"]
 
 PERTURB_KEYS = ("noise", "advance", "turn", "max_range", "threshold")
 _VALUE = re.compile(r"^\s*(?:(?P<x>[0-9.]+)x|(?P<pct>[+-][0-9.]+)%|(?P<abs>[0-9.]+))\s*$")

@@ -35,7 +35,7 @@ from genetics.fitness import ScenarioSet
 from genetics.parallel import EvalContext, InProcess, Timing
 from subsume.yamlio import SpecError, Where, YMap
 
-__all__ = ["WorldSetSpec", "parse_world_set", "TrainingPlan", "MultiContext", "Validator", "resolve_worlds",
+__all__ = ["MultiContext", "TrainingPlan", "Validator", "WorldSetSpec", "parse_world_set", "resolve_worlds",
            "world_files"]
 
 SET_KEYS = {"worlds", "generate", "sample", "resample", "starts", "noise_draws", "max_steps"}
@@ -227,7 +227,7 @@ class TrainingPlan:
         self._check_apart()
 
     @classmethod
-    def from_config(cls, cfg: Any, robot: Any = None) -> "TrainingPlan":
+    def from_config(cls, cfg: Any, robot: Any = None) -> TrainingPlan:
         return cls(getattr(cfg, "train", None), getattr(cfg, "validation", None))
 
     def _check_apart(self) -> None:
@@ -237,7 +237,7 @@ class TrainingPlan:
         shared = set(t.files) & set(v.files)
         if shared:
             raise SpecError(f"the validation set shares {len(shared)} world file(s) with the training set "
-                            f"(e.g. {sorted(shared)[0]}): the champion must be chosen on worlds the GA never "
+                            f"(e.g. {min(shared)}): the champion must be chosen on worlds the GA never "
                             f"trained on", None, key="validation")
         if t.generate and v.generate and t.spec.get("seed", 1) == v.spec.get("seed", 1) and not t.resample:
             raise SpecError("the validation generator uses the training generator's seed: give it another seed",

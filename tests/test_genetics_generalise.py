@@ -12,11 +12,11 @@ from support.genetics_helpers import ROOT
 
 def test_generalise_quick_figures_and_verdicts(tmp_path):
     r = subprocess.run([sys.executable, "benchmarks/generalise.py", "--quick", "--out", str(tmp_path)],
-                       capture_output=True, text=True, cwd=ROOT, timeout=600)
+                       check=False, capture_output=True, text=True, cwd=ROOT, timeout=600)
     assert r.returncode == 0, r.stderr
     out = r.stdout
     verdicts = re.findall(r"^(navigator reached|navigator hits/trial|worst seed reached|worst perturbation)\s+"
-                          r"([0-9.]+)\s+floor (>=|<=) ([0-9.]+): (OK|MISSED)", out, re.M)
+                          r"([0-9.]+)\s+floor (>=|<=) ([0-9.]+): (OK|MISSED)", out, re.MULTILINE)
     assert len(verdicts) == 4
     for _, value, op, floor, verdict in verdicts:
         met = float(value) >= float(floor) if op == ">=" else float(value) <= float(floor)
