@@ -96,3 +96,16 @@ def test_training_folder_sampled_and_validation_kept_apart(tmp_path):
                                            "params: {starts: 2}}}", "validation: {worlds: train/000-*.yaml}"))
     with pytest.raises(SpecError, match="shares 1 world file"):
         prepare(PAPER_STACK, "avoider", cfg)
+
+
+def test_many_worlds_on_worker_processes_equal_in_process(tmp_path):
+    from genetics.parallel import Processes
+
+    prep = prepare(PAPER_STACK, "avoider", _config(tmp_path, generations=2))
+    ref = Evolution(prep, 6, tmp_path / "a").run()
+    backend = Processes(2)
+    try:
+        res = Evolution(prep, 6, tmp_path / "b", backend).run()
+    finally:
+        backend.close()
+    assert _rows(tmp_path / "a") == _rows(tmp_path / "b") and np.array_equal(ref.best, res.best)
