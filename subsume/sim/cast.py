@@ -40,7 +40,7 @@ _WEDGE_MARGIN = 1e-12  # rad: rays this close outside a segment's end still test
 
 
 _EDGE_ON2 = 1e-20  # sin^2 of the angle under which a segment is seen: below it, seen edge-on
-_RING_SAFETY = 1e-9  # m: a ring of cells is skipped only when every ray's hit is this much closer
+_RING_SAFETY = 1e-9  # m: a ray is done once its hit is this much nearer than every cell not yet visited
 
 
 @njit(inline="always", cache=True)
