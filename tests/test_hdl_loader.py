@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from amaranth.hdl import Fragment
 from amaranth.sim import Simulator
 
 from hdl.gateware.components import bram_image, rom_words
@@ -162,7 +163,10 @@ def test_divisor_and_port_names():
     assert divisor_for(12e6, 115200) == 104
     with pytest.raises(ValueError):
         divisor_for(12e6, 5e6)
-    LoadableTop(load_stack(THREE), divisor=8)      # builds
+    top = LoadableTop(load_stack(THREE), divisor=8)
+    names = set(top.signature.members)
+    assert {"uart_rx", "uart_tx", "loader_halt"} <= names and any(n.startswith("motors") for n in names), names
+    Fragment.get(top, None)   # it elaborates
 
 
 # the host side ------------------------------------------------------------------------------
