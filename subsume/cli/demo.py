@@ -21,11 +21,10 @@ from subsume.cli import args as types
 
 
 def _paper_example() -> Path:
-    """The paper experiment's files, as package data (``subsume/data`` links the repository's
-    ``examples/`` and ``layers/``, and a wheel carries copies), so the demo runs from a wheel too."""
-    from importlib.resources import files
+    """The paper experiment's files, as package data (so the demo runs from a wheel too)."""
+    from subsume.examples import example
 
-    path = Path(str(files("subsume") / "data" / "examples" / "paper"))
+    path = example("paper")
     try:
         rel = Path(os.path.relpath(path))   # relative when it is near, so the printed commands read well
     except ValueError:

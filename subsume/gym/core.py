@@ -31,17 +31,16 @@ from subsume.sim.world import World
 __all__ = ["PAPER_WEIGHTS", "Batch", "resolve_world"]
 
 PAPER_WEIGHTS = {"K1": 10.0, "K2": 200.0, "K3": 3.0, "K4": 0.5}   # examples/paper/evolve.yaml
-_EXAMPLE = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
-                        "examples", "paper", "world.yaml")
 
 
 def resolve_world(world: World | str | os.PathLike | None) -> World:
     """A World, a world file, or None for the paper's world."""
     if isinstance(world, World):
         return world
+    from subsume.examples import example
     from subsume.sim.world_spec import load_world
 
-    return load_world(_EXAMPLE if world is None else world)
+    return load_world(example("paper", "world.yaml") if world is None else world)
 
 
 @dataclass
