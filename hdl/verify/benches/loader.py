@@ -33,10 +33,7 @@ from hdl.host.protocol import (
     geometry_of,
     stack_frames,
 )
-from subsume.engine import Machine
-from subsume.layer import unpack_fields
-from subsume.sim.episodes import RobotEnv, require_motor
-from subsume.sim.world_spec import load_world
+from hdl.verify.benches.episode import side_by_side
 from subsume.stack_spec import load_stack
 
 
@@ -53,7 +50,6 @@ async def _answer(sink: UartSink, timeout_ns: int) -> bytes:
 async def load_then_episode(dut) -> None:
     cfg = json.loads(Path(os.environ["SUBSUME_LOAD"]).read_text())
     stack = load_stack(cfg["stack"])
-    world = load_world(cfg["world"])
     geometry = geometry_of(stack)
     bit_ns = cfg["divisor"] * cfg["clk_ns"]
     baud = 1e9 / bit_ns
@@ -87,47 +83,24 @@ async def load_then_episode(dut) -> None:
         if 2 + len(geometry) + 1 <= i < len(frames) - 1:
             halted_while_loading &= int(dut.loader_halt.value) == 1
 
-    motor = require_motor(stack)
-    fields = stack.actuators[motor]
-    hw_env = RobotEnv(world, cfg["robot"], cfg["start"], cfg["seed"], noise=cfg["noise"])
-    ref_env = RobotEnv(world, cfg["robot"], cfg["start"], cfg["seed"], noise=cfg["noise"])
-    machine = Machine(stack)
-    ports = {f.name: dut[f"{motor}_{f.name}"] for f in fields}
-    valid_port = dut[f"{motor}_valid"]
     await FallingEdge(dut.clk)
     dut.rst.value = 1
     await RisingEdge(dut.clk)
     await FallingEdge(dut.clk)
     dut.rst.value = 0
-    steps, first_diff = 0, None
-    for t in range(cfg["max_steps"]):
-        if hw_env.counters["reached"] and ref_env.counters["reached"]:
-            break
-        bits = hw_env.sense()
-        for s, h in sensors.items():
-            h.value = bits[s]
+
+    async def edge() -> None:
         await RisingEdge(dut.clk)
         await FallingEdge(dut.clk)
-        cmd = {n: int(h.value) for n, h in ports.items()}
-        valid = bool(int(valid_port.value))
-        hw_env.act(cmd["dir"], cmd["mag"], valid)
-        ref_bits = ref_env.sense()
-        msg = machine.step({s: ref_bits[s] for s in stack.sensors})[motor]
-        ref_cmd = {k: int(v) for k, v in unpack_fields(fields, msg.data).items()}
-        ref_env.act(ref_cmd["dir"], ref_cmd["mag"], msg.valid)
-        steps += 1
-        same = bits == ref_bits and cmd == ref_cmd and valid == bool(msg.valid) and hw_env.pose == ref_env.pose
-        if not same and first_diff is None:
-            first_diff = {"step": t, "hw": [bits, cmd, valid, hw_env.pose],
-                          "ref": [ref_bits, ref_cmd, bool(msg.valid), ref_env.pose]}
+
+    episode = await side_by_side(dut, stack, cfg, edge)
     result = {"frames": len(frames), "answers": answers, "answer_mismatches": mismatches,
               "model_acks": model.acks, "model_naks": model.naks, "halted_while_loading": halted_while_loading,
               "memories_equal_stack": model.memories == [list(m) for m in _stack_words(stack)],
-              "steps": steps, "first_difference": first_diff, "hw_trajectory": hw_env.trajectory,
-              "ref_trajectory": ref_env.trajectory, "hw_counters": hw_env.counters}
+              **episode}
     Path(os.environ["SUBSUME_RESULT"]).write_text(json.dumps(result))
     assert not mismatches, f"loader answers differ from the model: {mismatches[:3]}"
-    assert first_diff is None, f"loaded design and Machine diverge: {first_diff}"
+    assert episode["first_difference"] is None, f"loaded design and Machine diverge: {episode['first_difference']}"
 
 
 def _stack_words(stack):
