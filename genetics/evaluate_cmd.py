@@ -64,15 +64,9 @@ def _parse_starts(text: str) -> Any:
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
-    import numpy as np
-
-    from genetics.encoding import Encoding
     from genetics.evaluate import evaluate_stacks, format_reports
     from subsume.errors import UserError
-    from subsume.sim.robot import resolve_robot
     from subsume.sim.world_spec import load_world
-    from subsume.stack_spec import load_stack
-    from subsume.yamlio import SpecError
 
     if not args.stacks and not args.baseline:
         raise UserError("evaluate needs stack files (or --baseline NAME)")
@@ -84,21 +78,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
                        "--trials x --max-steps over every stack")
     save = _save_targets(args.save, args.force) if args.save else None
     world = load_world(args.world)
-    entries = []
-    names = _short_names(args.stacks)
-    for path, name in zip(args.stacks, names):
-        stack = load_stack(path)
-        robot = resolve_robot(flag=args.robot, stack=stack)[0]
-        entries.append((name, stack, robot))
-    for layer in args.random:
-        name, stack, robot = entries[-1]
-        if layer not in stack.layers:
-            raise SpecError(f"--random: the stack has no layer {layer!r}", args.stacks[-1], key="--random")
-        enc = Encoding(stack.layers[layer])
-        rng = np.random.default_rng(np.random.SeedSequence([args.seed, 0x524E]))
-        words = enc.decode(enc.random(rng, 1))[0]
-        entries.append((f"random {layer} table", stack.with_layer(layer, stack.layers[layer].with_words(words)),
-                        robot))
+    entries = [(name, stack, robot) for name, stack, robot, _ in _stack_entries(args)]
     starts = _parse_starts(args.starts) if args.starts else None
     from genetics.worldeval import load_cases
 
