@@ -30,7 +30,7 @@ from hdl.gateware.components import ROM_WORD_ATTR, TableLayerHW
 from hdl.gateware.top import RegisteredTop, StackTop
 from subsume.errors import MissingExtra, UserError
 from subsume.stack import Stack
-from subsume.yamlio import atomic_write
+from subsume.yamlio import atomic_write_many
 
 __all__ = ["BOARDS", "BOARD_TARGETS", "PLACERS", "TARGETS", "SynthResult", "Target", "build_board",
            "report_markdown", "synth_stack", "synthesize", "tool", "tool_versions", "write_reports",
@@ -261,8 +261,10 @@ def report_markdown(report: dict) -> str:
 
 
 def write_reports(report: dict, json_path: str | os.PathLike, md_path: str | os.PathLike) -> tuple[Path, Path]:
-    return (atomic_write(json_path, json.dumps(report, indent=2) + "\n"),
-            atomic_write(md_path, report_markdown(report)))
+    """Both reports, or neither: a failed write leaves the earlier pair as it was."""
+    json_out, md_out = atomic_write_many({json_path: json.dumps(report, indent=2) + "\n",
+                                          md_path: report_markdown(report)})
+    return json_out, md_out
 
 
 # ---------------------------------------------------------------------------------------
@@ -278,8 +280,8 @@ def yowasp_env() -> dict[str, str]:
     for name in ("yosys", "nextpnr-ice40", "icepack", "nextpnr-ecp5", "ecppack"):
         try:
             env[name.upper().replace("-", "_")] = tool(name)
-        except RuntimeError:
-            pass
+        except MissingExtra:
+            pass   # the flow names a tool it does not find itself
     return env
 
 
