@@ -39,7 +39,7 @@ import yaml
 
 from genetics.ga import GAState
 from subsume.errors import UserError
-from subsume.yamlio import SpecError, atomic_write, load_file
+from subsume.yamlio import SpecError, atomic_write, atomic_write_many, load_file
 
 __all__ = ["CHECKPOINT_VERSION", "DETERMINISTIC_FIELDS", "HISTORY_FIELDS", "RESUME_KEYS", "RunDir", "RunLock",
            "RunState", "input_digests", "load_checkpoint", "read_history", "save_checkpoint", "write_history"]
@@ -304,9 +304,9 @@ class RunDir:
     def write_inputs(self, info: Mapping[str, Any], config_text: str, base_stack_text: str) -> None:
         """run.yaml, config.yaml and base_stack.yaml: what this run is, for people and for --resume."""
         self.create()
-        atomic_write(self.path / "run.yaml", yaml.safe_dump(dict(info), sort_keys=False, width=100))
-        atomic_write(self.path / "config.yaml", config_text)
-        atomic_write(self.path / "base_stack.yaml", base_stack_text)
+        # all three or none: a resume reads them as one description of the run
+        atomic_write_many({self.path / "run.yaml": yaml.safe_dump(dict(info), sort_keys=False, width=100),
+                           self.path / "config.yaml": config_text, self.path / "base_stack.yaml": base_stack_text})
 
     def read_info(self) -> dict:
         p = self.path / "run.yaml"
