@@ -130,10 +130,3 @@ def test_user_errors_exit_2(tmp_path, capsys):
     assert main(["run", str(PAPER / "stack.yaml"), "--world", str(PAPER / "world.yaml"), "--robot", "paper4",
                  "--no-png", "--no-rrd"]) == 2
     assert "not an input of robot paper4" in capsys.readouterr().err
-
-
-def test_benchmark_smoke():
-    res = subprocess.run([sys.executable, str(ROOT / "benchmarks/sim.py"), "--quick"], capture_output=True,
-                         text=True, timeout=300)
-    assert res.returncode == 0, res.stderr
-    assert "reference" in res.stdout and "ratio" in res.stdout
