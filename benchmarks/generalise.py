@@ -197,7 +197,7 @@ def main() -> int:
 
     nav = pooled([res[f"navigator seed {s}"] for s in seeds], f"navigator ({len(seeds)} seeds)")
     table = [nav] + [res[k] for k in rows if "|" not in k]
-    perturbed = [pooled([res[f"navigator seed {s} | {p}"] for s in seeds], f"navigator | {p}") for p in PERTURBATIONS]
+    perturbed = [pooled([res[f"navigator seed {s} | {p}"] for s in seeds], f"navigator, {p}") for p in PERTURBATIONS]
     fams = sorted({c.family for c in cases})
     print(f"generalisation: {len(cases)} test worlds (seed {TEST_SEED}: " + ", ".join(
         f"{f} {sum(c.family == f for c in cases)}" for f in fams) + f") x {args.trials} trials, "

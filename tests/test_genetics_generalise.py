@@ -29,7 +29,7 @@ def test_generalise_quick_figures_and_verdicts(tmp_path):
     assert len(doc["perturbed"]) == 5
     for row in doc["rows"] + doc["perturbed"]:
         # pooled rows hold every seed's trials
-        n = 5 * (2 if row["name"].startswith("navigator (") or row["name"].startswith("navigator |") else 1)
+        n = 5 * (2 if row["name"].startswith("navigator (") or row["name"].startswith("navigator, ") else 1)
         assert row["trials"] == n and doc["worlds"] * doc["trials"] == 5
         assert sum(f["trials"] for f in row["families"].values()) == n and len(row["families"]) == 5
         assert 0.0 <= row["rate"] <= 1.0 and row["hits_per_trial"] >= 0
