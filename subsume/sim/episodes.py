@@ -64,17 +64,20 @@ def check_starts(world: World, robot: Robot, starts: np.ndarray) -> None:
     closed = [ob for ob in world.obstacles if ob.closed]
     lo = np.array([ob.points.min(axis=0) for ob in closed]).reshape(-1, 2) - 1e-9
     hi = np.array([ob.points.max(axis=0) for ob in closed]).reshape(-1, 2) + 1e-9
-    for k in sorted(first.tolist()):
+    order = sorted(first.tolist())
+    finite = np.all(np.isfinite(starts[order]), axis=1)
+    clear = world.clearances(np.where(finite[:, None], starts[order], 0.0))   # all at once: numpy, not a loop
+    for k, ok, c in zip(order, finite, clear):
         p = starts[k]
-        if not np.all(np.isfinite(p)):
+        if not ok:
             raise ValueError(f"start {k} has a NaN or infinite coordinate: {p}")
         near = np.flatnonzero(np.all((lo <= p[:2]) & (p[:2] <= hi), axis=1))
         name = next((closed[j].name for j in near if point_in_polygon(p, closed[j].points)), None)
         if name is not None:
             raise ValueError(f"start {k} ({p[0]:g}, {p[1]:g}) is inside obstacle {name}")
-        if world.clearance(p) < robot.radius - 1e-9:
+        if c < robot.radius - 1e-9:
             raise ValueError(f"start {k} ({p[0]:g}, {p[1]:g}) overlaps an obstacle: clearance "
-                             f"{world.clearance(p):.3f} m < robot radius {robot.radius:g} m")
+                             f"{c:.3f} m < robot radius {robot.radius:g} m")
 
 
 @dataclass

@@ -108,6 +108,23 @@ class World:
         x, y = float(p[0]), float(p[1])
         return margin <= x <= self.width - margin and margin <= y <= self.height - margin
 
+    def clearances(self, points: np.ndarray) -> np.ndarray:
+        """Distance from each of (N, 2+) points to the nearest segment, in blocks of bounded memory."""
+        pts = np.asarray(points, dtype=np.float64).reshape(len(points), -1)[:, :2]
+        if not len(self.segments):
+            return np.full(len(pts), math.inf)
+        a, e = self.segments[:, :2], self.segments[:, 2:] - self.segments[:, :2]
+        l2 = np.einsum("ij,ij->i", e, e)
+        l2 = np.where(l2 > 0, l2, 1.0)
+        out = np.empty(len(pts))
+        step = max(1, 2_000_000 // len(self.segments))
+        for i in range(0, len(pts), step):
+            d = pts[i:i + step, None, :] - a[None]                      # (n, M, 2)
+            t = np.clip(np.einsum("nmj,mj->nm", d, e) / l2, 0.0, 1.0)
+            r = d - t[..., None] * e[None]
+            out[i:i + step] = np.sqrt(np.einsum("nmj,nmj->nm", r, r).min(axis=1))
+        return out
+
     def clearance(self, p: Any) -> float:
         """Distance from a point to the nearest segment (walls included)."""
         return float(np.sqrt(point_segments_d2(np.asarray(p[:2], float), self.segments).min())) \
