@@ -137,3 +137,9 @@ def test_intersection_helpers():
     square = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], float)
     assert self_intersection(square) is None
     assert self_intersection(square[[0, 2, 1, 3]]) is not None
+
+
+def test_clearances_of_many_points_equal_one_at_a_time():
+    w = load_world(LAB / "obstacles.wrl")
+    pts = np.random.default_rng(4).uniform(0, 3, (300, 2))
+    assert np.allclose(w.clearances(pts), [w.clearance(p) for p in pts], rtol=0, atol=1e-12)
