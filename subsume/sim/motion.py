@@ -39,6 +39,7 @@ ST_IDLE, ST_MOVED, ST_CHECK, ST_TURNED = 0, 1, 2, 3
 FREE_MARGIN = 1e-9     # m: a move this close to a segment goes to pymunk
 BACKOFF = 1e-9         # m: a stopped robot stays this far short of contact (never starts inside a shape)
 MAX_CANDIDATES = 16    # segments a blocked move is tested against before testing them all
+FEW_CHECKS = 4         # up to this many contact checks in a tick take the per-robot path
 
 
 @njit(inline="always", cache=True)
@@ -224,7 +225,26 @@ class Motion:
                      self.segs, self.grid, r.radius, self._ends, self._status, self._back, self._cand, self._ncand,
                      self._stamp)
         hit = np.zeros(b, bool)
-        if n_check:
+        if n_check and n_check <= FEW_CHECKS:
+            # a few robots (a single RobotEnv, say): element access is cheaper than fancy
+            # indexing; the same arithmetic on the same doubles as the batched branch below
+            first, rad = self._first, r.radius
+            rows_to_check = (i for i in range(b) if self._status[i] == ST_CHECK) if b <= 16 else \
+                np.flatnonzero(self._status == ST_CHECK).tolist()
+            for i in rows_to_check:
+                x, y = poses[i, 0].item(), poses[i, 1].item()
+                ex, ey = self._ends[i, 0].item(), self._ends[i, 1].item()
+                nc = int(self._ncand[i])
+                a = first((x, y), (ex, ey), rad,
+                          self._cand[i, :nc].tolist() if nc <= MAX_CANDIDATES else self._candidates(x, y, ex, ey))
+                if a is None:
+                    poses[i, 0], poses[i, 1] = ex, ey
+                else:
+                    length = math.hypot(ex - x, ey - y)
+                    f = max(a - BACKOFF / length, 0.0)
+                    poses[i, 0], poses[i, 1] = x + f * (ex - x), y + f * (ey - y)
+                    hit[i] = True
+        elif n_check:
             check = np.flatnonzero(self._status == ST_CHECK)
             first, rad = self._first, r.radius
             out = []
