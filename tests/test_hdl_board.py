@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from amaranth.sim import Simulator
+from support.boardsim import compare_with_model
 
 from hdl.gateware.board import PacedStack, PacedStackModel
 from hdl.gateware.motor import MotorParams, linear_durations
@@ -28,17 +29,7 @@ def test_paced_stack_equals_model(name: str) -> None:
 
     async def bench(ctx) -> None:
         nonlocal ports
-        for cycle in range(4000):
-            if rng.random() < 0.03:
-                sensors[str(rng.choice(list(sensors)))] ^= 1
-            for s, v in sensors.items():
-                ctx.set(getattr(dut, s), v)
-            await ctx.tick()
-            want = model.step(sensors)
-            ports = list(want)
-            got = {k: ctx.get(getattr(dut, k)) for k in want}
-            if got != want:
-                bad.append((cycle, want, got))
+        ports = await compare_with_model(ctx, dut, model, sensors, rng, 4000, bad)
 
     sim = Simulator(dut)
     sim.add_clock(1e-6)

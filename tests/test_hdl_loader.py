@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 from amaranth.hdl import Fragment
 from amaranth.sim import Simulator
+from support.boardsim import compare_with_model
 
 from hdl.gateware.components import bram_image, rom_words
 from hdl.gateware.loader import FrameLoader, LoadableTop, divisor_for
@@ -352,17 +353,7 @@ def test_board_logic_loaded_over_the_uart_equals_the_model():
         ctx.set(sync.rst, 1)        # the board's reset: the loader's tables stay
         await ctx.tick()
         ctx.set(sync.rst, 0)
-        sensors = {s: 0 for s in stack.sensors}
-        for cycle in range(3000):
-            if rng.random() < 0.03:
-                sensors[str(rng.choice(list(sensors)))] ^= 1
-            for s, v in sensors.items():
-                ctx.set(getattr(dut, s), v)
-            await ctx.tick()
-            want = model.step(sensors)
-            got = {k: ctx.get(getattr(dut, k)) for k in want}
-            if got != want:
-                bad.append((cycle, want, got))
+        await compare_with_model(ctx, dut, model, {s: 0 for s in stack.sensors}, rng, 3000, bad)
 
     async def listen(ctx):
         # the answers on uart_tx, decoded at the bit middles
