@@ -58,7 +58,7 @@ def test_paper_presets_keep_the_mean_and_bad_reductions_are_located():
 
 def test_nav_preset_uses_min_regions_and_sees_the_corner():
     nav = load_robot("nav")
-    assert [i.name for i in nav.inputs] == ["F", "L", "R", "GL", "GR", "AT"]
+    assert [i.name for i in nav.inputs] == ["F", "L", "R", "GL", "GR", "AT", "LS", "RS", "P"]
     assert all(i.reduce == "min" for i in nav.inputs if i.kind == "region")
     world = parse_world(load_text(WORLD))
     # heading for the box corner, 12 cm from it: the front region's min fires

@@ -178,6 +178,8 @@ class Laser:
         self._post = [(k, i.start, i.count, i.reduce, i.q, i.threshold) for k, i in enumerate(r.inputs)
                       if i.kind == "region" and i.reduce != "mean"]
         self._rays: np.ndarray | None = None
+        self._closer = [k for k, i in enumerate(r.inputs) if i.kind == "goal_closer"]
+        self._memory: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self.set_span(None)
 
     def set_span(self, span: tuple[int, int] | None) -> None:
@@ -232,7 +234,33 @@ class Laser:
                 seg = rays_out[rows, start:start + count]
                 v = seg.min(axis=1) if red == "min" else np.quantile(seg, q, axis=1)
                 bits_out[rows, k] = v < thr
+        if self._closer and len(rows) and self.want[self._closer].any():
+            self._goal_closer(poses, rows, as_ticks(tick), bits_out)
         return bits_out
+
+    def _goal_closer(self, poses: np.ndarray, rows: np.ndarray, ticks: np.ndarray, bits_out: np.ndarray) -> None:
+        """goal_closer bits: nearer than the best distance of the earlier ticks, by the robot's margin.
+
+        Per robot: the best distance of the ticks before the last one sensed, and the last
+        tick's distance and number. Tick 0 starts an episode (the gym resets ticks per
+        robot); sensing a tick again (RobotEnv.sense twice) gives the same bit."""
+        b = poses.shape[0]
+        if self._memory is None or self._memory[0].shape[0] < b:
+            self._memory = (np.full(b, np.inf), np.full(b, np.inf), np.full(b, -1, np.int64))
+        best, cur, last = self._memory
+        t = ticks[rows] if ticks.shape[0] > 1 else np.full(len(rows), ticks[0])
+        if self.goal[3] == 0.0:
+            bit = np.zeros(len(rows), np.int64)
+        else:
+            d = np.hypot(poses[rows, 0] - self.goal[0], poses[rows, 1] - self.goal[1])
+            lt = last[rows]
+            fresh = (t == 0) | (t < lt)
+            prev = np.where(fresh, np.inf, np.where(t > lt, np.minimum(best[rows], cur[rows]), best[rows]))
+            best[rows], cur[rows], last[rows] = prev, d, t
+            bit = (np.isfinite(prev) & (d < prev - self.robot.goal_closer)).astype(np.int64)
+        for k in self._closer:
+            if self.want[k]:
+                bits_out[rows, k] = bit
 
 
 def as_ticks(tick: int | np.ndarray) -> np.ndarray:

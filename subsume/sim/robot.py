@@ -18,8 +18,13 @@ A robot file (YAML) or a preset name gives:
   low quantile (0.1) sees it too and ignores a single noisy short reading;
   Virtual goal inputs: ``goal_left``, ``goal_right`` (goal bearing beyond
   ``goal_sensor.ahead_deg`` to that side; both 1 when it is beyond ``behind_deg``, i.e.
-  behind; both 0 = ahead) and ``at_goal`` (within the world's goal tolerance). Goal
-  inputs read the true pose, without noise;
+  behind; both 0 = ahead), ``at_goal`` (within the world's goal tolerance) and
+  ``goal_closer`` (nearer the goal than at every earlier tick of the episode, by more than
+  ``goal_sensor.closer_m``; 0 at tick 0). ``goal_closer`` is the one input with a memory:
+  the episode's best distance so far, as a robot that localises itself (the goal bearing
+  needs that already) can keep it. It is what lets a table-driven layer leave a wall
+  only when that is progress, which a memoryless goal bearing cannot tell (Bug 0's loops).
+  Goal inputs read the true pose, without noise;
 * ``motion``: the magnitude -> distance / angle map: linear (``advance`` metres and
   ``turn_deg`` degrees at magnitude 15) or a 16-entry calibration list for either;
 * ``noise``: ``range`` (each reading), ``advance`` and ``turn``, each ``{type:
@@ -48,9 +53,9 @@ from subsume.spec import check_keys, finite
 from subsume.yamlio import SpecError, SpecErrors, Where, YMap, load_file
 
 ROBOT_KEYS = {"robot", "notes", "diameter", "laser", "motion", "noise", "goal_sensor", "inputs"}
-INPUT_KINDS = ("region", "goal_left", "goal_right", "at_goal")
+INPUT_KINDS = ("region", "goal_left", "goal_right", "at_goal", "goal_closer")
 REDUCTIONS = ("mean", "min", "quantile")
-REGION, GOAL_LEFT, GOAL_RIGHT, AT_GOAL = range(4)
+REGION, GOAL_LEFT, GOAL_RIGHT, AT_GOAL, GOAL_CLOSER = range(5)
 PRESET_DIR = Path(__file__).resolve().parent / "robots"   # package data: presets ship with the wheel
 PRESETS = ("paper", "paper2", "paper4", "nav")
 FULL_SCALE = 15
@@ -96,6 +101,7 @@ class Robot:
     turn_noise: NoiseSpec = NoiseSpec("uniform", 0.039)
     goal_ahead: float = math.radians(15.0)
     goal_behind: float = math.radians(135.0)
+    goal_closer: float = 0.03   # m: goal_closer is 1 this much nearer than the best distance so far
     notes: str = field(default="", compare=False)
     source: str | None = field(default=None, compare=False)
 
@@ -150,6 +156,8 @@ class Robot:
                 lo, hi = math.degrees(a[i.start]), math.degrees(a[i.start + i.count - 1])
                 lines.append(f"  {i.name}: {i.reduction} of rays {i.start}..{i.start + i.count - 1} ({lo:+.1f}..{hi:+.1f} deg)"
                              f" < {i.threshold:g} m")
+            elif i.kind == "goal_closer":
+                lines.append(f"  {i.name}: goal_closer (by more than {self.goal_closer:g} m)")
             else:
                 lines.append(f"  {i.name}: {i.kind}")
         lines.append(f"  magnitude 15: advance {self.advance[15]:g} m, turn {math.degrees(self.turn[15]):g} deg")
@@ -267,13 +275,15 @@ def parse_robot(doc: Any, file: str | None = None) -> Robot:
                 noises[key] = _parse_noise(noise[key], noise.at(key), key, errors)
 
     gs = doc.get("goal_sensor", YMap())
-    ahead, behind = math.radians(15.0), math.radians(135.0)
+    ahead, behind, closer = math.radians(15.0), math.radians(135.0), 0.03
     if not isinstance(gs, YMap):
-        errors.append(doc.at("goal_sensor").error("goal_sensor is {ahead_deg:, behind_deg:}", "goal_sensor"))
+        errors.append(doc.at("goal_sensor").error("goal_sensor is {ahead_deg:, behind_deg:, closer_m:}",
+                                                  "goal_sensor"))
     else:
-        check_keys(gs, {"ahead_deg", "behind_deg"}, errors)
+        check_keys(gs, {"ahead_deg", "behind_deg", "closer_m"}, errors)
         ahead = math.radians(_positive(gs, "ahead_deg", 15.0, errors))
         behind = math.radians(_positive(gs, "behind_deg", 135.0, errors))
+        closer = _positive(gs, "closer_m", 0.03, errors)
         if not ahead < behind <= math.pi:
             errors.append(gs.where.error("need 0 < ahead_deg < behind_deg <= 180", "goal_sensor"))
 
@@ -283,7 +293,7 @@ def parse_robot(doc: Any, file: str | None = None) -> Robot:
     if errors:
         raise SpecErrors(errors)
     return Robot(name, diameter, rays, step, max_range, inputs, advance, turn, noises["range"], noises["advance"],
-                 noises["turn"], ahead, behind, str(doc.get("notes", "") or ""), file)
+                 noises["turn"], ahead, behind, closer, str(doc.get("notes", "") or ""), file)
 
 
 def _scale_map(doc: YMap, key: str, unit: float, errors: list[SpecError]) -> tuple[float, ...] | None:
@@ -323,7 +333,7 @@ def _parse_inputs(spec: Any, where: Where, rays: int, step: float, errors: list[
         return ()
     if not isinstance(spec, YMap) or not spec:
         errors.append(where.error("inputs maps a bit name to a region {region: [start, count], threshold: M}, "
-                                  "or to goal_left, goal_right, at_goal", "inputs"))
+                                  "or to goal_left, goal_right, at_goal, goal_closer", "inputs"))
         return ()
     out = []
     for name, v in spec.items():
@@ -333,7 +343,7 @@ def _parse_inputs(spec: Any, where: Where, rays: int, step: float, errors: list[
             continue
         if isinstance(v, str):
             if v not in INPUT_KINDS[1:]:
-                errors.append(at.error("a virtual input is goal_left, goal_right or at_goal", name))
+                errors.append(at.error("a virtual input is goal_left, goal_right, at_goal or goal_closer", name))
                 continue
             out.append(Input(name, v))
             continue

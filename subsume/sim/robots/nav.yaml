@@ -16,7 +16,7 @@ noise:                         # the lab simulator's settings
   range: {type: gaussian, scale: 0.01}
   advance: {type: uniform, scale: 0.004}
   turn: {type: uniform, scale: 0.039}
-goal_sensor: {ahead_deg: 15, behind_deg: 135}
+goal_sensor: {ahead_deg: 15, behind_deg: 135, closer_m: 0.03}
 inputs:
   F: {degrees: [-25, 25], threshold: 0.22, reduce: min}     # something within one full step ahead
   L: {degrees: [30, 100], threshold: 0.20, reduce: min}     # a wall beside, left
@@ -24,3 +24,8 @@ inputs:
   GL: goal_left
   GR: goal_right
   AT: at_goal
+  # for wall following: a narrow band square to the side, so a door in the wall beside reads
+  # as open (a wide region still sees the door's edges while the robot passes it)
+  LS: {degrees: [80, 100], threshold: 0.20, reduce: min}
+  RS: {degrees: [-100, -80], threshold: 0.20, reduce: min}
+  P: goal_closer               # nearer the goal than ever before in this episode, by 3 cm
