@@ -115,7 +115,21 @@ def _pipeline_cuts(levels: int, stages: int) -> list[int]:
     return [base + (1 if k >= stages + 1 - extra else 0) for k in range(stages + 1)]
 
 
-def priority_tree(m: Module, leaves: list[tuple[Value, Value, Value]], stages: int = 0
+# From this many tree levels on, every tree node is a kept wire (see _kept).
+KEEP_TREE_LEVELS = 4
+
+
+def _kept(m: Module, value: Value, name: str) -> Signal:
+    """``value`` on a wire Yosys keeps: ABC then maps every tree node to its own LUT4
+    (each has at most four inputs), so the tree is exactly log2(leaves) LUTs deep. Left
+    to itself ABC re-balanced the 16-layer tree into five levels (UP5K, worst of 5 seeds:
+    48.0 -> 56.6 MHz with the kept wires). At three levels it maps the tree well itself."""
+    wire = Signal(len(value), name=name, attrs={"keep": 1})
+    m.d.comb += wire.eq(value)
+    return wire
+
+
+def priority_tree(m: Module, leaves: list[tuple[Value, Value, Value]], stages: int = 0, keep: bool = True
                   ) -> tuple[Value, Value]:
     """The message of the highest leaf whose ``stop`` is set, as a balanced mux tree.
 
@@ -128,6 +142,10 @@ def priority_tree(m: Module, leaves: list[tuple[Value, Value, Value]], stages: i
 
     ``stages`` > 0 puts that many register stages into the tree (and plain delay stages
     once the tree has no level left): the output is the same value ``stages`` edges later.
+    Without stages (and with ``keep``) a tree of KEEP_TREE_LEVELS levels or more has
+    every node on a kept wire (:func:`_kept`). The pipelined tree is left to ABC, which
+    maps its short segments well, and so is the live tree of a pipelined top: kept wires
+    are never removed, and there it mostly drives nothing.
     """
     levels, n = 0, len(leaves)
     while n > 1:
@@ -142,7 +160,10 @@ def priority_tree(m: Module, leaves: list[tuple[Value, Value, Value]], stages: i
                     nxt.append(nodes[i])
                     continue
                 (ld, lv, ls), (ud, uv, us) = nodes[i], nodes[i + 1]
-                nxt.append((Mux(us, ud, ld), Mux(us, uv, lv), us | ls))
+                node = (Mux(us, ud, ld), Mux(us, uv, lv), us | ls)
+                if keep and not stages and levels >= KEEP_TREE_LEVELS:
+                    node = tuple(_kept(m, x, f"tree_{part}") for x, part in zip(node, ("data", "valid", "stop")))
+                nxt.append(node)
             nodes = nxt
         if seg < stages:
             # a register stage: every value of this level, not reset (the stream goes on
@@ -287,7 +308,7 @@ class StackTop(wiring.Component):
                 stop = bv | hw.held if hw.hold > 0 else bv
                 leaves.append((bd[:width], bv, stop) if hw.kind == "suppress" else (Const(0, width), Const(0), stop))
             if self.network == "tree" or (self.network == "auto" and len(chain) > FLAT_MAX_NODES):
-                msgs[chain[-1]] = priority_tree(m, leaves)
+                msgs[chain[-1]] = priority_tree(m, leaves, keep=not self.pipeline)
                 continue
             data_terms, valid_terms = [], []
             for i in range(len(chain) + 1):
