@@ -1,6 +1,7 @@
 """The navigator on worlds no run saw: examples/navigate evolved for several GA seeds, then
-judged on generated test worlds beside potential fields, each layer alone, the hand
-avoider and a random table, and under robot perturbations (issue 8 item 6).
+judged on generated test worlds beside potential fields, each layer alone, the two-level
+navigator (no follow), the hand-designed follower and avoider and a random follow table,
+and under robot perturbations (issue 8 item 6).
 
 Per GA seed the README's steps run in a private copy of ``examples/navigate``: each
 ``(stack, layer, config)`` of ``STEPS`` is evolved and written into the copy (``--write``
@@ -32,7 +33,8 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 NAV = ROOT / "examples/navigate"
-STEPS = (("seek.yaml", "seek", "evolve_seek.yaml"), ("stack.yaml", "avoid", "evolve_avoid.yaml"))
+STEPS = (("seek.yaml", "seek", "evolve_seek.yaml"), ("avoid.yaml", "avoid", "evolve_avoid.yaml"),
+         ("stack.yaml", "follow", "evolve_follow.yaml"))
 TEST_SEED = 90001
 PERTURBATIONS = ("noise=2x", "advance=+10%", "turn=-10%", "max_range=2.0", "threshold=+20%")
 FLOORS = {"reached": 0.90, "hits": 1.0, "seed": 0.85, "perturbed": 0.80}
@@ -62,11 +64,11 @@ def evolve_navigator(seed: int, work: Path, quick: bool, nav: Path = NAV) -> tup
     return work / STEPS[-1][0], wall, info
 
 
-def silenced(stack, keep: str):
-    """The stack with every layer but ``keep`` given an all-zero table (stand still, or not valid)."""
-    for name, layer in stack.layers.items():
-        if name != keep:
-            stack = stack.with_layer(name, layer.with_words(np.zeros(layer.n_words, np.int64)))
+def silenced(stack, *names: str):
+    """The stack with the layers ``names`` given an all-zero table (stand still, or not valid)."""
+    for name in names:
+        layer = stack.layers[name]
+        stack = stack.with_layer(name, layer.with_words(np.zeros(layer.n_words, np.int64)))
     return stack
 
 
@@ -168,21 +170,28 @@ def main() -> int:
     from subsume.sim.robot import resolve_robot
 
     robot = resolve_robot(stack=first)[0]
-    hand_layer = replace(load_layer(Path(args.example) / "layers/avoid_hand.yaml"), name="avoid")
-    hand = first.replace_layer("avoid", hand_layer)
-    enc = Encoding(first.layers["avoid"])
+    example = Path(args.example)
+    hand_avoid = replace(load_layer(example / "layers/avoid_hand.yaml"), name="avoid")
+    hand_follow = replace(load_layer(example / "layers/follow.yaml"), name="follow")
+    enc = Encoding(first.layers["follow"])
     rnd_words = enc.decode(enc.random(np.random.default_rng([TEST_SEED, 0x524E]), 1))[0]
     # the seeds' navigators share the geometry: one batch of every seed's tables
     nav_tables = [{n: np.asarray(evolved[s].layers[n].words) for n in first.layers} for s in seeds]
     nav_names = [f"navigator seed {s}" for s in seeds]
     groups = [{"names": nav_names, "stack": first, "robot": robot, "tables": nav_tables}]
     for layer in first.layers:
-        groups.append({"names": [f"{layer} alone (seed {seeds[0]})"], "stack": silenced(first, layer), "robot": robot})
+        others = [n for n in first.layers if n != layer]
+        groups.append({"names": [f"{layer} alone (seed {seeds[0]})"], "stack": silenced(first, *others), "robot": robot})
+    groups.append({"names": [f"avoid over seek, no follow (seed {seeds[0]}: the two-level navigator)"],
+                   "stack": silenced(first, "follow"), "robot": robot})
     for b in ("potential-fields", "potential-fields+map"):
         groups.append({"names": [b], "stack": None, "robot": robot, "ctrl": b})
-    groups.append({"names": ["hand avoider over seek"], "stack": hand, "robot": robot})
-    groups.append({"names": ["random avoid table"], "robot": robot,
-                   "stack": first.with_layer("avoid", first.layers["avoid"].with_words(rnd_words))})
+    groups.append({"names": [f"hand follower over avoid and seek (seed {seeds[0]})"],
+                   "stack": first.replace_layer("follow", hand_follow), "robot": robot})
+    groups.append({"names": ["hand avoider over seek"], "robot": robot,
+                   "stack": silenced(first.replace_layer("avoid", hand_avoid), "follow")})
+    groups.append({"names": ["random follow table"], "robot": robot,
+                   "stack": first.with_layer("follow", first.layers["follow"].with_words(rnd_words))})
     for p in PERTURBATIONS:
         groups.append({"names": [f"{n} | {p}" for n in nav_names], "stack": first, "robot": robot,
                        "tables": nav_tables, "perturb": parse_perturb(p)})

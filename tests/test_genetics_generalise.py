@@ -23,8 +23,9 @@ def test_generalise_quick_figures_and_verdicts(tmp_path):
         assert verdict == ("OK" if met else "MISSED")
     doc = json.loads((tmp_path / "results.json").read_text())
     names = [row["name"] for row in doc["rows"]]
-    for needle in ("navigator (2 seeds)", "navigator seed 2", "seek alone", "avoid alone", "potential-fields", "potential-fields+map",
-                   "hand avoider over seek", "random avoid table"):
+    for needle in ("navigator (2 seeds)", "navigator seed 2", "seek alone", "avoid alone", "follow alone", "no follow",
+                   "potential-fields", "potential-fields+map", "hand follower", "hand avoider over seek",
+                   "random follow table"):
         assert any(needle in n for n in names), needle
     assert len(doc["perturbed"]) == 5
     for row in doc["rows"] + doc["perturbed"]:

@@ -1,6 +1,7 @@
 # Step 2: an avoid layer over the frozen seek layer, on a fixed sample of 12 worlds of all five
 # families; a separate validation set (seed 22) picks the champion. No test world is named here.
-#   subsume evolve examples/navigate/stack.yaml --layer avoid --config examples/navigate/evolve_avoid.yaml --workers 2 --write --force
+#   subsume evolve examples/navigate/avoid.yaml --layer avoid --config examples/navigate/evolve_avoid.yaml --workers 2 \
+#       --write examples/navigate/avoid_over_seek.yaml --force
 evolve: navigate-avoid
 train:
   generate: {family: all, count: 12, seed: 21}

@@ -1,10 +1,10 @@
-# stack.yaml with layer avoid evolved by `subsume evolve` (run navigate-avoid-avoid-seed1).
-# layer avoid: evolved, see layers/avoid_evolved.yaml
+# stack.yaml with layer follow evolved by `subsume evolve` (run navigate-follow-follow-seed1).
+# layer follow: evolved, see layers/follow_evolved.yaml
 stack: navigate
-notes: 'navigate with layer avoid evolved: Evolved by `subsume evolve` (seed 1, config navigate-avoid):
+notes: 'navigate with layer follow evolved: Evolved by `subsume evolve` (seed 1, config navigate-follow):
   vasconcelos GA, population 40, stages families x12. This table is the validation champion (generation
-  8, validation score 56.2640, reached 75% of the validation scenarios). Training fitness 61.857957; reached
-  the goal in 92% of its last training scenarios.'
+  12, validation score 62.0389, reached 93% of the validation scenarios). Training fitness 62.658204;
+  reached the goal in 95% of its last training scenarios.'
 robot: nav
 sensors:
   F: 1
@@ -12,6 +12,10 @@ sensors:
   R: 1
   GL: 1
   GR: 1
+  FC: 1
+  LS: 1
+  RS: 1
+  P: 1
 actuators:
   motors: motor
 layers:
@@ -19,8 +23,13 @@ layers:
     file: layers/seek_evolved.yaml
   avoid:
     file: layers/avoid_evolved.yaml
+  follow:
+    file: layers/follow_evolved.yaml
 nodes:
   s_avoid:
+    type: suppress
+    hold: 0
+  s_follow:
     type: suppress
     hold: 0
 wires:
@@ -29,6 +38,15 @@ wires:
 - F -> avoid.F
 - L -> avoid.L
 - R -> avoid.R
+- F -> follow.F
+- FC -> follow.FC
+- RS -> follow.RS
+- LS -> follow.LS
+- P -> follow.P
+- GL -> follow.GL
+- GR -> follow.GR
 - seek -> s_avoid.in
 - avoid -> s_avoid.by
-- s_avoid -> motors
+- s_avoid -> s_follow.in
+- follow -> s_follow.by
+- s_follow -> motors

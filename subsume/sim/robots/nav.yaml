@@ -28,4 +28,6 @@ inputs:
   # as open (a wide region still sees the door's edges while the robot passes it)
   LS: {degrees: [80, 100], threshold: 0.20, reduce: min}
   RS: {degrees: [-100, -80], threshold: 0.20, reduce: min}
+  FC: {degrees: [-60, 60], threshold: 0.09, reduce: min}   # close by ahead or half to the side: a
+                               # corner that F's cone misses but a forward step would hit
   P: goal_closer               # nearer the goal than ever before in this episode, by 3 cm
