@@ -82,6 +82,32 @@ def test_laser_through_the_grid_matches_pymunk(clutter, robot):
     assert np.abs(rays - ref).max() < 1e-9
 
 
+def test_the_ray_table_window_is_bit_for_bit_the_atan2_window(clutter, robot):
+    """Windows from pseudo-angles (atan2 only near a ray) read what the exact end angles read,
+    also when a ray goes through a vertex or the robot stands on an edge's line."""
+    rng = np.random.default_rng(7)
+    poses = list(random_poses(clutter, 150, seed=5))
+    ang = robot.ray_angles()
+    for ax, ay, bx, by in np.asarray(clutter.segments)[rng.choice(len(clutter.segments), 60, replace=False)]:
+        p = random_poses(clutter, 1, seed=int(rng.integers(1 << 30)))[0]
+        k = int(rng.integers(0, robot.rays))
+        poses.append((p[0], p[1], math.atan2(ay - p[1], ax - p[0]) - ang[k]))   # ray k through vertex a
+        s = rng.uniform(1.2, 2.0)
+        x, y = ax + s * (bx - ax), ay + s * (by - ay)                          # on the edge's line
+        if 0 < x < clutter.width and 0 < y < clutter.height and clutter.inside_obstacle((x, y, 0.0)) is None:
+            poses.append((x, y, math.atan2(ay - by, ax - bx) - ang[k]))
+    poses = np.array(poses)
+    seeds = np.arange(len(poses), dtype=np.uint64)
+    las = Laser(clutter, robot)
+    las.set_span((0, robot.rays))
+    a, b = np.zeros((len(poses), robot.rays)), np.zeros((len(poses), robot.rays))
+    las.sense(poses, seeds, 2, rays_out=a)
+    assert las.fan[2] > 0.0                                # the table is in use for this robot
+    las.fan = (np.full(1, np.inf), np.zeros(1, np.int64), 0.0)   # scale 0: every window from atan2
+    las.sense(poses, seeds, 2, rays_out=b)
+    assert np.array_equal(a, b)
+
+
 def test_motion_through_the_grid_is_bit_for_bit_the_flat_loop(clutter, robot):
     starts = np.array([p for p in random_poses(clutter, 400, seed=3) if clutter.clearance(p) > robot.radius])[:120]
     n = len(starts)

@@ -3,7 +3,10 @@
 For each segment the kernel finds the rays whose angle falls between the segment's two end
 points (plus 1e-12 rad of margin each side, so a ray through a vertex hits it) and
 intersects only those, keeping 1/t so the inner loop is a multiply and a max that LLVM
-vectorizes; the nearest hit is the largest 1/t. :func:`cast_rays` runs that test over every
+vectorizes; the nearest hit is the largest 1/t. The rays are found from the ends'
+pseudo-angles and a table per robot model (:func:`ray_fan`); only an end within 1e-10 of a
+ray's direction needs the two ``atan2`` of the exact angles, so the window, and the
+readings, are the same bit for bit. :func:`cast_rays` runs that test over every
 segment (a world with few segments) or only over the segments that the world's
 :class:`~subsume.sim.geometry.SegmentGrid` cannot rule out (:func:`_cast_grid`): the max of
 1/t does not depend on the order, so both give the same readings, bit for bit.
@@ -21,7 +24,7 @@ import math
 import numpy as np
 from numba import njit
 
-__all__ = ["cast_rays", "wrap_angle"]
+__all__ = ["cast_rays", "ray_fan", "scratch_size", "wrap_angle"]
 
 _TWO_PI = 2.0 * math.pi
 
@@ -43,11 +46,66 @@ _EDGE_ON2 = 1e-20  # sin^2 of the angle under which a segment is seen: below it,
 _RING_SAFETY = 1e-9  # m: a ray is done once its hit is this much nearer than every cell not yet visited
 
 
+_GUARD = 1e-10     # pseudo-angle units (<= rad): a segment end this near a ray's direction takes the atan2 path
+_BUCKET_PAD = 1e-9  # each bucket of the ray table also claims the rays this near its edges
+
+
 @njit(inline="always", cache=True)
-def _hit_segment(x: float, y: float, th: float, ax: float, ay: float, bx: float, by: float, a0: float, step: float,
-                 spans: np.ndarray, buf: np.ndarray, dxs: np.ndarray, dys: np.ndarray) -> None:
+def _pseudo(u: float, v: float) -> float:
+    """A pseudo-angle of (u, v) in (-2, 2]: increasing with the angle, slope between 1/2 and 1."""
+    s = abs(u) + abs(v)
+    return 1.0 - u / s if v >= 0.0 else u / s - 1.0
+
+
+def ray_fan(rc: np.ndarray, rs: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
+    """The table that turns a segment end's pseudo-angle into a ray index, built once per robot model.
+
+    Buckets of equal pseudo-angle, narrower than the rays' spacing, each with the one ray
+    inside it (padded by _BUCKET_PAD; +inf if none) and how many rays lie below that ray
+    (or below the bucket). A scale of 0 means the fan does not suit the table (it reaches
+    round to the back, or the rays are too dense) and every window takes the atan2 path.
+    """
+    u, v = np.asarray(rc, np.float64), np.asarray(rs, np.float64)
+    s = np.abs(u) + np.abs(v)
+    pk = np.where(v >= 0.0, 1.0 - u / s, u / s - 1.0)
+    gaps = np.diff(pk)
+    width = 0.9 * float(gaps.min()) - 2 * _BUCKET_PAD if len(pk) > 1 else 0.5
+    nb = int(math.ceil(4.0 / width)) + 1 if width > 0.0 else 0
+    if len(pk) == 0 or width <= 0.0 or nb > 1 << 18 or pk[0] <= -2.0 + 1e-3 or pk[-1] >= 2.0 - 1e-3:
+        return np.full(1, np.inf), np.zeros(1, np.int64), 0.0
+    lo = -2.0 + np.arange(nb) * width
+    k = np.searchsorted(pk, lo - _BUCKET_PAD, side="left")       # first ray at or above the padded bucket
+    inside = (k < len(pk)) & (pk[np.minimum(k, len(pk) - 1)] <= lo + width + _BUCKET_PAD)
+    ray = np.where(inside, pk[np.minimum(k, len(pk) - 1)], np.inf)
+    below = np.where(inside, k, np.searchsorted(pk, lo, side="left"))
+    return ray, below.astype(np.int64), 1.0 / width
+
+
+@njit(inline="always", cache=True)
+def _rank(p: float, ray: np.ndarray, below: np.ndarray, scale: float) -> tuple[int, bool]:
+    """(how many rays have a pseudo-angle below p, whether a ray is within _GUARD of p)."""
+    i = min(max(int((p + 2.0) * scale), 0), ray.shape[0] - 1)
+    r = ray[i]
+    return below[i] + (1 if r < p else 0), abs(p - r) < _GUARD
+
+
+@njit(inline="always", cache=True)
+def _hit_rays(w0: int, w1: int, ex: float, ey: float, inv: float, spans: np.ndarray, buf: np.ndarray,
+              dxs: np.ndarray, dys: np.ndarray) -> None:
+    for m in range(spans.shape[0]):
+        i0, i1 = max(w0, spans[m, 0]), min(w1, spans[m, 1])
+        if i1 <= i0:
+            continue
+        bb, dx, dy = buf[i0:i1], dxs[i0:i1], dys[i0:i1]
+        for k in range(i1 - i0):
+            bb[k] = max(bb[k], (dx[k] * ey - dy[k] * ex) * inv)
+
+
+@njit(inline="always", cache=True)
+def _hit_segment(x: float, y: float, th: float, ct: float, st: float, ax: float, ay: float, bx: float, by: float,
+                 fan, a0: float, step: float, spans: np.ndarray, buf: np.ndarray, dxs: np.ndarray,
+                 dys: np.ndarray) -> None:
     """buf[k] = max(buf[k], 1/t) for the rays of the spans that the segment a-b can meet."""
-    ns = spans.shape[0]
     wx, wy = ax - x, ay - y
     ex, ey = bx - ax, by - ay
     cwe = wx * ey - wy * ex
@@ -58,6 +116,25 @@ def _hit_segment(x: float, y: float, th: float, ax: float, ay: float, bx: float,
     inv = 1.0 / cwe
     # a segment not through the robot is seen under less than pi: the rays whose angle
     # lies between its ends' angles are exactly the rays that hit it, at t = cwe / (d x e)
+    ray, below, scale = fan
+    if scale > 0.0:
+        # the window from the ends' pseudo-angles in the robot's frame: where no ray is
+        # within _GUARD of an end, every ray falls clearly in or out, so this is the window
+        # the angles below give (their 1e-12 margin and rounding are far smaller)
+        vx, vy = bx - x, by - y
+        pa = _pseudo(wx * ct + wy * st, wy * ct - wx * st)
+        pb = _pseudo(vx * ct + vy * st, vy * ct - vx * st)
+        plo = pa if cwe > 0.0 else pb   # cwe > 0: b lies counter-clockwise of a
+        phi = pb if cwe > 0.0 else pa
+        w0, near0 = _rank(plo, ray, below, scale)
+        w1, near1 = _rank(phi, ray, below, scale)
+        if not (near0 or near1):
+            if plo <= phi:
+                _hit_rays(w0, w1, ex, ey, inv, spans, buf, dxs, dys)
+            else:  # the segment spans the back of the robot
+                _hit_rays(w0, buf.shape[0], ex, ey, inv, spans, buf, dxs, dys)
+                _hit_rays(0, w1, ex, ey, inv, spans, buf, dxs, dys)
+            return
     ang_a = math.atan2(wy, wx) - th
     diff = wrap_angle(math.atan2(by - y, bx - x) - th - ang_a)
     if diff >= 0.0:
@@ -70,25 +147,7 @@ def _hit_segment(x: float, y: float, th: float, ax: float, ay: float, bx: float,
             break  # the wedge does not wrap onto the first rays: w1 <= 0 below
         w0 = int(math.ceil((low + shift - _WEDGE_MARGIN - a0) / step))
         w1 = int(math.floor((low + shift + span + _WEDGE_MARGIN - a0) / step)) + 1
-        for m in range(ns):
-            i0, i1 = max(w0, spans[m, 0]), min(w1, spans[m, 1])
-            if i1 <= i0:
-                continue
-            bb, dx, dy = buf[i0:i1], dxs[i0:i1], dys[i0:i1]
-            for k in range(i1 - i0):
-                bb[k] = max(bb[k], (dx[k] * ey - dy[k] * ex) * inv)
-
-
-@njit(inline="always", cache=True)
-def _grid_cell(c: int, x: float, y: float, th: float, segs: np.ndarray, cstart: np.ndarray, citems: np.ndarray,
-               a0: float, step: float, spans: np.ndarray, buf: np.ndarray, dxs: np.ndarray, dys: np.ndarray,
-               stamp: np.ndarray, sid: int) -> None:
-    for q in range(cstart[c], cstart[c + 1]):
-        j = citems[q]
-        if stamp[j] == sid:
-            continue  # a segment listed in several cells is tested once (max is idempotent anyway)
-        stamp[j] = sid
-        _hit_segment(x, y, th, segs[j, 0], segs[j, 1], segs[j, 2], segs[j, 3], a0, step, spans, buf, dxs, dys)
+        _hit_rays(w0, w1, ex, ey, inv, spans, buf, dxs, dys)
 
 
 _FULL_RINGS = 2      # rings of cells tested whole; beyond, only the cells the unresolved rays cross
@@ -138,28 +197,47 @@ def _ring_spot(k: int, x: float, y: float, dxs: np.ndarray, dys: np.ndarray, ox:
             _perimeter(x + to * ux, y + to * uy, ox, oy, cs, cx, cy, r))
 
 
+_BLOCK = 16  # rays resolved together: one vectorized min per block and ring instead of a test per ray
+
+
+@njit(inline="always", cache=True)
+def _collect(c: int, cstart: np.ndarray, citems: np.ndarray, stamp: np.ndarray, sid: int, cand: np.ndarray,
+             nc: int) -> int:
+    """Append cell c's segments not seen yet to cand[nc:]; returns the new count."""
+    for q in range(cstart[c], cstart[c + 1]):
+        j = citems[q]
+        if stamp[j] != sid:  # a segment listed in several cells is tested once
+            stamp[j] = sid
+            cand[nc] = j
+            nc += 1
+    return nc
+
+
 @njit(cache=True, error_model="numpy")
-def _cast_grid(x: float, y: float, th: float, segs: np.ndarray, grid, a0: float, step: float, spans: np.ndarray,
-               max_range: float, buf: np.ndarray, dxs: np.ndarray, dys: np.ndarray, stamp: np.ndarray) -> None:
+def _cast_grid(x: float, y: float, th: float, ct: float, st: float, segs: np.ndarray, grid, fan, a0: float,
+               step: float, spans: np.ndarray, max_range: float, buf: np.ndarray, dxs: np.ndarray, dys: np.ndarray,
+               stamp: np.ndarray, todo: np.ndarray) -> None:
     """The flat loop's 1/t maxima, testing only segments in cells that unresolved rays can reach.
 
     Rings of cells around the robot's cell, nearest first. A ray is resolved once its nearest
     hit is nearer than anything outside the rings done so far: no segment left could raise its
     1/t, so its reading is the flat loop's, bit for bit (max does not depend on the order).
-    Beyond the first rings only the cells crossed by the cones of the unresolved rays are
-    walked so a long ray costs about its own path of cells.
+    Rays go in blocks of _BLOCK: a block is dropped once all of its rays are resolved. Beyond
+    the first rings only the cells crossed by the cones of the unresolved blocks are walked,
+    so a long ray costs about its own path of cells. ``todo`` is scratch (:func:`scratch_size`).
     """
     ox, oy, cs, nx, ny, cstart, citems = grid
+    nb = todo.shape[0] - segs.shape[0]
+    cand = todo[nb:]   # one ring's segments, tested together after the ring's cells are listed
     sid = stamp[stamp.shape[0] - 1] + 1
     stamp[stamp.shape[0] - 1] = sid
     cx, cy = int(math.floor((x - ox) / cs)), int(math.floor((y - oy) / cs))
     rmax = max(max(abs(cx), abs(nx - 1 - cx)), max(abs(cy), abs(ny - 1 - cy)))
-    ns = spans.shape[0]
-    todo = np.empty(buf.shape[0], np.int64)  # unresolved rays, ascending
-    nt = 0
-    for m in range(ns):
-        for k in range(spans[m, 0], spans[m, 1]):
-            todo[nt] = k
+    bl = max(min(_BLOCK, int(_RUN_ANGLE / step)), 1)  # a block's cone stays within a run's
+    nt = 0  # unresolved blocks [todo[2q], todo[2q+1]), ascending
+    for m in range(spans.shape[0]):
+        for k in range(spans[m, 0], spans[m, 1], bl):
+            todo[2 * nt], todo[2 * nt + 1] = k, min(k + bl, spans[m, 1])
             nt += 1
     for r in range(rmax + 1):
         if r > 0:
@@ -170,67 +248,88 @@ def _cast_grid(x: float, y: float, th: float, segs: np.ndarray, grid, a0: float,
                 break  # readings are clipped at max_range: farther segments change nothing
             n2 = 0
             for q in range(nt):
-                k = todo[q]
-                if not buf[k] * dlow > 1.0:
-                    todo[n2] = k
+                k0, k1 = todo[2 * q], todo[2 * q + 1]
+                b_ = buf[k0:k1]
+                lo = b_[0]
+                for k in range(1, k1 - k0):
+                    lo = min(lo, b_[k])
+                if not lo * dlow > 1.0:
+                    todo[2 * n2], todo[2 * n2 + 1] = k0, k1
                     n2 += 1
             nt = n2
             if nt == 0:
                 break
+        nc = 0
         if r <= _FULL_RINGS:
             for cj in range(max(cy - r, 0), min(cy + r, ny - 1) + 1):
                 if cj == cy - r or cj == cy + r:
                     for ci in range(max(cx - r, 0), min(cx + r, nx - 1) + 1):
-                        _grid_cell(cj * nx + ci, x, y, th, segs, cstart, citems, a0, step, spans, buf, dxs, dys,
-                                   stamp, sid)
+                        nc = _collect(cj * nx + ci, cstart, citems, stamp, sid, cand, nc)
                 else:
                     if 0 <= cx - r < nx:
-                        _grid_cell(cj * nx + cx - r, x, y, th, segs, cstart, citems, a0, step, spans, buf, dxs, dys,
-                                   stamp, sid)
+                        nc = _collect(cj * nx + cx - r, cstart, citems, stamp, sid, cand, nc)
                     if 0 <= cx + r < nx:
-                        _grid_cell(cj * nx + cx + r, x, y, th, segs, cstart, citems, a0, step, spans, buf, dxs, dys,
-                                   stamp, sid)
-            continue
-        per = 8 * r
-        q = 0
-        while q < nt:
-            k0 = todo[q]
-            q1 = q
-            while q1 + 1 < nt and todo[q1 + 1] == todo[q1] + 1 and (todo[q1 + 1] - k0) * step <= _RUN_ANGLE:
-                q1 += 1
-            k1 = todo[q1]
-            q = q1 + 1
-            s0i, s0o = _ring_spot(k0, x, y, dxs, dys, ox, oy, cs, cx, cy, r)
-            s1i, s1o = _ring_spot(k1, x, y, dxs, dys, ox, oy, cs, cx, cy, r)
-            # the cone's first and last perimeter cells (counter-clockwise)
-            # (no margin cell needed: a cell lists every segment within its half diagonal of its
-            # centre, so a segment near a cell's edge is listed in the cells on both sides)
-            p0 = s0i if (s0o - s0i) % per <= 4 * r else s0o
-            p1 = s1o if (s1o - s1i) % per <= 4 * r else s1i
-            length = (p1 - p0) % per
-            if length > 6 * r:  # a cone is under 0.5 rad: this is rounding across p0 == p1 + 1
-                length = per - 1
-            for d in range(length + 1):
-                p = (p0 + d) % per
-                if p < 2 * r:
-                    ci, cj = r, p - r
-                elif p < 4 * r:
-                    ci, cj = 3 * r - p, r
-                elif p < 6 * r:
-                    ci, cj = -r, 5 * r - p
-                else:
-                    ci, cj = p - 7 * r, -r
-                ci += cx
-                cj += cy
-                if 0 <= ci < nx and 0 <= cj < ny:
-                    _grid_cell(cj * nx + ci, x, y, th, segs, cstart, citems, a0, step, spans, buf, dxs, dys,
-                               stamp, sid)
+                        nc = _collect(cj * nx + cx + r, cstart, citems, stamp, sid, cand, nc)
+        else:
+            nc = _cones(r, nt, todo, step, x, y, dxs, dys, ox, oy, cs, nx, ny, cx, cy, cstart, citems, stamp, sid, cand)
+        for q in range(nc):
+            j = cand[q]
+            _hit_segment(x, y, th, ct, st, segs[j, 0], segs[j, 1], segs[j, 2], segs[j, 3], fan, a0, step, spans, buf,
+                         dxs, dys)
+
+
+@njit(inline="always", cache=True)
+def _cones(r: int, nt: int, todo: np.ndarray, step: float, x: float, y: float, dxs: np.ndarray, dys: np.ndarray,
+           ox: float, oy: float, cs: float, nx: int, ny: int, cx: int, cy: int, cstart: np.ndarray,
+           citems: np.ndarray, stamp: np.ndarray, sid: int, cand: np.ndarray) -> int:
+    """List the segments of the ring-r cells that the cones of the unresolved blocks cross."""
+    nc = 0
+    per = 8 * r
+    q = 0
+    while q < nt:
+        k0 = todo[2 * q]
+        q1 = q
+        while q1 + 1 < nt and todo[2 * q1 + 2] == todo[2 * q1 + 1] and (todo[2 * q1 + 3] - 1 - k0) * step <= _RUN_ANGLE:
+            q1 += 1
+        k1 = todo[2 * q1 + 1] - 1
+        q = q1 + 1
+        s0i, s0o = _ring_spot(k0, x, y, dxs, dys, ox, oy, cs, cx, cy, r)
+        s1i, s1o = _ring_spot(k1, x, y, dxs, dys, ox, oy, cs, cx, cy, r)
+        # the cone's first and last perimeter cells (counter-clockwise)
+        # (no margin cell needed: a cell lists every segment within its half diagonal of its
+        # centre, so a segment near a cell's edge is listed in the cells on both sides)
+        p0 = s0i if (s0o - s0i) % per <= 4 * r else s0o
+        p1 = s1o if (s1o - s1i) % per <= 4 * r else s1i
+        length = (p1 - p0) % per
+        if length > 6 * r:  # a cone is under 0.5 rad: this is rounding across p0 == p1 + 1
+            length = per - 1
+        for d in range(length + 1):
+            p = (p0 + d) % per
+            if p < 2 * r:
+                ci, cj = r, p - r
+            elif p < 4 * r:
+                ci, cj = 3 * r - p, r
+            elif p < 6 * r:
+                ci, cj = -r, 5 * r - p
+            else:
+                ci, cj = p - 7 * r, -r
+            ci += cx
+            cj += cy
+            if 0 <= ci < nx and 0 <= cj < ny:
+                nc = _collect(cj * nx + ci, cstart, citems, stamp, sid, cand, nc)
+    return nc
+
+
+@njit(cache=True)
+def scratch_size(n_rays: int, n_spans: int, n_segments: int) -> int:
+    """Length of the int64 scratch ``todo`` that :func:`cast_rays` takes."""
+    return 2 * (n_rays + n_spans + 1) + n_segments
 
 
 @njit(cache=True, error_model="numpy")
-def cast_rays(x: float, y: float, th: float, segs: np.ndarray, grid, rc: np.ndarray, rs: np.ndarray, a0: float,
-              step: float, spans: np.ndarray, max_range: float, buf: np.ndarray, dxs: np.ndarray,
-              dys: np.ndarray, stamp: np.ndarray) -> None:
+def cast_rays(x: float, y: float, th: float, segs: np.ndarray, grid, fan, rc: np.ndarray, rs: np.ndarray,
+              a0: float, step: float, spans: np.ndarray, max_range: float, buf: np.ndarray, dxs: np.ndarray,
+              dys: np.ndarray, stamp: np.ndarray, todo: np.ndarray) -> None:
     """Readings into buf for the rays of each (lo, hi) span (sorted, disjoint)."""
     # buf holds 1/t while segments are tested: the nearest hit is the largest 1/t, which
     # needs a multiply per test instead of a division
@@ -243,12 +342,12 @@ def cast_rays(x: float, y: float, th: float, segs: np.ndarray, grid, rc: np.ndar
             b_[k] = 0.0
             x_[k] = c_[k] * ct - s_[k] * st
             y_[k] = s_[k] * ct + c_[k] * st
-    ox, oy, cs, nx, ny, cstart, citems = grid
-    if nx * ny == 1:
+    if grid[3] * grid[4] == 1:
         for j in range(segs.shape[0]):
-            _hit_segment(x, y, th, segs[j, 0], segs[j, 1], segs[j, 2], segs[j, 3], a0, step, spans, buf, dxs, dys)
+            _hit_segment(x, y, th, ct, st, segs[j, 0], segs[j, 1], segs[j, 2], segs[j, 3], fan, a0, step, spans, buf,
+                         dxs, dys)
     else:
-        _cast_grid(x, y, th, segs, grid, a0, step, spans, max_range, buf, dxs, dys, stamp)
+        _cast_grid(x, y, th, ct, st, segs, grid, fan, a0, step, spans, max_range, buf, dxs, dys, stamp, todo)
     for m in range(ns):
         r_ = buf[spans[m, 0]:spans[m, 1]]
         for k in range(r_.shape[0]):

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit, prange
 
-from subsume.sim.cast import cast_rays, wrap_angle
+from subsume.sim.cast import cast_rays, ray_fan, scratch_size, wrap_angle
 from subsume.sim.geometry import segment_grid
 from subsume.sim.noise import (
     GAUSS_SLOPE,
@@ -81,15 +81,15 @@ def _region_sum(buf: np.ndarray, start: int, count: int) -> float:
 
 
 @njit(cache=True, error_model="numpy")
-def _sense_one(b: int, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, segs: np.ndarray, grid, rc: np.ndarray,
+def _sense_one(b: int, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, segs: np.ndarray, grid, fan, rc: np.ndarray,
                rs: np.ndarray, a0: float, step: float, spans: np.ndarray, max_range: float, noise_kind: int,
                noise_scale: float, table: np.ndarray, slope: np.ndarray, kinds: np.ndarray, starts: np.ndarray,
                counts: np.ndarray, thresholds: np.ndarray, want: np.ndarray, goal: np.ndarray, ahead: float,
                behind: float, rays_out: np.ndarray, store_rays: bool, bits_out: np.ndarray, buf: np.ndarray,
-               dxs: np.ndarray, dys: np.ndarray, hbuf: np.ndarray, stamp: np.ndarray) -> None:
+               dxs: np.ndarray, dys: np.ndarray, hbuf: np.ndarray, stamp: np.ndarray, todo: np.ndarray) -> None:
     x, y, th = poses[b, 0], poses[b, 1], poses[b, 2]
     if spans.shape[0] > 0:
-        cast_rays(x, y, th, segs, grid, rc, rs, a0, step, spans, max_range, buf, dxs, dys, stamp)
+        cast_rays(x, y, th, segs, grid, fan, rc, rs, a0, step, spans, max_range, buf, dxs, dys, stamp, todo)
         key = tick_key(seeds[b], np.uint64(ticks[b] if ticks.shape[0] > 1 else ticks[0]))
         for m in range(spans.shape[0]):
             lo, hi = spans[m, 0], spans[m, 1]
@@ -119,20 +119,21 @@ def _sense_one(b: int, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, 
 
 
 @njit(cache=True, error_model="numpy")
-def _sense_serial(rows, poses, seeds, tick, segs, grid, rc, rs, a0, step, spans, max_range, noise_kind, noise_scale,
+def _sense_serial(rows, poses, seeds, tick, segs, grid, fan, rc, rs, a0, step, spans, max_range, noise_kind, noise_scale,
                   table, slope, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out, store_rays,
                   bits_out):  # pragma: no cover - compiled
     n = rc.shape[0]
     buf, dxs, dys, hbuf = np.empty(n), np.empty(n), np.empty(n), np.empty(n // 2 + 2, np.uint64)
     stamp = np.zeros(segs.shape[0] + 1, np.int64)
+    todo = np.empty(scratch_size(n, spans.shape[0], segs.shape[0]), np.int64)
     for r in range(rows.shape[0]):
-        _sense_one(rows[r], poses, seeds, tick, segs, grid, rc, rs, a0, step, spans, max_range, noise_kind, noise_scale,
-                   table, slope, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out, store_rays,
-                   bits_out, buf, dxs, dys, hbuf, stamp)
+        _sense_one(rows[r], poses, seeds, tick, segs, grid, fan, rc, rs, a0, step, spans, max_range, noise_kind,
+                   noise_scale, table, slope, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out,
+                   store_rays, bits_out, buf, dxs, dys, hbuf, stamp, todo)
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def _sense_parallel(rows, poses, seeds, tick, segs, grid, rc, rs, a0, step, spans, max_range, noise_kind, noise_scale,
+def _sense_parallel(rows, poses, seeds, tick, segs, grid, fan, rc, rs, a0, step, spans, max_range, noise_kind, noise_scale,
                     table, slope, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out, store_rays,
                     bits_out):  # pragma: no cover - compiled
     n = rc.shape[0]
@@ -141,11 +142,11 @@ def _sense_parallel(rows, poses, seeds, tick, segs, grid, rc, rs, a0, step, span
     for c in prange(chunks):
         buf, dxs, dys, hbuf = np.empty(n), np.empty(n), np.empty(n), np.empty(n // 2 + 2, np.uint64)
         stamp = np.zeros(segs.shape[0] + 1, np.int64)
+        todo = np.empty(scratch_size(n, spans.shape[0], segs.shape[0]), np.int64)
         for r in range(c * m // chunks, (c + 1) * m // chunks):
-            _sense_one(rows[r], poses, seeds, tick, segs, grid, rc, rs, a0, step, spans, max_range, noise_kind,
+            _sense_one(rows[r], poses, seeds, tick, segs, grid, fan, rc, rs, a0, step, spans, max_range, noise_kind,
                        noise_scale, table, slope, kinds, starts, counts, thresholds, want, goal, ahead, behind,
-                       rays_out,
-                       store_rays, bits_out, buf, dxs, dys, hbuf, stamp)
+                       rays_out, store_rays, bits_out, buf, dxs, dys, hbuf, stamp, todo)
 
 
 @dataclass
@@ -164,6 +165,7 @@ class Laser:
         self.a0 = float(ang[0])
         self.segs = np.ascontiguousarray(self.world.segments, dtype=np.float64)
         self.grid = segment_grid(self.segs).arrays()
+        self.fan = ray_fan(self.rc, self.rs)
         self.kinds = np.array([INPUT_KINDS.index(i.kind) for i in r.inputs], np.int64)
         self.starts = np.array([i.start for i in r.inputs], np.int64)
         self.counts = np.array([max(i.count, 1) for i in r.inputs], np.int64)
@@ -224,7 +226,7 @@ class Laser:
             rays_out = np.empty((0, 0))
         nk = self.robot.range_noise.code if noise else 0
         fn = _sense_parallel if self.parallel else _sense_serial
-        fn(rows, poses, seeds, as_ticks(tick), self.segs, self.grid, self.rc, self.rs, self.a0, self.robot.ray_step, self.spans,
+        fn(rows, poses, seeds, as_ticks(tick), self.segs, self.grid, self.fan, self.rc, self.rs, self.a0, self.robot.ray_step, self.spans,
            self.robot.max_range, nk, self.robot.range_noise.scale, GAUSS_TABLE, GAUSS_SLOPE, self.kinds, self.starts,
            self.counts,
            self.thresholds, self.want, self.goal, self.robot.goal_ahead, self.robot.goal_behind, rays_out, store,
