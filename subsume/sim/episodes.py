@@ -29,7 +29,7 @@ import numpy as np
 
 from subsume.engine import BatchMachine
 from subsume.layer import unpack_fields
-from subsume.sim.laser import Laser
+from subsume.sim.laser import Laser, _sense_serial, entry_point
 from subsume.sim.motion import Motion
 from subsume.sim.noise import as_seeds
 from subsume.sim.robot import Robot, load_robot
@@ -253,6 +253,13 @@ class RobotEnv:
         self._bits = np.zeros((1, len(self.robot.inputs)), np.int64)
         self._names = list(self.robot.input_names)
         self._cmd = (np.zeros(1, np.int64), np.zeros(1, np.int64), np.zeros(1, bool))
+        self._ticks = np.zeros(1, np.int64)
+        # the kernels' arguments built once and called without numba's type dispatch: at
+        # B = 1 the dispatch of two kernels was a large share of a step
+        self._sense_args = self._laser.kernel_args(self._rows, self._poses, self._seeds, self._ticks, noise,
+                                                   self._rays, self._bits)
+        self._sense = entry_point(_sense_serial, self._sense_args)
+        self._move = self._motion.single(self._poses, self._seeds, self._ticks, *self._cmd, noise)
         self.tick = 0
         self.counters = {"n_steps": 0, "n_stuck": 0, "n_back": 0, "reached": self._at_goal()}
         self.trajectory = [tuple(self._poses[0])]
@@ -271,9 +278,10 @@ class RobotEnv:
         return bool(math.hypot(self._poses[0, 0] - g[0], self._poses[0, 1] - g[1]) <= self.world.goal_tolerance)
 
     def sense(self) -> dict[str, int]:
-        bits = self._laser.sense(self._poses, self._seeds, self.tick, noise=self.noise, rows=self._rows,
-                                 rays_out=self._rays, bits_out=self._bits)
-        return dict(zip(self._names, bits[0].tolist()))
+        self._ticks[0] = self.tick
+        self._sense(*self._sense_args)
+        self._laser.post(self._rows, self._poses, self._ticks, self._rays, self._bits)
+        return dict(zip(self._names, self._bits[0].tolist()))
 
     def act(self, dir: int, mag: int, valid: bool = True) -> None:
         """Carry out one command (frozen once the goal is reached: then nothing happens)."""
@@ -281,12 +289,14 @@ class RobotEnv:
             return
         d, m, v = self._cmd
         d[0], m[0], v[0] = dir, mag, bool(valid)
-        hit, back = self._motion.move(self._rows, self._poses, self._seeds, self.tick, d, m, v, self.noise)
+        self._ticks[0] = self.tick
+        hit, back = self._move()
         self.tick += 1
-        self.counters["n_steps"] += 1
-        self.counters["n_stuck"] += int(hit[0])
-        self.counters["n_back"] += int(back[0])
-        self.counters["reached"] = self._at_goal()
+        c = self.counters
+        c["n_steps"] += 1
+        c["n_stuck"] += hit
+        c["n_back"] += back
+        c["reached"] = self._at_goal()
         self.trajectory.append(tuple(self._poses[0].tolist()))
 
     @property

@@ -221,24 +221,35 @@ class Laser:
             if self._rays is None or self._rays.shape[0] < b:
                 self._rays = np.zeros((b, self.robot.rays))
             rays_out = self._rays[:b]
+        fn = _sense_parallel if self.parallel else _sense_serial
+        ticks = as_ticks(tick)
+        fn(*self.kernel_args(rows, poses, seeds, ticks, noise, rays_out, bits_out))
+        self.post(rows, poses, ticks, rays_out, bits_out)
+        return bits_out
+
+    def kernel_args(self, rows: np.ndarray, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, noise: bool,
+                    rays_out: np.ndarray | None, bits_out: np.ndarray) -> tuple:
+        """The sense kernels' arguments (a caller that senses the same arrays again can keep them)."""
         store = rays_out is not None
         if rays_out is None:
             rays_out = np.empty((0, 0))
         nk = self.robot.range_noise.code if noise else 0
-        fn = _sense_parallel if self.parallel else _sense_serial
-        fn(rows, poses, seeds, as_ticks(tick), self.segs, self.grid, self.fan, self.rc, self.rs, self.a0, self.robot.ray_step, self.spans,
-           self.robot.max_range, nk, self.robot.range_noise.scale, GAUSS_TABLE, GAUSS_SLOPE, self.kinds, self.starts,
-           self.counts,
-           self.thresholds, self.want, self.goal, self.robot.goal_ahead, self.robot.goal_behind, rays_out, store,
-           bits_out)
+        r = self.robot
+        return (rows, poses, seeds, ticks, self.segs, self.grid, self.fan, self.rc, self.rs, self.a0, r.ray_step,
+                self.spans, r.max_range, nk, r.range_noise.scale, GAUSS_TABLE, GAUSS_SLOPE, self.kinds, self.starts,
+                self.counts, self.thresholds, self.want, self.goal, r.goal_ahead, r.goal_behind, rays_out, store,
+                bits_out)
+
+    def post(self, rows: np.ndarray, poses: np.ndarray, ticks: np.ndarray, rays_out: np.ndarray | None,
+             bits_out: np.ndarray) -> None:
+        """The bits the kernels leave: min and quantile regions (from the stored readings), goal_closer."""
         for k, start, count, red, q, thr in self._post:
             if self.want[k] and len(rows):
                 seg = rays_out[rows, start:start + count]
                 v = seg.min(axis=1) if red == "min" else np.quantile(seg, q, axis=1)
                 bits_out[rows, k] = v < thr
         if self._closer and len(rows) and self.want[self._closer].any():
-            self._goal_closer(poses, rows, as_ticks(tick), bits_out)
-        return bits_out
+            self._goal_closer(poses, rows, ticks, bits_out)
 
     def _goal_closer(self, poses: np.ndarray, rows: np.ndarray, ticks: np.ndarray, bits_out: np.ndarray) -> None:
         """goal_closer bits: nearer than the best distance of the earlier ticks, by the robot's margin.
@@ -263,6 +274,21 @@ class Laser:
         for k in self._closer:
             if self.want[k]:
                 bits_out[rows, k] = bit
+
+
+def entry_point(fn, args: tuple):
+    """``fn``'s compiled entry for exactly these argument types: a call skips numba's type dispatch.
+
+    For a caller that calls a kernel many times with the same arrays (``RobotEnv``, B = 1),
+    where the dispatch is a large share of the call. The result is ``fn`` itself if the
+    compiled entry is not found.
+    """
+    try:
+        sig = tuple(fn.typeof_pyval(a) for a in args)
+        fn.compile(sig)   # or load it from the cache; nothing runs
+        return fn.overloads[sig].entry_point
+    except (AttributeError, KeyError, TypeError):  # pragma: no cover - another numba
+        return fn
 
 
 def as_ticks(tick: int | np.ndarray) -> np.ndarray:

@@ -19,7 +19,7 @@ import numpy as np
 from numba import njit
 
 from subsume.sim.geometry import pt_seg_d2, segment_grid
-from subsume.sim.laser import as_ticks, pymunk_space, wrap_angle
+from subsume.sim.laser import as_ticks, entry_point, pymunk_space, wrap_angle
 from subsume.sim.noise import (
     GAUSS_SLOPE,
     GAUSS_TABLE,
@@ -203,6 +203,43 @@ class Motion:
         n = _collect(x, y, ex, ey, self.segs, self.grid, self.robot.radius, out, self._stamp)
         return out[:n].tolist()
 
+    def _resolve(self, i: int, poses: np.ndarray, ends: np.ndarray, cand: np.ndarray, ncand: np.ndarray) -> bool:
+        """Carry out robot i's checked move with pymunk; True if it stopped at a contact."""
+        x, y = poses[i, 0].item(), poses[i, 1].item()
+        ex, ey = ends[i, 0].item(), ends[i, 1].item()
+        nc = int(ncand[i])
+        a = self._first((x, y), (ex, ey), self.robot.radius,
+                        cand[i, :nc].tolist() if nc <= MAX_CANDIDATES else self._candidates(x, y, ex, ey))
+        if a is None:
+            poses[i, 0], poses[i, 1] = ex, ey
+            return False
+        # stop just short of contact: a robot starting inside a shape could not leave it
+        length = math.hypot(ex - x, ey - y)
+        f = max(a - BACKOFF / length, 0.0)
+        poses[i, 0], poses[i, 1] = x + f * (ex - x), y + f * (ey - y)
+        return True
+
+    def single(self, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, dirs: np.ndarray, mags: np.ndarray,
+               valids: np.ndarray, noise: bool = True) -> Callable[[], tuple[bool, bool]]:
+        """``step() -> (hit, back)``: one robot's move, the same as ``move`` on these (1,) arrays.
+
+        The arrays are read at every call (set the command and tick in them first); the
+        kernel's arguments are built once and it is called without numba's type dispatch,
+        which is most of a lone robot's cost.
+        """
+        ends, status, back = np.zeros((1, 2)), np.zeros(1, np.int8), np.zeros(1, bool)
+        cand, ncand = np.zeros((1, MAX_CANDIDATES), np.int64), np.zeros(1, np.int64)
+        ak, asc, tk, tsc = self._noise if noise else (0, 0.0, 0, 0.0)
+        args = (np.zeros(1, np.int64), poses, seeds, ticks, dirs, mags, valids, self.adv, self.turn, ak, asc, tk, tsc,
+                GAUSS_TABLE, GAUSS_SLOPE, self.segs, self.grid, self.robot.radius, ends, status, back, cand, ncand,
+                self._stamp)
+        plan = entry_point(_plan_motion, args)
+
+        def step() -> tuple[bool, bool]:
+            hit = plan(*args) > 0 and self._resolve(0, poses, ends, cand, ncand)
+            return hit, bool(back[0])
+        return step
+
     def move(self, rows: np.ndarray, poses: np.ndarray, seeds: np.ndarray, tick: int | np.ndarray, dirs: np.ndarray,
              mags: np.ndarray, valids: np.ndarray, noise: bool = True) -> tuple[np.ndarray, np.ndarray]:
         """Apply one tick's commands to ``poses`` in place for ``rows``; returns (hit, back) (B,) bools.
@@ -228,22 +265,10 @@ class Motion:
         if n_check and n_check <= FEW_CHECKS:
             # a few robots (a single RobotEnv, say): element access is cheaper than fancy
             # indexing; the same arithmetic on the same doubles as the batched branch below
-            first, rad = self._first, r.radius
             rows_to_check = (i for i in range(b) if self._status[i] == ST_CHECK) if b <= 16 else \
                 np.flatnonzero(self._status == ST_CHECK).tolist()
             for i in rows_to_check:
-                x, y = poses[i, 0].item(), poses[i, 1].item()
-                ex, ey = self._ends[i, 0].item(), self._ends[i, 1].item()
-                nc = int(self._ncand[i])
-                a = first((x, y), (ex, ey), rad,
-                          self._cand[i, :nc].tolist() if nc <= MAX_CANDIDATES else self._candidates(x, y, ex, ey))
-                if a is None:
-                    poses[i, 0], poses[i, 1] = ex, ey
-                else:
-                    length = math.hypot(ex - x, ey - y)
-                    f = max(a - BACKOFF / length, 0.0)
-                    poses[i, 0], poses[i, 1] = x + f * (ex - x), y + f * (ey - y)
-                    hit[i] = True
+                hit[i] = self._resolve(i, poses, self._ends, self._cand, self._ncand)
         elif n_check:
             check = np.flatnonzero(self._status == ST_CHECK)
             first, rad = self._first, r.radius
