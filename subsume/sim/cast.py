@@ -98,7 +98,12 @@ def _hit_rays(w0: int, w1: int, ex: float, ey: float, inv: float, spans: np.ndar
             continue
         bb, dx, dy = buf[i0:i1], dxs[i0:i1], dys[i0:i1]
         for k in range(i1 - i0):
-            bb[k] = max(bb[k], (dx[k] * ey - dy[k] * ex) * inv)
+            # "+ 0.0" keeps LLVM from turning the max into a masked store (slow on AMD: 2-3x
+            # on a long window); buf starts at +0.0 and only ever takes a larger v, so it
+            # never holds -0.0 or NaN and b + 0.0 is b, bit for bit
+            b = bb[k] + 0.0
+            v = (dx[k] * ey - dy[k] * ex) * inv
+            bb[k] = v if v > b else b
 
 
 @njit(inline="always", cache=True)

@@ -48,14 +48,15 @@ def _add_noise(buf: np.ndarray, lo: int, hi: int, key: np.uint64, kind: int, sca
         h_[p] = splitmix64(key ^ (stream | np.uint64(p0 + p)))
     words = hbuf.view(np.uint32)[lo - 2 * p0:lo - 2 * p0 + hi - lo]  # little-endian: draw 2p = low half
     b_ = buf[lo:hi]
+    # "+ 0.0": see cast._hit_rays (a reading is never -0.0 or NaN, so r + 0.0 is r, bit for bit)
     if kind == GAUSSIAN:
         for k in range(hi - lo):
-            r = b_[k]
+            r = b_[k] + 0.0
             v = min(max(r + scale * gauss32(np.uint64(words[k]), table, slope), 0.0), max_range)
             b_[k] = v if r < max_range else r
     elif kind == UNIFORM:
         for k in range(hi - lo):
-            r = b_[k]
+            r = b_[k] + 0.0
             v = min(max(r + scale * (2.0 * uniform32(np.uint64(words[k])) - 1.0), 0.0), max_range)
             b_[k] = v if r < max_range else r
 
