@@ -58,8 +58,9 @@ def test_paper_presets_keep_the_mean_and_bad_reductions_are_located():
 
 def test_nav_preset_uses_min_regions_and_sees_the_corner():
     nav = load_robot("nav")
-    assert [i.name for i in nav.inputs] == ["F", "L", "R", "GL", "GR", "AT", "LS", "RS", "P"]
-    assert all(i.reduce == "min" for i in nav.inputs if i.kind == "region")
+    assert [i.name for i in nav.inputs] == ["F", "L", "R", "GL", "GR", "AT", "LS", "RS", "FC", "LB", "RB", "P"]
+    # nearness is a min (a corner is seen); only "which side opens up" (LB, RB) is a mean
+    assert all(i.reduce == ("mean" if i.name in ("LB", "RB") else "min") for i in nav.inputs if i.kind == "region")
     world = parse_world(load_text(WORLD))
     # heading for the box corner, 12 cm from it: the front region's min fires
     _, bits = scan(world, nav, np.array([0.915, 0.915, math.radians(45)]))

@@ -12,14 +12,14 @@ validation:
   starts: 2
 layer:
   states: 5                      # free; following a wall on the right (+ just turned); the same on the left
-  inputs: [F, FC, RS, LS, P, GL, GR]
+  inputs: [F, FC, RS, LS, P, GL, GR, LB, RB]
   valid: stored                  # follow speaks only while it follows a wall
   directions: [forward, left, right]
   magnitude: [2, 15]
   init: stack                    # individual 0 = the hand-designed follower (make_follow.py)
-# 6,400 genes: at the paper's 0.01 a child would differ from its parent in 64 places, which
-# wrecks a table that already works; 0.001 is about six
-ga: {selection: vasconcelos, population: 40, crossover: 0.8, mutation: 0.001}
+# 25,600 genes: at the paper's 0.01 a child would differ from its parent in 256 places, which
+# wrecks a table that already works; 0.00025 is about six
+ga: {selection: vasconcelos, population: 40, crossover: 0.8, mutation: 0.00025}
 fitness: {K1: 10, K2: 300, K3: 30, K4: 1, K5: 0, K6: 20, max_steps: 400, noise_draws: 1}
 curriculum:
   - {name: families, generations: 12}

@@ -5,11 +5,13 @@
 A table of 5 states x 64 words is easier to read as the rule that made it, so the rule
 lives here and the YAML is its output. States: 0 free (silent: the layers below drive),
 1/2 following a wall on the right (2: just turned toward it, step forward next), 3/4 the
-same on the left. Inputs: F (something ahead), RS/LS (a wall square to the side), P
-(goal_closer: nearer the goal than ever before), GL/GR (goal bearing).
+same on the left. Inputs: F (something ahead), FC (something close ahead or half to the
+side), RS/LS (a wall square to the side), P (goal_closer: nearer the goal than ever
+before), GL/GR (goal bearing), LB/RB (the half-left/half-right view is blocked).
 
 * free, something ahead: keep the blocked side as the wall to follow; if neither side is
-  blocked, turn toward the goal's side (left when it is ahead or behind);
+  blocked, turn to the side where the wall ahead ends sooner (LB/RB: the mean range half to
+  that side), else toward the goal's side (left when it is ahead or behind);
 * following: leave (go silent) as soon as P says this is progress and the way ahead is
   clear: the DistBug rule, so every leave is nearer the goal than the one before and the
   loops of a memoryless Bug 0 cannot happen;
@@ -27,7 +29,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent.parent))
 
-INPUTS = ["F", "FC", "RS", "LS", "P", "GL", "GR"]
+INPUTS = ["F", "FC", "RS", "LS", "P", "GL", "GR", "LB", "RB"]
 TURN_AWAY, TURN_TOWARD, PROBE, FORWARD = 10, 12, 5, 15   # magnitudes: 60, 72, 30 deg; 0.1 m
 
 
@@ -41,6 +43,10 @@ def rule(state: int, v: dict[str, int]) -> tuple[int, str, int, bool]:
             return 1, "left", TURN_AWAY, True
         if v["LS"] and not v["RS"]:
             return 3, "right", TURN_AWAY, True
+        if v["LB"] and not v["RB"]:     # the wall runs on further to the left: go right
+            return 3, "right", TURN_AWAY, True
+        if v["RB"] and not v["LB"]:
+            return 1, "left", TURN_AWAY, True
         if v["GR"] and not v["GL"]:
             return 3, "right", TURN_AWAY, True
         return 1, "left", TURN_AWAY, True

@@ -3,7 +3,7 @@
 # Evolve level 0 first, then 1, then 2, each with the levels below frozen (see README.md).
 stack: navigate
 robot: nav
-sensors: {F: 1, L: 1, R: 1, GL: 1, GR: 1, FC: 1, LS: 1, RS: 1, P: 1}
+sensors: {F: 1, L: 1, R: 1, GL: 1, GR: 1, FC: 1, LS: 1, RS: 1, P: 1, LB: 1, RB: 1}
 actuators: {motors: motor}
 layers:
   seek: {file: layers/seek_evolved.yaml, frozen: true}
@@ -25,6 +25,8 @@ wires:
 - P -> follow.P
 - GL -> follow.GL
 - GR -> follow.GR
+- LB -> follow.LB
+- RB -> follow.RB
 - seek -> s_avoid.in
 - avoid -> s_avoid.by
 - s_avoid -> s_follow.in

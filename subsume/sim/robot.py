@@ -34,7 +34,7 @@ A robot file (YAML) or a preset name gives:
 
 Presets (files in ``subsume/sim/robots/``): ``paper`` (inputs LS RS FL FR L R GL GR AT), ``paper2``
 (LS RS: the paper's 2-input robot), ``paper4`` (FL FR L R: its 4-input robot) and ``nav``
-(F L R GL GR AT LS RS FC P with ``min`` regions: the navigator of ``examples/navigate``). A stack
+(F L R GL GR AT LS RS FC LB RB P, mostly ``min`` regions: the navigator of ``examples/navigate``). A stack
 uses the subset of a robot's inputs it declares as sensors, matched by name.
 """
 

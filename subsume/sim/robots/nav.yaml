@@ -30,4 +30,8 @@ inputs:
   RS: {degrees: [-100, -80], threshold: 0.20, reduce: min}
   FC: {degrees: [-60, 60], threshold: 0.09, reduce: min}   # close by ahead or half to the side: a
                                # corner that F's cone misses but a forward step would hit
+  # which way a wall ahead is shorter: the mean range half to the side (40..90 deg) is long
+  # where the wall ends or a gap opens; a mean, because one long ray is not a way round
+  LB: {degrees: [40, 90], threshold: 0.5, reduce: mean}
+  RB: {degrees: [-90, -40], threshold: 0.5, reduce: mean}
   P: goal_closer               # nearer the goal than ever before in this episode, by 3 cm
