@@ -3,8 +3,8 @@
 stack: navigate
 notes: 'navigate with layer follow evolved: Evolved by `subsume evolve` (seed 1, config navigate-follow):
   vasconcelos GA, population 40, stages families x12. This table is the validation champion (generation
-  12, validation score 62.0389, reached 93% of the validation scenarios). Training fitness 62.658204;
-  reached the goal in 95% of its last training scenarios.'
+  5, validation score 61.7004, reached 92% of the validation scenarios). Training fitness 61.930902; reached
+  the goal in 95% of its last training scenarios.'
 robot: nav
 sensors:
   F: 1
@@ -16,6 +16,8 @@ sensors:
   LS: 1
   RS: 1
   P: 1
+  LB: 1
+  RB: 1
 actuators:
   motors: motor
 layers:
@@ -45,6 +47,8 @@ wires:
 - P -> follow.P
 - GL -> follow.GL
 - GR -> follow.GR
+- LB -> follow.LB
+- RB -> follow.RB
 - seek -> s_avoid.in
 - avoid -> s_avoid.by
 - s_avoid -> s_follow.in
