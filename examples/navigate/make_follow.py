@@ -30,7 +30,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent.parent))
 
 INPUTS = ["F", "FC", "RS", "LS", "P", "GL", "GR", "LB", "RB"]
-TURN_AWAY, TURN_TOWARD, PROBE, FORWARD = 10, 12, 5, 15   # magnitudes: 60, 72, 30 deg; 0.1 m
+TURN_AWAY, TURN_TOWARD, PROBE, FORWARD = 8, 12, 5, 15   # magnitudes: 48, 72, 30 deg; 0.1 m
 
 
 def rule(state: int, v: dict[str, int]) -> tuple[int, str, int, bool]:
