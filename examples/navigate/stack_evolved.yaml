@@ -3,8 +3,8 @@
 stack: navigate
 notes: 'navigate with layer follow evolved: Evolved by `subsume evolve` (seed 1, config navigate-follow):
   vasconcelos GA, population 40, stages families x12. This table is the validation champion (generation
-  5, validation score 61.7004, reached 92% of the validation scenarios). Training fitness 61.930902; reached
-  the goal in 95% of its last training scenarios.'
+  12, validation score 61.3554, reached 90% of the validation scenarios). Training fitness 63.381539;
+  reached the goal in 100% of its last training scenarios.'
 robot: nav
 sensors:
   F: 1
