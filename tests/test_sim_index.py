@@ -26,7 +26,7 @@ LAB = ROOT / "examples" / "lab"
 
 def flat(segs):
     """The grid with one cell: the kernels loop over every segment (the reference)."""
-    return segment_grid(segs, cell=1e9).arrays()
+    return segment_grid(np.asarray(segs)[:, :4], cell=1e9).arrays()
 
 
 def random_poses(world, n, seed):

@@ -70,7 +70,7 @@ class Batch:
                 raise ValueError(f"unknown weight {k!r} (one of {', '.join(PAPER_WEIGHTS)})")
             w[k] = float(v)
         self.weights = w
-        self.laser = Laser(self.world, self.robot)
+        self.laser = Laser(self.world, self.robot, cull=True)
         if obs == "ranges":
             self.laser.set_span((0, self.robot.rays))
         self.motion = Motion(self.world, self.robot)

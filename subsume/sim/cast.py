@@ -106,41 +106,55 @@ def _hit_rays(w0: int, w1: int, ex: float, ey: float, inv: float, spans: np.ndar
             bb[k] = v if v > b else b
 
 
+# what a segment needs, from _window: nothing (seen edge-on, or a back face), the rays of one
+# window, of a window across the back of the robot, or the exact atan2 window
+_SKIP, _PLAIN, _WRAP, _EXACT = 0, 1, 2, 3
+
+
 @njit(inline="always", cache=True)
-def _hit_segment(x: float, y: float, th: float, ct: float, st: float, ax: float, ay: float, bx: float, by: float,
-                 fan, a0: float, step: float, spans: np.ndarray, buf: np.ndarray, dxs: np.ndarray,
-                 dys: np.ndarray) -> None:
-    """buf[k] = max(buf[k], 1/t) for the rays of the spans that the segment a-b can meet."""
+def _window(x: float, y: float, ct: float, st: float, ax: float, ay: float, bx: float, by: float, side: float,
+            ray: np.ndarray, below: np.ndarray, scale: float) -> tuple[int, int, int, float]:
+    """(what, w0, w1, 1/cwe) for the segment a-b: which rays it can meet (see _SKIP...).
+
+    Written without branches (both ends' pseudo-angles, then selects): the segments of a
+    ring go through this in one loop, and a mispredicted branch costs more than the sums."""
     wx, wy = ax - x, ay - y
     ex, ey = bx - ax, by - ay
     cwe = wx * ey - wy * ex
-    if cwe * cwe <= _EDGE_ON2 * ((wx * wx + wy * wy) * (ex * ex + ey * ey)):
-        # the robot is on the segment's line (to rounding): seen edge-on, a zero-thickness
-        # segment has nothing to cross; the formula below would divide rounding by rounding
-        return
-    inv = 1.0 / cwe
-    # a segment not through the robot is seen under less than pi: the rays whose angle
-    # lies between its ends' angles are exactly the rays that hit it, at t = cwe / (d x e)
-    ray, below, scale = fan
-    if scale > 0.0:
-        # the window from the ends' pseudo-angles in the robot's frame: where no ray is
-        # within _GUARD of an end, every ray falls clearly in or out, so this is the window
-        # the angles below give (their 1e-12 margin and rounding are far smaller)
-        vx, vy = bx - x, by - y
-        pa = _pseudo(wx * ct + wy * st, wy * ct - wx * st)
-        pb = _pseudo(vx * ct + vy * st, vy * ct - vx * st)
-        plo = pa if cwe > 0.0 else pb   # cwe > 0: b lies counter-clockwise of a
-        phi = pb if cwe > 0.0 else pa
-        w0, near0 = _rank(plo, ray, below, scale)
-        w1, near1 = _rank(phi, ray, below, scale)
-        if not (near0 or near1):
-            if plo <= phi:
-                _hit_rays(w0, w1, ex, ey, inv, spans, buf, dxs, dys)
-            else:  # the segment spans the back of the robot
-                _hit_rays(w0, buf.shape[0], ex, ey, inv, spans, buf, dxs, dys)
-                _hit_rays(0, w1, ex, ey, inv, spans, buf, dxs, dys)
-            return
-    ang_a = math.atan2(wy, wx) - th
+    # the robot on the segment's line (to rounding): seen edge-on, a zero-thickness segment
+    # has nothing to cross; the formula would divide rounding by rounding
+    edge = cwe * cwe <= _EDGE_ON2 * ((wx * wx + wy * wy) * (ex * ex + ey * ey))
+    # a segment not through the robot is seen under less than pi: the rays whose angle lies
+    # between its ends' angles are exactly the rays that hit it, at t = cwe / (d x e). The
+    # window comes from the ends' pseudo-angles in the robot's frame: where no ray is within
+    # _GUARD of an end, every ray falls clearly in or out, so it is the window the angles
+    # give (their 1e-12 margin and rounding are far smaller); otherwise _EXACT
+    vx, vy = bx - x, by - y
+    ua, va = wx * ct + wy * st, wy * ct - wx * st
+    ub, vb = vx * ct + vy * st, vy * ct - vx * st
+    sa, sb = abs(ua) + abs(va), abs(ub) + abs(vb)
+    qa = ua / (sa if sa > 0.0 else 1.0)   # an end at the robot is edge-on: any finite value
+    qb = ub / (sb if sb > 0.0 else 1.0)
+    pa = 1.0 - qa if va >= 0.0 else qa - 1.0    # _pseudo, inlined
+    pb = 1.0 - qb if vb >= 0.0 else qb - 1.0
+    plo = pa if cwe > 0.0 else pb   # cwe > 0: b lies counter-clockwise of a
+    phi = pb if cwe > 0.0 else pa
+    w0, near0 = _rank(plo, ray, below, scale)
+    w1, near1 = _rank(phi, ray, below, scale)
+    # a back face (side * cwe > 0, see World.segment_sides) is seen from its polygon's inside:
+    # every ray that meets it met a nearer edge of the polygon first; only a ray near one of
+    # its ends (a silhouette vertex, where both hits are one point) can tie, and is tested
+    what = _EXACT if (near0 or near1 or scale <= 0.0) else (
+        _SKIP if side * cwe > 0.0 else (_PLAIN if plo <= phi else _WRAP))
+    return (_SKIP if edge else what), w0, w1, 1.0 / (cwe if cwe != 0.0 else 1.0)
+
+
+@njit(inline="always", cache=True)
+def _hit_exact(x: float, y: float, th: float, ax: float, ay: float, bx: float, by: float, inv: float, a0: float,
+               step: float, spans: np.ndarray, buf: np.ndarray, dxs: np.ndarray, dys: np.ndarray) -> None:
+    """The rays of the segment's window from its ends' exact angles, with _WEDGE_MARGIN each side."""
+    ex, ey = bx - ax, by - ay
+    ang_a = math.atan2(ay - y, ax - x) - th
     diff = wrap_angle(math.atan2(by - y, bx - x) - th - ang_a)
     if diff >= 0.0:
         low, span = ang_a, diff
@@ -153,6 +167,36 @@ def _hit_segment(x: float, y: float, th: float, ct: float, st: float, ax: float,
         w0 = int(math.ceil((low + shift - _WEDGE_MARGIN - a0) / step))
         w1 = int(math.floor((low + shift + span + _WEDGE_MARGIN - a0) / step)) + 1
         _hit_rays(w0, w1, ex, ey, inv, spans, buf, dxs, dys)
+
+
+@njit(inline="always", cache=True)
+def _test_segments(x: float, y: float, th: float, ct: float, st: float, segs: np.ndarray, cand: np.ndarray, nc: int,
+                   fan, a0: float, step: float, spans: np.ndarray, buf: np.ndarray, dxs: np.ndarray, dys: np.ndarray,
+                   work: np.ndarray, winv: np.ndarray) -> None:
+    """buf[k] = max(buf[k], 1/t) over the segments cand[:nc], for the rays of the spans.
+
+    Two passes: every segment's window (branch-free, _window), keeping only those with rays
+    to test, then the rays of each. ``work`` (4 * nc ints) and ``winv`` (nc) are scratch."""
+    ray, below, scale = fan
+    n = 0
+    for q in range(nc):
+        j = cand[q]
+        what, w0, w1, inv = _window(x, y, ct, st, segs[j, 0], segs[j, 1], segs[j, 2], segs[j, 3], segs[j, 4],
+                                    ray, below, scale)
+        work[4 * n], work[4 * n + 1], work[4 * n + 2], work[4 * n + 3] = j, what, w0, w1
+        winv[n] = inv
+        n += 1 if what != _SKIP else 0
+    nr = buf.shape[0]
+    for q in range(n):
+        j, what, w0, w1, inv = work[4 * q], work[4 * q + 1], work[4 * q + 2], work[4 * q + 3], winv[q]
+        ax, ay, bx, by = segs[j, 0], segs[j, 1], segs[j, 2], segs[j, 3]
+        if what == _PLAIN:
+            _hit_rays(w0, w1, bx - ax, by - ay, inv, spans, buf, dxs, dys)
+        elif what == _WRAP:  # the segment spans the back of the robot
+            _hit_rays(w0, nr, bx - ax, by - ay, inv, spans, buf, dxs, dys)
+            _hit_rays(0, w1, bx - ax, by - ay, inv, spans, buf, dxs, dys)
+        else:
+            _hit_exact(x, y, th, ax, ay, bx, by, inv, a0, step, spans, buf, dxs, dys)
 
 
 _FULL_RINGS = 2      # rings of cells tested whole; beyond, only the cells the unresolved rays cross
@@ -202,6 +246,18 @@ def _ring_spot(k: int, x: float, y: float, dxs: np.ndarray, dys: np.ndarray, ox:
             _perimeter(x + to * ux, y + to * uy, ox, oy, cs, cx, cy, r))
 
 
+@njit(cache=True, fastmath={"nnan", "nsz"})
+def _farthest(buf: np.ndarray, k0: int, k1: int) -> float:
+    """The smallest 1/t of rays k0..k1-1 (their farthest hit so far)."""
+    # buf holds no NaN or -0.0, so these flags let LLVM vectorize the min without
+    # changing it; LLVM keeps them on this function's instructions even when it inlines it
+    b_ = buf[k0:k1]
+    lo = b_[0]
+    for k in range(1, k1 - k0):
+        lo = min(lo, b_[k])
+    return lo
+
+
 _BLOCK = 16  # rays resolved together: one vectorized min per block and ring instead of a test per ray
 
 
@@ -210,11 +266,12 @@ def _collect(c: int, cstart: np.ndarray, citems: np.ndarray, stamp: np.ndarray, 
              nc: int) -> int:
     """Append cell c's segments not seen yet to cand[nc:]; returns the new count."""
     for q in range(cstart[c], cstart[c + 1]):
+        # a segment listed in several cells is tested once (written without a branch: whether
+        # it was seen is as good as random)
         j = citems[q]
-        if stamp[j] != sid:  # a segment listed in several cells is tested once
-            stamp[j] = sid
-            cand[nc] = j
-            nc += 1
+        cand[nc] = j
+        nc += 1 if stamp[j] != sid else 0
+        stamp[j] = sid
     return nc
 
 
@@ -232,8 +289,10 @@ def _cast_grid(x: float, y: float, th: float, ct: float, st: float, segs: np.nda
     so a long ray costs about its own path of cells. ``todo`` is scratch (:func:`scratch_size`).
     """
     ox, oy, cs, nx, ny, cstart, citems = grid
-    nb = todo.shape[0] - segs.shape[0]
-    cand = todo[nb:]   # one ring's segments, tested together after the ring's cells are listed
+    m_ = segs.shape[0]
+    nb = todo.shape[0] - 6 * m_
+    cand = todo[nb:nb + m_]   # one ring's segments, tested together after the ring's cells are listed
+    work, winv = todo[nb + m_:nb + 5 * m_], todo[nb + 5 * m_:].view(np.float64)
     sid = stamp[stamp.shape[0] - 1] + 1
     stamp[stamp.shape[0] - 1] = sid
     cx, cy = int(math.floor((x - ox) / cs)), int(math.floor((y - oy) / cs))
@@ -254,11 +313,7 @@ def _cast_grid(x: float, y: float, th: float, ct: float, st: float, segs: np.nda
             n2 = 0
             for q in range(nt):
                 k0, k1 = todo[2 * q], todo[2 * q + 1]
-                b_ = buf[k0:k1]
-                lo = b_[0]
-                for k in range(1, k1 - k0):
-                    lo = min(lo, b_[k])
-                if not lo * dlow > 1.0:
+                if not _farthest(buf, k0, k1) * dlow > 1.0:
                     todo[2 * n2], todo[2 * n2 + 1] = k0, k1
                     n2 += 1
             nt = n2
@@ -277,10 +332,7 @@ def _cast_grid(x: float, y: float, th: float, ct: float, st: float, segs: np.nda
                         nc = _collect(cj * nx + cx + r, cstart, citems, stamp, sid, cand, nc)
         else:
             nc = _cones(r, nt, todo, step, x, y, dxs, dys, ox, oy, cs, nx, ny, cx, cy, cstart, citems, stamp, sid, cand)
-        for q in range(nc):
-            j = cand[q]
-            _hit_segment(x, y, th, ct, st, segs[j, 0], segs[j, 1], segs[j, 2], segs[j, 3], fan, a0, step, spans, buf,
-                         dxs, dys)
+        _test_segments(x, y, th, ct, st, segs, cand, nc, fan, a0, step, spans, buf, dxs, dys, work, winv)
 
 
 @njit(inline="always", cache=True)
@@ -308,8 +360,9 @@ def _cones(r: int, nt: int, todo: np.ndarray, step: float, x: float, y: float, d
         length = (p1 - p0) % per
         if length > 6 * r:  # a cone is under 0.5 rad: this is rounding across p0 == p1 + 1
             length = per - 1
-        for d in range(length + 1):
-            p = (p0 + d) % per
+        p = p0 - 1
+        for _ in range(length + 1):
+            p = p + 1 if p + 1 < per else 0   # (p0 + d) % per, without a division per cell
             if p < 2 * r:
                 ci, cj = r, p - r
             elif p < 4 * r:
@@ -328,7 +381,8 @@ def _cones(r: int, nt: int, todo: np.ndarray, step: float, x: float, y: float, d
 @njit(cache=True)
 def scratch_size(n_rays: int, n_spans: int, n_segments: int) -> int:
     """Length of the int64 scratch ``todo`` that :func:`cast_rays` takes."""
-    return 2 * (n_rays + n_spans + 1) + n_segments
+    # the unresolved blocks, then per segment: a ring's list, its window (4) and its 1/cwe
+    return 2 * (n_rays + n_spans + 1) + 6 * n_segments
 
 
 @njit(cache=True, error_model="numpy")
@@ -348,9 +402,13 @@ def cast_rays(x: float, y: float, th: float, segs: np.ndarray, grid, fan, rc: np
             x_[k] = c_[k] * ct - s_[k] * st
             y_[k] = s_[k] * ct + c_[k] * st
     if grid[3] * grid[4] == 1:
-        for j in range(segs.shape[0]):
-            _hit_segment(x, y, th, ct, st, segs[j, 0], segs[j, 1], segs[j, 2], segs[j, 3], fan, a0, step, spans, buf,
-                         dxs, dys)
+        m_ = segs.shape[0]
+        nb = todo.shape[0] - 6 * m_
+        cand = todo[nb:nb + m_]
+        for j in range(m_):
+            cand[j] = j
+        _test_segments(x, y, th, ct, st, segs, cand, m_, fan, a0, step, spans, buf, dxs, dys, todo[nb + m_:nb + 5 * m_],
+                       todo[nb + 5 * m_:].view(np.float64))
     else:
         _cast_grid(x, y, th, ct, st, segs, grid, fan, a0, step, spans, max_range, buf, dxs, dys, stamp, todo)
     for m in range(ns):

@@ -152,7 +152,7 @@ def run_episodes(stack: Stack | None, world: World, robot: Robot | str | None, s
     want[cols] = True
     if record:
         want[:] = True
-    laser = Laser(world, robot, want, parallel)
+    laser = Laser(world, robot, want, parallel, cull=True)
     if record or cast_all:
         laser.set_span((0, robot.rays))
     motion = Motion(world, robot)
@@ -240,7 +240,7 @@ class RobotEnv:
         if world.goal is None:
             raise ValueError(f"world {world.name} has no goal")
         self.noise = noise
-        self._laser = Laser(world, self.robot)
+        self._laser = Laser(world, self.robot, cull=True)
         self._laser.set_span((0, self.robot.rays))  # every ray, so .rays shows the whole scan
         self._motion = Motion(world, self.robot)
         p = np.array(start, dtype=np.float64).reshape(1, 3)

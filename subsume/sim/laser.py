@@ -158,14 +158,21 @@ class Laser:
     robot: Robot
     want: np.ndarray | None = None   # which inputs to compute (default all)
     parallel: bool = False
+    # skip back faces (the readings do not change): only for poses a robot of positive radius
+    # can take (outside every closed obstacle and off every segment), which check_starts and
+    # Motion keep to; scan() senses any pose and does not cull
+    cull: bool = False
 
     def __post_init__(self) -> None:
         r = self.robot
         ang = r.ray_angles()
         self.rc, self.rs = np.cos(ang), np.sin(ang)
         self.a0 = float(ang[0])
-        self.segs = np.ascontiguousarray(self.world.segments, dtype=np.float64)
-        self.grid = segment_grid(self.segs).arrays()
+        self.grid = segment_grid(self.world.segments).arrays()
+        # a fifth column: which side of each segment is inside its polygon (0 = test it always)
+        self.cull = bool(self.cull and self.robot.radius > 0.0)
+        sides = self.world.segment_sides if self.cull else np.zeros(len(self.world.segments))
+        self.segs = np.ascontiguousarray(np.column_stack([self.world.segments, sides]), dtype=np.float64)
         self.fan = ray_fan(self.rc, self.rs)
         self.kinds = np.array([INPUT_KINDS.index(i.kind) for i in r.inputs], np.int64)
         self.starts = np.array([i.start for i in r.inputs], np.int64)

@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 import networkx as nx
@@ -95,6 +96,26 @@ class World:
         segments.flags.writeable = owners.flags.writeable = False
         object.__setattr__(self, "segments", segments)
         object.__setattr__(self, "segment_owner", owners)
+
+    @cached_property
+    def segment_sides(self) -> np.ndarray:
+        """Per segment, which side of its line is its polygon's inside (for culling back faces).
+
+        +1: the inside lies to the left of x1 y1 -> x2 y2 (a counter-clockwise polygon), -1 to
+        the right, 0: not the edge of a closed, simple polygon of non-zero area (nothing to cull).
+        A ray from outside a polygon that meets an edge from its inside has entered the polygon
+        through a nearer edge first: the laser need not test it (see ``cast._hit_segment``).
+        """
+        side = np.zeros(len(self.obstacles))
+        for k, ob in enumerate(self.obstacles):
+            p = ob.points
+            if not ob.closed or len(p) < 3 or self_intersection(p) is not None:
+                continue
+            area = float(np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]))
+            side[k] = 1.0 if area > 0.0 else (-1.0 if area < 0.0 else 0.0)
+        out = side[self.segment_owner] if len(self.segment_owner) else np.zeros(0)
+        out.flags.writeable = False
+        return out
 
     @property
     def width(self) -> float:
