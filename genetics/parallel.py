@@ -8,6 +8,7 @@ on which chunk, process or Dask worker ran it — the backends agree bit for bit
 
 from __future__ import annotations
 
+import logging
 import os
 import pickle
 import time
@@ -227,10 +228,26 @@ DASK_WORKERS_S = 30.0     # s: how long a reachable scheduler may take to show i
 def _quiet_dask_logs() -> None:
     # once the scheduler is gone, distributed logs its reconnect attempts with tracebacks;
     # the user gets one clear error line instead
-    import logging
-
     for name in ("distributed", "distributed.client", "distributed.comm", "distributed.batched"):
         logging.getLogger(name).setLevel(logging.CRITICAL)
+
+
+class _StripTraceback(logging.Filter):
+    """Keeps a log line, drops its traceback."""
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        record.exc_info, record.exc_text, record.stack_info = None, None, None
+        return True
+
+
+def _no_dask_tracebacks() -> None:
+    # distributed logs some connection errors with a traceback from a background thread
+    # before this process notices anything (a scheduler killed mid-send, say): the lines stay,
+    # their tracebacks go, so the user sees no traceback, only our error
+    for logger in (logging.getLogger("distributed"), logging.getLogger()):
+        for h in logger.handlers:
+            if not any(isinstance(f, _StripTraceback) for f in h.filters):
+                h.addFilter(_StripTraceback())
 
 
 class DaskBackend:
@@ -275,6 +292,7 @@ class DaskBackend:
                 self.close()
                 raise UserError(f"the Dask scheduler at {address} has no workers after {DASK_WORKERS_S:g} s "
                                 f"(start some with `dask worker {address}`): {e}") from None
+        _no_dask_tracebacks()
         self.chunk = chunk
         self.ctx_future: Any = None
 

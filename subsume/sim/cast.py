@@ -6,15 +6,20 @@ intersects only those, keeping 1/t so the inner loop is a multiply and a max tha
 vectorizes; the nearest hit is the largest 1/t. The rays are found from the ends'
 pseudo-angles and a table per robot model (:func:`ray_fan`); only an end within 1e-10 of a
 ray's direction needs the two ``atan2`` of the exact angles, so the window, and the
-readings, are the same bit for bit. :func:`cast_rays` runs that test over every
-segment (a world with few segments) or only over the segments that the world's
+readings, are the same bit for bit. Segments go in batches (a ring of grid cells, or the
+whole world): first every window in one loop without branches (:func:`_window`), then the
+rays of those that have any. :func:`cast_rays` runs that over every segment (a world with
+few segments) or only over the segments that the world's
 :class:`~subsume.sim.geometry.SegmentGrid` cannot rule out (:func:`_cast_grid`): the max of
 1/t does not depend on the order, so both give the same readings, bit for bit.
 
 A segment seen exactly edge-on (the robot on its line, to rounding) is skipped: a
 zero-thickness segment has nothing to cross end-on, and the formula would divide rounding
 by rounding (issue 11: a reading 0.25 m short). A polygon's edge seen end-on still shows
-through its neighbours' shared vertex.
+through its neighbours' shared vertex. With ``segs[:, 4]`` (``World.segment_sides``) a
+polygon's edges seen from its inside are skipped too, except near their ends: from a pose
+outside every polygon their hits are never the nearest (the laser passes that column only
+for such poses; a test holds the readings to those of every edge).
 """
 
 from __future__ import annotations

@@ -15,6 +15,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 from numba import njit, prange
 
@@ -136,10 +137,12 @@ def _sense_serial(rows, poses, seeds, tick, segs, grid, fan, rc, rs, a0, step, s
 @njit(cache=True, parallel=True, error_model="numpy")
 def _sense_parallel(rows, poses, seeds, tick, segs, grid, fan, rc, rs, a0, step, spans, max_range, noise_kind, noise_scale,
                     table, slope, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out, store_rays,
-                    bits_out):  # pragma: no cover - compiled
+                    bits_out, threads):  # pragma: no cover - compiled
     n = rc.shape[0]
-    chunks = 64
     m = rows.shape[0]
+    # a few chunks per thread balance the load; each allocates its scratch (the segment
+    # stamps are zeroed: 64 chunks cost 5 MB of memset a tick in a 10,000-segment world)
+    chunks = max(min(m, 4 * threads), 1)
     for c in prange(chunks):
         buf, dxs, dys, hbuf = np.empty(n), np.empty(n), np.empty(n), np.empty(n // 2 + 2, np.uint64)
         stamp = np.zeros(segs.shape[0] + 1, np.int64)
@@ -229,9 +232,12 @@ class Laser:
             if self._rays is None or self._rays.shape[0] < b:
                 self._rays = np.zeros((b, self.robot.rays))
             rays_out = self._rays[:b]
-        fn = _sense_parallel if self.parallel else _sense_serial
         ticks = as_ticks(tick)
-        fn(*self.kernel_args(rows, poses, seeds, ticks, noise, rays_out, bits_out))
+        args = self.kernel_args(rows, poses, seeds, ticks, noise, rays_out, bits_out)
+        if self.parallel:
+            _sense_parallel(*args, numba.get_num_threads())
+        else:
+            _sense_serial(*args)
         self.post(rows, poses, ticks, rays_out, bits_out)
         return bits_out
 
