@@ -257,7 +257,7 @@ class RobotEnv:
         # the kernels' arguments built once and called without numba's type dispatch: at
         # B = 1 the dispatch of two kernels was a large share of a step
         self._sense_args = self._laser.kernel_args(self._rows, self._poses, self._seeds, self._ticks, noise,
-                                                   self._rays, self._bits)
+                                                   self._rays, self._bits) + (self._laser.scratch(),)
         self._sense = entry_point(_sense_serial, self._sense_args)
         self._move = self._motion.single(self._poses, self._seeds, self._ticks, *self._cmd, noise)
         self.tick = 0
@@ -296,8 +296,10 @@ class RobotEnv:
         c["n_steps"] += 1
         c["n_stuck"] += hit
         c["n_back"] += back
-        c["reached"] = self._at_goal()
-        self.trajectory.append(tuple(self._poses[0].tolist()))
+        x, y, th = self._poses[0].tolist()
+        g = self.world.goal
+        c["reached"] = math.hypot(x - g[0], y - g[1]) <= self.world.goal_tolerance   # _at_goal, on the floats
+        self.trajectory.append((x, y, th))
 
     @property
     def dist_dest(self) -> float:

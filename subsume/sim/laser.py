@@ -123,11 +123,8 @@ def _sense_one(b: int, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, 
 @njit(cache=True, error_model="numpy")
 def _sense_serial(rows, poses, seeds, tick, segs, grid, fan, rc, rs, a0, step, spans, max_range, noise_kind, noise_scale,
                   table, slope, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out, store_rays,
-                  bits_out):  # pragma: no cover - compiled
-    n = rc.shape[0]
-    buf, dxs, dys, hbuf = np.empty(n), np.empty(n), np.empty(n), np.empty(n // 2 + 2, np.uint64)
-    stamp = np.zeros(segs.shape[0] + 1, np.int64)
-    todo = np.empty(scratch_size(n, spans.shape[0], segs.shape[0]), np.int64)
+                  bits_out, scratch):  # pragma: no cover - compiled
+    buf, dxs, dys, hbuf, stamp, todo = scratch
     for r in range(rows.shape[0]):
         _sense_one(rows[r], poses, seeds, tick, segs, grid, fan, rc, rs, a0, step, spans, max_range, noise_kind,
                    noise_scale, table, slope, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out,
@@ -191,6 +188,7 @@ class Laser:
         self._post = [(k, i.start, i.count, i.reduce, i.q, i.threshold) for k, i in enumerate(r.inputs)
                       if i.kind == "region" and i.reduce != "mean"]
         self._rays: np.ndarray | None = None
+        self._scratch: tuple[np.ndarray, ...] | None = None
         self._closer = [k for k, i in enumerate(r.inputs) if i.kind == "goal_closer"]
         self._memory: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self.set_span(None)
@@ -237,9 +235,19 @@ class Laser:
         if self.parallel:
             _sense_parallel(*args, numba.get_num_threads())
         else:
-            _sense_serial(*args)
+            _sense_serial(*args, self.scratch())
         self.post(rows, poses, ticks, rays_out, bits_out)
         return bits_out
+
+    def scratch(self) -> tuple[np.ndarray, ...]:
+        """The serial kernel's work arrays, kept between calls (a lone robot's sense allocated
+        six arrays a tick); the segment stamps stay valid, each cast takes a new stamp."""
+        n, ns, m = self.robot.rays, self.spans.shape[0], len(self.segs)
+        size = scratch_size(n, ns, m)
+        if self._scratch is None or self._scratch[5].shape[0] != size:
+            self._scratch = (np.empty(n), np.empty(n), np.empty(n), np.empty(n // 2 + 2, np.uint64),
+                             np.zeros(m + 1, np.int64), np.empty(size, np.int64))
+        return self._scratch
 
     def kernel_args(self, rows: np.ndarray, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, noise: bool,
                     rays_out: np.ndarray | None, bits_out: np.ndarray) -> tuple:
