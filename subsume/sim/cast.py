@@ -57,9 +57,13 @@ _BUCKET_PAD = 1e-9  # each bucket of the ray table also claims the rays this nea
 
 @njit(inline="always", cache=True)
 def _pseudo(u: float, v: float) -> float:
-    """A pseudo-angle of (u, v) in (-2, 2]: increasing with the angle, slope between 1/2 and 1."""
+    """A pseudo-angle of (u, v) in (-2, 2]: increasing with the angle, slope between 1/2 and 1.
+
+    (0, 0) gives a finite value (the laser meets it only for an end at the robot, which is
+    edge-on and not used)."""
     s = abs(u) + abs(v)
-    return 1.0 - u / s if v >= 0.0 else u / s - 1.0
+    q = u / (s if s > 0.0 else 1.0)
+    return 1.0 - q if v >= 0.0 else q - 1.0
 
 
 def ray_fan(rc: np.ndarray, rs: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
@@ -135,13 +139,8 @@ def _window(x: float, y: float, ct: float, st: float, ax: float, ay: float, bx: 
     # _GUARD of an end, every ray falls clearly in or out, so it is the window the angles
     # give (their 1e-12 margin and rounding are far smaller); otherwise _EXACT
     vx, vy = bx - x, by - y
-    ua, va = wx * ct + wy * st, wy * ct - wx * st
-    ub, vb = vx * ct + vy * st, vy * ct - vx * st
-    sa, sb = abs(ua) + abs(va), abs(ub) + abs(vb)
-    qa = ua / (sa if sa > 0.0 else 1.0)   # an end at the robot is edge-on: any finite value
-    qb = ub / (sb if sb > 0.0 else 1.0)
-    pa = 1.0 - qa if va >= 0.0 else qa - 1.0    # _pseudo, inlined
-    pb = 1.0 - qb if vb >= 0.0 else qb - 1.0
+    pa = _pseudo(wx * ct + wy * st, wy * ct - wx * st)
+    pb = _pseudo(vx * ct + vy * st, vy * ct - vx * st)
     plo = pa if cwe > 0.0 else pb   # cwe > 0: b lies counter-clockwise of a
     phi = pb if cwe > 0.0 else pa
     w0, near0 = _rank(plo, ray, below, scale)
