@@ -13,6 +13,8 @@ robot moves the same alone or in any batch."""
 from __future__ import annotations
 
 import math
+from collections import OrderedDict
+from hashlib import blake2b
 from typing import Any, Callable
 
 import numpy as np
@@ -178,13 +180,34 @@ def sweep_query(shapes: list) -> Callable[[tuple, tuple, float, Any], float | No
     return first
 
 
+_SPACES: OrderedDict[bytes, tuple[Any, list]] = OrderedDict()
+_SPACES_SIZE = 8
+
+
+def _contact_space(world: World) -> tuple[Any, list]:
+    """(space, shapes) of the world's segments, built once per segment set (cached).
+
+    Building 10,000 pymunk shapes takes 0.15 s, and every ``run_episodes`` call (a GA
+    evaluates many) builds a Motion; the contact queries only read the shapes."""
+    segs = np.ascontiguousarray(world.segments, dtype=np.float64)
+    key = blake2b(segs.tobytes(), digest_size=16).digest()
+    hit = _SPACES.get(key)
+    if hit is None:
+        hit = _SPACES[key] = pymunk_space(world, with_shapes=True)
+        while len(_SPACES) > _SPACES_SIZE:
+            _SPACES.popitem(last=False)
+    else:
+        _SPACES.move_to_end(key)
+    return hit
+
+
 class Motion:
     """Moves robots of one model in one world: compiled free-path test, pymunk for contacts."""
 
     def __init__(self, world: World, robot: Robot):
         self.world, self.robot = world, robot
-        self.space, self.shapes = pymunk_space(world, with_shapes=True)
-        self._first = sweep_query(self.shapes)
+        self.space, self.shapes = _contact_space(world)
+        self._first = sweep_query(self.shapes)   # per Motion: it owns the query's result struct
         self.segs = np.ascontiguousarray(world.segments, dtype=np.float64)
         self.grid = segment_grid(self.segs).arrays()
         self._stamp = np.zeros(len(self.segs) + 1, np.int64)
