@@ -240,3 +240,22 @@ def test_benchmark_smoke_parses_the_sweep():
         assert rate > 0 and ref > 0 and ratio == pytest.approx(rate / ref, rel=0.05, abs=0.1)
     env = re.search(r"RobotEnv B = 1:\s+([\d,]+) steps/s", res.stdout)
     assert env and float(env.group(1).replace(",", "")) > 0
+
+
+def test_clearance_near_a_start_through_the_grid_is_the_full_clearance(clutter, robot):
+    from subsume.sim.episodes import check_starts
+    from subsume.sim.geometry import near_d2
+
+    rng = np.random.default_rng(9)
+    pts = np.stack([rng.uniform(0, clutter.width, 3000), rng.uniform(0, clutter.height, 3000)], 1)
+    full = clutter.clearances(pts)
+    for r in (robot.radius, 0.3):
+        near = np.sqrt(near_d2(pts, r, clutter.segments, segment_grid(clutter.segments).arrays()))
+        inside = full <= r
+        assert inside.any() and (~inside).any()
+        assert np.allclose(near[inside], full[inside], rtol=0, atol=1e-12) and np.isinf(near[~inside]).all()
+    # a start that overlaps a box is refused, with its true clearance
+    k = next(int(k) for k in np.flatnonzero((full < robot.radius - 1e-3) & (full > 1e-3))
+             if clutter.inside_obstacle(pts[k]) is None)
+    with pytest.raises(ValueError, match=f"clearance {full[k]:.3f} m"):
+        check_starts(clutter, robot, np.array([[pts[k, 0], pts[k, 1], 0.0]]))

@@ -29,6 +29,7 @@ import numpy as np
 
 from subsume.engine import BatchMachine
 from subsume.layer import unpack_fields
+from subsume.sim.geometry import near_d2, segment_grid
 from subsume.sim.laser import Laser, _sense_serial, entry_point
 from subsume.sim.motion import Motion
 from subsume.sim.noise import as_seeds
@@ -66,7 +67,10 @@ def check_starts(world: World, robot: Robot, starts: np.ndarray) -> None:
     hi = np.array([ob.points.max(axis=0) for ob in closed]).reshape(-1, 2) + 1e-9
     order = sorted(first.tolist())
     finite = np.all(np.isfinite(starts[order]), axis=1)
-    clear = world.clearances(np.where(finite[:, None], starts[order], 0.0))   # all at once: numpy, not a loop
+    # only a segment within the radius matters, and the grid lists those near each start
+    segs = np.ascontiguousarray(world.segments, dtype=np.float64)
+    clear = np.sqrt(near_d2(np.where(finite[:, None], starts[order], 0.0)[:, :2].copy(), robot.radius, segs,
+                            segment_grid(segs).arrays()))
     for k, ok, c in zip(order, finite, clear):
         p = starts[k]
         if not ok:

@@ -18,7 +18,7 @@ from hashlib import blake2b
 import numpy as np
 from numba import njit
 
-__all__ = ["SegmentGrid", "pt_seg_d2", "segment_grid"]
+__all__ = ["SegmentGrid", "near_d2", "pt_seg_d2", "segment_grid"]
 
 GRID_MIN_SEGMENTS = 48   # below this a flat loop is as fast as any index
 _CACHE: OrderedDict[bytes, "SegmentGrid"] = OrderedDict()
@@ -36,6 +36,29 @@ def pt_seg_d2(px: float, py: float, ax: float, ay: float, bx: float, by: float) 
         t = min(max(t, 0.0), 1.0)
     dx, dy = ax + t * ex - px, ay + t * ey - py
     return dx * dx + dy * dy
+
+
+@njit(cache=True)
+def near_d2(points: np.ndarray, r: float, segs: np.ndarray, grid) -> np.ndarray:
+    """Per point, the squared distance to the nearest segment within ``r`` of it (inf if none)."""
+    ox, oy, cs, nx, ny, cstart, citems = grid
+    out = np.full(points.shape[0], np.inf)
+    for k in range(points.shape[0]):
+        px, py = points[k, 0], points[k, 1]
+        # a segment within r of p crosses the box [p - r, p + r], so a cell over it lists it
+        i0 = max(int(math.floor((px - r - ox) / cs)), 0)
+        i1 = min(int(math.floor((px + r - ox) / cs)), nx - 1)
+        j0 = max(int(math.floor((py - r - oy) / cs)), 0)
+        j1 = min(int(math.floor((py + r - oy) / cs)), ny - 1)
+        best = np.inf
+        for cj in range(j0, j1 + 1):
+            for ci in range(i0, i1 + 1):
+                c = cj * nx + ci
+                for q in range(cstart[c], cstart[c + 1]):
+                    j = citems[q]
+                    best = min(best, pt_seg_d2(px, py, segs[j, 0], segs[j, 1], segs[j, 2], segs[j, 3]))
+        out[k] = best if best <= r * r else np.inf
+    return out
 
 
 @njit(cache=True)
