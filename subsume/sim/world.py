@@ -104,7 +104,7 @@ class World:
         +1: the inside lies to the left of x1 y1 -> x2 y2 (a counter-clockwise polygon), -1 to
         the right, 0: not the edge of a closed, simple polygon of non-zero area (nothing to cull).
         A ray from outside a polygon that meets an edge from its inside has entered the polygon
-        through a nearer edge first: the laser need not test it (see ``cast._hit_segment``).
+        through a nearer edge first: the laser need not test it (see ``cast._window``).
         """
         side = np.zeros(len(self.obstacles))
         for k, ob in enumerate(self.obstacles):
