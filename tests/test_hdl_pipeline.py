@@ -7,7 +7,8 @@ from __future__ import annotations
 import pytest
 
 from hdl.gateware.components import rom_words
-from hdl.gateware.top import StackTop, _pipeline_cuts
+from hdl.gateware.priority import pipeline_cuts
+from hdl.gateware.top import StackTop
 from hdl.verify.check import decision_latency, run_amaranth
 from hdl.verify.stacks import chain_stack, random_stack, stress_stack
 from hdl.verify.vectors import exhaustive_vectors, random_vectors
@@ -50,11 +51,11 @@ def test_pipeline_latency_is_constant() -> None:
         assert decision_latency(stack, pipeline=3, trials=12)["latency"] == 4
 
 
-def test_pipeline_cuts() -> None:
-    assert _pipeline_cuts(4, 3) == [1, 1, 1, 1]
-    assert _pipeline_cuts(3, 1) == [1, 2]
-    assert _pipeline_cuts(1, 3) == [0, 0, 0, 1]
-    assert sum(_pipeline_cuts(5, 2)) == 5
+def testpipeline_cuts() -> None:
+    assert pipeline_cuts(4, 3) == [1, 1, 1, 1]
+    assert pipeline_cuts(3, 1) == [1, 2]
+    assert pipeline_cuts(1, 3) == [0, 0, 0, 1]
+    assert sum(pipeline_cuts(5, 2)) == 5
 
 
 def test_bad_pipeline_is_refused() -> None:

@@ -39,6 +39,7 @@ from amaranth.lib import wiring
 from amaranth.lib.wiring import In
 
 from hdl.gateware.components import NodeHW, TableLayerHW
+from hdl.gateware.priority import delayed
 from hdl.gateware.top import StackTop
 from subsume.layer import TableLayer, fields_width
 from subsume.stack import Stack
@@ -264,7 +265,7 @@ class StackCheck(wiring.Component):
             m.d.comb += [getattr(self.top, s).eq(getattr(self, s)), self.spec.sensors[s].eq(getattr(self, s))]
         lag = int(getattr(self.top, "pipeline", 0) or 0)
         # the spec's actuator messages `lag` edges late (reset-less, like the pipeline)
-        late = {a: (_delayed(m, d, lag), _delayed(m, v, lag)) for a, (d, v) in self.spec.outputs.items()}
+        late = {a: (delayed(m, d, lag, "spec_late"), delayed(m, v, lag, "spec_late")) for a, (d, v) in self.spec.outputs.items()}
         edges = Signal(range(lag + 2), init=0, reset_less=True)
         with m.If(edges <= lag):
             m.d.sync += edges.eq(edges + 1)
@@ -291,12 +292,3 @@ class StackCheck(wiring.Component):
             for n, hw in self.top.node_hw.items():
                 _node_registers(m, hw, self.spec.nodes[n], free.get(n))
         return m
-
-
-def _delayed(m: Module, value: Value, stages: int) -> Value:
-    for i in range(stages):
-        r = Signal(len(value), reset_less=True, name=f"spec_late{i}")
-        m.d.sync += r.eq(value)
-        value = r
-    return value
-
