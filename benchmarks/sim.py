@@ -8,11 +8,12 @@ paper robot with all 682 rays cast, noise on, the hand-designed avoider, in this
 The segments sweep (issue 11) runs the same at B = 300 in the paper world (8 segments) and
 in clutter worlds of about 100, 500, 2,000 and 10,000 segments (random rotated boxes, built
 here from data at a fixed density, so a bigger world is a bigger floor plan, not a denser
-one), each against the pymunk reference in the same world, on one thread (``--parallel``:
-the laser on all numba threads). Each line also gives robot-steps per CPU-second, which
-other jobs on shared cores do not dilute. Last, ``RobotEnv`` (B = 1, stepped from Python).
+one), each against the pymunk reference in the same world, with the laser on all numba
+threads: the issue's floors are for 2 cores (``--one-thread``: on one). Each line also gives
+robot-steps per CPU-second. Last, ``RobotEnv`` (B = 1, stepped from Python).
+``--parallel`` adds rows of the paper-world batches with the laser on all threads.
 
-    python benchmarks/sim.py [--quick] [--parallel]
+    python benchmarks/sim.py [--quick] [--parallel] [--one-thread]
 """
 
 from __future__ import annotations
@@ -177,8 +178,10 @@ LAST_CPU_RATE = 0.0   # robot-steps per CPU-second of this process in the last f
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="tiny sizes (a smoke test, no floors checked)")
-    ap.add_argument("--parallel", action="store_true", help="also time the multi-threaded laser (and use it "
-                    "in the segments sweep: on idle cores it pays, on shared ones it can cost)")
+    ap.add_argument("--parallel", action="store_true", help="also time the paper-world batches with the laser "
+                    "on all threads")
+    ap.add_argument("--one-thread", action="store_true", help="run the segments sweep on one thread (by default "
+                    "its laser uses every numba thread: the floors are for 2 cores)")
     args = ap.parse_args(argv)
     world = load_world(ROOT / "examples/paper/world.yaml")
     robot = load_robot("paper")
@@ -206,9 +209,9 @@ def main(argv: list[str] | None = None) -> int:
                 line += f"   floors >= {FLOOR_RATE:,}/s and >= {FLOOR_RATIO:.0f}x: {'PASS' if good else 'FAIL'}"
             print(line)
     if args.quick:
-        ok &= sweep(stack, robot, world, 30, 10, 2, 1, 2, (8, 100, 500), False, args.parallel)
+        ok &= sweep(stack, robot, world, 30, 10, 2, 1, 2, (8, 100, 500), False, not args.one_thread)
     else:
-        ok &= sweep(stack, robot, world, 300, 100, 3, 4, 10, SWEEP, True, args.parallel)
+        ok &= sweep(stack, robot, world, 300, 100, 3, 4, 10, SWEEP, True, not args.one_thread)
     env_steps = 300 if args.quick else 20_000
     er = env_rate(stack, world, robot, env_steps)
     line = f"RobotEnv B = 1: {er:12,.0f} steps/s  (up to {env_steps:,} steps of sense + act, the avoider's commands)"
