@@ -77,11 +77,10 @@ def test_culled_readings_are_the_full_readings(family):
     assert np.array_equal(readings(world, poses, True), readings(world, poses, False))
 
 
-@pytest.mark.parametrize("name", ["obstacles.wrl", "room.wrl", "bug.wrl"])
+@pytest.mark.parametrize("name", ["obstacles.wrl", "room.wrl", "bug.wrl", "obstacle.wrl", "empty.wrl"])
 def test_culled_readings_are_the_full_readings_in_the_lab(name):
     world = load_world(ROOT / "examples" / "lab" / name)
-    if not (world.segment_sides != 0).any():
-        pytest.skip("no closed polygon")
+    assert (world.segment_sides != 0).all()              # the lab's walls are polygons too
     poses = robot_poses(world, 150, seed=3) + hard_poses(world, 150, seed=4)
     assert np.array_equal(readings(world, poses, True), readings(world, poses, False))
 
