@@ -14,11 +14,14 @@ import math
 from collections import OrderedDict
 from dataclasses import dataclass
 from hashlib import blake2b
+from typing import Callable, TypeVar
 
 import numpy as np
 from numba import njit
 
-__all__ = ["SegmentGrid", "near_d2", "pt_seg_d2", "segment_grid"]
+__all__ = ["SegmentGrid", "near_d2", "per_segment_set", "pt_seg_d2", "segment_grid"]
+
+T = TypeVar("T")
 
 GRID_MIN_SEGMENTS = 48   # below this a flat loop is as fast as any index
 _CACHE: OrderedDict[bytes, "SegmentGrid"] = OrderedDict()
@@ -138,16 +141,23 @@ def _build(segs: np.ndarray, cell: float | None) -> SegmentGrid:
     return SegmentGrid((ox, oy), cell, nx, ny, starts, items, m)
 
 
+def per_segment_set(cache: OrderedDict, size: int, segs: np.ndarray, extra: str, build: Callable[[], T]) -> T:
+    """``build()``, kept in ``cache`` (the ``size`` most recent) under the segments' bytes and ``extra``.
+
+    For what is built once per world geometry and only read afterwards (the grid, pymunk's
+    shapes): many calls (a GA's every evaluation) share one world's."""
+    key = blake2b(np.ascontiguousarray(segs, dtype=np.float64).tobytes() + extra.encode(), digest_size=16).digest()
+    hit = cache.get(key)
+    if hit is None:
+        hit = cache[key] = build()
+        while len(cache) > size:
+            cache.popitem(last=False)
+    else:
+        cache.move_to_end(key)
+    return hit
+
+
 def segment_grid(segments: np.ndarray, cell: float | None = None) -> SegmentGrid:
     """The grid over ``segments`` (M, 4), built once per distinct segment set and cell size (cached)."""
     segs = np.ascontiguousarray(segments, dtype=np.float64).reshape(-1, 4)
-    key = blake2b(segs.tobytes() + repr(cell).encode(), digest_size=16).digest()
-    g = _CACHE.get(key)
-    if g is None:
-        g = _build(segs, cell)
-        _CACHE[key] = g
-        while len(_CACHE) > _CACHE_SIZE:
-            _CACHE.popitem(last=False)
-    else:
-        _CACHE.move_to_end(key)
-    return g
+    return per_segment_set(_CACHE, _CACHE_SIZE, segs, repr(cell), lambda: _build(segs, cell))

@@ -14,13 +14,12 @@ from __future__ import annotations
 
 import math
 from collections import OrderedDict
-from hashlib import blake2b
 from typing import Any, Callable
 
 import numpy as np
 from numba import njit
 
-from subsume.sim.geometry import pt_seg_d2, segment_grid
+from subsume.sim.geometry import per_segment_set, pt_seg_d2, segment_grid
 from subsume.sim.laser import as_ticks, entry_point, pymunk_space, wrap_angle
 from subsume.sim.noise import (
     GAUSS_SLOPE,
@@ -189,16 +188,8 @@ def _contact_space(world: World) -> tuple[Any, list]:
 
     Building 10,000 pymunk shapes takes 0.15 s, and every ``run_episodes`` call (a GA
     evaluates many) builds a Motion; the contact queries only read the shapes."""
-    segs = np.ascontiguousarray(world.segments, dtype=np.float64)
-    key = blake2b(segs.tobytes(), digest_size=16).digest()
-    hit = _SPACES.get(key)
-    if hit is None:
-        hit = _SPACES[key] = pymunk_space(world, with_shapes=True)
-        while len(_SPACES) > _SPACES_SIZE:
-            _SPACES.popitem(last=False)
-    else:
-        _SPACES.move_to_end(key)
-    return hit
+    return per_segment_set(_SPACES, _SPACES_SIZE, world.segments, "pymunk",
+                           lambda: pymunk_space(world, with_shapes=True))
 
 
 class Motion:
