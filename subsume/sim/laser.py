@@ -120,6 +120,13 @@ def _sense_one(b: int, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, 
             bits_out[b, k] = 1 if dist <= goal[2] else 0
 
 
+@njit(cache=True)
+def new_scratch(n_rays: int, n_spans: int, n_segments: int):
+    """The sense kernels' work arrays: readings, ray directions, noise words, segment stamps, cast scratch."""
+    return (np.empty(n_rays), np.empty(n_rays), np.empty(n_rays), np.empty(n_rays // 2 + 2, np.uint64),
+            np.zeros(n_segments + 1, np.int64), np.empty(scratch_size(n_rays, n_spans, n_segments), np.int64))
+
+
 @njit(cache=True, error_model="numpy")
 def _sense_serial(rows, poses, seeds, tick, segs, grid, fan, rc, rs, a0, step, spans, max_range, noise_kind, noise_scale,
                   table, slope, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out, store_rays,
@@ -141,9 +148,7 @@ def _sense_parallel(rows, poses, seeds, tick, segs, grid, fan, rc, rs, a0, step,
     # stamps are zeroed: 64 chunks cost 5 MB of memset a tick in a 10,000-segment world)
     chunks = max(min(m, 4 * threads), 1)
     for c in prange(chunks):
-        buf, dxs, dys, hbuf = np.empty(n), np.empty(n), np.empty(n), np.empty(n // 2 + 2, np.uint64)
-        stamp = np.zeros(segs.shape[0] + 1, np.int64)
-        todo = np.empty(scratch_size(n, spans.shape[0], segs.shape[0]), np.int64)
+        buf, dxs, dys, hbuf, stamp, todo = new_scratch(n, spans.shape[0], segs.shape[0])
         for r in range(c * m // chunks, (c + 1) * m // chunks):
             _sense_one(rows[r], poses, seeds, tick, segs, grid, fan, rc, rs, a0, step, spans, max_range, noise_kind,
                        noise_scale, table, slope, kinds, starts, counts, thresholds, want, goal, ahead, behind,
@@ -243,10 +248,8 @@ class Laser:
         """The serial kernel's work arrays, kept between calls (a lone robot's sense allocated
         six arrays a tick); the segment stamps stay valid, each cast takes a new stamp."""
         n, ns, m = self.robot.rays, self.spans.shape[0], len(self.segs)
-        size = scratch_size(n, ns, m)
-        if self._scratch is None or self._scratch[5].shape[0] != size:
-            self._scratch = (np.empty(n), np.empty(n), np.empty(n), np.empty(n // 2 + 2, np.uint64),
-                             np.zeros(m + 1, np.int64), np.empty(size, np.int64))
+        if self._scratch is None or self._scratch[5].shape[0] != scratch_size(n, ns, m):
+            self._scratch = new_scratch(n, ns, m)
         return self._scratch
 
     def kernel_args(self, rows: np.ndarray, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, noise: bool,
