@@ -223,6 +223,7 @@ def _dask_eval(ctx: EvalContext, words: np.ndarray) -> ChunkResult:
 
 DASK_CONNECT_S = 8.0      # s: an unreachable scheduler is reported after this, not after dask's 30 s
 DASK_WORKERS_S = 30.0     # s: how long a reachable scheduler may take to show its first worker
+EVAL_RETRIES = 2          # a generation's chunks run again this often after a cancellation, the scheduler up
 
 
 def _quiet_dask_logs() -> None:
@@ -295,6 +296,7 @@ class DaskBackend:
         _no_dask_tracebacks()
         self.chunk = chunk
         self.ctx_future: Any = None
+        self._ctx: Any = None
 
     @property
     def n_workers(self) -> int:
@@ -312,6 +314,7 @@ class DaskBackend:
 
     def set_context(self, ctx: EvalContext) -> None:
         # ship the context once per stage; every task then refers to it by key
+        self._ctx = ctx
         try:
             self.ctx_future = self.client.scatter(ctx, broadcast=True, hash=False)
         except Exception as e:  # noqa: BLE001 - which one depends on where the connection broke
@@ -324,16 +327,27 @@ class DaskBackend:
             return _empty()
         import concurrent.futures
 
-        try:
-            slices = split(len(words), self.n_workers, self.chunk)
-            futures = [self.client.submit(_dask_eval, self.ctx_future, words[sl], pure=False) for sl in slices]
-            return _merge(self.client.gather(futures))
-        except (concurrent.futures.CancelledError, OSError, TimeoutError) as e:
-            raise self._lost(e) from None
-        except Exception as e:  # noqa: BLE001 - distributed's cancellation types vary by version
-            if self._connected():
-                raise
-            raise self._lost(e) from None
+        for attempt in range(EVAL_RETRIES + 1):
+            try:
+                slices = split(len(words), self.n_workers, self.chunk)
+                futures = [self.client.submit(_dask_eval, self.ctx_future, words[sl], pure=False) for sl in slices]
+                return _merge(self.client.gather(futures))
+            except (OSError, TimeoutError) as e:
+                raise self._lost(e) from None
+            except Exception as e:  # noqa: BLE001 - distributed's cancellation types vary by version
+                cancelled = isinstance(e, concurrent.futures.CancelledError)
+                if not self._connected() or (cancelled and attempt == EVAL_RETRIES):
+                    raise self._lost(e) from None
+                if not cancelled:
+                    raise
+            # a worker killed mid-chunk can leave a task "already forgotten" by a scheduler that
+            # is still there: a chunk's result does not depend on where it runs, so ship the
+            # context again and run the chunks again
+            try:
+                self.ctx_future = self.client.scatter(self._ctx, broadcast=True, hash=False)
+            except Exception as e:  # noqa: BLE001 - the connection may break here too
+                raise self._lost(e) from None
+        raise AssertionError("unreachable")  # pragma: no cover
 
     def close(self) -> None:
         if not self._connected():
