@@ -9,8 +9,6 @@ import pytest
 from subsume import Machine, load_stack
 from subsume.layer import unpack_fields
 from subsume.sim.episodes import RobotEnv, run_episodes
-from subsume.sim.laser import pymunk_space
-from subsume.sim.motion import sweep_query
 from subsume.sim.robot import load_robot
 from subsume.sim.world_spec import load_world
 
@@ -161,27 +159,10 @@ def test_starts_that_overlap_an_obstacle_are_refused(world):
         run_episodes(stack, world, "paper", np.array([[0.4, 1.0, 0.0]]), [0, 1], max_steps=5)
 
 
-def test_fast_sweep_query_equals_pymunk_public_query(world):
-    space, shapes = pymunk_space(world, with_shapes=True)
-    first = sweep_query(shapes)
-    rng = np.random.default_rng(2)
-    hits = 0
-    for _ in range(500):
-        a = (float(rng.uniform(0, 3)), float(rng.uniform(0, 2)))
-        b = (a[0] + float(rng.normal(0, 0.3)), a[1] + float(rng.normal(0, 0.3)))
-        public = [q.alpha for q in (sh.segment_query(a, b, 0.05) for sh in shapes) if q is not None]
-        got = first(a, b, 0.05, range(len(shapes)))
-        assert (got is None) == (not public)
-        if public:
-            hits += 1
-            assert got == min(public)
-    assert hits > 50
-
-
 def test_short_move_into_a_wall_is_caught(world):
     # the move ends 0.02 m from the face, inside the robot's radius: pymunk's space-level
     # query missed such moves before pymunk 7.4 (it culled by the bounding box without the
-    # radius), so the simulator uses the per-shape query, which catches it in every version
+    # radius); the motion asks each segment near the swept circle, so it is caught
     env = RobotEnv(world, "paper", (1.13, 1.0, 0.0), seed=0, noise=False)
     env.act(0, 15)
     assert env.pose[0] == pytest.approx(1.20, abs=2e-9) and env.counters["n_stuck"] == 1

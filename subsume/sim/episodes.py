@@ -10,11 +10,10 @@ One tick ``t`` of a robot, the same in :func:`run_episodes` and :class:`RobotEnv
    or turn noise keyed by (seed, t). No valid message or magnitude 0 = stand still.
    Turns are in place (a circle cannot collide by turning). A translation (forward, or
    backward, which counts in ``n_back``) is swept as a circle of the robot's diameter:
-   compiled code proves most moves free (the swept path stays farther than the radius
-   from every segment); any other move is resolved by pymunk (a circle-radius segment
-   query against each static segment it comes near), which stops the robot at contact
-   (1e-9 m short of it) and counts a hit in ``n_stuck``. A robot at a wall can still move
-   away from it or along it.
+   compiled code asks each segment near the swept path for its first contact (Chipmunk's
+   segment query, :mod:`subsume.sim.contact`), stops the robot at the earliest one (1e-9 m
+   short of it) and counts a hit in ``n_stuck``. A robot at a wall can still move away
+   from it or along it.
 4. **goal**: a robot within the goal tolerance is frozen; ``n_steps`` counts its ticks up
    to and including that one (``max_steps`` if it never gets there).
 """

@@ -144,8 +144,8 @@ def _build(segs: np.ndarray, cell: float | None) -> SegmentGrid:
 def per_segment_set(cache: OrderedDict, size: int, segs: np.ndarray, extra: str, build: Callable[[], T]) -> T:
     """``build()``, kept in ``cache`` (the ``size`` most recent) under the segments' bytes and ``extra``.
 
-    For what is built once per world geometry and only read afterwards (the grid, pymunk's
-    shapes): many calls (a GA's every evaluation) share one world's."""
+    For what is built once per world geometry and only read afterwards (the grid): many
+    calls (a GA's every evaluation) share one world's."""
     key = blake2b(np.ascontiguousarray(segs, dtype=np.float64).tobytes() + extra.encode(), digest_size=16).digest()
     hit = cache.get(key)
     if hit is None:
