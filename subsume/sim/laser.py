@@ -37,7 +37,7 @@ from subsume.sim.robot import AT_GOAL, GOAL_LEFT, GOAL_RIGHT, INPUT_KINDS, Robot
 from subsume.sim.world import World
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _add_noise(buf: np.ndarray, lo: int, hi: int, key: np.uint64, kind: int, scale: float, max_range: float,
                table: np.ndarray, slope: np.ndarray, hbuf: np.ndarray) -> None:
     # two passes so each vectorizes: the hashes (64 bits = draws 2p and 2p+1), then the draws
@@ -82,13 +82,17 @@ def _region_sum(buf: np.ndarray, start: int, count: int) -> float:
     return ((a0 + a1) + (a2 + a3)) + ((a4 + a5) + (a6 + a7))
 
 
-@njit(cache=True, error_model="numpy")
-def _sense_one(b: int, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, segs: np.ndarray, grid, fan, rc: np.ndarray,
-               rs: np.ndarray, a0: float, step: float, spans: np.ndarray, max_range: float, noise_kind: int,
-               noise_scale: float, table: np.ndarray, slope: np.ndarray, kinds: np.ndarray, starts: np.ndarray,
-               counts: np.ndarray, thresholds: np.ndarray, want: np.ndarray, goal: np.ndarray, ahead: float,
-               behind: float, rays_out: np.ndarray, store_rays: bool, bits_out: np.ndarray, buf: np.ndarray,
-               dxs: np.ndarray, dys: np.ndarray, hbuf: np.ndarray, stamp: np.ndarray, todo: np.ndarray) -> None:
+@njit(cache=True, error_model="numpy", inline="always")
+def _sense_one(b: int, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, world, fan_, noise, inputs, out,
+               scratch) -> None:
+    # inlined into the kernels (numba inlines calls of at most 30 arguments, hence the
+    # tuples): a call of this many arrays costs a reference count update on each, ~0.3 us
+    segs, grid, goal = world
+    fan, rc, rs, a0, step, spans, max_range = fan_
+    noise_kind, noise_scale, table, slope = noise
+    kinds, starts, counts, thresholds, want, ahead, behind = inputs
+    rays_out, store_rays, bits_out = out
+    buf, dxs, dys, hbuf, stamp, todo = scratch
     x, y, th = poses[b, 0], poses[b, 1], poses[b, 2]
     if spans.shape[0] > 0:
         cast_rays(x, y, th, segs, grid, fan, rc, rs, a0, step, spans, max_range, buf, dxs, dys, stamp, todo)
@@ -131,11 +135,10 @@ def new_scratch(n_rays: int, n_spans: int, n_segments: int):
 def _sense_serial(rows, poses, seeds, tick, segs, grid, fan, rc, rs, a0, step, spans, max_range, noise_kind, noise_scale,
                   table, slope, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out, store_rays,
                   bits_out, scratch):  # pragma: no cover - compiled
-    buf, dxs, dys, hbuf, stamp, todo = scratch
     for r in range(rows.shape[0]):
-        _sense_one(rows[r], poses, seeds, tick, segs, grid, fan, rc, rs, a0, step, spans, max_range, noise_kind,
-                   noise_scale, table, slope, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out,
-                   store_rays, bits_out, buf, dxs, dys, hbuf, stamp, todo)
+        _sense_one(rows[r], poses, seeds, tick, (segs, grid, goal), (fan, rc, rs, a0, step, spans, max_range),
+                   (noise_kind, noise_scale, table, slope), (kinds, starts, counts, thresholds, want, ahead, behind),
+                   (rays_out, store_rays, bits_out), scratch)
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
@@ -148,11 +151,11 @@ def _sense_parallel(rows, poses, seeds, tick, segs, grid, fan, rc, rs, a0, step,
     # stamps are zeroed: 64 chunks cost 5 MB of memset a tick in a 10,000-segment world)
     chunks = max(min(m, 4 * threads), 1)
     for c in prange(chunks):
-        buf, dxs, dys, hbuf, stamp, todo = new_scratch(n, spans.shape[0], segs.shape[0])
+        scratch = new_scratch(n, spans.shape[0], segs.shape[0])
         for r in range(c * m // chunks, (c + 1) * m // chunks):
-            _sense_one(rows[r], poses, seeds, tick, segs, grid, fan, rc, rs, a0, step, spans, max_range, noise_kind,
-                       noise_scale, table, slope, kinds, starts, counts, thresholds, want, goal, ahead, behind,
-                       rays_out, store_rays, bits_out, buf, dxs, dys, hbuf, stamp, todo)
+            _sense_one(rows[r], poses, seeds, tick, (segs, grid, goal), (fan, rc, rs, a0, step, spans, max_range),
+                       (noise_kind, noise_scale, table, slope), (kinds, starts, counts, thresholds, want, ahead, behind),
+                       (rays_out, store_rays, bits_out), scratch)
 
 
 @dataclass

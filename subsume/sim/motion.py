@@ -73,7 +73,7 @@ def _contact(j: int, x: float, y: float, ex: float, ey: float, segs: np.ndarray,
     return min(best, sweep_alpha(ax, ay, bx, by, x, y, ex, ey, radius))
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def first_contact(x: float, y: float, ex: float, ey: float, segs: np.ndarray, grid, radius: float,
                   stamp: np.ndarray) -> float:
     """Fraction of the move at which a circle of ``radius`` swept from (x, y) to (ex, ey) first touches a segment.
