@@ -279,7 +279,7 @@ def _collect(c: int, cstart: np.ndarray, citems: np.ndarray, stamp: np.ndarray, 
     return nc
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def _cast_grid(x: float, y: float, th: float, ct: float, st: float, segs: np.ndarray, grid, fan, a0: float,
                step: float, spans: np.ndarray, max_range: float, buf: np.ndarray, dxs: np.ndarray, dys: np.ndarray,
                stamp: np.ndarray, todo: np.ndarray) -> None:
@@ -389,7 +389,7 @@ def scratch_size(n_rays: int, n_spans: int, n_segments: int) -> int:
     return 2 * (n_rays + n_spans + 1) + 6 * n_segments
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def cast_rays(x: float, y: float, th: float, segs: np.ndarray, grid, fan, rc: np.ndarray, rs: np.ndarray,
               a0: float, step: float, spans: np.ndarray, max_range: float, buf: np.ndarray, dxs: np.ndarray,
               dys: np.ndarray, stamp: np.ndarray, todo: np.ndarray) -> None:

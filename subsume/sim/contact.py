@@ -41,7 +41,7 @@ def _circle_alpha(cx: float, cy: float, x: float, y: float, ex: float, ey: float
     return NO_HIT
 
 
-@njit(inline="always", cache=True)
+@njit(cache=True, error_model="numpy")
 def sweep_alpha(ax: float, ay: float, bx: float, by: float, x: float, y: float, ex: float, ey: float,
                 radius: float) -> float:
     """Fraction of the move (x, y) -> (ex, ey) at which a circle of ``radius`` first touches a-b (``inf``: never)."""

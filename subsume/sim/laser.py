@@ -37,7 +37,7 @@ from subsume.sim.robot import AT_GOAL, GOAL_LEFT, GOAL_RIGHT, INPUT_KINDS, Robot
 from subsume.sim.world import World
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def _add_noise(buf: np.ndarray, lo: int, hi: int, key: np.uint64, kind: int, scale: float, max_range: float,
                table: np.ndarray, slope: np.ndarray, hbuf: np.ndarray) -> None:
     # two passes so each vectorizes: the hashes (64 bits = draws 2p and 2p+1), then the draws

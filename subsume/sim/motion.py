@@ -51,11 +51,10 @@ def _seg_seg_d2(x1: float, y1: float, x2: float, y2: float, ax: float, ay: float
                min(pt_seg_d2(ax, ay, x1, y1, x2, y2), pt_seg_d2(bx, by, x1, y1, x2, y2)))
 
 
-@njit(inline="always", cache=True)
-def _contact(j: int, x: float, y: float, ex: float, ey: float, segs: np.ndarray, radius: float, lim: float,
-             touch: float, best: float) -> float:
-    """The earlier of ``best`` and segment j's first contact with the move (inf: none)."""
-    ax, ay, bx, by = segs[j, 0], segs[j, 1], segs[j, 2], segs[j, 3]
+@njit(cache=True, error_model="numpy")
+def _contact(x: float, y: float, ex: float, ey: float, ax: float, ay: float, bx: float, by: float, radius: float,
+             lim: float, touch: float, best: float) -> float:
+    """The earlier of ``best`` and segment a-b's first contact with the move (inf: none)."""
     if _seg_seg_d2(x, y, ex, ey, ax, ay, bx, by) > lim:
         return best
     if pt_seg_d2(x, y, ax, ay, bx, by) <= touch:
@@ -73,7 +72,7 @@ def _contact(j: int, x: float, y: float, ex: float, ey: float, segs: np.ndarray,
     return min(best, sweep_alpha(ax, ay, bx, by, x, y, ex, ey, radius))
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def first_contact(x: float, y: float, ex: float, ey: float, segs: np.ndarray, grid, radius: float,
                   stamp: np.ndarray) -> float:
     """Fraction of the move at which a circle of ``radius`` swept from (x, y) to (ex, ey) first touches a segment.
@@ -86,7 +85,7 @@ def first_contact(x: float, y: float, ex: float, ey: float, segs: np.ndarray, gr
     best = NO_HIT
     if gnx * gny == 1:
         for j in range(segs.shape[0]):
-            best = _contact(j, x, y, ex, ey, segs, radius, lim, touch, best)
+            best = _contact(x, y, ex, ey, segs[j, 0], segs[j, 1], segs[j, 2], segs[j, 3], radius, lim, touch, best)
         return best
     sid = stamp[stamp.shape[0] - 1] + 1
     stamp[stamp.shape[0] - 1] = sid
@@ -102,7 +101,8 @@ def first_contact(x: float, y: float, ex: float, ey: float, segs: np.ndarray, gr
                 j = citems[q]
                 if stamp[j] != sid:
                     stamp[j] = sid
-                    best = _contact(j, x, y, ex, ey, segs, radius, lim, touch, best)
+                    best = _contact(x, y, ex, ey, segs[j, 0], segs[j, 1], segs[j, 2], segs[j, 3], radius, lim, touch,
+                                    best)
     return best
 
 
