@@ -209,10 +209,12 @@ _RUN_ANGLE = 0.5     # rad: a run of unresolved rays is walked as one cone at mo
 
 
 @njit(inline="always", cache=True)
-def _perimeter(px: float, py: float, ox: float, oy: float, cs: float, cx: int, cy: int, r: int) -> int:
-    """Index (counter-clockwise from cell (r, -r)) of the ring-r cell nearest the point p."""
-    i = int(math.floor((px - ox) / cs)) - cx
-    j = int(math.floor((py - oy) / cs)) - cy
+def _perimeter(px: float, py: float, ox: float, oy: float, ics: float, cx: int, cy: int, r: int) -> int:
+    """Index (counter-clockwise from cell (r, -r)) of the ring-r cell nearest the point p (ics = 1 / cell)."""
+    # times 1/cell, not over it: a point within rounding of a cell edge may land in either
+    # cell, and a cell lists every segment within its half diagonal of its centre
+    i = int(math.floor((px - ox) * ics)) - cx
+    j = int(math.floor((py - oy) * ics)) - cy
     i, j = min(max(i, -r), r), min(max(j, -r), r)
     if abs(i) != r and abs(j) != r:  # rounding put p inside the ring: push it out to the nearest side
         if abs(i) >= abs(j):
@@ -229,25 +231,31 @@ def _perimeter(px: float, py: float, ox: float, oy: float, cs: float, cx: int, c
 
 
 @njit(inline="always", cache=True)
-def _exit(x: float, y: float, ux: float, uy: float, x0: float, x1: float, y0: float, y1: float) -> float:
-    """Distance along unit u from (x, y), inside the box, to the box's boundary."""
-    tx = (x1 - x) / ux if ux > 0.0 else ((x0 - x) / ux if ux < 0.0 else math.inf)
-    ty = (y1 - y) / uy if uy > 0.0 else ((y0 - y) / uy if uy < 0.0 else math.inf)
+def _exit(x: float, y: float, ux: float, uy: float, iux: float, iuy: float, x0: float, x1: float, y0: float,
+          y1: float) -> float:
+    """Distance along unit u (1/u: iux, iuy) from (x, y), inside the box, to the box's boundary."""
+    tx = (x1 - x) * iux if ux > 0.0 else ((x0 - x) * iux if ux < 0.0 else math.inf)
+    ty = (y1 - y) * iuy if uy > 0.0 else ((y0 - y) * iuy if uy < 0.0 else math.inf)
     return min(tx, ty)
 
 
 @njit(inline="always", cache=True)
 def _ring_spot(k: int, x: float, y: float, dxs: np.ndarray, dys: np.ndarray, ox: float, oy: float, cs: float,
-               cx: int, cy: int, r: int) -> tuple[int, int]:
+               ics: float, cx: int, cy: int, r: int) -> tuple[int, int]:
     """Perimeter indices of ray k's entry into and exit from ring r."""
     ux, uy = dxs[k], dys[k]
-    ti = _exit(x, y, ux, uy, ox + (cx - r + 1) * cs, ox + (cx + r) * cs, oy + (cy - r + 1) * cs, oy + (cy + r) * cs)
-    to = _exit(x, y, ux, uy, ox + (cx - r) * cs, ox + (cx + r + 1) * cs, oy + (cy - r) * cs, oy + (cy + r + 1) * cs)
+    # reciprocals, not divisions: the ends are taken _INSET inside the ring, far more than
+    # the rounding this adds (the ring walk was bound by its divisions)
+    iux, iuy = 1.0 / (ux if ux != 0.0 else 1.0), 1.0 / (uy if uy != 0.0 else 1.0)
+    ti = _exit(x, y, ux, uy, iux, iuy, ox + (cx - r + 1) * cs, ox + (cx + r) * cs, oy + (cy - r + 1) * cs,
+               oy + (cy + r) * cs)
+    to = _exit(x, y, ux, uy, iux, iuy, ox + (cx - r) * cs, ox + (cx + r + 1) * cs, oy + (cy - r) * cs,
+               oy + (cy + r + 1) * cs)
     # just inside the ring at both ends, so rounding cannot put either end in a neighbour ring
     d = min(_INSET, 0.25 * (to - ti))
     ti, to = max(ti + d, 0.0), max(to - d, 0.0)
-    return (_perimeter(x + ti * ux, y + ti * uy, ox, oy, cs, cx, cy, r),
-            _perimeter(x + to * ux, y + to * uy, ox, oy, cs, cx, cy, r))
+    return (_perimeter(x + ti * ux, y + ti * uy, ox, oy, ics, cx, cy, r),
+            _perimeter(x + to * ux, y + to * uy, ox, oy, ics, cx, cy, r))
 
 
 @njit(cache=True, fastmath={"nnan", "nsz"})
@@ -300,6 +308,7 @@ def _cast_grid(x: float, y: float, th: float, ct: float, st: float, segs: np.nda
     sid = stamp[stamp.shape[0] - 1] + 1
     stamp[stamp.shape[0] - 1] = sid
     cx, cy = int(math.floor((x - ox) / cs)), int(math.floor((y - oy) / cs))
+    ics = 1.0 / cs
     rmax = max(max(abs(cx), abs(nx - 1 - cx)), max(abs(cy), abs(ny - 1 - cy)))
     bl = max(min(_BLOCK, int(_RUN_ANGLE / step)), 1)  # a block's cone stays within a run's
     nt = 0  # unresolved blocks [todo[2q], todo[2q+1]), ascending
@@ -335,13 +344,21 @@ def _cast_grid(x: float, y: float, th: float, ct: float, st: float, segs: np.nda
                     if 0 <= cx + r < nx:
                         nc = _collect(cj * nx + cx + r, cstart, citems, stamp, sid, cand, nc)
         else:
-            nc = _cones(r, nt, todo, step, x, y, dxs, dys, ox, oy, cs, nx, ny, cx, cy, cstart, citems, stamp, sid, cand)
+            nc = _cones(r, nt, todo, step, x, y, dxs, dys, ox, oy, cs, ics, nx, ny, cx, cy, cstart, citems, stamp, sid,
+                        cand)
         _test_segments(x, y, th, ct, st, segs, cand, nc, fan, a0, step, spans, buf, dxs, dys, work, winv)
 
 
 @njit(inline="always", cache=True)
+def _ccw(a: int, b: int, per: int) -> int:
+    """(b - a) % per for a, b in [0, per), without an integer division."""
+    d = b - a
+    return d + per if d < 0 else d
+
+
+@njit(inline="always", cache=True)
 def _cones(r: int, nt: int, todo: np.ndarray, step: float, x: float, y: float, dxs: np.ndarray, dys: np.ndarray,
-           ox: float, oy: float, cs: float, nx: int, ny: int, cx: int, cy: int, cstart: np.ndarray,
+           ox: float, oy: float, cs: float, ics: float, nx: int, ny: int, cx: int, cy: int, cstart: np.ndarray,
            citems: np.ndarray, stamp: np.ndarray, sid: int, cand: np.ndarray) -> int:
     """List the segments of the ring-r cells that the cones of the unresolved blocks cross."""
     nc = 0
@@ -354,14 +371,14 @@ def _cones(r: int, nt: int, todo: np.ndarray, step: float, x: float, y: float, d
             q1 += 1
         k1 = todo[2 * q1 + 1] - 1
         q = q1 + 1
-        s0i, s0o = _ring_spot(k0, x, y, dxs, dys, ox, oy, cs, cx, cy, r)
-        s1i, s1o = _ring_spot(k1, x, y, dxs, dys, ox, oy, cs, cx, cy, r)
+        s0i, s0o = _ring_spot(k0, x, y, dxs, dys, ox, oy, cs, ics, cx, cy, r)
+        s1i, s1o = _ring_spot(k1, x, y, dxs, dys, ox, oy, cs, ics, cx, cy, r)
         # the cone's first and last perimeter cells (counter-clockwise)
         # (no margin cell needed: a cell lists every segment within its half diagonal of its
         # centre, so a segment near a cell's edge is listed in the cells on both sides)
-        p0 = s0i if (s0o - s0i) % per <= 4 * r else s0o
-        p1 = s1o if (s1o - s1i) % per <= 4 * r else s1i
-        length = (p1 - p0) % per
+        p0 = s0i if _ccw(s0i, s0o, per) <= 4 * r else s0o
+        p1 = s1o if _ccw(s1i, s1o, per) <= 4 * r else s1i
+        length = _ccw(p0, p1, per)
         if length > 6 * r:  # a cone is under 0.5 rad: this is rounding across p0 == p1 + 1
             length = per - 1
         p = p0 - 1
