@@ -258,16 +258,24 @@ def _ring_spot(k: int, x: float, y: float, dxs: np.ndarray, dys: np.ndarray, ox:
             _perimeter(x + to * ux, y + to * uy, ox, oy, ics, cx, cy, r))
 
 
-@njit(cache=True, fastmath={"nnan", "nsz"})
+@njit(inline="always", cache=True)
 def _farthest(buf: np.ndarray, k0: int, k1: int) -> float:
     """The smallest 1/t of rays k0..k1-1 (their farthest hit so far)."""
-    # buf holds no NaN or -0.0, so these flags let LLVM vectorize the min without
-    # changing it; LLVM keeps them on this function's instructions even when it inlines it
+    # four running minima: a block of 16 is too short for a vector loop, and one chain of
+    # 15 dependent mins waits on each; buf holds no NaN or -0.0, so the grouping does not
+    # change the result
     b_ = buf[k0:k1]
-    lo = b_[0]
-    for k in range(1, k1 - k0):
-        lo = min(lo, b_[k])
-    return lo
+    n = k1 - k0
+    n4 = n & ~3
+    lo0 = lo1 = lo2 = lo3 = b_[0]
+    for k in range(0, n4, 4):
+        lo0 = min(lo0, b_[k])
+        lo1 = min(lo1, b_[k + 1])
+        lo2 = min(lo2, b_[k + 2])
+        lo3 = min(lo3, b_[k + 3])
+    for k in range(n4, n):
+        lo0 = min(lo0, b_[k])
+    return min(min(lo0, lo1), min(lo2, lo3))
 
 
 _BLOCK = 16  # rays resolved together: one vectorized min per block and ring instead of a test per ray
