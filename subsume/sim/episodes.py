@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Mapping
 
 import numpy as np
+from numba import njit
 
 from subsume.engine import BatchMachine
 from subsume.layer import unpack_fields
@@ -112,6 +113,23 @@ class Episodes:
         return [dict(robot=b, reached=bool(self.reached[b]), dist_dest=float(self.dist_dest[b]),
                      n_steps=int(self.n_steps[b]), n_stuck=int(self.n_stuck[b]), n_back=int(self.n_back[b]))
                 for b in range(self.batch)]
+
+
+@njit(cache=True)
+def _tally(rows: np.ndarray, poses: np.ndarray, gx: float, gy: float, tol: float, hit: np.ndarray, back: np.ndarray,
+           n_steps: np.ndarray, n_stuck: np.ndarray, n_back: np.ndarray, reached: np.ndarray) -> int:
+    """One tick's counts for the robots in ``rows``, and which of them are now at the goal (how many)."""
+    # one compiled pass instead of six numpy calls a tick (a batch of 300 spent ~10% there)
+    n = 0
+    for r in range(rows.shape[0]):
+        b = rows[r]
+        n_steps[b] += 1
+        n_stuck[b] += hit[b]
+        n_back[b] += back[b]
+        if math.hypot(poses[b, 0] - gx, poses[b, 1] - gy) <= tol:   # np.hypot's value, bit for bit
+            reached[b] = True
+            n += 1
+    return n
 
 
 def run_episodes(stack: Stack | None, world: World, robot: Robot | str | None, starts: np.ndarray,
@@ -203,9 +221,7 @@ def run_episodes(stack: Stack | None, world: World, robot: Robot | str | None, s
         else:
             dirs, mags, valid = controller.act(active, poses, bits, t)
         hit, back = motion.move(active, poses, seeds, t, dirs, mags, valid, noise)
-        n_stuck += hit
-        n_back += back
-        n_steps[active] += 1
+        n_now = _tally(active, poses, goal[0], goal[1], tol, hit, back, n_steps, n_stuck, n_back, reached)
         traj[:, t + 1] = poses
         if progress is not None:
             progress(t + 1, k)
@@ -220,11 +236,8 @@ def run_episodes(stack: Stack | None, world: World, robot: Robot | str | None, s
                 ticks[f"valid/{n}"][:, t] = machine.valid[n]
             for n in stack.nodes:
                 ticks[f"won/{n}"][:, t] = machine.won[n]
-        ap = poses[active]
-        now = np.hypot(ap[:, 0] - goal[0], ap[:, 1] - goal[1]) <= tol
-        if now.any():
-            reached[active[now]] = True
-            active = active[~now]
+        if n_now:
+            active = active[~reached[active]]
     dist = np.hypot(poses[:, 0] - goal[0], poses[:, 1] - goal[1])
     return Episodes(dist, n_steps, n_stuck, n_back, reached, traj, n_steps + 1, starts, seeds, k,
                     robot.input_names, ticks)
