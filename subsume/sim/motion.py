@@ -73,8 +73,8 @@ def _contact(x: float, y: float, ex: float, ey: float, ax: float, ay: float, bx:
 
 
 @njit(cache=True, error_model="numpy")
-def first_contact(x: float, y: float, ex: float, ey: float, segs: np.ndarray, grid, radius: float,
-                  stamp: np.ndarray) -> float:
+def _first_contact(x: float, y: float, ex: float, ey: float, segs: np.ndarray, grid, radius: float,
+                   stamp: np.ndarray) -> float:
     """Fraction of the move at which a circle of ``radius`` swept from (x, y) to (ex, ey) first touches a segment.
 
     ``inf`` if it never does. Only the segments the grid lists near the path are asked
@@ -131,7 +131,7 @@ def _move(rows, poses, seeds, ticks, dirs, mags, valids, adv, turn, adv_kind, ad
             continue  # a calibration may map a magnitude to no movement
         x, y, th = poses[b, 0], poses[b, 1], poses[b, 2]
         ex, ey = x + dist * math.cos(th), y + dist * math.sin(th)
-        a = first_contact(x, y, ex, ey, segs, grid, radius, stamp)
+        a = _first_contact(x, y, ex, ey, segs, grid, radius, stamp)
         if a == NO_HIT:
             poses[b, 0], poses[b, 1] = ex, ey
         else:
