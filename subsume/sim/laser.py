@@ -39,27 +39,33 @@ from subsume.sim.world import World
 
 @njit(cache=True, error_model="numpy")
 def _add_noise(buf: np.ndarray, lo: int, hi: int, key: np.uint64, kind: int, scale: float, max_range: float,
-               table: np.ndarray, slope: np.ndarray, hbuf: np.ndarray) -> None:
-    # two passes so each vectorizes: the hashes (64 bits = draws 2p and 2p+1), then the draws
+               table: np.ndarray, slope: np.ndarray, hbuf: np.ndarray, nbuf: np.ndarray) -> None:
+    # three passes: the hashes (64 bits = draws 2p and 2p+1, vectorized), the draws (the
+    # Gaussian's table lookups keep that loop scalar), then adding and clipping them
+    # (vectorized; in the draws' loop it made that loop a third slower)
     stream = np.uint64(STREAM_RANGE) << np.uint64(32)
     p0 = lo >> 1
     npairs = ((hi + 1) >> 1) - p0
     h_ = hbuf[:npairs]
     for p in range(npairs):
         h_[p] = splitmix64(key ^ (stream | np.uint64(p0 + p)))
-    words = hbuf.view(np.uint32)[lo - 2 * p0:lo - 2 * p0 + hi - lo]  # little-endian: draw 2p = low half
+    n = hi - lo
+    words = hbuf.view(np.uint32)[lo - 2 * p0:lo - 2 * p0 + n]  # little-endian: draw 2p = low half
+    d_ = nbuf[:n]
+    if kind == GAUSSIAN:
+        for k in range(n):
+            d_[k] = gauss32(np.uint64(words[k]), table, slope)
+    elif kind == UNIFORM:
+        for k in range(n):
+            d_[k] = 2.0 * uniform32(np.uint64(words[k])) - 1.0
+    else:
+        return
     b_ = buf[lo:hi]
     # "+ 0.0": see cast._hit_rays (a reading is never -0.0 or NaN, so r + 0.0 is r, bit for bit)
-    if kind == GAUSSIAN:
-        for k in range(hi - lo):
-            r = b_[k] + 0.0
-            v = min(max(r + scale * gauss32(np.uint64(words[k]), table, slope), 0.0), max_range)
-            b_[k] = v if r < max_range else r
-    elif kind == UNIFORM:
-        for k in range(hi - lo):
-            r = b_[k] + 0.0
-            v = min(max(r + scale * (2.0 * uniform32(np.uint64(words[k])) - 1.0), 0.0), max_range)
-            b_[k] = v if r < max_range else r
+    for k in range(n):
+        r = b_[k] + 0.0
+        v = min(max(r + scale * d_[k], 0.0), max_range)
+        b_[k] = v if r < max_range else r
 
 
 @njit(inline="always", cache=True)
@@ -92,7 +98,7 @@ def _sense_one(b: int, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, 
     noise_kind, noise_scale, table, slope = noise
     kinds, starts, counts, thresholds, want, ahead, behind = inputs
     rays_out, store_rays, bits_out = out
-    buf, dxs, dys, hbuf, stamp, todo = scratch
+    buf, dxs, dys, hbuf, stamp, todo, nbuf = scratch
     x, y, th = poses[b, 0], poses[b, 1], poses[b, 2]
     if spans.shape[0] > 0:
         cast_rays(x, y, th, segs, grid, fan, rc, rs, a0, step, spans, max_range, buf, dxs, dys, stamp, todo)
@@ -100,7 +106,7 @@ def _sense_one(b: int, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, 
         for m in range(spans.shape[0]):
             lo, hi = spans[m, 0], spans[m, 1]
             if noise_kind != 0:
-                _add_noise(buf, lo, hi, key, noise_kind, noise_scale, max_range, table, slope, hbuf)
+                _add_noise(buf, lo, hi, key, noise_kind, noise_scale, max_range, table, slope, hbuf, nbuf)
             if store_rays:
                 rays_out[b, lo:hi] = buf[lo:hi]
     # goal = (x, y, tolerance, has_goal)
@@ -126,9 +132,10 @@ def _sense_one(b: int, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, 
 
 @njit(cache=True)
 def new_scratch(n_rays: int, n_spans: int, n_segments: int):
-    """The sense kernels' work arrays: readings, ray directions, noise words, segment stamps, cast scratch."""
+    """The sense kernels' work arrays: readings, ray directions, noise words, segment stamps, cast scratch, draws."""
     return (np.empty(n_rays), np.empty(n_rays), np.empty(n_rays), np.empty(n_rays // 2 + 2, np.uint64),
-            np.zeros(n_segments + 1, np.int64), np.empty(scratch_size(n_rays, n_spans, n_segments), np.int64))
+            np.zeros(n_segments + 1, np.int64), np.empty(scratch_size(n_rays, n_spans, n_segments), np.int64),
+            np.empty(n_rays))
 
 
 @njit(cache=True, error_model="numpy")
