@@ -8,10 +8,11 @@ paper robot with all 682 rays cast, noise on, the hand-designed avoider, in this
 The segments sweep (issue 11) runs the same at B = 300 in the paper world (8 segments) and
 in clutter worlds of about 100, 500, 2,000 and 10,000 segments (random rotated boxes, built
 here from data at a fixed density, so a bigger world is a bigger floor plan, not a denser
-one), each against the pymunk reference in the same world, with the laser on all numba
-threads: the issue's floors are for 2 cores (``--one-thread``: on one). Each line also gives
-robot-steps per CPU-second. Last, ``RobotEnv`` (B = 1, stepped from Python).
-``--parallel`` adds rows of the paper-world batches with the laser on all threads.
+one), each against the pymunk reference in the same world, with the robots split over all
+numba threads (``run_episodes(parallel=True)``): the issue's floors are for 2 cores
+(``--one-thread``: on one). Each line also gives robot-steps per CPU-second. Last,
+``RobotEnv`` (B = 1, stepped from Python). ``--parallel`` adds rows of the paper-world
+batches run the same way.
 
     python benchmarks/sim.py [--quick] [--parallel] [--one-thread]
 """
@@ -104,7 +105,7 @@ def sweep(stack, robot, paper_world, batch: int, steps: int, repeats: int, ref_r
           sizes: tuple[int, ...], check: bool, parallel: bool) -> bool:
     ok = True
     print(f"segments sweep: B = {batch}, {robot.rays} rays cast, noise on, K = {steps}, "
-          f"{'laser on all numba threads' if parallel else 'one thread'}; the CPU-second rate counts every thread")
+          f"{'robots split over all numba threads' if parallel else 'one thread'}; the CPU-second rate counts every thread")
     for n in sizes:
         world = paper_world if n == 8 else clutter_world(n)
         base = np.array(world.starts)
@@ -178,10 +179,10 @@ LAST_CPU_RATE = 0.0   # robot-steps per CPU-second of this process in the last f
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="tiny sizes (a smoke test, no floors checked)")
-    ap.add_argument("--parallel", action="store_true", help="also time the paper-world batches with the laser "
-                    "on all threads")
+    ap.add_argument("--parallel", action="store_true", help="also time the paper-world batches with the robots "
+                    "split over all threads")
     ap.add_argument("--one-thread", action="store_true", help="run the segments sweep on one thread (by default "
-                    "its laser uses every numba thread: the floors are for 2 cores)")
+                    "its robots are split over every numba thread: the floors are for 2 cores)")
     args = ap.parse_args(argv)
     world = load_world(ROOT / "examples/paper/world.yaml")
     robot = load_robot("paper")

@@ -168,13 +168,30 @@ def test_short_move_into_a_wall_is_caught(world):
     assert env.pose[0] == pytest.approx(1.20, abs=2e-9) and env.counters["n_stuck"] == 1
 
 
-def test_parallel_laser_gives_the_same_episodes(world):
+def test_parallel_groups_give_the_same_episodes(world):
+    # the robots split into one group per thread: every field, the recording and per-robot
+    # tables are those of one batch (7 robots: groups of unequal size)
     stack = load_stack(ROOT / "examples/paper/stack.yaml")
-    starts = np.array(world.starts * 3)
-    seeds = np.arange(len(starts))
-    a = run_episodes(stack, world, "paper", starts, seeds, max_steps=40)
-    b = run_episodes(stack, world, "paper", starts, seeds, max_steps=40, parallel=True, cast_all=True)
-    assert np.array_equal(a.poses, b.poses) and np.array_equal(a.n_stuck, b.n_stuck)
+    layer = stack.layers["avoider"]
+    rng = np.random.default_rng(3)
+    b = 7
+    words = np.array([[layer.make_word(int(rng.integers(12)), {"dir": int(rng.integers(4)),
+                                                                  "mag": int(rng.integers(16))})
+                       for _ in range(layer.n_words)] for _ in range(b)])
+    starts = np.array((world.starts * 3)[:b])
+    seeds = np.arange(b) + 7
+    kw = dict(max_steps=60, tables={"avoider": words}, record=True)
+    a = run_episodes(stack, world, "paper", starts, seeds, **kw)
+    ticks = []
+    c = run_episodes(stack, world, "paper", starts, seeds, parallel=True, progress=lambda t, k: ticks.append(t), **kw)
+    for name in ("dist_dest", "n_steps", "n_stuck", "n_back", "reached", "poses", "lengths", "starts", "seeds"):
+        assert np.array_equal(getattr(a, name), getattr(c, name)), name
+    assert a.ticks.keys() == c.ticks.keys() and all(np.array_equal(a.ticks[k], c.ticks[k]) for k in a.ticks)
+    assert ticks == list(range(1, len(ticks) + 1)) and len(ticks) > 10
+    assert len({a.poses[k, -1, 0] for k in range(b)}) > 1        # the tables really differed
+    with pytest.raises(ValueError, match=r"table shape \(6, 64\)"):
+        run_episodes(stack, world, "paper", starts, seeds, max_steps=5, parallel=True,
+                     tables={"avoider": words[:6]})
 
 
 def test_the_paper_world_goal_is_reachable_around_the_obstacle(world):

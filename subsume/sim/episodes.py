@@ -21,9 +21,11 @@ One tick ``t`` of a robot, the same in :func:`run_episodes` and :class:`RobotEnv
 from __future__ import annotations
 
 import math
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from typing import Any, Callable, Mapping
 
+import numba
 import numpy as np
 from numba import njit
 
@@ -115,7 +117,7 @@ class Episodes:
                 for b in range(self.batch)]
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _tally(rows: np.ndarray, poses: np.ndarray, gx: float, gy: float, tol: float, hit: np.ndarray, back: np.ndarray,
            n_steps: np.ndarray, n_stuck: np.ndarray, n_back: np.ndarray, reached: np.ndarray) -> int:
     """One tick's counts for the robots in ``rows``, and which of them are now at the goal (how many)."""
@@ -141,16 +143,19 @@ def run_episodes(stack: Stack | None, world: World, robot: Robot | str | None, s
     ``tables`` goes to ``BatchMachine(stack, B, tables)`` (a (B, W) array gives each robot
     its own table for that layer). ``record`` keeps per-tick rays (all of them), input
     bits, motor commands, hits, each layer's state and message and each node's winner.
-    ``parallel`` casts the rays on all numba threads (the results do not change).
-    Only the rays of regions the stack reads are cast unless ``record`` or ``cast_all``
-    (the bits do not change: each reading depends on its own ray and noise draw only).
-    ``progress(tick, max_steps)`` is called after every tick.
+    ``parallel`` splits the robots into one group per numba thread, each group run in a
+    thread of its own (the compiled code releases the GIL, so one group senses while
+    another steps its stack); the results do not change. Only the rays of regions the stack
+    reads are cast unless ``record`` or ``cast_all`` (the bits do not change: each reading
+    depends on its own ray and noise draw only). ``progress(tick, max_steps)`` is called
+    after every tick (of the first group, with ``parallel``).
 
     ``controller`` replaces the stack (pass ``stack=None``): an object with
     ``reset(world, robot, starts)``, ``wants`` (robot input names it reads, may be empty) and
     ``act(rows, poses, bits, tick) -> (dir, mag, valid)`` arrays over all B robots (only
     ``rows`` are read). It moves under the same motion model, noise draws and hit counting
     as a stack: a baseline on the same starts, goals and seeds (:mod:`subsume.sim.baselines`).
+    A controller's robots run as one group.
     """
     robot = load_robot(robot)
     if world.goal is None:
@@ -163,17 +168,55 @@ def run_episodes(stack: Stack | None, world: World, robot: Robot | str | None, s
     check_starts(world, robot, starts)
     k = int(max_steps)
     if controller is None:
+        require_motor(stack)
+    else:
+        controller.reset(world, robot, starts)
+    n = min(numba.get_num_threads(), bsz) if parallel and controller is None else 1
+    if n <= 1:
+        return _episodes(stack, world, robot, starts, seeds, k, tables, noise, record, cast_all, progress, controller)
+    tables = dict(tables or {})
+    for name, words in tables.items():
+        if np.ndim(words) == 2 and np.shape(words)[0] != bsz:
+            raise ValueError(f"layer {name}: table shape {np.shape(words)}, expected (W,) or ({bsz}, W)")
+    cuts = [bsz * i // n for i in range(n + 1)]
+    parts = [slice(lo, hi) for lo, hi in zip(cuts, cuts[1:])]
+    with ThreadPoolExecutor(n) as pool:
+        futures = [pool.submit(_episodes, stack, world, robot, starts[part], seeds[part], k,
+                               {name: w[part] if np.ndim(w) == 2 else w for name, w in tables.items()}, noise,
+                               record, cast_all, progress if i == 0 else None, None)
+                   for i, part in enumerate(parts)]
+        groups = [f.result() for f in futures]
+    return _joined(groups)
+
+
+def _joined(groups: list[Episodes]) -> Episodes:
+    """The episodes of consecutive groups of robots as one batch."""
+    def cat(name: str) -> np.ndarray:
+        return np.concatenate([getattr(g, name) for g in groups])
+
+    ticks = None
+    if groups[0].ticks is not None:
+        ticks = {key: np.concatenate([g.ticks[key] for g in groups]) for key in groups[0].ticks}
+    return Episodes(cat("dist_dest"), cat("n_steps"), cat("n_stuck"), cat("n_back"), cat("reached"), cat("poses"),
+                    cat("lengths"), cat("starts"), cat("seeds"), groups[0].max_steps, groups[0].input_names, ticks)
+
+
+def _episodes(stack: Stack | None, world: World, robot: Robot, starts: np.ndarray, seeds: np.ndarray, k: int,
+              tables: Mapping[str, np.ndarray] | None, noise: bool, record: bool, cast_all: bool,
+              progress: Callable[[int, int], None] | None, controller: Any) -> Episodes:
+    """The tick loop of :func:`run_episodes` for checked starts and seeds (a reset controller)."""
+    bsz = len(starts)
+    if controller is None:
         cols = robot.input_columns(stack)
         motor = require_motor(stack)
     else:
         cols = [robot.input_names.index(n) for n in controller.wants]
-        controller.reset(world, robot, starts)
         stack = _NO_STACK
     want = np.zeros(len(robot.inputs), bool)
     want[cols] = True
     if record:
         want[:] = True
-    laser = Laser(world, robot, want, parallel, cull=True)
+    laser = Laser(world, robot, want, cull=True)
     if record or cast_all:
         laser.set_span((0, robot.rays))
     motion = Motion(world, robot)

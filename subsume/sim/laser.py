@@ -15,9 +15,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numba
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
 from subsume.sim.cast import cast_rays, ray_fan, scratch_size, wrap_angle
 from subsume.sim.geometry import segment_grid
@@ -91,7 +90,7 @@ def _region_sum(buf: np.ndarray, start: int, count: int) -> float:
 @njit(cache=True, error_model="numpy", inline="always")
 def _sense_one(b: int, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, world, fan_, noise, inputs, out,
                scratch) -> None:
-    # inlined into the kernels (numba inlines calls of at most 30 arguments, hence the
+    # inlined into the kernel (numba inlines calls of at most 30 arguments, hence the
     # tuples): a call of this many arrays costs a reference count update on each, ~0.3 us
     segs, grid, goal = world
     fan, rc, rs, a0, step, spans, max_range = fan_
@@ -132,13 +131,13 @@ def _sense_one(b: int, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, 
 
 @njit(cache=True)
 def new_scratch(n_rays: int, n_spans: int, n_segments: int):
-    """The sense kernels' work arrays: readings, ray directions, noise words, segment stamps, cast scratch, draws."""
+    """The sense kernel's work arrays: readings, ray directions, noise words, segment stamps, cast scratch, draws."""
     return (np.empty(n_rays), np.empty(n_rays), np.empty(n_rays), np.empty(n_rays // 2 + 2, np.uint64),
             np.zeros(n_segments + 1, np.int64), np.empty(scratch_size(n_rays, n_spans, n_segments), np.int64),
             np.empty(n_rays))
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy")
 def _sense_serial(rows, poses, seeds, tick, segs, grid, fan, rc, rs, a0, step, spans, max_range, noise_kind, noise_scale,
                   table, slope, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out, store_rays,
                   bits_out, scratch):  # pragma: no cover - compiled
@@ -148,23 +147,6 @@ def _sense_serial(rows, poses, seeds, tick, segs, grid, fan, rc, rs, a0, step, s
                    (rays_out, store_rays, bits_out), scratch)
 
 
-@njit(cache=True, parallel=True, error_model="numpy")
-def _sense_parallel(rows, poses, seeds, tick, segs, grid, fan, rc, rs, a0, step, spans, max_range, noise_kind, noise_scale,
-                    table, slope, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out, store_rays,
-                    bits_out, threads):  # pragma: no cover - compiled
-    n = rc.shape[0]
-    m = rows.shape[0]
-    # a few chunks per thread balance the load; each allocates its scratch (the segment
-    # stamps are zeroed: 64 chunks cost 5 MB of memset a tick in a 10,000-segment world)
-    chunks = max(min(m, 4 * threads), 1)
-    for c in prange(chunks):
-        scratch = new_scratch(n, spans.shape[0], segs.shape[0])
-        for r in range(c * m // chunks, (c + 1) * m // chunks):
-            _sense_one(rows[r], poses, seeds, tick, (segs, grid, goal), (fan, rc, rs, a0, step, spans, max_range),
-                       (noise_kind, noise_scale, table, slope), (kinds, starts, counts, thresholds, want, ahead, behind),
-                       (rays_out, store_rays, bits_out), scratch)
-
-
 @dataclass
 class Laser:
     """The laser and input bits of one robot model in one world, ready for the kernels."""
@@ -172,7 +154,6 @@ class Laser:
     world: World
     robot: Robot
     want: np.ndarray | None = None   # which inputs to compute (default all)
-    parallel: bool = False
     # skip back faces (the readings do not change): only for poses a robot of positive radius
     # can take (outside every closed obstacle and off every segment), which check_starts and
     # Motion keep to; scan() senses any pose and does not cull
@@ -246,17 +227,13 @@ class Laser:
                 self._rays = np.zeros((b, self.robot.rays))
             rays_out = self._rays[:b]
         ticks = as_ticks(tick)
-        args = self.kernel_args(rows, poses, seeds, ticks, noise, rays_out, bits_out)
-        if self.parallel:
-            _sense_parallel(*args, numba.get_num_threads())
-        else:
-            _sense_serial(*args, self.scratch())
+        _sense_serial(*self.kernel_args(rows, poses, seeds, ticks, noise, rays_out, bits_out), self.scratch())
         self.post(rows, poses, ticks, rays_out, bits_out)
         return bits_out
 
     def scratch(self) -> tuple[np.ndarray, ...]:
-        """The serial kernel's work arrays, kept between calls (a lone robot's sense allocated
-        six arrays a tick); the segment stamps stay valid, each cast takes a new stamp."""
+        """The kernel's work arrays, kept between calls (a lone robot's sense allocated seven
+        arrays a tick); the segment stamps stay valid, each cast takes a new stamp."""
         n, ns, m = self.robot.rays, self.spans.shape[0], len(self.segs)
         if self._scratch is None or self._scratch[5].shape[0] != scratch_size(n, ns, m):
             self._scratch = new_scratch(n, ns, m)
@@ -264,7 +241,7 @@ class Laser:
 
     def kernel_args(self, rows: np.ndarray, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, noise: bool,
                     rays_out: np.ndarray | None, bits_out: np.ndarray) -> tuple:
-        """The sense kernels' arguments (a caller that senses the same arrays again can keep them)."""
+        """The sense kernel's arguments (a caller that senses the same arrays again can keep them)."""
         store = rays_out is not None
         if rays_out is None:
             rays_out = np.empty((0, 0))
@@ -277,7 +254,7 @@ class Laser:
 
     def post(self, rows: np.ndarray, poses: np.ndarray, ticks: np.ndarray, rays_out: np.ndarray | None,
              bits_out: np.ndarray) -> None:
-        """The bits the kernels leave: min and quantile regions (from the stored readings), goal_closer."""
+        """The bits the kernel leaves: min and quantile regions (from the stored readings), goal_closer."""
         for k, start, count, red, q, thr in self._post:
             if self.want[k] and len(rows):
                 seg = rays_out[rows, start:start + count]

@@ -106,7 +106,7 @@ def _first_contact(x: float, y: float, ex: float, ey: float, segs: np.ndarray, g
     return best
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy")
 def _move(rows, poses, seeds, ticks, dirs, mags, valids, adv, turn, adv_kind, adv_scale, turn_kind, turn_scale,
           table, slope, segs, grid, radius, hit, back, stamp):  # pragma: no cover - compiled
     for r in range(rows.shape[0]):
