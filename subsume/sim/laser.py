@@ -137,6 +137,7 @@ def new_scratch(n_rays: int, n_spans: int, n_segments: int):
             np.empty(n_rays))
 
 
+# nogil: run_episodes(parallel=True) senses one group of robots while another steps its stack
 @njit(cache=True, nogil=True, error_model="numpy")
 def _sense_serial(rows, poses, seeds, tick, segs, grid, fan, rc, rs, a0, step, spans, max_range, noise_kind, noise_scale,
                   table, slope, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out, store_rays,

@@ -106,6 +106,7 @@ def _first_contact(x: float, y: float, ex: float, ey: float, segs: np.ndarray, g
     return best
 
 
+# nogil: run_episodes(parallel=True) moves one group of robots while another steps its stack
 @njit(cache=True, nogil=True, error_model="numpy")
 def _move(rows, poses, seeds, ticks, dirs, mags, valids, adv, turn, adv_kind, adv_scale, turn_kind, turn_scale,
           table, slope, segs, grid, radius, hit, back, stamp):  # pragma: no cover - compiled
