@@ -27,7 +27,7 @@ its own table for any layer (what the GA does).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Mapping, NamedTuple
+from typing import Any, Mapping, NamedTuple
 
 import networkx as nx
 import numpy as np
@@ -217,7 +217,13 @@ class BatchMachine:
             if sensors.ndim != 2 or sensors.shape[1] != len(self.stack.sensors):
                 raise ValueError(f"sensor array must be (B, {len(self.stack.sensors)}) in declared order")
             return {n: sensors[:, i].astype(np.int64) for i, n in enumerate(self.stack.sensors)}
-        return {n: np.broadcast_to(np.asarray(sensors[n], dtype=np.int64), (self.batch,)) for n in self.stack.sensors}
+        return {n: self._column(sensors[n]) for n in self.stack.sensors}
+
+    def _column(self, values: Any) -> np.ndarray:
+        # a (B,) int64 column as it is: broadcast_to costs ~8 us a call, a large share of a
+        # small batch's step in the simulator
+        col = np.asarray(values, dtype=np.int64)
+        return col if col.shape == (self.batch,) else np.broadcast_to(col, (self.batch,))
 
     def _network(self, cols: dict[str, np.ndarray], post_edge: bool) -> dict[str, tuple[np.ndarray, np.ndarray]]:
         if not post_edge and self._cached is not None:

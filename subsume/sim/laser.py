@@ -186,6 +186,7 @@ class Laser:
                       if i.kind == "region" and i.reduce != "mean"]
         self._rays: np.ndarray | None = None
         self._scratch: tuple[np.ndarray, ...] | None = None
+        self._scratch_spans = -1   # the span count it was made for (its size depends on it)
         self._closer = [k for k, i in enumerate(r.inputs) if i.kind == "goal_closer"]
         self._memory: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self.set_span(None)
@@ -236,8 +237,8 @@ class Laser:
         """The kernel's work arrays, kept between calls (a lone robot's sense allocated seven
         arrays a tick); the segment stamps stay valid, each cast takes a new stamp."""
         n, ns, m = self.robot.rays, self.spans.shape[0], len(self.segs)
-        if self._scratch is None or self._scratch[5].shape[0] != scratch_size(n, ns, m):
-            self._scratch = new_scratch(n, ns, m)
+        if self._scratch is None or self._scratch_spans != ns:
+            self._scratch, self._scratch_spans = new_scratch(n, ns, m), ns
         return self._scratch
 
     def kernel_args(self, rows: np.ndarray, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, noise: bool,
