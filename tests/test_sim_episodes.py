@@ -34,6 +34,13 @@ def drive(stack, world, robot, start, seed, steps, noise=True):
     return np.array(env.trajectory), env.counters, env.dist_dest
 
 
+def random_tables(layer, b, rng):
+    """b random tables for the paper's evolvable layer (next states within the 12 used ones)."""
+    return np.array([[layer.make_word(int(rng.integers(12)), {"dir": int(rng.integers(4)),
+                                                             "mag": int(rng.integers(16))})
+                      for _ in range(layer.n_words)] for _ in range(b)])
+
+
 def assert_same(ep, b, traj, counters, dist):
     n = int(ep.lengths[b])
     assert len(traj) == n
@@ -59,12 +66,8 @@ def test_per_robot_tables_equal_single_robots_with_those_tables(world):
     stack = load_stack(ROOT / "examples/paper/stack.yaml")
     robot = load_robot("paper")
     layer = stack.layers["avoider"]
-    rng = np.random.default_rng(0)
     b = 6
-    # random tables for the evolvable layer (next states within the 12 used ones)
-    words = np.array([[layer.make_word(int(rng.integers(12)), {"dir": int(rng.integers(4)),
-                                                                  "mag": int(rng.integers(16))})
-                       for _ in range(layer.n_words)] for _ in range(b)])
+    words = random_tables(layer, b, np.random.default_rng(0))
     starts = np.array(world.starts[:3] * 2)
     seeds = np.arange(b) + 100
     ep = run_episodes(stack, world, robot, starts, seeds, max_steps=80, tables={"avoider": words})
@@ -173,11 +176,8 @@ def test_parallel_groups_give_the_same_episodes(world):
     # tables are those of one batch (7 robots: groups of unequal size)
     stack = load_stack(ROOT / "examples/paper/stack.yaml")
     layer = stack.layers["avoider"]
-    rng = np.random.default_rng(3)
     b = 7
-    words = np.array([[layer.make_word(int(rng.integers(12)), {"dir": int(rng.integers(4)),
-                                                                  "mag": int(rng.integers(16))})
-                       for _ in range(layer.n_words)] for _ in range(b)])
+    words = random_tables(layer, b, np.random.default_rng(3))
     starts = np.array((world.starts * 3)[:b])
     seeds = np.arange(b) + 7
     kw = dict(max_steps=60, tables={"avoider": words}, record=True)
