@@ -167,13 +167,13 @@ def run_episodes(stack: Stack | None, world: World, robot: Robot | str | None, s
         raise ValueError(f"seeds must be ({bsz},), got {seeds.shape}")
     check_starts(world, robot, starts)
     k = int(max_steps)
-    if controller is None:
-        require_motor(stack)
-    else:
+    motor = require_motor(stack) if controller is None else None
+    if controller is not None:
         controller.reset(world, robot, starts)
     n = min(numba.get_num_threads(), bsz) if parallel and controller is None else 1
     if n <= 1:
-        return _episodes(stack, world, robot, starts, seeds, k, tables, noise, record, cast_all, progress, controller)
+        return _episodes(stack, motor, world, robot, starts, seeds, k, tables, noise, record, cast_all, progress,
+                         controller)
     tables = dict(tables or {})
     for name, words in tables.items():
         if np.ndim(words) == 2 and np.shape(words)[0] != bsz:
@@ -181,7 +181,7 @@ def run_episodes(stack: Stack | None, world: World, robot: Robot | str | None, s
     cuts = [bsz * i // n for i in range(n + 1)]
     parts = [slice(lo, hi) for lo, hi in zip(cuts, cuts[1:])]
     with ThreadPoolExecutor(n) as pool:
-        futures = [pool.submit(_episodes, stack, world, robot, starts[part], seeds[part], k,
+        futures = [pool.submit(_episodes, stack, motor, world, robot, starts[part], seeds[part], k,
                                {name: w[part] if np.ndim(w) == 2 else w for name, w in tables.items()}, noise,
                                record, cast_all, progress if i == 0 else None, None)
                    for i, part in enumerate(parts)]
@@ -201,14 +201,13 @@ def _joined(groups: list[Episodes]) -> Episodes:
                     cat("lengths"), cat("starts"), cat("seeds"), groups[0].max_steps, groups[0].input_names, ticks)
 
 
-def _episodes(stack: Stack | None, world: World, robot: Robot, starts: np.ndarray, seeds: np.ndarray, k: int,
-              tables: Mapping[str, np.ndarray] | None, noise: bool, record: bool, cast_all: bool,
-              progress: Callable[[int, int], None] | None, controller: Any) -> Episodes:
+def _episodes(stack: Stack | None, motor: str | None, world: World, robot: Robot, starts: np.ndarray,
+              seeds: np.ndarray, k: int, tables: Mapping[str, np.ndarray] | None, noise: bool, record: bool,
+              cast_all: bool, progress: Callable[[int, int], None] | None, controller: Any) -> Episodes:
     """The tick loop of :func:`run_episodes` for checked starts and seeds (a reset controller)."""
     bsz = len(starts)
     if controller is None:
         cols = robot.input_columns(stack)
-        motor = require_motor(stack)
     else:
         cols = [robot.input_names.index(n) for n in controller.wants]
         stack = _NO_STACK
