@@ -137,13 +137,54 @@ def new_scratch(n_rays: int, n_spans: int, n_segments: int):
             np.empty(n_rays))
 
 
+@njit(inline="always", cache=True)
+def _hilbert(side: int, i: int, j: int) -> int:
+    """Index of cell (i, j) along a Hilbert curve over a side x side grid (side a power of 2)."""
+    d = 0
+    s = side >> 1
+    while s > 0:
+        ri = 1 if i & s else 0
+        rj = 1 if j & s else 0
+        d += s * s * ((3 * ri) ^ rj)
+        if rj == 0:
+            if ri == 1:
+                i, j = side - 1 - i, side - 1 - j
+            i, j = j, i
+        s >>= 1
+    return d
+
+
+@njit(cache=True)
+def visit_order(rows: np.ndarray, poses: np.ndarray, grid) -> np.ndarray:
+    """``rows`` in the order their robots' cells come along a Hilbert curve over the grid.
+
+    Robots near each other test mostly the same segments: cast one after another, those
+    segments and cells are still in the L1 cache (at 2,000 segments ~7 % of the laser's
+    time). Every robot's readings are its own, whatever the order."""
+    ox, oy, cs, nx, ny = grid[0], grid[1], grid[2], grid[3], grid[4]
+    n = rows.shape[0]
+    if nx * ny == 1 or n < 3:
+        return rows
+    side = 1
+    while side < max(nx, ny):
+        side <<= 1
+    keys = np.empty(n, np.int64)
+    for r in range(n):
+        b = rows[r]
+        i = min(max(int(math.floor((poses[b, 0] - ox) / cs)), 0), nx - 1)
+        j = min(max(int(math.floor((poses[b, 1] - oy) / cs)), 0), ny - 1)
+        keys[r] = _hilbert(side, i, j)
+    return rows[np.argsort(keys)]
+
+
 # nogil: run_episodes(parallel=True) senses one group of robots while another steps its stack
 @njit(cache=True, nogil=True, error_model="numpy")
 def _sense_serial(rows, poses, seeds, tick, segs, grid, fan, rc, rs, a0, step, spans, max_range, noise_kind, noise_scale,
                   table, slope, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out, store_rays,
                   bits_out, scratch):  # pragma: no cover - compiled
-    for r in range(rows.shape[0]):
-        _sense_one(rows[r], poses, seeds, tick, (segs, grid, goal), (fan, rc, rs, a0, step, spans, max_range),
+    order = visit_order(rows, poses, grid)
+    for r in range(order.shape[0]):
+        _sense_one(order[r], poses, seeds, tick, (segs, grid, goal), (fan, rc, rs, a0, step, spans, max_range),
                    (noise_kind, noise_scale, table, slope), (kinds, starts, counts, thresholds, want, ahead, behind),
                    (rays_out, store_rays, bits_out), scratch)
 
