@@ -13,7 +13,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from subsume.sim.families import generate
-from subsume.sim.geometry import segment_grid
+from subsume.sim.geometry import chain_grid, segment_grid
 from subsume.sim.laser import Laser, pymunk_space, reference_scan, scan
 from subsume.sim.motion import Motion
 from subsume.sim.robot import load_robot
@@ -25,8 +25,13 @@ LAB = ROOT / "examples" / "lab"
 
 
 def flat(segs):
-    """The grid with one cell: the kernels loop over every segment (the reference)."""
+    """The motion's grid with one cell: the kernel loops over every segment (the reference)."""
     return segment_grid(np.asarray(segs)[:, :4], cell=1e9).arrays()
+
+
+def flat_chains(segs, max_edges=8):
+    """The laser's grid with one cell: the kernel tests every segment (the reference)."""
+    return chain_grid(np.asarray(segs)[:, :4], cell=1e9, max_edges=max_edges)
 
 
 def random_poses(world, n, seed):
@@ -68,10 +73,27 @@ def test_laser_through_the_grid_is_bit_for_bit_the_flat_loop(clutter, robot, spa
     las.set_span(span)                                     # None: the regions' rays only
     a, b = np.zeros((150, robot.rays)), np.zeros((150, robot.rays))
     bits_a = las.sense(poses, seeds, 4, rays_out=a).copy()
-    las.grid = flat(las.segs)
+    las.grid = flat_chains(las.segs, max_edges=1)   # every segment on its own, every end found twice
     bits_b = las.sense(poses, seeds, 4, rays_out=b)
     assert np.array_equal(a, b) and np.array_equal(bits_a, bits_b)
     assert (a[:, 100:500] < robot.max_range).mean() > 0.5 and las.n_cast > 300
+
+
+def test_chains_are_runs_of_segments_that_continue_each_other(clutter):
+    segs = np.asarray(clutter.segments)
+    ox, oy, cs, nx, ny, cstart, citems, gstart, gclosed = chain_grid(segs)
+    assert gstart[0] == 0 and gstart[-1] == len(segs) and np.all(np.diff(gstart) >= 1)
+    assert np.diff(gstart).max() <= 8 and np.diff(gstart).mean() > 3   # the boxes' edges go together
+    for g in range(len(gstart) - 1):
+        s, e = gstart[g], gstart[g + 1]
+        assert np.array_equal(segs[s + 1:e, :2], segs[s:e - 1, 2:])     # each starts where the last ended
+        assert bool(gclosed[g]) == bool(np.array_equal(segs[e - 1, 2:], segs[s, :2]))
+    # a cell lists every chain with a segment the segment grid lists there
+    g = segment_grid(segs)
+    owner = np.repeat(np.arange(len(gstart) - 1), np.diff(gstart))
+    for c in range(nx * ny):
+        want = np.unique(owner[g.items[g.starts[c]:g.starts[c + 1]]])
+        assert np.array_equal(citems[cstart[c]:cstart[c + 1]], want)
 
 
 def test_laser_through_the_grid_matches_pymunk(clutter, robot):

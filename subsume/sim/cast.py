@@ -121,12 +121,22 @@ _SKIP, _PLAIN, _WRAP, _EXACT = 0, 1, 2, 3
 
 
 @njit(inline="always", cache=True)
-def _window(x: float, y: float, ct: float, st: float, ax: float, ay: float, bx: float, by: float, side: float,
-            ray: np.ndarray, below: np.ndarray, scale: float) -> tuple[int, int, int, float]:
-    """(what, w0, w1, 1/cwe) for the segment a-b: which rays it can meet (see _SKIP...).
+def _end(x: float, y: float, ct: float, st: float, px: float, py: float, ray: np.ndarray, below: np.ndarray,
+         scale: float) -> tuple[float, int, bool]:
+    """(pseudo-angle, rank, near) of the segment end p in the robot's frame (see _rank)."""
+    wx, wy = px - x, py - y
+    p = _pseudo(wx * ct + wy * st, wy * ct - wx * st)
+    r, near = _rank(p, ray, below, scale)
+    return p, r, near
 
-    Written without branches (both ends' pseudo-angles, then selects): the segments of a
-    ring go through this in one loop, and a mispredicted branch costs more than the sums."""
+
+@njit(inline="always", cache=True)
+def _window(x: float, y: float, ax: float, ay: float, bx: float, by: float, side: float, pa: float, ra: int,
+            na: bool, pb: float, rb: int, nb: bool, scale: float) -> tuple[int, int, int, float]:
+    """(what, w0, w1, 1/cwe) for the segment a-b, its ends from _end: which rays it can meet (see _SKIP...).
+
+    Written without branches (selects): the segments of a ring go through this in one loop,
+    and a mispredicted branch costs more than the sums."""
     wx, wy = ax - x, ay - y
     ex, ey = bx - ax, by - ay
     cwe = wx * ey - wy * ex
@@ -138,17 +148,15 @@ def _window(x: float, y: float, ct: float, st: float, ax: float, ay: float, bx: 
     # window comes from the ends' pseudo-angles in the robot's frame: where no ray is within
     # _GUARD of an end, every ray falls clearly in or out, so it is the window the angles
     # give (their 1e-12 margin and rounding are far smaller); otherwise _EXACT
-    vx, vy = bx - x, by - y
-    pa = _pseudo(wx * ct + wy * st, wy * ct - wx * st)
-    pb = _pseudo(vx * ct + vy * st, vy * ct - vx * st)
-    plo = pa if cwe > 0.0 else pb   # cwe > 0: b lies counter-clockwise of a
-    phi = pb if cwe > 0.0 else pa
-    w0, near0 = _rank(plo, ray, below, scale)
-    w1, near1 = _rank(phi, ray, below, scale)
+    ccw = cwe > 0.0   # b lies counter-clockwise of a
+    plo = pa if ccw else pb
+    phi = pb if ccw else pa
+    w0 = ra if ccw else rb
+    w1 = rb if ccw else ra
     # a back face (side * cwe > 0, see World.segment_sides) is seen from its polygon's inside:
     # every ray that meets it met a nearer edge of the polygon first; only a ray near one of
     # its ends (a silhouette vertex, where both hits are one point) can tie, and is tested
-    what = _EXACT if (near0 or near1 or scale <= 0.0) else (
+    what = _EXACT if (na or nb or scale <= 0.0) else (
         _SKIP if side * cwe > 0.0 else (_PLAIN if plo <= phi else _WRAP))
     return (_SKIP if edge else what), w0, w1, 1.0 / (cwe if cwe != 0.0 else 1.0)
 
@@ -174,22 +182,35 @@ def _hit_exact(x: float, y: float, th: float, ax: float, ay: float, bx: float, b
 
 
 @njit(inline="always", cache=True)
-def _test_segments(x: float, y: float, th: float, ct: float, st: float, segs: np.ndarray, cand: np.ndarray, nc: int,
-                   fan, a0: float, step: float, spans: np.ndarray, buf: np.ndarray, dxs: np.ndarray, dys: np.ndarray,
-                   work: np.ndarray, winv: np.ndarray) -> None:
-    """buf[k] = max(buf[k], 1/t) over the segments cand[:nc], for the rays of the spans.
+def _test_chains(x: float, y: float, th: float, ct: float, st: float, segs: np.ndarray, chains, cand: np.ndarray,
+                 nc: int, fan, a0: float, step: float, spans: np.ndarray, buf: np.ndarray, dxs: np.ndarray,
+                 dys: np.ndarray, work: np.ndarray, winv: np.ndarray) -> None:
+    """buf[k] = max(buf[k], 1/t) over the segments of the chains cand[:nc], for the rays of the spans.
 
-    Two passes: every segment's window (branch-free, _window), keeping only those with rays
-    to test, then the rays of each. ``work`` (4 * nc ints) and ``winv`` (nc) are scratch."""
+    Two passes: every segment's window (_window; a vertex that two segments of a chain
+    share is found once), keeping only those with rays to test, then the rays of each.
+    ``work`` (4 * segments ints) and ``winv`` (segments) are scratch."""
     ray, below, scale = fan
+    gstart, gclosed = chains
     n = 0
     for q in range(nc):
-        j = cand[q]
-        what, w0, w1, inv = _window(x, y, ct, st, segs[j, 0], segs[j, 1], segs[j, 2], segs[j, 3], segs[j, 4],
-                                    ray, below, scale)
-        work[4 * n], work[4 * n + 1], work[4 * n + 2], work[4 * n + 3] = j, what, w0, w1
-        winv[n] = inv
-        n += 1 if what != _SKIP else 0
+        g = cand[q]
+        s, e = gstart[g], gstart[g + 1]
+        ax, ay = segs[s, 0], segs[s, 1]
+        pa, ra, na = _end(x, y, ct, st, ax, ay, ray, below, scale)
+        p0, r0, n0 = pa, ra, na
+        for j in range(s, e):
+            bx, by = segs[j, 2], segs[j, 3]
+            # the chain's segments continue each other bit for bit: b is the next one's a
+            if j == e - 1 and gclosed[g] != 0:
+                pb, rb, nb = p0, r0, n0
+            else:
+                pb, rb, nb = _end(x, y, ct, st, bx, by, ray, below, scale)
+            what, w0, w1, inv = _window(x, y, ax, ay, bx, by, segs[j, 4], pa, ra, na, pb, rb, nb, scale)
+            work[4 * n], work[4 * n + 1], work[4 * n + 2], work[4 * n + 3] = j, what, w0, w1
+            winv[n] = inv
+            n += 1 if what != _SKIP else 0
+            ax, ay, pa, ra, na = bx, by, pb, rb, nb
     nr = buf.shape[0]
     for q in range(n):
         j, what, w0, w1, inv = work[4 * q], work[4 * q + 1], work[4 * q + 2], work[4 * q + 3], winv[q]
@@ -308,7 +329,7 @@ def _cast_grid(x: float, y: float, th: float, ct: float, st: float, segs: np.nda
     the first rings only the cells crossed by the cones of the unresolved blocks are walked,
     so a long ray costs about its own path of cells. ``todo`` is scratch (:func:`scratch_size`).
     """
-    ox, oy, cs, nx, ny, cstart, citems = grid
+    ox, oy, cs, nx, ny, cstart, citems, gstart, gclosed = grid
     m_ = segs.shape[0]
     nb = todo.shape[0] - 6 * m_
     cand = todo[nb:nb + m_]   # one ring's segments, tested together after the ring's cells are listed
@@ -354,7 +375,8 @@ def _cast_grid(x: float, y: float, th: float, ct: float, st: float, segs: np.nda
         else:
             nc = _cones(r, nt, todo, step, x, y, dxs, dys, ox, oy, cs, ics, nx, ny, cx, cy, cstart, citems, stamp, sid,
                         cand)
-        _test_segments(x, y, th, ct, st, segs, cand, nc, fan, a0, step, spans, buf, dxs, dys, work, winv)
+        _test_chains(x, y, th, ct, st, segs, (gstart, gclosed), cand, nc, fan, a0, step, spans, buf, dxs, dys, work,
+                     winv)
 
 
 @njit(inline="always", cache=True)
@@ -434,10 +456,11 @@ def cast_rays(x: float, y: float, th: float, segs: np.ndarray, grid, fan, rc: np
         m_ = segs.shape[0]
         nb = todo.shape[0] - 6 * m_
         cand = todo[nb:nb + m_]
-        for j in range(m_):
-            cand[j] = j
-        _test_segments(x, y, th, ct, st, segs, cand, m_, fan, a0, step, spans, buf, dxs, dys, todo[nb + m_:nb + 5 * m_],
-                       todo[nb + 5 * m_:].view(np.float64))
+        ng = grid[7].shape[0] - 1
+        for g in range(ng):
+            cand[g] = g
+        _test_chains(x, y, th, ct, st, segs, (grid[7], grid[8]), cand, ng, fan, a0, step, spans, buf, dxs, dys,
+                     todo[nb + m_:nb + 5 * m_], todo[nb + 5 * m_:].view(np.float64))
     else:
         _cast_grid(x, y, th, ct, st, segs, grid, fan, a0, step, spans, max_range, buf, dxs, dys, stamp, todo)
     for m in range(ns):

@@ -19,12 +19,13 @@ from typing import Callable, TypeVar
 import numpy as np
 from numba import njit
 
-__all__ = ["SegmentGrid", "near_d2", "per_segment_set", "pt_seg_d2", "segment_grid"]
+__all__ = ["SegmentGrid", "chain_grid", "near_d2", "per_segment_set", "pt_seg_d2", "segment_grid"]
 
 T = TypeVar("T")
 
 GRID_MIN_SEGMENTS = 48   # below this a flat loop is as fast as any index
-_CACHE: OrderedDict[bytes, "SegmentGrid"] = OrderedDict()
+CHAIN_EDGES = 8          # segments per chain at most (a chain listed in a cell brings all of them)
+_CACHE: OrderedDict[bytes, object] = OrderedDict()   # segment grids and chain grids
 _CACHE_SIZE = 16
 
 
@@ -161,3 +162,48 @@ def segment_grid(segments: np.ndarray, cell: float | None = None) -> SegmentGrid
     """The grid over ``segments`` (M, 4), built once per distinct segment set and cell size (cached)."""
     segs = np.ascontiguousarray(segments, dtype=np.float64).reshape(-1, 4)
     return per_segment_set(_CACHE, _CACHE_SIZE, segs, repr(cell), lambda: _build(segs, cell))
+
+
+def _chains(segs: np.ndarray, max_edges: int) -> tuple[np.ndarray, np.ndarray]:
+    """(starts, closed): runs of consecutive segments each starting where the one before ends
+    (bit for bit), at most ``max_edges`` long; closed where the last ends where the first starts."""
+    m = len(segs)
+    cont = (segs[1:, 0] == segs[:-1, 2]) & (segs[1:, 1] == segs[:-1, 3])
+    starts = [0]
+    run = 1
+    for j in range(1, m):
+        if cont[j - 1] and run < max_edges:
+            run += 1
+        else:
+            starts.append(j)
+            run = 1
+    starts.append(m)
+    gs = np.array(starts if m else [0], np.int64)
+    first, last = gs[:-1], gs[1:] - 1
+    closed = (segs[last, 2] == segs[first, 0]) & (segs[last, 3] == segs[first, 1])
+    return gs, closed.astype(np.int64)
+
+
+def _build_chains(segs: np.ndarray, cell: float | None, max_edges: int) -> tuple:
+    g = segment_grid(segs, cell)
+    gs, closed = _chains(segs, max_edges)
+    ng, ncell = len(gs) - 1, g.nx * g.ny
+    owner = np.repeat(np.arange(ng, dtype=np.int64), np.diff(gs))
+    # (cell, chain) pairs of the segment grid's listings, each once, chains ascending per cell
+    key = np.unique(np.repeat(np.arange(ncell, dtype=np.int64), np.diff(g.starts)) * max(ng, 1) + owner[g.items])
+    starts = np.zeros(ncell + 1, np.int64)
+    starts[1:] = np.cumsum(np.bincount(key // max(ng, 1), minlength=ncell))
+    return (g.origin[0], g.origin[1], g.cell, g.nx, g.ny, starts, key % max(ng, 1), gs, closed)
+
+
+def chain_grid(segments: np.ndarray, cell: float | None = None, max_edges: int = CHAIN_EDGES) -> tuple:
+    """The laser's index: the segment grid with each cell listing chains of segments instead.
+
+    A chain is a run of consecutive segments that continue each other (a polygon's edges,
+    at most ``max_edges`` of them): the laser finds each shared vertex's direction once
+    instead of once per edge, and lists a box once per cell instead of once per edge. A cell
+    lists every chain with a segment listed there. The tuple the kernels take: (ox, oy, cell,
+    nx, ny, cell starts, chain ids, chain starts (segment indices), chain closed (0/1))."""
+    segs = np.ascontiguousarray(segments, dtype=np.float64).reshape(-1, 4)
+    return per_segment_set(_CACHE, _CACHE_SIZE, segs, f"chains {cell!r} {max_edges}",
+                           lambda: _build_chains(segs, cell, max_edges))

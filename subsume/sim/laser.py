@@ -19,7 +19,7 @@ import numpy as np
 from numba import njit
 
 from subsume.sim.cast import cast_rays, ray_fan, scratch_size, wrap_angle
-from subsume.sim.geometry import segment_grid
+from subsume.sim.geometry import chain_grid
 from subsume.sim.noise import (
     GAUSS_SLOPE,
     GAUSS_TABLE,
@@ -206,7 +206,7 @@ class Laser:
         ang = r.ray_angles()
         self.rc, self.rs = np.cos(ang), np.sin(ang)
         self.a0 = float(ang[0])
-        self.grid = segment_grid(self.world.segments).arrays()
+        self.grid = chain_grid(self.world.segments)
         # a fifth column: which side of each segment is inside its polygon (0 = test it always)
         self.cull = bool(self.cull and self.robot.radius > 0.0)
         sides = self.world.segment_sides if self.cull else np.zeros(len(self.world.segments))
