@@ -1,0 +1,57 @@
+"""Keep numba's on-disk kernel cache in step with this package's sources.
+
+numba keys a cached kernel on the text of the file it is defined in, and nothing else. The
+laser's kernel (in ``laser.py``) compiles in the ray caster of ``cast.py`` and the noise of
+``noise.py``; the motion's, the contact code of ``contact.py``. After an edit or an upgrade
+that changes only ``cast.py``, numba would load the laser kernel with the old caster in it.
+So one stamp covers every source file here: when it changes, this package's cached kernels
+are dropped and compile again (about 25 s, once).
+"""
+
+from __future__ import annotations
+
+import os
+from hashlib import blake2b
+from pathlib import Path
+
+_HERE = Path(__file__).resolve().parent
+_STAMP = "subsume-kernels.stamp"
+
+
+def _cache_dirs() -> list[Path]:
+    """Where numba keeps this package's kernels: beside the sources, or under NUMBA_CACHE_DIR."""
+    dirs = [_HERE / "__pycache__"]
+    user = os.environ.get("NUMBA_CACHE_DIR")
+    if user:
+        dirs.append(Path(user) / os.path.splitdrive(str(_HERE))[1].lstrip(os.sep))
+    return dirs
+
+
+def sources_digest() -> str:
+    """One digest of every source file of the package."""
+    h = blake2b(digest_size=16)
+    for p in sorted(_HERE.glob("*.py")):
+        h.update(p.name.encode())
+        h.update(p.read_bytes())
+    return h.hexdigest()
+
+
+def drop_stale_kernels() -> None:
+    """Remove the package's cached kernels if any source changed since they were compiled."""
+    digest = sources_digest()
+    for d in _cache_dirs():
+        stamp = d / _STAMP
+        try:
+            if stamp.read_text() == digest:
+                continue
+        except OSError:
+            pass
+        try:
+            d.mkdir(parents=True, exist_ok=True)
+            for f in list(d.glob("*.nbi")) + list(d.glob("*.nbc")):
+                f.unlink(missing_ok=True)
+            tmp = d / f"{_STAMP}.{os.getpid()}"
+            tmp.write_text(digest)
+            os.replace(tmp, stamp)
+        except OSError:
+            pass  # a read-only install: numba then keeps its kernels elsewhere, per file as before
