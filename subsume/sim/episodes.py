@@ -64,9 +64,8 @@ def check_starts(world: World, robot: Robot, starts: np.ndarray) -> None:
     # each distinct start once (a GA batch repeats its scenarios' starts for every table), and
     # only the polygons whose bounding box holds it: outside the box the crossing count is even
     _, first = np.unique(starts, axis=0, return_index=True)
-    closed = [ob for ob in world.obstacles if ob.closed]
-    lo = np.array([ob.points.min(axis=0) for ob in closed]).reshape(-1, 2) - 1e-9
-    hi = np.array([ob.points.max(axis=0) for ob in closed]).reshape(-1, 2) + 1e-9
+    closed, lo, hi = world.closed_boxes
+    lo, hi = lo - 1e-9, hi + 1e-9
     order = sorted(first.tolist())
     finite = np.all(np.isfinite(starts[order]), axis=1)
     # only a segment within the radius matters, and the grid lists those near each start

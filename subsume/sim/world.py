@@ -98,6 +98,15 @@ class World:
         object.__setattr__(self, "segment_owner", owners)
 
     @cached_property
+    def closed_boxes(self) -> tuple[tuple[Obstacle, ...], np.ndarray, np.ndarray]:
+        """(the closed obstacles, their bounding boxes' (N, 2) lower and upper corners)."""
+        closed = tuple(ob for ob in self.obstacles if ob.closed)
+        lo = np.array([ob.points.min(axis=0) for ob in closed]).reshape(-1, 2)
+        hi = np.array([ob.points.max(axis=0) for ob in closed]).reshape(-1, 2)
+        lo.flags.writeable = hi.flags.writeable = False
+        return closed, lo, hi
+
+    @cached_property
     def segment_sides(self) -> np.ndarray:
         """Per segment, which side of its line is its polygon's inside (for culling back faces).
 
