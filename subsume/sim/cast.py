@@ -7,10 +7,11 @@ vectorizes; the nearest hit is the largest 1/t. The rays are found from the ends
 pseudo-angles and a table per robot model (:func:`ray_fan`); only an end within 1e-10 of a
 ray's direction needs the two ``atan2`` of the exact angles, so the window, and the
 readings, are the same bit for bit. Segments go in batches (a ring of grid cells, or the
-whole world): first every window in one loop without branches (:func:`_window`), then the
-rays of those that have any. :func:`cast_rays` runs that over every segment (a world with
-few segments) or only over the segments that the world's
-:class:`~subsume.sim.geometry.SegmentGrid` cannot rule out (:func:`_cast_grid`): the max of
+whole world) of chains (runs of segments that continue each other, see
+:func:`~subsume.sim.geometry.chain_grid`; a vertex two of them share is looked up once):
+first every window in one loop without branches (:func:`_window`), then the rays of those
+that have any. :func:`cast_rays` runs that over every segment (a world with few segments) or
+only over the chains that the world's grid cannot rule out (:func:`_cast_grid`): the max of
 1/t does not depend on the order, so both give the same readings, bit for bit.
 
 A segment seen exactly edge-on (the robot on its line, to rounding) is skipped: a
@@ -305,9 +306,9 @@ _BLOCK = 16  # rays resolved together: one vectorized min per block and ring ins
 @njit(inline="always", cache=True)
 def _collect(c: int, cstart: np.ndarray, citems: np.ndarray, stamp: np.ndarray, sid: int, cand: np.ndarray,
              nc: int) -> int:
-    """Append cell c's segments not seen yet to cand[nc:]; returns the new count."""
+    """Append cell c's chains not seen yet to cand[nc:]; returns the new count."""
     for q in range(cstart[c], cstart[c + 1]):
-        # a segment listed in several cells is tested once (written without a branch: whether
+        # a chain listed in several cells is tested once (written without a branch: whether
         # it was seen is as good as random)
         j = citems[q]
         cand[nc] = j
@@ -320,19 +321,20 @@ def _collect(c: int, cstart: np.ndarray, citems: np.ndarray, stamp: np.ndarray, 
 def _cast_grid(x: float, y: float, th: float, ct: float, st: float, segs: np.ndarray, grid, fan, a0: float,
                step: float, spans: np.ndarray, max_range: float, buf: np.ndarray, dxs: np.ndarray, dys: np.ndarray,
                stamp: np.ndarray, todo: np.ndarray) -> None:
-    """The flat loop's 1/t maxima, testing only segments in cells that unresolved rays can reach.
+    """The flat loop's 1/t maxima, testing only the chains in cells that unresolved rays can reach.
 
     Rings of cells around the robot's cell, nearest first. A ray is resolved once its nearest
     hit is nearer than anything outside the rings done so far: no segment left could raise its
     1/t, so its reading is the flat loop's, bit for bit (max does not depend on the order).
     Rays go in blocks of _BLOCK: a block is dropped once all of its rays are resolved. Beyond
     the first rings only the cells crossed by the cones of the unresolved blocks are walked,
-    so a long ray costs about its own path of cells. ``todo`` is scratch (:func:`scratch_size`).
+    so a long ray costs about its own path of cells. ``grid`` is :func:`~subsume.sim.geometry.chain_grid`'s
+    tuple; ``todo`` is scratch (:func:`scratch_size`).
     """
     ox, oy, cs, nx, ny, cstart, citems, gstart, gclosed = grid
     m_ = segs.shape[0]
     nb = todo.shape[0] - 6 * m_
-    cand = todo[nb:nb + m_]   # one ring's segments, tested together after the ring's cells are listed
+    cand = todo[nb:nb + m_]   # one ring's chains, tested together after the ring's cells are listed
     work, winv = todo[nb + m_:nb + 5 * m_], todo[nb + 5 * m_:].view(np.float64)
     sid = stamp[stamp.shape[0] - 1] + 1
     stamp[stamp.shape[0] - 1] = sid
@@ -432,7 +434,8 @@ def _cones(r: int, nt: int, todo: np.ndarray, step: float, x: float, y: float, d
 @njit(cache=True)
 def scratch_size(n_rays: int, n_spans: int, n_segments: int) -> int:
     """Length of the int64 scratch ``todo`` that :func:`cast_rays` takes."""
-    # the unresolved blocks, then per segment: a ring's list, its window (4) and its 1/cwe
+    # the unresolved blocks, then per segment: a ring's list of chains (at most one per segment), its window (4)
+    # and its 1/cwe
     return 2 * (n_rays + n_spans + 1) + 6 * n_segments
 
 

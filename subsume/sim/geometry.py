@@ -5,7 +5,8 @@ cells list every segment that comes within half a cell diagonal of the cell's ce
 superset of the segments crossing the cell). Queries only *skip* segments that cannot
 matter; they test the rest with the same arithmetic as a loop over all segments, so
 readings and moves are bit for bit those of the plain loop. A world with few segments gets
-a single cell, and the kernels then loop over everything as before.
+a single cell, and the kernels then loop over everything as before. :func:`chain_grid` is the
+laser's form of it: the same cells listing runs of segments that continue each other.
 """
 
 from __future__ import annotations
