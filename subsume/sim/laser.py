@@ -21,8 +21,7 @@ from numba import njit
 from subsume.sim.cast import cast_rays, ray_fan, scratch_size, wrap_angle
 from subsume.sim.geometry import chain_grid
 from subsume.sim.noise import (
-    GAUSS_SLOPE,
-    GAUSS_TABLE,
+    GAUSS_KNOTS,
     GAUSSIAN,
     STREAM_RANGE,
     UNIFORM,
@@ -38,7 +37,7 @@ from subsume.sim.world import World
 
 @njit(cache=True, error_model="numpy")
 def _add_noise(buf: np.ndarray, lo: int, hi: int, key: np.uint64, kind: int, scale: float, max_range: float,
-               table: np.ndarray, slope: np.ndarray, hbuf: np.ndarray, nbuf: np.ndarray) -> None:
+               knots: np.ndarray, hbuf: np.ndarray, nbuf: np.ndarray) -> None:
     # three passes: the hashes (64 bits = draws 2p and 2p+1, vectorized), the draws (the
     # Gaussian's table lookups keep that loop scalar), then adding and clipping them
     # (vectorized; in the draws' loop it made that loop a third slower)
@@ -53,7 +52,7 @@ def _add_noise(buf: np.ndarray, lo: int, hi: int, key: np.uint64, kind: int, sca
     d_ = nbuf[:n]
     if kind == GAUSSIAN:
         for k in range(n):
-            d_[k] = gauss32(np.uint64(words[k]), table, slope)
+            d_[k] = gauss32(np.uint64(words[k]), knots)
     elif kind == UNIFORM:
         for k in range(n):
             d_[k] = 2.0 * uniform32(np.uint64(words[k])) - 1.0
@@ -94,7 +93,7 @@ def _sense_one(b: int, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, 
     # tuples): a call of this many arrays costs a reference count update on each, ~0.3 us
     segs, grid, goal = world
     fan, rc, rs, a0, step, spans, max_range = fan_
-    noise_kind, noise_scale, table, slope = noise
+    noise_kind, noise_scale, knots = noise
     kinds, starts, counts, thresholds, want, ahead, behind = inputs
     rays_out, store_rays, bits_out = out
     buf, dxs, dys, hbuf, stamp, todo, nbuf = scratch
@@ -105,7 +104,7 @@ def _sense_one(b: int, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, 
         for m in range(spans.shape[0]):
             lo, hi = spans[m, 0], spans[m, 1]
             if noise_kind != 0:
-                _add_noise(buf, lo, hi, key, noise_kind, noise_scale, max_range, table, slope, hbuf, nbuf)
+                _add_noise(buf, lo, hi, key, noise_kind, noise_scale, max_range, knots, hbuf, nbuf)
             if store_rays:
                 rays_out[b, lo:hi] = buf[lo:hi]
     # goal = (x, y, tolerance, has_goal)
@@ -180,12 +179,12 @@ def visit_order(rows: np.ndarray, poses: np.ndarray, grid) -> np.ndarray:
 # nogil: run_episodes(parallel=True) senses one group of robots while another steps its stack
 @njit(cache=True, nogil=True, error_model="numpy")
 def _sense_serial(rows, poses, seeds, tick, segs, grid, fan, rc, rs, a0, step, spans, max_range, noise_kind, noise_scale,
-                  table, slope, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out, store_rays,
+                  knots, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out, store_rays,
                   bits_out, scratch):  # pragma: no cover - compiled
     order = visit_order(rows, poses, grid)
     for r in range(order.shape[0]):
         _sense_one(order[r], poses, seeds, tick, (segs, grid, goal), (fan, rc, rs, a0, step, spans, max_range),
-                   (noise_kind, noise_scale, table, slope), (kinds, starts, counts, thresholds, want, ahead, behind),
+                   (noise_kind, noise_scale, knots), (kinds, starts, counts, thresholds, want, ahead, behind),
                    (rays_out, store_rays, bits_out), scratch)
 
 
@@ -291,7 +290,7 @@ class Laser:
         nk = self.robot.range_noise.code if noise else 0
         r = self.robot
         return (rows, poses, seeds, ticks, self.segs, self.grid, self.fan, self.rc, self.rs, self.a0, r.ray_step,
-                self.spans, r.max_range, nk, r.range_noise.scale, GAUSS_TABLE, GAUSS_SLOPE, self.kinds, self.starts,
+                self.spans, r.max_range, nk, r.range_noise.scale, GAUSS_KNOTS, self.kinds, self.starts,
                 self.counts, self.thresholds, self.want, self.goal, r.goal_ahead, r.goal_behind, rays_out, store,
                 bits_out)
 

@@ -22,8 +22,7 @@ from subsume.sim.contact import NO_HIT, sweep_alpha
 from subsume.sim.geometry import pt_seg_d2, segment_grid
 from subsume.sim.laser import as_ticks, entry_point, wrap_angle
 from subsume.sim.noise import (
-    GAUSS_SLOPE,
-    GAUSS_TABLE,
+    GAUSS_KNOTS,
     STREAM_ADVANCE,
     STREAM_TURN,
     draw,
@@ -109,7 +108,7 @@ def _first_contact(x: float, y: float, ex: float, ey: float, segs: np.ndarray, g
 # nogil: run_episodes(parallel=True) moves one group of robots while another steps its stack
 @njit(cache=True, nogil=True, error_model="numpy")
 def _move(rows, poses, seeds, ticks, dirs, mags, valids, adv, turn, adv_kind, adv_scale, turn_kind, turn_scale,
-          table, slope, segs, grid, radius, hit, back, stamp):  # pragma: no cover - compiled
+          knots, segs, grid, radius, hit, back, stamp):  # pragma: no cover - compiled
     for r in range(rows.shape[0]):
         b = rows[r]
         hit[b] = False
@@ -120,11 +119,11 @@ def _move(rows, poses, seeds, ticks, dirs, mags, valids, adv, turn, adv_kind, ad
         key = tick_key(seeds[b], np.uint64(ticks[b] if ticks.shape[0] > 1 else ticks[0]))
         d = dirs[b]
         if d == 1 or d == 2:
-            a = turn[m] + draw(turn_kind, turn_scale, word32(key, np.uint64(STREAM_TURN), np.uint64(0)), table, slope)
+            a = turn[m] + draw(turn_kind, turn_scale, word32(key, np.uint64(STREAM_TURN), np.uint64(0)), knots)
             poses[b, 2] = wrap_angle(poses[b, 2] + a if d == 1 else poses[b, 2] - a)
             continue
         v = word32(key, np.uint64(STREAM_ADVANCE), np.uint64(0))
-        dist = max(adv[m] + draw(adv_kind, adv_scale, v, table, slope), 0.0)
+        dist = max(adv[m] + draw(adv_kind, adv_scale, v, knots), 0.0)
         if d == 3:
             dist = -dist
             back[b] = True
@@ -160,8 +159,8 @@ class Motion:
     def _args(self, rows: np.ndarray, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, dirs: np.ndarray,
               mags: np.ndarray, valids: np.ndarray, noise: bool, hit: np.ndarray, back: np.ndarray) -> tuple:
         ak, asc, tk, tsc = self._noise if noise else (0, 0.0, 0, 0.0)
-        return (rows, poses, seeds, ticks, dirs, mags, valids, self.adv, self.turn, ak, asc, tk, tsc, GAUSS_TABLE,
-                GAUSS_SLOPE, self.segs, self.grid, self.robot.radius, hit, back, self._stamp)
+        return (rows, poses, seeds, ticks, dirs, mags, valids, self.adv, self.turn, ak, asc, tk, tsc, GAUSS_KNOTS,
+                self.segs, self.grid, self.robot.radius, hit, back, self._stamp)
 
     def single(self, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, dirs: np.ndarray, mags: np.ndarray,
                valids: np.ndarray, noise: bool = True) -> Callable[[], tuple[bool, bool]]:

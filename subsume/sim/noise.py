@@ -51,9 +51,7 @@ def _gauss_knots(cells: int) -> np.ndarray:
     return np.concatenate([[k0], k, [-k0]])
 
 
-GAUSS_KNOTS = _gauss_knots(GAUSS_CELLS)
-GAUSS_TABLE = np.ascontiguousarray(GAUSS_KNOTS[:-1])            # value at the left edge of each cell
-GAUSS_SLOPE = np.ascontiguousarray(np.diff(GAUSS_KNOTS))        # rise across each cell
+GAUSS_KNOTS = _gauss_knots(GAUSS_CELLS)   # (4097,): the draws read knots k and k + 1 (32 KB, one cache line a draw)
 _CELL_SHIFT = np.uint64(32 - 12)
 _FRAC_MASK = np.uint64((1 << 20) - 1)
 _INV20 = 1.0 / (1 << 20)
@@ -87,17 +85,18 @@ def uniform32(v: np.uint64) -> float:
 
 
 @njit(inline="always", cache=True)
-def gauss32(v: np.uint64, table: np.ndarray, slope: np.ndarray) -> float:
+def gauss32(v: np.uint64, knots: np.ndarray) -> float:
     """32 random bits as a standard normal number: the top 12 bits pick the cell, 20 interpolate."""
     k = v >> _CELL_SHIFT
-    return table[k] + float(v & _FRAC_MASK) * _INV20 * slope[k]
+    lo = knots[k]
+    return lo + float(v & _FRAC_MASK) * _INV20 * (knots[k + np.uint64(1)] - lo)
 
 
 @njit(inline="always", cache=True)
-def draw(kind: int, scale: float, v: np.uint64, table: np.ndarray, slope: np.ndarray) -> float:
+def draw(kind: int, scale: float, v: np.uint64, knots: np.ndarray) -> float:
     """A noise value of ``kind`` and ``scale`` from 32 random bits."""
     if kind == GAUSSIAN:
-        return scale * gauss32(v, table, slope)
+        return scale * gauss32(v, knots)
     if kind == UNIFORM:
         return scale * (2.0 * uniform32(v) - 1.0)
     return 0.0
@@ -105,12 +104,12 @@ def draw(kind: int, scale: float, v: np.uint64, table: np.ndarray, slope: np.nda
 
 @njit(cache=True)
 def _sample(kind: int, scale: float, seeds: np.ndarray, tick: int, stream: int, n: int,
-            table: np.ndarray, slope: np.ndarray) -> np.ndarray:
+            knots: np.ndarray) -> np.ndarray:
     out = np.empty((seeds.shape[0], n))
     for b in range(seeds.shape[0]):
         key = tick_key(seeds[b], np.uint64(tick))
         for i in range(n):
-            out[b, i] = draw(kind, scale, word32(key, np.uint64(stream), np.uint64(i)), table, slope)
+            out[b, i] = draw(kind, scale, word32(key, np.uint64(stream), np.uint64(i)), knots)
     return out
 
 
@@ -120,8 +119,7 @@ def sample(kind: str, scale: float, seeds: np.ndarray | int, tick: int, stream: 
     For tests and for anyone who wants to see the noise a robot will get.
     """
     seeds = np.atleast_1d(np.asarray(seeds)).astype(np.int64).view(np.uint64)
-    return _sample(NOISE_KINDS.index(kind), float(scale), seeds, int(tick), int(stream), int(n), GAUSS_TABLE,
-                   GAUSS_SLOPE)
+    return _sample(NOISE_KINDS.index(kind), float(scale), seeds, int(tick), int(stream), int(n), GAUSS_KNOTS)
 
 
 def as_seeds(seeds: np.ndarray | list[int] | int) -> np.ndarray:
