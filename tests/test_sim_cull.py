@@ -10,6 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from subsume.sim.families import FAMILIES, generate
+from subsume.sim.geometry import chain_grid
 from subsume.sim.laser import Laser
 from subsume.sim.robot import load_robot
 from subsume.sim.world import Obstacle, World, arena_walls
@@ -19,9 +20,11 @@ ROOT = Path(__file__).resolve().parent.parent
 ROBOT = load_robot("paper")
 
 
-def readings(world, poses, cull):
+def readings(world, poses, cull, max_edges=None):
     las = Laser(world, ROBOT, cull=cull)
     las.set_span((0, ROBOT.rays))
+    if max_edges is not None:
+        las.grid = chain_grid(world.segments, max_edges=max_edges)
     out = np.zeros((len(poses), ROBOT.rays))
     las.sense(np.asarray(poses, float), np.arange(len(poses), dtype=np.uint64), 3, rays_out=out)
     return out
@@ -109,3 +112,16 @@ def test_culling_is_in_effect():
     full, culled = readings(world, pose, False)[0], readings(world, pose, True)[0]
     assert full.max() < 0.75                                   # every ray meets the box
     assert culled.min() > 0.9                                  # every ray leaves it: the arena walls
+
+
+@pytest.mark.parametrize("world", [f"family:{f}" for f in FAMILIES] + ["lab:obstacles.wrl", "lab:room.wrl"])
+def test_chains_read_what_lone_segments_read(world):
+    """The laser's grid lists chains (a vertex two edges share is looked up once): readings,
+    also through vertices and along edge lines, are those of every segment on its own."""
+    kind, name = world.split(":")
+    w = generate(name, 12) if kind == "family" else load_world(ROOT / "examples" / "lab" / name)
+    gs = chain_grid(w.segments)[7]
+    assert np.diff(gs).max() > 1                                 # there are chains to share vertices
+    poses = robot_poses(w, 100, seed=5) + hard_poses(w, 100, seed=6)
+    assert np.array_equal(readings(w, poses, True), readings(w, poses, True, max_edges=1))
+    assert np.array_equal(readings(w, poses, False), readings(w, poses, False, max_edges=1))
