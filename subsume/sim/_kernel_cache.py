@@ -14,6 +14,9 @@ import os
 from hashlib import blake2b
 from pathlib import Path
 
+from subsume.errors import UserError
+from subsume.yamlio import atomic_write
+
 _HERE = Path(__file__).resolve().parent
 _STAMP = "subsume-kernels.stamp"
 
@@ -50,8 +53,6 @@ def drop_stale_kernels() -> None:
             d.mkdir(parents=True, exist_ok=True)
             for f in list(d.glob("*.nbi")) + list(d.glob("*.nbc")):
                 f.unlink(missing_ok=True)
-            tmp = d / f"{_STAMP}.{os.getpid()}"
-            tmp.write_text(digest)
-            os.replace(tmp, stamp)
-        except OSError:
+            atomic_write(stamp, digest)
+        except (OSError, UserError):
             pass  # a read-only install: numba then keeps its kernels elsewhere, per file as before
