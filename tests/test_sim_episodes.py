@@ -171,14 +171,14 @@ def test_short_move_into_a_wall_is_caught(world):
     assert env.pose[0] == pytest.approx(1.20, abs=2e-9) and env.counters["n_stuck"] == 1
 
 
-def test_parallel_groups_give_the_same_episodes(world):
-    # the robots split into one group per thread: every field, the recording and per-robot
-    # tables are those of one batch (7 robots: groups of unequal size)
+def test_parallel_episodes_are_the_serial_ones(world):
+    # the threads claim robots 8 (sensing) or 16 (moving) at a time: every field, the
+    # recording and per-robot tables are those of one thread (45 robots: a last short chunk)
     stack = load_stack(ROOT / "examples/paper/stack.yaml")
     layer = stack.layers["avoider"]
-    b = 7
+    b = 45
     words = random_tables(layer, b, np.random.default_rng(3))
-    starts = np.array((world.starts * 3)[:b])
+    starts = np.array((world.starts * 7)[:b])
     seeds = np.arange(b) + 7
     kw = dict(max_steps=60, tables={"avoider": words}, record=True)
     a = run_episodes(stack, world, "paper", starts, seeds, **kw)

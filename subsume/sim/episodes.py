@@ -21,7 +21,6 @@ One tick ``t`` of a robot, the same in :func:`run_episodes` and :class:`RobotEnv
 from __future__ import annotations
 
 import math
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from typing import Any, Callable, Mapping
 
@@ -31,8 +30,9 @@ from numba import njit
 
 from subsume.engine import BatchMachine
 from subsume.layer import unpack_fields
+from subsume.sim.crew import Crew
 from subsume.sim.geometry import near_d2, segment_grid
-from subsume.sim.laser import Laser, _sense_serial, entry_point
+from subsume.sim.laser import Laser, _sense_rows, entry_point
 from subsume.sim.motion import Motion
 from subsume.sim.noise import as_seeds
 from subsume.sim.robot import Robot, load_robot
@@ -142,19 +142,18 @@ def run_episodes(stack: Stack | None, world: World, robot: Robot | str | None, s
     ``tables`` goes to ``BatchMachine(stack, B, tables)`` (a (B, W) array gives each robot
     its own table for that layer). ``record`` keeps per-tick rays (all of them), input
     bits, motor commands, hits, each layer's state and message and each node's winner.
-    ``parallel`` splits the robots into one group per numba thread, each group run in a
-    thread of its own (the compiled code releases the GIL, so one group senses while
-    another steps its stack); the results do not change. Only the rays of regions the stack
+    ``parallel`` shares each tick's sensing and moving among numba's threads, each taking a
+    few robots at a time until none are left, so a slower core takes fewer (:mod:`subsume.sim.crew`);
+    the results do not change. Only the rays of regions the stack
     reads are cast unless ``record`` or ``cast_all`` (the bits do not change: each reading
     depends on its own ray and noise draw only). ``progress(tick, max_steps)`` is called
-    after every tick (of the first group, with ``parallel``).
+    after every tick.
 
     ``controller`` replaces the stack (pass ``stack=None``): an object with
     ``reset(world, robot, starts)``, ``wants`` (robot input names it reads, may be empty) and
     ``act(rows, poses, bits, tick) -> (dir, mag, valid)`` arrays over all B robots (only
     ``rows`` are read). It moves under the same motion model, noise draws and hit counting
     as a stack: a baseline on the same starts, goals and seeds (:mod:`subsume.sim.baselines`).
-    A controller's robots run as one group.
     """
     robot = load_robot(robot)
     if world.goal is None:
@@ -169,40 +168,14 @@ def run_episodes(stack: Stack | None, world: World, robot: Robot | str | None, s
     motor = require_motor(stack) if controller is None else None
     if controller is not None:
         controller.reset(world, robot, starts)
-    n = min(numba.get_num_threads(), bsz) if parallel and controller is None else 1
-    if n <= 1:
+    with Crew(numba.get_num_threads() if parallel else 1) as crew:
         return _episodes(stack, motor, world, robot, starts, seeds, k, tables, noise, record, cast_all, progress,
-                         controller)
-    tables = dict(tables or {})
-    for name, words in tables.items():
-        if np.ndim(words) == 2 and np.shape(words)[0] != bsz:
-            raise ValueError(f"layer {name}: table shape {np.shape(words)}, expected (W,) or ({bsz}, W)")
-    cuts = [bsz * i // n for i in range(n + 1)]
-    parts = [slice(lo, hi) for lo, hi in zip(cuts, cuts[1:])]
-    with ThreadPoolExecutor(n) as pool:
-        futures = [pool.submit(_episodes, stack, motor, world, robot, starts[part], seeds[part], k,
-                               {name: w[part] if np.ndim(w) == 2 else w for name, w in tables.items()}, noise,
-                               record, cast_all, progress if i == 0 else None, None)
-                   for i, part in enumerate(parts)]
-        groups = [f.result() for f in futures]
-    return _joined(groups)
-
-
-def _joined(groups: list[Episodes]) -> Episodes:
-    """The episodes of consecutive groups of robots as one batch."""
-    def cat(name: str) -> np.ndarray:
-        return np.concatenate([getattr(g, name) for g in groups])
-
-    ticks = None
-    if groups[0].ticks is not None:
-        ticks = {key: np.concatenate([g.ticks[key] for g in groups]) for key in groups[0].ticks}
-    return Episodes(cat("dist_dest"), cat("n_steps"), cat("n_stuck"), cat("n_back"), cat("reached"), cat("poses"),
-                    cat("lengths"), cat("starts"), cat("seeds"), groups[0].max_steps, groups[0].input_names, ticks)
+                         controller, crew)
 
 
 def _episodes(stack: Stack | None, motor: str | None, world: World, robot: Robot, starts: np.ndarray,
               seeds: np.ndarray, k: int, tables: Mapping[str, np.ndarray] | None, noise: bool, record: bool,
-              cast_all: bool, progress: Callable[[int, int], None] | None, controller: Any) -> Episodes:
+              cast_all: bool, progress: Callable[[int, int], None] | None, controller: Any, crew: Crew) -> Episodes:
     """The tick loop of :func:`run_episodes` for checked starts and seeds (a reset controller)."""
     bsz = len(starts)
     if controller is None:
@@ -254,14 +227,14 @@ def _episodes(stack: Stack | None, motor: str | None, world: World, robot: Robot
         if active.size == 0:
             traj[:, t + 1:] = poses[:, None, :]
             break
-        laser.sense(poses, seeds, t, noise=noise, rows=active, rays_out=rays, bits_out=bits)
+        laser.sense(poses, seeds, t, noise=noise, rows=active, rays_out=rays, bits_out=bits, crew=crew)
         if controller is None:
             out = machine.step({n: bits[:, c] for n, c in zip(sensor_names, cols)})[motor]
             f = unpack_fields(fields, out.data)
             dirs, mags, valid = f["dir"], f["mag"], out.valid
         else:
             dirs, mags, valid = controller.act(active, poses, bits, t)
-        hit, back = motion.move(active, poses, seeds, t, dirs, mags, valid, noise)
+        hit, back = motion.move(active, poses, seeds, t, dirs, mags, valid, noise, crew=crew)
         n_now = _tally(active, poses, goal[0], goal[1], tol, hit, back, n_steps, n_stuck, n_back, reached)
         traj[:, t + 1] = poses
         if progress is not None:
@@ -313,9 +286,10 @@ class RobotEnv:
         self._ticks = np.zeros(1, np.int64)
         # the kernels' arguments built once and called without numba's type dispatch: at
         # B = 1 the dispatch of two kernels was a large share of a step
-        self._sense_args = self._laser.kernel_args(self._rows, self._poses, self._seeds, self._ticks, noise,
-                                                   self._rays, self._bits) + (self._laser.scratch(),)
-        self._sense = entry_point(_sense_serial, self._sense_args)
+        self._claimed = np.zeros(1, np.int64)
+        self._sense_args = self._laser.kernel_args(self._rows, self._claimed, 1, self._poses, self._seeds, self._ticks,
+                                                   noise, self._rays, self._bits) + (self._laser.scratch(),)
+        self._sense = entry_point(_sense_rows, self._sense_args)
         self._move = self._motion.single(self._poses, self._seeds, self._ticks, *self._cmd, noise)
         self.tick = 0
         self.counters = {"n_steps": 0, "n_stuck": 0, "n_back": 0, "reached": self._at_goal()}
@@ -336,6 +310,7 @@ class RobotEnv:
 
     def sense(self) -> dict[str, int]:
         self._ticks[0] = self.tick
+        self._claimed[0] = 0
         self._sense(*self._sense_args)
         self._laser.post(self._rows, self._poses, self._ticks, self._rays, self._bits)
         return dict(zip(self._names, self._bits[0].tolist()))

@@ -19,6 +19,7 @@ import numpy as np
 from numba import njit
 
 from subsume.sim.cast import cast_rays, ray_fan, scratch_size, wrap_angle
+from subsume.sim.crew import Crew, claim, share
 from subsume.sim.geometry import chain_grid
 from subsume.sim.noise import (
     GAUSS_KNOTS,
@@ -176,16 +177,24 @@ def visit_order(rows: np.ndarray, poses: np.ndarray, grid) -> np.ndarray:
     return rows[np.argsort(keys)]
 
 
-# nogil: run_episodes(parallel=True) senses one group of robots while another steps its stack
+# nogil: with a Crew, several threads run this at once, each claiming chunks of robots
 @njit(cache=True, nogil=True, error_model="numpy")
-def _sense_serial(rows, poses, seeds, tick, segs, grid, fan, rc, rs, a0, step, spans, max_range, noise_kind, noise_scale,
-                  knots, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out, store_rays,
-                  bits_out, scratch):  # pragma: no cover - compiled
-    order = visit_order(rows, poses, grid)
-    for r in range(order.shape[0]):
-        _sense_one(order[r], poses, seeds, tick, (segs, grid, goal), (fan, rc, rs, a0, step, spans, max_range),
-                   (noise_kind, noise_scale, knots), (kinds, starts, counts, thresholds, want, ahead, behind),
-                   (rays_out, store_rays, bits_out), scratch)
+def _sense_rows(order, counter, chunk, poses, seeds, tick, segs, grid, fan, rc, rs, a0, step, spans, max_range,
+                noise_kind, noise_scale, knots, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out,
+                store_rays, bits_out, scratch):  # pragma: no cover - compiled
+    """Sense the robots ``order[i]``, ``chunk`` at a time from ``claim(counter, chunk)`` until none are left."""
+    n = order.shape[0]
+    while True:
+        lo = claim(counter, chunk)
+        if lo >= n:
+            break
+        for r in range(lo, min(lo + chunk, n)):
+            _sense_one(order[r], poses, seeds, tick, (segs, grid, goal), (fan, rc, rs, a0, step, spans, max_range),
+                       (noise_kind, noise_scale, knots), (kinds, starts, counts, thresholds, want, ahead, behind),
+                       (rays_out, store_rays, bits_out), scratch)
+
+
+_CHUNK = 8   # robots a crew's thread claims at a time: 10-150 us of work, little left over at the end
 
 
 @dataclass
@@ -225,7 +234,7 @@ class Laser:
         self._post = [(k, i.start, i.count, i.reduce, i.q, i.threshold) for k, i in enumerate(r.inputs)
                       if i.kind == "region" and i.reduce != "mean"]
         self._rays: np.ndarray | None = None
-        self._scratch: tuple[np.ndarray, ...] | None = None
+        self._scratch: list[tuple[np.ndarray, ...]] = []
         self._scratch_spans = -1   # the span count it was made for (its size depends on it)
         self._closer = [k for k, i in enumerate(r.inputs) if i.kind == "goal_closer"]
         self._memory: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
@@ -253,10 +262,11 @@ class Laser:
 
     def sense(self, poses: np.ndarray, seeds: np.ndarray, tick: int | np.ndarray, *, noise: bool = True,
               rows: np.ndarray | None = None, rays_out: np.ndarray | None = None,
-              bits_out: np.ndarray | None = None) -> np.ndarray:
+              bits_out: np.ndarray | None = None, crew: Crew | None = None) -> np.ndarray:
         """Input bits (B, n_inputs) for the robots in ``rows`` (default all); rays into ``rays_out``.
 
         ``tick`` is one tick for all robots or one per robot (B,): noise is keyed by (seed, tick).
+        With a ``crew`` its threads share the robots (the bits and rays do not change).
         """
         poses = np.ascontiguousarray(poses, dtype=np.float64)
         b = poses.shape[0]
@@ -269,28 +279,35 @@ class Laser:
                 self._rays = np.zeros((b, self.robot.rays))
             rays_out = self._rays[:b]
         ticks = as_ticks(tick)
-        _sense_serial(*self.kernel_args(rows, poses, seeds, ticks, noise, rays_out, bits_out), self.scratch())
+        order = visit_order(np.ascontiguousarray(rows, dtype=np.int64), poses, self.grid)
+        share(crew, _sense_rows, len(order), _CHUNK,
+              lambda counter, chunk: self.kernel_args(order, counter, chunk, poses, seeds, ticks, noise, rays_out,
+                                                      bits_out),
+              lambda i: (self.scratch(i),))
         self.post(rows, poses, ticks, rays_out, bits_out)
         return bits_out
 
-    def scratch(self) -> tuple[np.ndarray, ...]:
-        """The kernel's work arrays, kept between calls (a lone robot's sense allocated seven
-        arrays a tick); the segment stamps stay valid, each cast takes a new stamp."""
+    def scratch(self, thread: int = 0) -> tuple[np.ndarray, ...]:
+        """A thread's work arrays for the kernel, kept between calls (a lone robot's sense
+        allocated seven arrays a tick); the segment stamps stay valid, each cast takes a new stamp."""
         n, ns, m = self.robot.rays, self.spans.shape[0], len(self.segs)
-        if self._scratch is None or self._scratch_spans != ns:
-            self._scratch, self._scratch_spans = new_scratch(n, ns, m), ns
-        return self._scratch
+        if self._scratch_spans != ns:
+            self._scratch, self._scratch_spans = [], ns
+        while len(self._scratch) <= thread:
+            self._scratch.append(new_scratch(n, ns, m))
+        return self._scratch[thread]
 
-    def kernel_args(self, rows: np.ndarray, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, noise: bool,
-                    rays_out: np.ndarray | None, bits_out: np.ndarray) -> tuple:
-        """The sense kernel's arguments (a caller that senses the same arrays again can keep them)."""
+    def kernel_args(self, order: np.ndarray, counter: np.ndarray, chunk: int, poses: np.ndarray, seeds: np.ndarray,
+                    ticks: np.ndarray, noise: bool, rays_out: np.ndarray | None, bits_out: np.ndarray) -> tuple:
+        """The sense kernel's arguments but the work arrays (a caller that senses the same arrays
+        again can keep them, and must zero ``counter`` before each call)."""
         store = rays_out is not None
         if rays_out is None:
             rays_out = np.empty((0, 0))
         nk = self.robot.range_noise.code if noise else 0
         r = self.robot
-        return (rows, poses, seeds, ticks, self.segs, self.grid, self.fan, self.rc, self.rs, self.a0, r.ray_step,
-                self.spans, r.max_range, nk, r.range_noise.scale, GAUSS_KNOTS, self.kinds, self.starts,
+        return (order, counter, chunk, poses, seeds, ticks, self.segs, self.grid, self.fan, self.rc, self.rs, self.a0,
+                r.ray_step, self.spans, r.max_range, nk, r.range_noise.scale, GAUSS_KNOTS, self.kinds, self.starts,
                 self.counts, self.thresholds, self.want, self.goal, r.goal_ahead, r.goal_behind, rays_out, store,
                 bits_out)
 

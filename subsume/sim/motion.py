@@ -19,6 +19,7 @@ import numpy as np
 from numba import njit
 
 from subsume.sim.contact import NO_HIT, sweep_alpha
+from subsume.sim.crew import Crew, claim, share
 from subsume.sim.geometry import pt_seg_d2, segment_grid
 from subsume.sim.laser import as_ticks, entry_point, wrap_angle
 from subsume.sim.noise import (
@@ -35,6 +36,7 @@ from subsume.sim.world import World
 __all__ = ["Motion"]
 
 FREE_MARGIN = 1e-9     # m: a segment this much farther than the radius from the path is skipped
+_CHUNK = 16            # robots a crew's thread claims at a time
 BACKOFF = 1e-9         # m: a stopped robot stays this far short of contact (never starts inside a shape)
 
 
@@ -105,40 +107,51 @@ def _first_contact(x: float, y: float, ex: float, ey: float, segs: np.ndarray, g
     return best
 
 
-# nogil: run_episodes(parallel=True) moves one group of robots while another steps its stack
+@njit(inline="always", cache=True, error_model="numpy")
+def _move_one(b, poses, seeds, ticks, dirs, mags, valids, adv, turn, adv_kind, adv_scale, turn_kind, turn_scale, knots,
+              segs, grid, radius, hit, back, stamp) -> None:
+    """Carry out robot b's command (hit and back set)."""
+    hit[b] = False
+    back[b] = False
+    m = mags[b]
+    if not valids[b] or m == 0:
+        return
+    key = tick_key(seeds[b], np.uint64(ticks[b] if ticks.shape[0] > 1 else ticks[0]))
+    d = dirs[b]
+    if d == 1 or d == 2:
+        a = turn[m] + draw(turn_kind, turn_scale, word32(key, np.uint64(STREAM_TURN), np.uint64(0)), knots)
+        poses[b, 2] = wrap_angle(poses[b, 2] + a if d == 1 else poses[b, 2] - a)
+        return
+    v = word32(key, np.uint64(STREAM_ADVANCE), np.uint64(0))
+    dist = max(adv[m] + draw(adv_kind, adv_scale, v, knots), 0.0)
+    if d == 3:
+        dist = -dist
+        back[b] = True
+    if dist == 0.0:
+        return  # a calibration may map a magnitude to no movement
+    x, y, th = poses[b, 0], poses[b, 1], poses[b, 2]
+    ex, ey = x + dist * math.cos(th), y + dist * math.sin(th)
+    a = _first_contact(x, y, ex, ey, segs, grid, radius, stamp)
+    if a == NO_HIT:
+        poses[b, 0], poses[b, 1] = ex, ey
+    else:
+        # stop just short of contact: a robot starting inside a shape could not leave it
+        f = max(a - BACKOFF / math.hypot(ex - x, ey - y), 0.0)
+        poses[b, 0], poses[b, 1] = x + f * (ex - x), y + f * (ey - y)
+        hit[b] = True
+
+
+# nogil: with a Crew, several threads run this at once, each claiming chunks of robots
 @njit(cache=True, nogil=True, error_model="numpy")
-def _move(rows, poses, seeds, ticks, dirs, mags, valids, adv, turn, adv_kind, adv_scale, turn_kind, turn_scale,
-          knots, segs, grid, radius, hit, back, stamp):  # pragma: no cover - compiled
-    for r in range(rows.shape[0]):
-        b = rows[r]
-        hit[b] = False
-        back[b] = False
-        m = mags[b]
-        if not valids[b] or m == 0:
-            continue
-        key = tick_key(seeds[b], np.uint64(ticks[b] if ticks.shape[0] > 1 else ticks[0]))
-        d = dirs[b]
-        if d == 1 or d == 2:
-            a = turn[m] + draw(turn_kind, turn_scale, word32(key, np.uint64(STREAM_TURN), np.uint64(0)), knots)
-            poses[b, 2] = wrap_angle(poses[b, 2] + a if d == 1 else poses[b, 2] - a)
-            continue
-        v = word32(key, np.uint64(STREAM_ADVANCE), np.uint64(0))
-        dist = max(adv[m] + draw(adv_kind, adv_scale, v, knots), 0.0)
-        if d == 3:
-            dist = -dist
-            back[b] = True
-        if dist == 0.0:
-            continue  # a calibration may map a magnitude to no movement
-        x, y, th = poses[b, 0], poses[b, 1], poses[b, 2]
-        ex, ey = x + dist * math.cos(th), y + dist * math.sin(th)
-        a = _first_contact(x, y, ex, ey, segs, grid, radius, stamp)
-        if a == NO_HIT:
-            poses[b, 0], poses[b, 1] = ex, ey
-        else:
-            # stop just short of contact: a robot starting inside a shape could not leave it
-            f = max(a - BACKOFF / math.hypot(ex - x, ey - y), 0.0)
-            poses[b, 0], poses[b, 1] = x + f * (ex - x), y + f * (ey - y)
-            hit[b] = True
+def _move(rows, counter, chunk, poses, seeds, ticks, dirs, mags, valids, adv, turn, adv_kind, adv_scale, turn_kind,
+          turn_scale, knots, segs, grid, radius, hit, back, stamp):  # pragma: no cover - compiled
+    n = rows.shape[0]
+    lo = claim(counter, chunk)
+    while lo < n:
+        for r in range(lo, min(lo + chunk, n)):
+            _move_one(rows[r], poses, seeds, ticks, dirs, mags, valids, adv, turn, adv_kind, adv_scale, turn_kind,
+                      turn_scale, knots, segs, grid, radius, hit, back, stamp)
+        lo = claim(counter, chunk)
 
 
 class Motion:
@@ -148,7 +161,7 @@ class Motion:
         self.world, self.robot = world, robot
         self.segs = np.ascontiguousarray(world.segments, dtype=np.float64)
         self.grid = segment_grid(self.segs).arrays()
-        self._stamp = np.zeros(len(self.segs) + 1, np.int64)
+        self._stamps: list[np.ndarray] = []   # per thread: which segments a move has tested
         self.adv = np.asarray(robot.advance, np.float64)
         an, tn = robot.advance_noise, robot.turn_noise
         self._noise = (an.code, an.scale, tn.code, tn.scale)
@@ -156,11 +169,18 @@ class Motion:
         self._hit = np.zeros(0, bool)
         self._back = np.zeros(0, bool)
 
-    def _args(self, rows: np.ndarray, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, dirs: np.ndarray,
-              mags: np.ndarray, valids: np.ndarray, noise: bool, hit: np.ndarray, back: np.ndarray) -> tuple:
+    def _args(self, rows: np.ndarray, counter: np.ndarray, chunk: int, poses: np.ndarray, seeds: np.ndarray,
+              ticks: np.ndarray, dirs: np.ndarray, mags: np.ndarray, valids: np.ndarray, noise: bool, hit: np.ndarray,
+              back: np.ndarray) -> tuple:
+        """The move kernel's arguments but a thread's segment stamps (the last one, ``self._stamp(i)``)."""
         ak, asc, tk, tsc = self._noise if noise else (0, 0.0, 0, 0.0)
-        return (rows, poses, seeds, ticks, dirs, mags, valids, self.adv, self.turn, ak, asc, tk, tsc, GAUSS_KNOTS,
-                self.segs, self.grid, self.robot.radius, hit, back, self._stamp)
+        return (rows, counter, chunk, poses, seeds, ticks, dirs, mags, valids, self.adv, self.turn, ak, asc, tk, tsc,
+                GAUSS_KNOTS, self.segs, self.grid, self.robot.radius, hit, back)
+
+    def _stamp(self, thread: int) -> np.ndarray:
+        while len(self._stamps) <= thread:
+            self._stamps.append(np.zeros(len(self.segs) + 1, np.int64))
+        return self._stamps[thread]
 
     def single(self, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, dirs: np.ndarray, mags: np.ndarray,
                valids: np.ndarray, noise: bool = True) -> Callable[[], tuple[bool, bool]]:
@@ -170,26 +190,35 @@ class Motion:
         kernel's arguments are built once and it is called without numba's type dispatch,
         which is most of a lone robot's cost.
         """
-        hit, back = np.zeros(1, bool), np.zeros(1, bool)
-        args = self._args(np.zeros(1, np.int64), poses, seeds, ticks, dirs, mags, valids, noise, hit, back)
+        hit, back, counter = np.zeros(1, bool), np.zeros(1, bool), np.zeros(1, np.int64)
+        args = self._args(np.zeros(1, np.int64), counter, 1, poses, seeds, ticks, dirs, mags, valids, noise, hit,
+                          back) + (self._stamp(0),)
         kernel = entry_point(_move, args)
 
         def step() -> tuple[bool, bool]:
+            counter[0] = 0
             kernel(*args)
             return bool(hit[0]), bool(back[0])
         return step
 
     def move(self, rows: np.ndarray, poses: np.ndarray, seeds: np.ndarray, tick: int | np.ndarray, dirs: np.ndarray,
-             mags: np.ndarray, valids: np.ndarray, noise: bool = True) -> tuple[np.ndarray, np.ndarray]:
+             mags: np.ndarray, valids: np.ndarray, noise: bool = True, crew: Crew | None = None
+             ) -> tuple[np.ndarray, np.ndarray]:
         """Apply one tick's commands to ``poses`` in place for ``rows``; returns (hit, back) (B,) bools.
 
-        ``tick`` is one tick for all robots or one per robot (B,).
+        ``tick`` is one tick for all robots or one per robot (B,). With a ``crew`` its threads
+        share the robots (the moves do not change).
         """
         b = poses.shape[0]
         if self._hit.shape[0] != b:
             self._hit, self._back = np.zeros(b, bool), np.zeros(b, bool)
         self._hit[:] = False
         self._back[:] = False
-        _move(*self._args(rows, poses, seeds, as_ticks(tick), np.asarray(dirs, np.int64), np.asarray(mags, np.int64),
-                          np.asarray(valids, np.bool_), noise, self._hit, self._back))
+        rows = np.ascontiguousarray(rows, dtype=np.int64)
+        ticks, dirs = as_ticks(tick), np.asarray(dirs, np.int64)
+        mags, valids = np.asarray(mags, np.int64), np.asarray(valids, np.bool_)
+        share(crew, _move, len(rows), _CHUNK,
+              lambda counter, chunk: self._args(rows, counter, chunk, poses, seeds, ticks, dirs, mags, valids, noise,
+                                                self._hit, self._back),
+              lambda i: (self._stamp(i),))
         return self._hit.copy(), self._back.copy()
