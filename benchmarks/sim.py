@@ -8,11 +8,12 @@ paper robot with all 682 rays cast, noise on, the hand-designed avoider, in this
 The segments sweep (issue 11) runs the same at B = 300 in the paper world (8 segments) and
 in clutter worlds of about 100, 500, 2,000 and 10,000 segments (random rotated boxes, built
 here from data at a fixed density, so a bigger world is a bigger floor plan, not a denser
-one), each against the pymunk reference in the same world, with the robots split over all
-numba threads (``run_episodes(parallel=True)``): the issue's floors are for 2 cores
-(``--one-thread``: on one). Each line also gives robot-steps per CPU-second. Last,
-``RobotEnv`` (B = 1, stepped from Python). ``--parallel`` adds rows of the paper-world
-batches run the same way.
+one), each against the pymunk reference in the same world, with each tick's robots shared
+by all numba threads (``run_episodes(parallel=True)``): the issue's floors are for 2 cores
+(``--one-thread``: on one). Each size is timed once a round, the sizes in turn, over five
+rounds, and its best round is given (see ``sweep``). Each line also gives robot-steps per
+CPU-second. Last, ``RobotEnv`` (B = 1, stepped from Python, best of three).
+``--parallel`` adds rows of the paper-world batches run the same way.
 
     python benchmarks/sim.py [--quick] [--parallel] [--one-thread]
 """
@@ -77,8 +78,8 @@ def clutter_world(n_segments: int, seed: int = 0, side: float = 0.25, per_box: f
     return replace(world, starts=tuple(starts))
 
 
-def env_rate(stack, world, robot, steps: int) -> float:
-    """RobotEnv steps/s (sense() then act() from Python, B = 1), replaying the avoider's commands.
+def env_rate(stack, world, robot, steps: int, repeats: int) -> float:
+    """RobotEnv steps/s (sense() then act() from Python, B = 1), replaying the avoider's commands (best of ``repeats``).
 
     The commands come from a recorded ``run_episodes`` of the same start and seed, so the
     replay drives the same path (checked) with the avoider's real share of wall contacts.
@@ -91,29 +92,48 @@ def env_rate(stack, world, robot, steps: int) -> float:
     cmds = list(zip(ep.ticks["dir"][0, :n].tolist(), ep.ticks["mag"][0, :n].tolist(),
                     ep.ticks["valid"][0, :n].tolist()))
     RobotEnv(world, robot, start, seed=seed).sense()  # load the kernels
-    env = RobotEnv(world, robot, start, seed=seed)
-    t0 = time.perf_counter()
-    for d, m, v in cmds:
-        env.sense()
-        env.act(d, m, v)
-    dt = time.perf_counter() - t0
-    assert np.array_equal(np.array(env.trajectory), ep.poses[0, :n + 1]), "the replay left the recorded path"
-    return n / dt
+    best = 0.0
+    for _ in range(repeats):
+        env = RobotEnv(world, robot, start, seed=seed)
+        t0 = time.perf_counter()
+        for d, m, v in cmds:
+            env.sense()
+            env.act(d, m, v)
+        best = max(best, n / (time.perf_counter() - t0))
+        assert np.array_equal(np.array(env.trajectory), ep.poses[0, :n + 1]), "the replay left the recorded path"
+    return best
 
 
-def sweep(stack, robot, paper_world, batch: int, steps: int, repeats: int, ref_robots: int, ref_steps: int,
+def sweep(stack, robot, paper_world, batch: int, steps: int, rounds: int, ref_robots: int, ref_steps: int,
           sizes: tuple[int, ...], check: bool, parallel: bool) -> bool:
+    """Each size's best of ``rounds``, the sizes timed in turn in every round.
+
+    This machine is shared: its speed changes by up to 2x from one minute to the next, and
+    one of its two cores is often slower than the other. Taking the sizes in turn spreads
+    each size's timings over the whole sweep, so a slow spell does not sink one size, and
+    the best of them is the rate of the code on these cores (interference only ever slows
+    a run down)."""
     ok = True
     print(f"segments sweep: B = {batch}, {robot.rays} rays cast, noise on, K = {steps}, "
-          f"{'robots split over all numba threads' if parallel else 'one thread'}; the CPU-second rate counts every thread")
+          f"{'robots shared by all numba threads' if parallel else 'one thread'}, best of {rounds} rounds taken in "
+          f"turn; the CPU-second rate counts every thread")
+    runs = []
     for n in sizes:
         world = paper_world if n == 8 else clutter_world(n)
         base = np.array(world.starts)
         starts = base[np.arange(batch) % len(base)]
         ref = reference_rate(stack, world, robot, base[np.arange(ref_robots) % len(base)], ref_steps)
-        rate, total = fast_rate(stack, world, robot, starts, steps, repeats, parallel=parallel)
+        fast_rate(stack, world, robot, starts, 2, 1, parallel=parallel)   # compile, and build the world's caches
+        runs.append((n, world, starts, ref))
+    best = {n: (0.0, 0.0) for n in sizes}
+    for _ in range(rounds):
+        for n, world, starts, _ref in runs:
+            rate, _ = fast_rate(stack, world, robot, starts, steps, 1, parallel=parallel)
+            best[n] = (max(best[n][0], rate), max(best[n][1], LAST_CPU_RATE))
+    for n, world, _starts, ref in runs:
+        rate, cpu = best[n]
         line = (f"segments {len(world.segments):6d}: batched {rate:12,.0f} robot-steps/s  reference {ref:10,.0f}  "
-                f"ratio {rate / ref:8.1f}x  ({LAST_CPU_RATE:,.0f} per CPU-second)")
+                f"ratio {rate / ref:8.1f}x  ({cpu:,.0f} per CPU-second)")
         if check and n in SWEEP_FLOORS:
             good = rate >= SWEEP_FLOORS[n]
             ok &= good
@@ -212,10 +232,12 @@ def main(argv: list[str] | None = None) -> int:
     if args.quick:
         ok &= sweep(stack, robot, world, 30, 10, 2, 1, 2, (8, 100, 500), False, not args.one_thread)
     else:
-        ok &= sweep(stack, robot, world, 300, 100, 3, 4, 10, SWEEP, True, not args.one_thread)
+        ok &= sweep(stack, robot, world, 300, 100, 5, 4, 10, SWEEP, True, not args.one_thread)
     env_steps = 300 if args.quick else 20_000
-    er = env_rate(stack, world, robot, env_steps)
-    line = f"RobotEnv B = 1: {er:12,.0f} steps/s  (up to {env_steps:,} steps of sense + act, the avoider's commands)"
+    env_repeats = 1 if args.quick else 3
+    er = env_rate(stack, world, robot, env_steps, env_repeats)
+    line = (f"RobotEnv B = 1: {er:12,.0f} steps/s  (up to {env_steps:,} steps of sense + act, the avoider's commands, "
+            f"best of {env_repeats})")
     if not args.quick:
         good = er >= ENV_FLOOR
         ok &= good
