@@ -87,48 +87,6 @@ def _region_sum(buf: np.ndarray, start: int, count: int) -> float:
     return ((a0 + a1) + (a2 + a3)) + ((a4 + a5) + (a6 + a7))
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def _sense_one(b: int, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, world, fan_, noise, inputs, out,
-               scratch) -> None:
-    # inlined into the kernel (numba inlines calls of at most 30 arguments, hence the
-    # tuples): a call of this many arrays costs a reference count update on each, ~0.3 us
-    segs, grid, goal = world
-    fan, rc, rs, a0, step, spans, max_range = fan_
-    noise_kind, noise_scale, knots = noise
-    kinds, starts, counts, thresholds, want, ahead, behind = inputs
-    rays_out, store_rays, bits_out = out
-    buf, dxs, dys, hbuf, stamp, todo, nbuf = scratch
-    x, y, th = poses[b, 0], poses[b, 1], poses[b, 2]
-    if spans.shape[0] > 0:
-        cast_rays(x, y, th, segs, grid, fan, rc, rs, a0, step, spans, max_range, buf, dxs, dys, stamp, todo)
-        key = tick_key(seeds[b], np.uint64(ticks[b] if ticks.shape[0] > 1 else ticks[0]))
-        for m in range(spans.shape[0]):
-            lo, hi = spans[m, 0], spans[m, 1]
-            if noise_kind != 0:
-                _add_noise(buf, lo, hi, key, noise_kind, noise_scale, max_range, knots, hbuf, nbuf)
-            if store_rays:
-                rays_out[b, lo:hi] = buf[lo:hi]
-    # goal = (x, y, tolerance, has_goal)
-    bearing = 0.0
-    dist = math.inf
-    if goal[3] != 0.0:
-        gx, gy = goal[0] - x, goal[1] - y
-        dist = math.sqrt(gx * gx + gy * gy)
-        bearing = wrap_angle(math.atan2(gy, gx) - th)
-    for k in range(kinds.shape[0]):
-        if not want[k]:
-            continue
-        kind = kinds[k]
-        if kind == 0:
-            bits_out[b, k] = 1 if _region_sum(buf, starts[k], counts[k]) / counts[k] < thresholds[k] else 0
-        elif kind == GOAL_LEFT:
-            bits_out[b, k] = 1 if goal[3] != 0.0 and (bearing > ahead or abs(bearing) > behind) else 0
-        elif kind == GOAL_RIGHT:
-            bits_out[b, k] = 1 if goal[3] != 0.0 and (bearing < -ahead or abs(bearing) > behind) else 0
-        elif kind == AT_GOAL:
-            bits_out[b, k] = 1 if dist <= goal[2] else 0
-
-
 @njit(cache=True)
 def new_scratch(n_rays: int, n_spans: int, n_segments: int):
     """The sense kernel's work arrays: readings, ray directions, noise words, segment stamps, cast scratch, draws."""
@@ -179,19 +137,48 @@ def visit_order(rows: np.ndarray, poses: np.ndarray, grid) -> np.ndarray:
 
 # nogil: with a Crew, several threads run this at once, each claiming chunks of robots
 @njit(cache=True, nogil=True, error_model="numpy")
-def _sense_rows(order, counter, chunk, poses, seeds, tick, segs, grid, fan, rc, rs, a0, step, spans, max_range,
+def _sense_rows(order, counter, chunk, poses, seeds, ticks, segs, grid, fan, rc, rs, a0, step, spans, max_range,
                 noise_kind, noise_scale, knots, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out,
                 store_rays, bits_out, scratch):  # pragma: no cover - compiled
     """Sense the robots ``order[i]``, ``chunk`` at a time from ``claim(counter, chunk)`` until none are left."""
+    # one robot's sensing is written out in the loop: as an inlined function it cost a
+    # reference count update per array argument per robot
+    buf, dxs, dys, hbuf, stamp, todo, nbuf = scratch
     n = order.shape[0]
-    while True:
-        lo = claim(counter, chunk)
-        if lo >= n:
-            break
+    lo = claim(counter, chunk)
+    while lo < n:
         for r in range(lo, min(lo + chunk, n)):
-            _sense_one(order[r], poses, seeds, tick, (segs, grid, goal), (fan, rc, rs, a0, step, spans, max_range),
-                       (noise_kind, noise_scale, knots), (kinds, starts, counts, thresholds, want, ahead, behind),
-                       (rays_out, store_rays, bits_out), scratch)
+            b = order[r]
+            x, y, th = poses[b, 0], poses[b, 1], poses[b, 2]
+            if spans.shape[0] > 0:
+                cast_rays(x, y, th, segs, grid, fan, rc, rs, a0, step, spans, max_range, buf, dxs, dys, stamp, todo)
+                key = tick_key(seeds[b], np.uint64(ticks[b] if ticks.shape[0] > 1 else ticks[0]))
+                for m in range(spans.shape[0]):
+                    s0, s1 = spans[m, 0], spans[m, 1]
+                    if noise_kind != 0:
+                        _add_noise(buf, s0, s1, key, noise_kind, noise_scale, max_range, knots, hbuf, nbuf)
+                    if store_rays:
+                        rays_out[b, s0:s1] = buf[s0:s1]
+            # goal = (x, y, tolerance, has_goal)
+            bearing = 0.0
+            dist = math.inf
+            if goal[3] != 0.0:
+                gx, gy = goal[0] - x, goal[1] - y
+                dist = math.sqrt(gx * gx + gy * gy)
+                bearing = wrap_angle(math.atan2(gy, gx) - th)
+            for k in range(kinds.shape[0]):
+                if not want[k]:
+                    continue
+                kind = kinds[k]
+                if kind == 0:
+                    bits_out[b, k] = 1 if _region_sum(buf, starts[k], counts[k]) / counts[k] < thresholds[k] else 0
+                elif kind == GOAL_LEFT:
+                    bits_out[b, k] = 1 if goal[3] != 0.0 and (bearing > ahead or abs(bearing) > behind) else 0
+                elif kind == GOAL_RIGHT:
+                    bits_out[b, k] = 1 if goal[3] != 0.0 and (bearing < -ahead or abs(bearing) > behind) else 0
+                elif kind == AT_GOAL:
+                    bits_out[b, k] = 1 if dist <= goal[2] else 0
+        lo = claim(counter, chunk)
 
 
 _CHUNK = 8   # robots a crew's thread claims at a time: 10-150 us of work, little left over at the end

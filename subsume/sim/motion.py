@@ -107,50 +107,45 @@ def _first_contact(x: float, y: float, ex: float, ey: float, segs: np.ndarray, g
     return best
 
 
-@njit(inline="always", cache=True, error_model="numpy")
-def _move_one(b, poses, seeds, ticks, dirs, mags, valids, adv, turn, adv_kind, adv_scale, turn_kind, turn_scale, knots,
-              segs, grid, radius, hit, back, stamp) -> None:
-    """Carry out robot b's command (hit and back set)."""
-    hit[b] = False
-    back[b] = False
-    m = mags[b]
-    if not valids[b] or m == 0:
-        return
-    key = tick_key(seeds[b], np.uint64(ticks[b] if ticks.shape[0] > 1 else ticks[0]))
-    d = dirs[b]
-    if d == 1 or d == 2:
-        a = turn[m] + draw(turn_kind, turn_scale, word32(key, np.uint64(STREAM_TURN), np.uint64(0)), knots)
-        poses[b, 2] = wrap_angle(poses[b, 2] + a if d == 1 else poses[b, 2] - a)
-        return
-    v = word32(key, np.uint64(STREAM_ADVANCE), np.uint64(0))
-    dist = max(adv[m] + draw(adv_kind, adv_scale, v, knots), 0.0)
-    if d == 3:
-        dist = -dist
-        back[b] = True
-    if dist == 0.0:
-        return  # a calibration may map a magnitude to no movement
-    x, y, th = poses[b, 0], poses[b, 1], poses[b, 2]
-    ex, ey = x + dist * math.cos(th), y + dist * math.sin(th)
-    a = _first_contact(x, y, ex, ey, segs, grid, radius, stamp)
-    if a == NO_HIT:
-        poses[b, 0], poses[b, 1] = ex, ey
-    else:
-        # stop just short of contact: a robot starting inside a shape could not leave it
-        f = max(a - BACKOFF / math.hypot(ex - x, ey - y), 0.0)
-        poses[b, 0], poses[b, 1] = x + f * (ex - x), y + f * (ey - y)
-        hit[b] = True
-
-
 # nogil: with a Crew, several threads run this at once, each claiming chunks of robots
 @njit(cache=True, nogil=True, error_model="numpy")
 def _move(rows, counter, chunk, poses, seeds, ticks, dirs, mags, valids, adv, turn, adv_kind, adv_scale, turn_kind,
           turn_scale, knots, segs, grid, radius, hit, back, stamp):  # pragma: no cover - compiled
+    # the loop body is written out here, not in an inlined function: numba's inlining
+    # keeps a reference count update per array argument per robot (~80 ns a robot)
     n = rows.shape[0]
     lo = claim(counter, chunk)
     while lo < n:
         for r in range(lo, min(lo + chunk, n)):
-            _move_one(rows[r], poses, seeds, ticks, dirs, mags, valids, adv, turn, adv_kind, adv_scale, turn_kind,
-                      turn_scale, knots, segs, grid, radius, hit, back, stamp)
+            b = rows[r]
+            hit[b] = False
+            back[b] = False
+            m = mags[b]
+            if not valids[b] or m == 0:
+                continue
+            key = tick_key(seeds[b], np.uint64(ticks[b] if ticks.shape[0] > 1 else ticks[0]))
+            d = dirs[b]
+            if d == 1 or d == 2:
+                a = turn[m] + draw(turn_kind, turn_scale, word32(key, np.uint64(STREAM_TURN), np.uint64(0)), knots)
+                poses[b, 2] = wrap_angle(poses[b, 2] + a if d == 1 else poses[b, 2] - a)
+                continue
+            v = word32(key, np.uint64(STREAM_ADVANCE), np.uint64(0))
+            dist = max(adv[m] + draw(adv_kind, adv_scale, v, knots), 0.0)
+            if d == 3:
+                dist = -dist
+                back[b] = True
+            if dist == 0.0:
+                continue  # a calibration may map a magnitude to no movement
+            x, y, th = poses[b, 0], poses[b, 1], poses[b, 2]
+            ex, ey = x + dist * math.cos(th), y + dist * math.sin(th)
+            a = _first_contact(x, y, ex, ey, segs, grid, radius, stamp)
+            if a == NO_HIT:
+                poses[b, 0], poses[b, 1] = ex, ey
+            else:
+                # stop just short of contact: a robot starting inside a shape could not leave it
+                f = max(a - BACKOFF / math.hypot(ex - x, ey - y), 0.0)
+                poses[b, 0], poses[b, 1] = x + f * (ex - x), y + f * (ey - y)
+                hit[b] = True
         lo = claim(counter, chunk)
 
 
