@@ -99,23 +99,6 @@ def _rank(p: float, ray: np.ndarray, below: np.ndarray, scale: float) -> tuple[i
     return below[i] + (1 if r < p else 0), abs(p - r) < _GUARD
 
 
-@njit(inline="always", cache=True)
-def _hit_rays(w0: int, w1: int, ex: float, ey: float, inv: float, spans: np.ndarray, buf: np.ndarray,
-              dxs: np.ndarray, dys: np.ndarray) -> None:
-    for m in range(spans.shape[0]):
-        i0, i1 = max(w0, spans[m, 0]), min(w1, spans[m, 1])
-        if i1 <= i0:
-            continue
-        bb, dx, dy = buf[i0:i1], dxs[i0:i1], dys[i0:i1]
-        for k in range(i1 - i0):
-            # "+ 0.0" keeps LLVM from turning the max into a masked store (slow on AMD: 2-3x
-            # on a long window); buf starts at +0.0 and only ever takes a larger v, so it
-            # never holds -0.0 or NaN and b + 0.0 is b, bit for bit
-            b = bb[k] + 0.0
-            v = (dx[k] * ey - dy[k] * ex) * inv
-            bb[k] = v if v > b else b
-
-
 # what a segment needs, from _window: nothing (seen edge-on, or a back face), the rays of one
 # window, of a window across the back of the robot, or the exact atan2 window
 _SKIP, _PLAIN, _WRAP, _EXACT = 0, 1, 2, 3
@@ -163,10 +146,10 @@ def _window(x: float, y: float, ax: float, ay: float, bx: float, by: float, side
 
 
 @njit(inline="always", cache=True)
-def _hit_exact(x: float, y: float, th: float, ax: float, ay: float, bx: float, by: float, inv: float, a0: float,
-               step: float, spans: np.ndarray, buf: np.ndarray, dxs: np.ndarray, dys: np.ndarray) -> None:
-    """The rays of the segment's window from its ends' exact angles, with _WEDGE_MARGIN each side."""
-    ex, ey = bx - ax, by - ay
+def _exact_windows(x: float, y: float, th: float, ax: float, ay: float, bx: float, by: float, a0: float,
+                   step: float) -> tuple[int, int, int, int]:
+    """The segment's rays from its ends' exact angles, with _WEDGE_MARGIN each side: up to two
+    windows [w0, w1) (the second when the wedge wraps round onto the first rays, else empty)."""
     ang_a = math.atan2(ay - y, ax - x) - th
     diff = wrap_angle(math.atan2(by - y, bx - x) - th - ang_a)
     if diff >= 0.0:
@@ -174,12 +157,12 @@ def _hit_exact(x: float, y: float, th: float, ax: float, ay: float, bx: float, b
     else:
         low, span = ang_a + diff, -diff
     low = wrap_angle(low)
-    for shift in (0.0, -_TWO_PI):
-        if shift != 0.0 and low + span + _WEDGE_MARGIN - _TWO_PI < a0:
-            break  # the wedge does not wrap onto the first rays: w1 <= 0 below
-        w0 = int(math.ceil((low + shift - _WEDGE_MARGIN - a0) / step))
-        w1 = int(math.floor((low + shift + span + _WEDGE_MARGIN - a0) / step)) + 1
-        _hit_rays(w0, w1, ex, ey, inv, spans, buf, dxs, dys)
+    w0 = int(math.ceil((low - _WEDGE_MARGIN - a0) / step))
+    w1 = int(math.floor((low + span + _WEDGE_MARGIN - a0) / step)) + 1
+    if low + span + _WEDGE_MARGIN - _TWO_PI < a0:
+        return w0, w1, 0, 0   # the wedge does not wrap onto the first rays
+    return (w0, w1, int(math.ceil((low - _TWO_PI - _WEDGE_MARGIN - a0) / step)),
+            int(math.floor((low - _TWO_PI + span + _WEDGE_MARGIN - a0) / step)) + 1)
 
 
 @njit(inline="always", cache=True)
@@ -216,13 +199,29 @@ def _test_chains(x: float, y: float, th: float, ct: float, st: float, segs: np.n
     for q in range(n):
         j, what, w0, w1, inv = work[4 * q], work[4 * q + 1], work[4 * q + 2], work[4 * q + 3], winv[q]
         ax, ay, bx, by = segs[j, 0], segs[j, 1], segs[j, 2], segs[j, 3]
+        ex, ey = bx - ax, by - ay
         if what == _PLAIN:
-            _hit_rays(w0, w1, bx - ax, by - ay, inv, spans, buf, dxs, dys)
+            v0, v1 = 0, 0
         elif what == _WRAP:  # the segment spans the back of the robot
-            _hit_rays(w0, nr, bx - ax, by - ay, inv, spans, buf, dxs, dys)
-            _hit_rays(0, w1, bx - ax, by - ay, inv, spans, buf, dxs, dys)
+            w0, w1, v0, v1 = w0, nr, 0, w1
         else:
-            _hit_exact(x, y, th, ax, ay, bx, by, inv, a0, step, spans, buf, dxs, dys)
+            w0, w1, v0, v1 = _exact_windows(x, y, th, ax, ay, bx, by, a0, step)
+        # the ray loop is written out here: as an inlined function it cost a reference count
+        # update of each array it took, per segment (numba did not prune them)
+        for part in range(2):
+            p0, p1 = (w0, w1) if part == 0 else (v0, v1)
+            for m in range(spans.shape[0]):
+                i0, i1 = max(p0, spans[m, 0]), min(p1, spans[m, 1])
+                if i1 <= i0:
+                    continue
+                bb, dx, dy = buf[i0:i1], dxs[i0:i1], dys[i0:i1]
+                for k in range(i1 - i0):
+                    # "+ 0.0" keeps LLVM from turning the max into a masked store (slow on AMD:
+                    # 2-3x on a long window); buf starts at +0.0 and only ever takes a larger v,
+                    # so it never holds -0.0 or NaN and b + 0.0 is b, bit for bit
+                    b = bb[k] + 0.0
+                    v = (dx[k] * ey - dy[k] * ex) * inv
+                    bb[k] = v if v > b else b
 
 
 _FULL_RINGS = 2      # rings of cells tested whole; beyond, only the cells the unresolved rays cross

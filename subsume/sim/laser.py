@@ -60,7 +60,7 @@ def _add_noise(buf: np.ndarray, lo: int, hi: int, key: np.uint64, kind: int, sca
     else:
         return
     b_ = buf[lo:hi]
-    # "+ 0.0": see cast._hit_rays (a reading is never -0.0 or NaN, so r + 0.0 is r, bit for bit)
+    # "+ 0.0": see the ray loop of cast._test_chains (a reading is never -0.0 or NaN, so r + 0.0 is r, bit for bit)
     for k in range(n):
         r = b_[k] + 0.0
         v = min(max(r + scale * d_[k], 0.0), max_range)
