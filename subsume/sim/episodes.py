@@ -198,8 +198,10 @@ def _episodes(stack: Stack | None, motor: str | None, world: World, robot: Robot
 
     poses = starts.copy()
     poses[:, 2] = (poses[:, 2] + math.pi) % (2 * math.pi) - math.pi
-    traj = np.empty((bsz, k + 1, 3))
-    traj[:, 0] = poses
+    # tick-major while running (a tick's poses are one contiguous write, not one cache line
+    # per robot: ~4 % of a paper-world tick at B = 300), robot-major in the result
+    traj = np.empty((k + 1, bsz, 3))
+    traj[0] = poses
     goal = np.asarray(world.goal)
     tol = world.goal_tolerance
     reached = np.hypot(poses[:, 0] - goal[0], poses[:, 1] - goal[1]) <= tol
@@ -225,7 +227,7 @@ def _episodes(stack: Stack | None, motor: str | None, world: World, robot: Robot
 
     for t in range(k):
         if active.size == 0:
-            traj[:, t + 1:] = poses[:, None, :]
+            traj[t + 1:] = poses
             break
         laser.sense(poses, seeds, t, noise=noise, rows=active, rays_out=rays, bits_out=bits, crew=crew)
         if controller is None:
@@ -236,7 +238,7 @@ def _episodes(stack: Stack | None, motor: str | None, world: World, robot: Robot
             dirs, mags, valid = controller.act(active, poses, bits, t)
         hit, back = motion.move(active, poses, seeds, t, dirs, mags, valid, noise, crew=crew)
         n_now = _tally(active, poses, goal[0], goal[1], tol, hit, back, n_steps, n_stuck, n_back, reached)
-        traj[:, t + 1] = poses
+        traj[t + 1] = poses
         if progress is not None:
             progress(t + 1, k)
         if ticks is not None:
@@ -253,8 +255,8 @@ def _episodes(stack: Stack | None, motor: str | None, world: World, robot: Robot
         if n_now:
             active = active[~reached[active]]
     dist = np.hypot(poses[:, 0] - goal[0], poses[:, 1] - goal[1])
-    return Episodes(dist, n_steps, n_stuck, n_back, reached, traj, n_steps + 1, starts, seeds, k,
-                    robot.input_names, ticks)
+    return Episodes(dist, n_steps, n_stuck, n_back, reached, np.ascontiguousarray(traj.transpose(1, 0, 2)),
+                    n_steps + 1, starts, seeds, k, robot.input_names, ticks)
 
 
 class RobotEnv:
