@@ -194,6 +194,21 @@ def test_parallel_episodes_are_the_serial_ones(world):
                      tables={"avoider": words[:6]})
 
 
+def test_a_parallel_controller_moves_as_a_serial_one(world):
+    # a controller acts on all robots at once; the threads still share its robots' sensing
+    # and moving (record: all rays cast)
+    from subsume.sim.baselines import baseline
+
+    starts = np.array((world.starts * 5)[:30])
+    seeds = np.arange(30) + 11
+    a = run_episodes(None, world, "paper", starts, seeds, max_steps=50, record=True,
+                     controller=baseline("potential-fields"))
+    c = run_episodes(None, world, "paper", starts, seeds, max_steps=50, record=True, parallel=True,
+                     controller=baseline("potential-fields"))
+    assert np.array_equal(a.poses, c.poses) and np.array_equal(a.ticks["rays"], c.ticks["rays"])
+    assert np.array_equal(a.n_stuck, c.n_stuck) and a.n_stuck.sum() > 0
+
+
 def test_the_paper_world_goal_is_reachable_around_the_obstacle(world):
     """A scripted driver (turn toward the next Dijkstra waypoint, else go straight) with
     the robot's own commands and noise gets around the box to the goal from every start."""
