@@ -30,7 +30,7 @@ from numba import njit
 
 from subsume.engine import BatchMachine
 from subsume.layer import unpack_fields
-from subsume.sim.crew import Crew
+from subsume.sim.crew import Crew, new_ctrl
 from subsume.sim.geometry import near_d2, segment_grid
 from subsume.sim.laser import Laser, _sense_rows, entry_point
 from subsume.sim.motion import Motion
@@ -288,9 +288,9 @@ class RobotEnv:
         self._ticks = np.zeros(1, np.int64)
         # the kernels' arguments built once and called without numba's type dispatch: at
         # B = 1 the dispatch of two kernels was a large share of a step
-        self._claimed = np.zeros(1, np.int64)
-        self._sense_args = self._laser.kernel_args(self._rows, self._claimed, 1, self._poses, self._seeds, self._ticks,
-                                                   noise, self._rays, self._bits) + (self._laser.scratch(),)
+        self._ctrl = new_ctrl()
+        self._sense_args = self._laser.kernel_args(self._rows, self._ctrl, 1, self._poses, self._seeds, self._ticks,
+                                                   noise, self._rays, self._bits) + (self._laser.scratch(), True)
         self._sense = entry_point(_sense_rows, self._sense_args)
         self._move = self._motion.single(self._poses, self._seeds, self._ticks, *self._cmd, noise)
         self.tick = 0
@@ -312,7 +312,7 @@ class RobotEnv:
 
     def sense(self) -> dict[str, int]:
         self._ticks[0] = self.tick
-        self._claimed[0] = 0
+        self._ctrl[0] = 0
         self._sense(*self._sense_args)
         self._laser.post(self._rows, self._poses, self._ticks, self._rays, self._bits)
         return dict(zip(self._names, self._bits[0].tolist()))

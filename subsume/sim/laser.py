@@ -19,7 +19,7 @@ import numpy as np
 from numba import njit
 
 from subsume.sim.cast import cast_rays, ray_fan, scratch_size, wrap_angle
-from subsume.sim.crew import Crew, claim, share
+from subsume.sim.crew import Crew, claim, enter, leave, share
 from subsume.sim.geometry import chain_grid
 from subsume.sim.noise import (
     GAUSS_KNOTS,
@@ -137,15 +137,17 @@ def visit_order(rows: np.ndarray, poses: np.ndarray, grid) -> np.ndarray:
 
 # nogil: with a Crew, several threads run this at once, each claiming chunks of robots
 @njit(cache=True, nogil=True, error_model="numpy")
-def _sense_rows(order, counter, chunk, poses, seeds, ticks, segs, grid, fan, rc, rs, a0, step, spans, max_range,
+def _sense_rows(order, ctrl, chunk, poses, seeds, ticks, segs, grid, fan, rc, rs, a0, step, spans, max_range,
                 noise_kind, noise_scale, knots, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out,
-                store_rays, bits_out, scratch):  # pragma: no cover - compiled
-    """Sense the robots ``order[i]``, ``chunk`` at a time from ``claim(counter, chunk)`` until none are left."""
+                store_rays, bits_out, scratch, lead):  # pragma: no cover - compiled
+    """Sense the robots ``order[i]``, ``chunk`` at a time from ``claim(ctrl, chunk)`` until none are left
+    (``lead``: the calling thread; see :class:`~subsume.sim.crew.Crew`)."""
+    enter(ctrl, lead)
     # one robot's sensing is written out in the loop: as an inlined function it cost a
     # reference count update per array argument per robot
     buf, dxs, dys, hbuf, stamp, todo, nbuf = scratch
     n = order.shape[0]
-    lo = claim(counter, chunk)
+    lo = claim(ctrl, chunk)
     while lo < n:
         for r in range(lo, min(lo + chunk, n)):
             b = order[r]
@@ -178,7 +180,8 @@ def _sense_rows(order, counter, chunk, poses, seeds, ticks, segs, grid, fan, rc,
                     bits_out[b, k] = 1 if goal[3] != 0.0 and (bearing < -ahead or abs(bearing) > behind) else 0
                 elif kind == AT_GOAL:
                     bits_out[b, k] = 1 if dist <= goal[2] else 0
-        lo = claim(counter, chunk)
+        lo = claim(ctrl, chunk)
+    leave(ctrl, lead)
 
 
 _CHUNK = 8   # robots a crew's thread claims at a time: 10-150 us of work, little left over at the end
@@ -268,8 +271,7 @@ class Laser:
         ticks = as_ticks(tick)
         order = visit_order(np.ascontiguousarray(rows, dtype=np.int64), poses, self.grid)
         share(crew, _sense_rows, len(order), _CHUNK,
-              lambda counter, chunk: self.kernel_args(order, counter, chunk, poses, seeds, ticks, noise, rays_out,
-                                                      bits_out),
+              lambda ctrl, chunk: self.kernel_args(order, ctrl, chunk, poses, seeds, ticks, noise, rays_out, bits_out),
               lambda i: (self.scratch(i),))
         self.post(rows, poses, ticks, rays_out, bits_out)
         return bits_out
@@ -284,16 +286,16 @@ class Laser:
             self._scratch.append(new_scratch(n, ns, m))
         return self._scratch[thread]
 
-    def kernel_args(self, order: np.ndarray, counter: np.ndarray, chunk: int, poses: np.ndarray, seeds: np.ndarray,
+    def kernel_args(self, order: np.ndarray, ctrl: np.ndarray, chunk: int, poses: np.ndarray, seeds: np.ndarray,
                     ticks: np.ndarray, noise: bool, rays_out: np.ndarray | None, bits_out: np.ndarray) -> tuple:
-        """The sense kernel's arguments but the work arrays (a caller that senses the same arrays
-        again can keep them, and must zero ``counter`` before each call)."""
+        """The sense kernel's arguments but the work arrays and ``lead`` (a caller that senses the
+        same arrays again can keep them, and must zero ``ctrl[0]``, the claims, before each call)."""
         store = rays_out is not None
         if rays_out is None:
             rays_out = np.empty((0, 0))
         nk = self.robot.range_noise.code if noise else 0
         r = self.robot
-        return (order, counter, chunk, poses, seeds, ticks, self.segs, self.grid, self.fan, self.rc, self.rs, self.a0,
+        return (order, ctrl, chunk, poses, seeds, ticks, self.segs, self.grid, self.fan, self.rc, self.rs, self.a0,
                 r.ray_step, self.spans, r.max_range, nk, r.range_noise.scale, GAUSS_KNOTS, self.kinds, self.starts,
                 self.counts, self.thresholds, self.want, self.goal, r.goal_ahead, r.goal_behind, rays_out, store,
                 bits_out)

@@ -19,7 +19,7 @@ import numpy as np
 from numba import njit
 
 from subsume.sim.contact import NO_HIT, sweep_alpha
-from subsume.sim.crew import Crew, claim, share
+from subsume.sim.crew import Crew, claim, enter, leave, new_ctrl, share
 from subsume.sim.geometry import pt_seg_d2, segment_grid
 from subsume.sim.laser import as_ticks, entry_point, wrap_angle
 from subsume.sim.noise import (
@@ -109,12 +109,13 @@ def _first_contact(x: float, y: float, ex: float, ey: float, segs: np.ndarray, g
 
 # nogil: with a Crew, several threads run this at once, each claiming chunks of robots
 @njit(cache=True, nogil=True, error_model="numpy")
-def _move(rows, counter, chunk, poses, seeds, ticks, dirs, mags, valids, adv, turn, adv_kind, adv_scale, turn_kind,
-          turn_scale, knots, segs, grid, radius, hit, back, stamp):  # pragma: no cover - compiled
+def _move(rows, ctrl, chunk, poses, seeds, ticks, dirs, mags, valids, adv, turn, adv_kind, adv_scale, turn_kind,
+          turn_scale, knots, segs, grid, radius, hit, back, stamp, lead):  # pragma: no cover - compiled
     # the loop body is written out here, not in an inlined function: numba's inlining
     # keeps a reference count update per array argument per robot (~80 ns a robot)
+    enter(ctrl, lead)
     n = rows.shape[0]
-    lo = claim(counter, chunk)
+    lo = claim(ctrl, chunk)
     while lo < n:
         for r in range(lo, min(lo + chunk, n)):
             b = rows[r]
@@ -146,7 +147,8 @@ def _move(rows, counter, chunk, poses, seeds, ticks, dirs, mags, valids, adv, tu
                 f = max(a - BACKOFF / math.hypot(ex - x, ey - y), 0.0)
                 poses[b, 0], poses[b, 1] = x + f * (ex - x), y + f * (ey - y)
                 hit[b] = True
-        lo = claim(counter, chunk)
+        lo = claim(ctrl, chunk)
+    leave(ctrl, lead)
 
 
 class Motion:
@@ -164,12 +166,12 @@ class Motion:
         self._hit = np.zeros(0, bool)
         self._back = np.zeros(0, bool)
 
-    def _args(self, rows: np.ndarray, counter: np.ndarray, chunk: int, poses: np.ndarray, seeds: np.ndarray,
+    def _args(self, rows: np.ndarray, ctrl: np.ndarray, chunk: int, poses: np.ndarray, seeds: np.ndarray,
               ticks: np.ndarray, dirs: np.ndarray, mags: np.ndarray, valids: np.ndarray, noise: bool, hit: np.ndarray,
               back: np.ndarray) -> tuple:
-        """The move kernel's arguments but a thread's segment stamps (the last one, ``self._stamp(i)``)."""
+        """The move kernel's arguments but a thread's segment stamps (``self._stamp(i)``) and ``lead``."""
         ak, asc, tk, tsc = self._noise if noise else (0, 0.0, 0, 0.0)
-        return (rows, counter, chunk, poses, seeds, ticks, dirs, mags, valids, self.adv, self.turn, ak, asc, tk, tsc,
+        return (rows, ctrl, chunk, poses, seeds, ticks, dirs, mags, valids, self.adv, self.turn, ak, asc, tk, tsc,
                 GAUSS_KNOTS, self.segs, self.grid, self.robot.radius, hit, back)
 
     def _stamp(self, thread: int) -> np.ndarray:
@@ -185,13 +187,13 @@ class Motion:
         kernel's arguments are built once and it is called without numba's type dispatch,
         which is most of a lone robot's cost.
         """
-        hit, back, counter = np.zeros(1, bool), np.zeros(1, bool), np.zeros(1, np.int64)
-        args = self._args(np.zeros(1, np.int64), counter, 1, poses, seeds, ticks, dirs, mags, valids, noise, hit,
-                          back) + (self._stamp(0),)
+        hit, back, ctrl = np.zeros(1, bool), np.zeros(1, bool), new_ctrl()
+        args = self._args(np.zeros(1, np.int64), ctrl, 1, poses, seeds, ticks, dirs, mags, valids, noise, hit,
+                          back) + (self._stamp(0), True)
         kernel = entry_point(_move, args)
 
         def step() -> tuple[bool, bool]:
-            counter[0] = 0
+            ctrl[0] = 0
             kernel(*args)
             return bool(hit[0]), bool(back[0])
         return step
@@ -213,7 +215,7 @@ class Motion:
         ticks, dirs = as_ticks(tick), np.asarray(dirs, np.int64)
         mags, valids = np.asarray(mags, np.int64), np.asarray(valids, np.bool_)
         share(crew, _move, len(rows), _CHUNK,
-              lambda counter, chunk: self._args(rows, counter, chunk, poses, seeds, ticks, dirs, mags, valids, noise,
-                                                self._hit, self._back),
+              lambda ctrl, chunk: self._args(rows, ctrl, chunk, poses, seeds, ticks, dirs, mags, valids, noise,
+                                             self._hit, self._back),
               lambda i: (self._stamp(i),))
         return self._hit.copy(), self._back.copy()
