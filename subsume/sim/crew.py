@@ -221,9 +221,11 @@ def share(crew: Crew | None, kernel: Callable[..., object], n: int, chunk: int,
     """Run a claiming kernel over ``n`` robots: ``kernel(*args(ctrl, chunk), *own(i), i == 0)`` on thread i.
 
     Without a crew (or with one thread, or no more than a chunk of robots) the caller runs it
-    alone and claims everything at once; ``own(i)`` gives thread i's work arrays.
+    alone and claims everything at once; ``own(i)`` gives thread i's work arrays. So does a
+    kernel's first call in a process, which compiles it or loads it from numba's cache: a
+    crew waiting on a compiling thread cost as much CPU again as the compile.
     """
-    if crew is None or crew.n == 1 or n <= chunk:
+    if crew is None or crew.n == 1 or n <= chunk or not getattr(kernel, "signatures", True):
         kernel(*args(new_ctrl(), max(n, 1)), *own(0), True)
         return
     common = args(crew.ctrl, chunk)
