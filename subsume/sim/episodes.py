@@ -32,7 +32,7 @@ from subsume.engine import BatchMachine
 from subsume.layer import unpack_fields
 from subsume.sim.crew import Crew, new_ctrl
 from subsume.sim.geometry import near_d2, segment_grid
-from subsume.sim.laser import Laser, _sense_rows, entry_point
+from subsume.sim.laser import SENSE_CHUNK, Laser, _sense_rows, entry_point
 from subsume.sim.motion import Motion
 from subsume.sim.noise import as_seeds
 from subsume.sim.robot import Robot, load_robot
@@ -168,7 +168,8 @@ def run_episodes(stack: Stack | None, world: World, robot: Robot | str | None, s
     motor = require_motor(stack) if controller is None else None
     if controller is not None:
         controller.reset(world, robot, starts)
-    with Crew(numba.get_num_threads() if parallel else 1) as crew:
+    # no more threads than the laser has chunks of robots to hand out
+    with Crew(max(min(numba.get_num_threads(), bsz // SENSE_CHUNK), 1) if parallel else 1) as crew:
         return _episodes(stack, motor, world, robot, starts, seeds, k, tables, noise, record, cast_all, progress,
                          controller, crew)
 

@@ -184,7 +184,7 @@ def _sense_rows(order, ctrl, chunk, poses, seeds, ticks, segs, grid, fan, rc, rs
     leave(ctrl, lead)
 
 
-_CHUNK = 8   # robots a crew's thread claims at a time: 10-150 us of work, little left over at the end
+SENSE_CHUNK = 8   # robots a crew's thread claims at a time: 10-150 us of work, little left over at the end
 
 
 @dataclass
@@ -270,7 +270,7 @@ class Laser:
             rays_out = self._rays[:b]
         ticks = as_ticks(tick)
         order = visit_order(np.ascontiguousarray(rows, dtype=np.int64), poses, self.grid)
-        share(crew, _sense_rows, len(order), _CHUNK,
+        share(crew, _sense_rows, len(order), SENSE_CHUNK,
               lambda ctrl, chunk: self.kernel_args(order, ctrl, chunk, poses, seeds, ticks, noise, rays_out, bits_out),
               lambda i: (self.scratch(i),))
         self.post(rows, poses, ticks, rays_out, bits_out)
