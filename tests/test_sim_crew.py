@@ -83,3 +83,11 @@ def test_a_helper_that_fell_asleep_between_calls_still_takes_its_part():
             seen, who = np.zeros(4000, np.int64), np.zeros(4000, np.int64)
             crew.run(_mark, lambda i: (crew.ctrl, 1, seen, who, i, i == 0))
             assert (seen == 1).all()
+
+
+def test_a_closed_crew_runs_its_calls_on_the_caller():
+    crew = Crew(3)
+    crew.close()
+    seen, who = np.zeros(30, np.int64), np.zeros(30, np.int64)
+    crew.run(_mark, lambda i: (crew.ctrl, 4, seen, who, i, i == 0))
+    assert crew.n == 1 and (seen == 1).all() and (who == 0).all()

@@ -197,8 +197,9 @@ class Crew:
                 while not _done(self.ctrl, self._expect, 0):
                     time.sleep(_POLL)
             self.ctrl[_SPIN] = self._spins
-        if self._errors:
-            raise self._errors.pop(0)
+            errors, self._errors = self._errors, []
+        if errors:
+            raise errors[0]
 
     def close(self) -> None:
         self._job = None
@@ -207,7 +208,7 @@ class Crew:
         _count(self.ctrl, _CALLS)   # ends the helpers' spins at once
         for t in self._threads:
             t.join()
-        self._threads, self._go = [], []
+        self._threads, self._go, self.n = [], [], 1   # a later call runs on its caller alone
 
     def __enter__(self) -> "Crew":
         return self
