@@ -12,7 +12,7 @@ one), each against the pymunk reference in the same world, with each tick's robo
 by all numba threads (``run_episodes(parallel=True)``): the issue's floors are for 2 cores
 (``--one-thread``: on one). Each size is timed once a round, the sizes in turn, over five
 rounds, and its best round is given (see ``sweep``). Each line also gives robot-steps per
-CPU-second. Last, ``RobotEnv`` (B = 1, stepped from Python, best of three).
+CPU-second. Last, ``RobotEnv`` (B = 1, stepped from Python: one replay a round, the best).
 ``--parallel`` adds rows of the paper-world batches run the same way.
 
     python benchmarks/sim.py [--quick] [--parallel] [--one-thread]
@@ -78,8 +78,9 @@ def clutter_world(n_segments: int, seed: int = 0, side: float = 0.25, per_box: f
     return replace(world, starts=tuple(starts))
 
 
-def env_rate(stack, world, robot, steps: int, repeats: int) -> float:
-    """RobotEnv steps/s (sense() then act() from Python, B = 1), replaying the avoider's commands (best of ``repeats``).
+def env_replay(stack, world, robot, steps: int):
+    """A function that times one ``RobotEnv`` replay of the avoider's commands: steps/s
+    (sense() then act() from Python, B = 1).
 
     The commands come from a recorded ``run_episodes`` of the same start and seed, so the
     replay drives the same path (checked) with the avoider's real share of wall contacts.
@@ -91,28 +92,30 @@ def env_rate(stack, world, robot, steps: int, repeats: int) -> float:
     n = int(ep.n_steps[0])
     cmds = list(zip(ep.ticks["dir"][0, :n].tolist(), ep.ticks["mag"][0, :n].tolist(),
                     ep.ticks["valid"][0, :n].tolist()))
+    path = ep.poses[0, :n + 1]
     RobotEnv(world, robot, start, seed=seed).sense()  # load the kernels
-    best = 0.0
-    for _ in range(repeats):
+
+    def replay() -> float:
         env = RobotEnv(world, robot, start, seed=seed)
         t0 = time.perf_counter()
         for d, m, v in cmds:
             env.sense()
             env.act(d, m, v)
-        best = max(best, n / (time.perf_counter() - t0))
-        assert np.array_equal(np.array(env.trajectory), ep.poses[0, :n + 1]), "the replay left the recorded path"
-    return best
+        rate = n / (time.perf_counter() - t0)
+        assert np.array_equal(np.array(env.trajectory), path), "the replay left the recorded path"
+        return rate
+    return replay
 
 
 def sweep(stack, robot, paper_world, batch: int, steps: int, rounds: int, ref_robots: int, ref_steps: int,
-          sizes: tuple[int, ...], check: bool, parallel: bool) -> bool:
+          sizes: tuple[int, ...], check: bool, parallel: bool, each_round=None) -> bool:
     """Each size's best of ``rounds``, the sizes timed in turn in every round.
 
     This machine is shared: its speed changes by up to 2x from one minute to the next, and
     one of its two cores is often slower than the other. Taking the sizes in turn spreads
     each size's timings over the whole sweep, so a slow spell does not sink one size, and
     the best of them is the rate of the code on these cores (interference only ever slows
-    a run down)."""
+    a run down). ``each_round()``, if given, runs at the end of every round."""
     ok = True
     print(f"segments sweep: B = {batch}, {robot.rays} rays cast, noise on, K = {steps}, "
           f"{'robots shared by all numba threads' if parallel else 'one thread'}, best of {rounds} rounds taken in "
@@ -130,6 +133,8 @@ def sweep(stack, robot, paper_world, batch: int, steps: int, rounds: int, ref_ro
         for n, world, starts, _ref in runs:
             rate, _ = fast_rate(stack, world, robot, starts, steps, 1, parallel=parallel)
             best[n] = (max(best[n][0], rate), max(best[n][1], LAST_CPU_RATE))
+        if each_round is not None:
+            each_round()
     for n, world, _starts, ref in runs:
         rate, cpu = best[n]
         line = (f"segments {len(world.segments):6d}: batched {rate:12,.0f} robot-steps/s  reference {ref:10,.0f}  "
@@ -229,15 +234,18 @@ def main(argv: list[str] | None = None) -> int:
                 ok &= good
                 line += f"   floors >= {FLOOR_RATE:,}/s and >= {FLOOR_RATIO:.0f}x: {'PASS' if good else 'FAIL'}"
             print(line)
-    if args.quick:
-        ok &= sweep(stack, robot, world, 30, 10, 2, 1, 2, (8, 100, 500), False, not args.one_thread)
-    else:
-        ok &= sweep(stack, robot, world, 300, 100, 5, 4, 10, SWEEP, True, not args.one_thread)
+    # RobotEnv runs on one thread, so on whichever core it lands: one replay a round, in turn
+    # with the sweep's sizes, like them
     env_steps = 300 if args.quick else 20_000
-    env_repeats = 1 if args.quick else 3
-    er = env_rate(stack, world, robot, env_steps, env_repeats)
+    replay, env = env_replay(stack, world, robot, env_steps), []
+    each_round = lambda: env.append(replay())  # noqa: E731
+    if args.quick:
+        ok &= sweep(stack, robot, world, 30, 10, 2, 1, 2, (8, 100, 500), False, not args.one_thread, each_round)
+    else:
+        ok &= sweep(stack, robot, world, 300, 100, 5, 4, 10, SWEEP, True, not args.one_thread, each_round)
+    er = max(env)
     line = (f"RobotEnv B = 1: {er:12,.0f} steps/s  (up to {env_steps:,} steps of sense + act, the avoider's commands, "
-            f"best of {env_repeats})")
+            f"best of {len(env)} rounds)")
     if not args.quick:
         good = er >= ENV_FLOOR
         ok &= good
