@@ -126,12 +126,13 @@ def sweep(stack, robot, paper_world, batch: int, steps: int, rounds: int, ref_ro
         base = np.array(world.starts)
         starts = base[np.arange(batch) % len(base)]
         ref = reference_rate(stack, world, robot, base[np.arange(ref_robots) % len(base)], ref_steps)
-        fast_rate(stack, world, robot, starts, 2, 1, parallel=parallel)   # compile, and build the world's caches
+        run_episodes(stack, world, robot, starts, np.arange(len(starts)), max_steps=2, cast_all=True,
+                     parallel=parallel)   # compile, and build the world's caches
         runs.append((n, world, starts, ref))
     best = {n: (0.0, 0.0) for n in sizes}
     for _ in range(rounds):
         for n, world, starts, _ref in runs:
-            rate, _ = fast_rate(stack, world, robot, starts, steps, 1, parallel=parallel)
+            rate, _ = fast_rate(stack, world, robot, starts, steps, 1, parallel=parallel, warm=False)
             best[n] = (max(best[n][0], rate), max(best[n][1], LAST_CPU_RATE))
         if each_round is not None:
             each_round()
@@ -181,10 +182,11 @@ def reference_rate(stack, world, robot, starts: np.ndarray, steps: int, seed: in
     return n / (time.perf_counter() - t0)
 
 
-def fast_rate(stack, world, robot, starts: np.ndarray, steps: int, repeats: int, parallel: bool = False
-              ) -> tuple[float, int]:
+def fast_rate(stack, world, robot, starts: np.ndarray, steps: int, repeats: int, parallel: bool = False,
+              warm: bool = True) -> tuple[float, int]:
     seeds = np.arange(len(starts))
-    run_episodes(stack, world, robot, starts[:2], seeds[:2], max_steps=2, cast_all=True, parallel=parallel)  # compile
+    if warm:   # compile, and build the world's caches
+        run_episodes(stack, world, robot, starts[:2], seeds[:2], max_steps=2, cast_all=True, parallel=parallel)
     best, total = 0.0, 0
     global LAST_CPU_RATE
     LAST_CPU_RATE = 0.0
