@@ -20,9 +20,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from hdl.gateware.top import StackTop
-from hdl.verify.formal import prove_stack
-from hdl.verify.stacks import chain_stack
+from subsume.hdl.gateware.top import StackTop  # noqa: E402 - imported after the line that makes it possible
+from subsume.hdl.verify.formal import prove_stack  # noqa: E402 - imported after the line that makes it possible
+from subsume.hdl.verify.stacks import chain_stack  # noqa: E402 - imported after the line that makes it possible
 
 
 def measure(layers: list[int], work: Path, roms: tuple[str, ...] = ("bram", "lut")) -> list[dict]:
@@ -58,8 +58,10 @@ def main() -> None:
     print(head)
     print("|" + "---:|" * (3 + len(roms)))
     for r in rows:
-        cells = [f"{r[f'{rom}_s']:.1f} ({r[f'{rom}_ratio']:.1f}x)" + ("" if r[f"{rom}_proved"] else " FAILED")
-                 for rom in roms]
+        cells = [
+            f"{r[f'{rom}_s']:.1f} ({r[f'{rom}_ratio']:.1f}x)" + ("" if r[f"{rom}_proved"] else " FAILED")
+            for rom in roms
+        ]
         print(f"| {r['layers']} | {r['nodes']} | {r['depth']} | " + " | ".join(cells) + " |")
     print(f"all proved by induction: {all(r[f'{rom}_proved'] for r in rows for rom in roms)}")
     if args.json:

@@ -33,8 +33,11 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 NAV = ROOT / "examples/navigate"
-STEPS = (("seek.yaml", "seek", "evolve_seek.yaml"), ("avoid.yaml", "avoid", "evolve_avoid.yaml"),
-         ("stack.yaml", "follow", "evolve_follow.yaml"))
+STEPS = (
+    ("seek.yaml", "seek", "evolve_seek.yaml"),
+    ("avoid.yaml", "avoid", "evolve_avoid.yaml"),
+    ("stack.yaml", "follow", "evolve_follow.yaml"),
+)
 TEST_SEED = 90001
 PERTURBATIONS = ("noise=2x", "advance=+10%", "turn=-10%", "max_range=2.0", "threshold=+20%")
 FLOORS = {"reached": 0.90, "hits": 1.0, "seed": 0.85, "perturbed": 0.80}
@@ -42,9 +45,9 @@ FLOORS = {"reached": 0.90, "hits": 1.0, "seed": 0.85, "perturbed": 0.80}
 
 def evolve_navigator(seed: int, work: Path, quick: bool, nav: Path = NAV) -> tuple[Path, float, list[dict]]:
     """The README's steps for one GA seed, in ``work`` (a copy of examples/navigate)."""
-    from genetics.config import load_config
-    from genetics.evolve import Evolution, prepare
-    from genetics.outputs import write_into_stack
+    from subsume.genetics.config import load_config
+    from subsume.genetics.evolve import Evolution, prepare
+    from subsume.genetics.outputs import write_into_stack
 
     shutil.copytree(nav, work, ignore=shutil.ignore_patterns("runs", "*.png"))
     t0 = time.perf_counter()
@@ -52,13 +55,20 @@ def evolve_navigator(seed: int, work: Path, quick: bool, nav: Path = NAV) -> tup
     for stack_name, layer, cfg_name in STEPS:
         cfg = load_config(work / cfg_name)
         if quick:
-            cfg = replace(cfg, ga=replace(cfg.ga, population=6),
-                          stages=tuple(replace(s, generations=1) for s in cfg.stages))
+            cfg = replace(
+                cfg, ga=replace(cfg.ga, population=6), stages=tuple(replace(s, generations=1) for s in cfg.stages)
+            )
         prep = prepare(work / stack_name, layer, cfg)
         res = Evolution(prep, seed, work / "runs" / f"{layer}-seed{seed}").run()
         write_into_stack(prep, res, work / stack_name)
-        info.append({"layer": layer, "generations": res.generations, "validation": res.validation and
-                     res.validation["score"], "effective_states": res.effective_states})
+        info.append(
+            {
+                "layer": layer,
+                "generations": res.generations,
+                "validation": res.validation and res.validation["score"],
+                "effective_states": res.effective_states,
+            }
+        )
     wall = time.perf_counter() - t0
     (work / "done.json").write_text(json.dumps({"wall_s": wall, "steps": info}))
     return work / STEPS[-1][0], wall, info
@@ -75,7 +85,7 @@ def silenced(stack, *names: str):
 def run_groups(groups: list[dict], cases, trials: int, seed: int, max_steps: int) -> dict:
     """Rows, run group by group: a group's rows share a stack geometry, robot and perturbation and differ
     only in their tables, so they run as one simulator batch (rows x trials robots) per world."""
-    from genetics.worldeval import Row, perturb_robot
+    from subsume.genetics.worldeval import Row, perturb_robot
     from subsume.sim.baselines import baseline
     from subsume.sim.episodes import run_episodes
 
@@ -88,11 +98,21 @@ def run_groups(groups: list[dict], cases, trials: int, seed: int, max_steps: int
             rb = perturb_robot(g["robot"], g["perturb"]) if g.get("perturb") else g["robot"]
             tables = None
             if g.get("tables"):
-                tables = {layer: np.repeat(np.stack([t[layer] for t in g["tables"]]), trials, axis=0)
-                          for layer in g["tables"][0]}
-            eps = run_episodes(g["stack"], case.world, rb, np.tile(poses, (k, 1)), np.tile(seeds, k),
-                               max_steps=max_steps, noise=True, tables=tables,
-                               controller=baseline(g["ctrl"]) if g.get("ctrl") else None)
+                tables = {
+                    layer: np.repeat(np.stack([t[layer] for t in g["tables"]]), trials, axis=0)
+                    for layer in g["tables"][0]
+                }
+            eps = run_episodes(
+                g["stack"],
+                case.world,
+                rb,
+                np.tile(poses, (k, 1)),
+                np.tile(seeds, k),
+                max_steps=max_steps,
+                noise=True,
+                tables=tables,
+                controller=baseline(g["ctrl"]) if g.get("ctrl") else None,
+            )
             for j, name in enumerate(g["names"]):
                 sl = slice(j * trials, (j + 1) * trials)
                 r = out[name]
@@ -108,7 +128,7 @@ def run_groups(groups: list[dict], cases, trials: int, seed: int, max_steps: int
 
 def pooled(rows: list, name: str):
     """One row of several rows' trials, world by world (so the per-family breakdown still holds)."""
-    from genetics.worldeval import Row
+    from subsume.genetics.worldeval import Row
 
     p = Row(name)
     for k in ("reached", "hits", "steps", "dist", "backs"):
@@ -133,8 +153,8 @@ def main() -> int:
         args.seeds, args.worlds, args.trials, args.max_steps = "1,2", 5, 1, 200
     seeds = [int(s) for s in args.seeds.split(",")]
 
-    from genetics.encoding import Encoding
-    from genetics.worldeval import (  # noqa: F401
+    from subsume.genetics.encoding import Encoding
+    from subsume.genetics.worldeval import (  # noqa: F401
         WorldCase,
         family_name,
         markdown_rows,
@@ -158,9 +178,14 @@ def main() -> int:
                 shutil.rmtree(work)
             path, wall, info = evolve_navigator(s, work, args.quick, Path(args.example))
         evolved[s], timings[s], infos[s] = load_stack(path), wall, info
-        print(f"seed {s}: evolved in {wall:.0f} s: " + ", ".join(
-            f"{i['layer']} (validation {i['validation'] or 0:.3f}, {i['effective_states']} effective states)"
-            for i in info), flush=True)
+        print(
+            f"seed {s}: evolved in {wall:.0f} s: "
+            + ", ".join(
+                f"{i['layer']} (validation {i['validation'] or 0:.3f}, {i['effective_states']} effective states)"
+                for i in info
+            ),
+            flush=True,
+        )
     if args.evolve_only:
         return 0
 
@@ -181,36 +206,73 @@ def main() -> int:
     groups = [{"names": nav_names, "stack": first, "robot": robot, "tables": nav_tables}]
     for layer in first.layers:
         others = [n for n in first.layers if n != layer]
-        groups.append({"names": [f"{layer} alone (seed {seeds[0]})"], "stack": silenced(first, *others), "robot": robot})
-    groups.append({"names": [f"avoid over seek, no follow (seed {seeds[0]}: the two-level navigator)"],
-                   "stack": silenced(first, "follow"), "robot": robot})
+        groups.append(
+            {"names": [f"{layer} alone (seed {seeds[0]})"], "stack": silenced(first, *others), "robot": robot}
+        )
+    groups.append(
+        {
+            "names": [f"avoid over seek, no follow (seed {seeds[0]}: the two-level navigator)"],
+            "stack": silenced(first, "follow"),
+            "robot": robot,
+        }
+    )
     for b in ("potential-fields", "potential-fields+map"):
         groups.append({"names": [b], "stack": None, "robot": robot, "ctrl": b})
-    groups.append({"names": [f"hand follower over avoid and seek (seed {seeds[0]})"],
-                   "stack": first.replace_layer("follow", hand_follow), "robot": robot})
-    groups.append({"names": ["hand avoider over seek"], "robot": robot,
-                   "stack": silenced(first.replace_layer("avoid", hand_avoid), "follow")})
-    groups.append({"names": ["random follow table"], "robot": robot,
-                   "stack": first.with_layer("follow", first.layers["follow"].with_words(rnd_words))})
+    groups.append(
+        {
+            "names": [f"hand follower over avoid and seek (seed {seeds[0]})"],
+            "stack": first.replace_layer("follow", hand_follow),
+            "robot": robot,
+        }
+    )
+    groups.append(
+        {
+            "names": ["hand avoider over seek"],
+            "robot": robot,
+            "stack": silenced(first.replace_layer("avoid", hand_avoid), "follow"),
+        }
+    )
+    groups.append(
+        {
+            "names": ["random follow table"],
+            "robot": robot,
+            "stack": first.with_layer("follow", first.layers["follow"].with_words(rnd_words)),
+        }
+    )
     for p in PERTURBATIONS:
-        groups.append({"names": [f"{n} | {p}" for n in nav_names], "stack": first, "robot": robot,
-                       "tables": nav_tables, "perturb": parse_perturb(p)})
+        groups.append(
+            {
+                "names": [f"{n} | {p}" for n in nav_names],
+                "stack": first,
+                "robot": robot,
+                "tables": nav_tables,
+                "perturb": parse_perturb(p),
+            }
+        )
     rows = [n for g in groups for n in g["names"]]
     t0 = time.perf_counter()
     res = run_groups(groups, cases, args.trials, 0, args.max_steps)
     t_eval = time.perf_counter() - t0
     # the raw per-trial results first: a table is made from them, never the other way round
-    np.savez_compressed(out / "trials.npz", **{f"{name}::{k}": np.stack(getattr(r, k))
-                                                for name, r in res.items()
-                                                for k in ("reached", "hits", "steps", "dist", "backs")})
+    np.savez_compressed(
+        out / "trials.npz",
+        **{
+            f"{name}::{k}": np.stack(getattr(r, k))
+            for name, r in res.items()
+            for k in ("reached", "hits", "steps", "dist", "backs")
+        },
+    )
 
     nav = pooled([res[f"navigator seed {s}"] for s in seeds], f"navigator ({len(seeds)} seeds)")
     table = [nav] + [res[k] for k in rows if "|" not in k]
     perturbed = [pooled([res[f"navigator seed {s} | {p}"] for s in seeds], f"navigator, {p}") for p in PERTURBATIONS]
     fams = sorted({c.family for c in cases})
-    print(f"generalisation: {len(cases)} test worlds (seed {TEST_SEED}: " + ", ".join(
-        f"{f} {sum(c.family == f for c in cases)}" for f in fams) + f") x {args.trials} trials, "
-        f"at most {args.max_steps} steps, noise on; GA seeds {', '.join(map(str, seeds))}")
+    print(
+        f"generalisation: {len(cases)} test worlds (seed {TEST_SEED}: "
+        + ", ".join(f"{f} {sum(c.family == f for c in cases)}" for f in fams)
+        + f") x {args.trials} trials, "
+        f"at most {args.max_steps} steps, noise on; GA seeds {', '.join(map(str, seeds))}"
+    )
     print(markdown_rows(table, cases))
     print()
     print(markdown_rows(perturbed, cases))
@@ -219,23 +281,45 @@ def main() -> int:
     worst_p = min(p.summary()["rate"] for p in perturbed)
     pf = res["potential-fields"].summary()["rate"]
     print()
-    print(f"navigator reached      {d['rate']:.3f}   floor >= {FLOORS['reached']:.2f}: "
-          f"{'OK' if d['rate'] >= FLOORS['reached'] else 'MISSED'}")
-    print(f"navigator hits/trial   {d['hits_per_trial']:.3f}   floor <= {FLOORS['hits']:.2f}: "
-          f"{'OK' if d['hits_per_trial'] <= FLOORS['hits'] else 'MISSED'}")
-    print(f"worst seed reached     {min(per_seed.values()):.3f}   floor >= {FLOORS['seed']:.2f}: "
-          f"{'OK' if min(per_seed.values()) >= FLOORS['seed'] else 'MISSED'}  ("
-          + ", ".join(f"seed {s} {v:.3f}" for s, v in per_seed.items()) + ")")
-    print(f"worst perturbation     {worst_p:.3f}   floor >= {FLOORS['perturbed']:.2f}: "
-          f"{'OK' if worst_p >= FLOORS['perturbed'] else 'MISSED'}")
-    print(f"potential fields       {pf:.3f}   navigator / potential fields = "
-          f"{d['rate'] / pf if pf else float('inf'):.2f}x")
-    print("evolution wall time per seed (all steps): " + ", ".join(f"seed {s} {t:.0f} s" for s, t in timings.items())
-          + f"; evaluation {t_eval:.0f} s for {len(rows)} rows")
-    doc = {"test_seed": TEST_SEED, "worlds": len(cases), "trials": args.trials, "max_steps": args.max_steps,
-           "seeds": seeds, "evolution_s": timings, "steps": infos,
-           "rows": [r.as_dict(cases) for r in table], "perturbed": [r.as_dict(cases) for r in perturbed],
-           "per_seed": per_seed}
+    print(
+        f"navigator reached      {d['rate']:.3f}   floor >= {FLOORS['reached']:.2f}: "
+        f"{'OK' if d['rate'] >= FLOORS['reached'] else 'MISSED'}"
+    )
+    print(
+        f"navigator hits/trial   {d['hits_per_trial']:.3f}   floor <= {FLOORS['hits']:.2f}: "
+        f"{'OK' if d['hits_per_trial'] <= FLOORS['hits'] else 'MISSED'}"
+    )
+    print(
+        f"worst seed reached     {min(per_seed.values()):.3f}   floor >= {FLOORS['seed']:.2f}: "
+        f"{'OK' if min(per_seed.values()) >= FLOORS['seed'] else 'MISSED'}  ("
+        + ", ".join(f"seed {s} {v:.3f}" for s, v in per_seed.items())
+        + ")"
+    )
+    print(
+        f"worst perturbation     {worst_p:.3f}   floor >= {FLOORS['perturbed']:.2f}: "
+        f"{'OK' if worst_p >= FLOORS['perturbed'] else 'MISSED'}"
+    )
+    print(
+        f"potential fields       {pf:.3f}   navigator / potential fields = "
+        f"{d['rate'] / pf if pf else float('inf'):.2f}x"
+    )
+    print(
+        "evolution wall time per seed (all steps): "
+        + ", ".join(f"seed {s} {t:.0f} s" for s, t in timings.items())
+        + f"; evaluation {t_eval:.0f} s for {len(rows)} rows"
+    )
+    doc = {
+        "test_seed": TEST_SEED,
+        "worlds": len(cases),
+        "trials": args.trials,
+        "max_steps": args.max_steps,
+        "seeds": seeds,
+        "evolution_s": timings,
+        "steps": infos,
+        "rows": [r.as_dict(cases) for r in table],
+        "perturbed": [r.as_dict(cases) for r in perturbed],
+        "per_seed": per_seed,
+    }
     (out / "results.json").write_text(json.dumps(doc, indent=2))
     print(f"results: {out / 'results.json'}")
     return 0

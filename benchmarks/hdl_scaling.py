@@ -32,17 +32,17 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))   # run from a checkout without installing
+sys.path.insert(0, str(ROOT))  # run from a checkout without installing
 
-from hdl.build.synth import synthesize  # noqa: E402
-from hdl.gateware.top import RegisteredTop, StackTop  # noqa: E402
-from hdl.verify.check import decision_latency  # noqa: E402
-from hdl.verify.stacks import chain_stack  # noqa: E402
-from subsume import BatchMachine, Machine  # noqa: E402
-from subsume.yamlio import atomic_write  # noqa: E402
+from subsume import BatchMachine, Machine  # noqa: E402 - imported after the line that makes it possible
+from subsume.hdl.build.synth import synthesize  # noqa: E402 - imported after the line that makes it possible
+from subsume.hdl.gateware.top import RegisteredTop, StackTop  # noqa: E402 - imported after the line that makes it possible
+from subsume.hdl.verify.check import decision_latency  # noqa: E402 - imported after the line that makes it possible
+from subsume.hdl.verify.stacks import chain_stack  # noqa: E402 - imported after the line that makes it possible
+from subsume.yamlio import atomic_write  # noqa: E402 - imported after the line that makes it possible
 
-MAX_II_LES = 2210   # the paper's Terasic MAX II Micro Kit, EPM2210 (no RAM blocks)
-FLOORS = {4: 110.0, 8: 120.0, 16: 100.0}     # default mode, MHz, worst seed
+MAX_II_LES = 2210  # the paper's Terasic MAX II Micro Kit, EPM2210 (no RAM blocks)
+FLOORS = {4: 110.0, 8: 120.0, 16: 100.0}  # default mode, MHz, worst seed
 PIPELINE_FLOORS = {16: 150.0}
 UP5K_LCS = 5280
 
@@ -65,28 +65,52 @@ def python_rates(stack, ticks: int, batch: int, batch_ticks: int, seed: int = 0)
     return {"machine": machine, "batch": batched}
 
 
-def measure(n_layers: int, work: Path, *, with_bare: bool, with_lut: bool, ticks: int, batch: int,
-            batch_ticks: int, seeds: int, seed: int = 1, pipeline: int = 4) -> dict:
+def measure(
+    n_layers: int,
+    work: Path,
+    *,
+    with_bare: bool,
+    with_lut: bool,
+    ticks: int,
+    batch: int,
+    batch_ticks: int,
+    seeds: int,
+    seed: int = 1,
+    pipeline: int = 4,
+) -> dict:
     stack = chain_stack(n_layers, seed=seed)
-    row: dict = {"layers": n_layers, "memory_bits": sum(l.memory_bits for l in stack.layers.values())}
+    row: dict = {"layers": n_layers, "memory_bits": sum(layer.memory_bits for layer in stack.layers.values())}
     reg = synthesize(RegisteredTop(stack), f"chain{n_layers}", "ice40-up5k", work / f"reg{n_layers}", seeds=seeds)
     if not reg.ok:
         raise RuntimeError(reg.error)
     spread = [f for f in reg.fmax_by_seed.values() if f]
-    row.update(lcs=reg.lcs, bram=reg.bram, ffs=reg.ffs, fmax_mhz=reg.fmax_mhz, fmax_min_mhz=min(spread),
-               seeds=seeds)
+    row.update(lcs=reg.lcs, bram=reg.bram, ffs=reg.ffs, fmax_mhz=reg.fmax_mhz, fmax_min_mhz=min(spread), seeds=seeds)
     if pipeline:
-        pipe = synthesize(RegisteredTop(stack, pipeline=pipeline), f"chain{n_layers}", "ice40-up5k",
-                          work / f"pipe{n_layers}", seeds=seeds, abc9_dff=True)
+        pipe = synthesize(
+            RegisteredTop(stack, pipeline=pipeline),
+            f"chain{n_layers}",
+            "ice40-up5k",
+            work / f"pipe{n_layers}",
+            seeds=seeds,
+            abc9_dff=True,
+        )
         if not pipe.ok:
             raise RuntimeError(pipe.error)
-        row.update(pipeline=pipeline, pipe_lcs=pipe.lcs, pipe_ffs=pipe.ffs, pipe_fmax_mhz=pipe.fmax_mhz,
-                   pipe_fmax_min_mhz=min(f for f in pipe.fmax_by_seed.values() if f),
-                   latency_pipeline=decision_latency(stack, pipeline=pipeline)["latency"])
+        row.update(
+            pipeline=pipeline,
+            pipe_lcs=pipe.lcs,
+            pipe_ffs=pipe.ffs,
+            pipe_fmax_mhz=pipe.fmax_mhz,
+            pipe_fmax_min_mhz=min(f for f in pipe.fmax_by_seed.values() if f),
+            latency_pipeline=decision_latency(stack, pipeline=pipeline)["latency"],
+        )
     if with_bare:
         bare = synthesize(StackTop(stack), f"chain{n_layers}", "ice40-up5k", work / f"bare{n_layers}", seeds=seeds)
-        row.update(bare_lcs=bare.lcs, bare_fmax_mhz=bare.fmax_mhz,
-                   bare_fmax_min_mhz=min(f for f in bare.fmax_by_seed.values() if f))
+        row.update(
+            bare_lcs=bare.lcs,
+            bare_fmax_mhz=bare.fmax_mhz,
+            bare_fmax_min_mhz=min(f for f in bare.fmax_by_seed.values() if f),
+        )
     if with_lut:
         lut = synthesize(RegisteredTop(stack, rom="lut"), f"chain{n_layers}", "ice40-up5k", work / f"lut{n_layers}")
         row.update(lut_lcs=lut.lcs, lut_bram=lut.bram, lut_fmax_mhz=lut.fmax_mhz)
@@ -94,7 +118,7 @@ def measure(n_layers: int, work: Path, *, with_bare: bool, with_lut: bool, ticks
     row["latency_registered"] = decision_latency(stack, registered=True)["latency"]
     rates = python_rates(stack, ticks, batch, batch_ticks)
     row["machine_per_s"], row["batch_per_s"] = rates["machine"], rates["batch"]
-    row["fpga_per_s"] = reg.fmax_mhz * 1e6          # one decision per clock
+    row["fpga_per_s"] = reg.fmax_mhz * 1e6  # one decision per clock
     return row
 
 
@@ -112,11 +136,13 @@ def markdown(rows: list[dict], batch: int) -> str:
     seeds = rows[0].get("seeds", 1)
     head = "Fmax (MHz)" if seeds <= 1 else f"Fmax (MHz), best of {seeds} seeds (worst)"
     pipe = rows[0].get("pipeline", 0)
-    lines = [f"| layers | table bits | LCs | BRAM | FFs | {head} | bare top: {head} | LCs, ROMs in logic "
-             f"| latency (edges) | pipeline {pipe}: LCs | pipeline {pipe}: {head} | pipeline {pipe}: latency "
-             f"| FPGA decisions/s | Machine decisions/s | BatchMachine decisions/s "
-             f"(B={batch}) | FPGA / Machine | FPGA / BatchMachine |",
-             "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    lines = [
+        f"| layers | table bits | LCs | BRAM | FFs | {head} | bare top: {head} | LCs, ROMs in logic "
+        f"| latency (edges) | pipeline {pipe}: LCs | pipeline {pipe}: {head} | pipeline {pipe}: latency "
+        f"| FPGA decisions/s | Machine decisions/s | BatchMachine decisions/s "
+        f"(B={batch}) | FPGA / Machine | FPGA / BatchMachine |",
+        "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+    ]
     for r in rows:
         lat = f"{r['latency_bare']} ({r['latency_registered']} at registered pins)"
         lines.append(
@@ -127,12 +153,14 @@ def markdown(rows: list[dict], batch: int) -> str:
             f"{_fmt(r.get('latency_pipeline'))} | "
             f"{r['fpga_per_s']:.3g} | "
             f"{r['machine_per_s']:.3g} | {r['batch_per_s']:.3g} | {r['fpga_per_s'] / r['machine_per_s']:,.0f} x | "
-            f"{r['fpga_per_s'] / r['batch_per_s']:,.0f} x |")
+            f"{r['fpga_per_s'] / r['batch_per_s']:,.0f} x |"
+        )
     return "\n".join(lines) + "\n"
 
 
 def plot(rows: list[dict], path: Path, batch: int) -> None:
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
@@ -155,8 +183,12 @@ def plot(rows: list[dict], path: Path, batch: int) -> None:
     if all(r.get("bare_fmax_mhz") for r in rows):
         ax2.plot(n, [r["bare_fmax_mhz"] * 1e6 for r in rows], "o:", label="UP5K at Fmax (bare top)")
     if all(r.get("pipe_fmax_mhz") for r in rows):
-        ax2.plot(n, [r["pipe_fmax_mhz"] * 1e6 for r in rows], "D-.",
-                 label=f"UP5K at Fmax, pipeline {rows[0]['pipeline']} (latency {rows[0]['latency_pipeline']})")
+        ax2.plot(
+            n,
+            [r["pipe_fmax_mhz"] * 1e6 for r in rows],
+            "D-.",
+            label=f"UP5K at Fmax, pipeline {rows[0]['pipeline']} (latency {rows[0]['latency_pipeline']})",
+        )
     ax2.plot(n, [r["batch_per_s"] for r in rows], "s-", label=f"BatchMachine, {batch} robots")
     ax2.plot(n, [r["machine_per_s"] for r in rows], "^-", label="Machine, one robot")
     ax2.set_yscale("log")
@@ -190,12 +222,25 @@ def main(argv: list[str] | None = None) -> int:
     rows = []
     for n in layers:
         t0 = time.perf_counter()
-        rows.append(measure(n, Path(args.work), with_bare=not quick, with_lut=not quick,
-                            ticks=300 if quick else 5000, batch=batch, batch_ticks=20 if quick else 200,
-                            seeds=args.seeds or (1 if quick else 5), pipeline=args.pipeline))
+        rows.append(
+            measure(
+                n,
+                Path(args.work),
+                with_bare=not quick,
+                with_lut=not quick,
+                ticks=300 if quick else 5000,
+                batch=batch,
+                batch_ticks=20 if quick else 200,
+                seeds=args.seeds or (1 if quick else 5),
+                pipeline=args.pipeline,
+            )
+        )
         r = rows[-1]
-        print(f"{n} layer(s): {r['lcs']} LCs, {r['bram']} BRAM, {r['fmax_mhz']:.1f} MHz, latency "
-              f"{r['latency_bare']} edge(s)  [{time.perf_counter() - t0:.1f} s]", flush=True)
+        print(
+            f"{n} layer(s): {r['lcs']} LCs, {r['bram']} BRAM, {r['fmax_mhz']:.1f} MHz, latency "
+            f"{r['latency_bare']} edge(s)  [{time.perf_counter() - t0:.1f} s]",
+            flush=True,
+        )
     table = markdown(rows, batch)
     print()
     print(table)
@@ -204,20 +249,26 @@ def main(argv: list[str] | None = None) -> int:
     for r in rows:
         floor = FLOORS.get(r["layers"])
         if floor:
-            print(f"{r['layers']} layers, default mode: worst seed {r['fmax_min_mhz']:.1f} MHz registered "
-                  f"(best {r['fmax_mhz']:.1f}); floor >= {floor:.0f} MHz: "
-                  + ("met" if r["fmax_min_mhz"] >= floor else "NOT MET"))
+            print(
+                f"{r['layers']} layers, default mode: worst seed {r['fmax_min_mhz']:.1f} MHz registered "
+                f"(best {r['fmax_mhz']:.1f}); floor >= {floor:.0f} MHz: "
+                + ("met" if r["fmax_min_mhz"] >= floor else "NOT MET")
+            )
         floor = PIPELINE_FLOORS.get(r["layers"])
         if floor and r.get("pipe_fmax_min_mhz"):
-            print(f"{r['layers']} layers, pipeline {r['pipeline']}: worst seed {r['pipe_fmax_min_mhz']:.1f} MHz "
-                  f"(best {r['pipe_fmax_mhz']:.1f}); floor >= {floor:.0f} MHz: "
-                  + ("met" if r["pipe_fmax_min_mhz"] >= floor else "NOT MET"))
+            print(
+                f"{r['layers']} layers, pipeline {r['pipeline']}: worst seed {r['pipe_fmax_min_mhz']:.1f} MHz "
+                f"(best {r['pipe_fmax_mhz']:.1f}); floor >= {floor:.0f} MHz: "
+                + ("met" if r["pipe_fmax_min_mhz"] >= floor else "NOT MET")
+            )
     pl = {r.get("latency_pipeline") for r in rows}
     if rows[0].get("pipeline"):
         print(f"pipeline latency constant: {len(pl) == 1} ({sorted(pl)} edges; expected {1 + rows[0]['pipeline']})")
     big = rows[-1]
-    print(f"{big['layers']} layers: {big['lcs']} of {UP5K_LCS:,} UP5K LCs; ROMs in logic "
-          f"{big.get('lut_lcs', '—')} LCs vs MAX II EPM2210's {MAX_II_LES:,} LEs")
+    print(
+        f"{big['layers']} layers: {big['lcs']} of {UP5K_LCS:,} UP5K LCs; ROMs in logic "
+        f"{big.get('lut_lcs', '—')} LCs vs MAX II EPM2210's {MAX_II_LES:,} LEs"
+    )
     if args.plot:
         plot(rows, Path(args.plot), batch)
         print(f"plot: {args.plot}")

@@ -31,15 +31,15 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from subsume.sim import planning  # noqa: E402
-from subsume.sim.roadmap import SegmentGrid, clear_pairs  # noqa: E402
-from subsume.sim.world import Obstacle, World, arena_walls  # noqa: E402
+from subsume.sim import planning  # noqa: E402 - imported after the line that makes it possible
+from subsume.sim.roadmap import SegmentGrid, clear_pairs  # noqa: E402 - imported after the line that makes it possible
+from subsume.sim.world import Obstacle, World, arena_walls  # noqa: E402 - imported after the line that makes it possible
 
 FLOOR_SEGMENTS = 2000
 FLOOR_SECONDS = 2.0
 SIZES = (8, 100, 500, 2000, 5000)
 QUICK = (8, 100, 500)
-BOX = 0.12       # m, the largest box side
+BOX = 0.12  # m, the largest box side
 
 
 def clutter(segments: int, seed: int = 0) -> World:
@@ -52,8 +52,9 @@ def clutter(segments: int, seed: int = 0) -> World:
         x, y = rng.uniform(0.3, side - 0.3 - BOX, 2)
         w, h = rng.uniform(0.3 * BOX, BOX, 2)
         obs.append(Obstacle(f"box{i}", "obstacle", np.array([[x, y], [x + w, y], [x + w, y + h], [x, y + h]]), True))
-    return World(f"clutter{segments}", (side, side), tuple(obs) + tuple(arena_walls(side, side)),
-                 goal=(side - 0.15, side - 0.15))
+    return World(
+        f"clutter{segments}", (side, side), tuple(obs) + tuple(arena_walls(side, side)), goal=(side - 0.15, side - 0.15)
+    )
 
 
 def brute_time(world: World, pts: np.ndarray, sample: int, rng: np.random.Generator) -> tuple[float, bool]:
@@ -87,10 +88,21 @@ def measure(segments: int, sample: int, seed: int = 0) -> dict:
     edge_s = time.perf_counter() - t3
     brute, agree = brute_time(world, pts, sample, np.random.default_rng(seed)) if len(pts) > 1 else (0.0, True)
     clear = min(world.clearance(p) for p in ref)
-    return dict(segments=len(world.segments), nodes=g.number_of_nodes(), edges=g.number_of_edges(),
-                map_s=t1 - t0, path_s=t2 - t1, plan_s=t2 - t0, plan_cpu=c2 - c0, edge_s=edge_s, brute_s=brute,
-                ratio=brute / edge_s if edge_s > 0 else float("inf"), agree=agree,
-                reached=bool(np.allclose(ref[-1], world.goal)), clearance=clear)
+    return dict(
+        segments=len(world.segments),
+        nodes=g.number_of_nodes(),
+        edges=g.number_of_edges(),
+        map_s=t1 - t0,
+        path_s=t2 - t1,
+        plan_s=t2 - t0,
+        plan_cpu=c2 - c0,
+        edge_s=edge_s,
+        brute_s=brute,
+        ratio=brute / edge_s if edge_s > 0 else float("inf"),
+        agree=agree,
+        reached=bool(np.allclose(ref[-1], world.goal)),
+        clearance=clear,
+    )
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -100,21 +112,27 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--sample", type=int, default=400, help="pairs timed with the all-segments test")
     a = ap.parse_args(argv)
     sizes = a.sizes or (QUICK if a.quick else SIZES)
-    measure(100, 10)          # compile (or load) the grid's kernels outside the timings
+    measure(100, 10)  # compile (or load) the grid's kernels outside the timings
     print("planning: automatic map + reference path in generated clutter; reference = all-segments test per pair")
-    print(f"{'segments':>8} {'nodes':>6} {'edges':>7} {'map s':>7} {'path s':>7} {'plan s':>7} {'cpu s':>7} "
-          f"{'edges s':>8} {'brute s':>8} {'ratio':>7} agree reached clearance")
+    print(
+        f"{'segments':>8} {'nodes':>6} {'edges':>7} {'map s':>7} {'path s':>7} {'plan s':>7} {'cpu s':>7} "
+        f"{'edges s':>8} {'brute s':>8} {'ratio':>7} agree reached clearance"
+    )
     ok = True
     for n in sizes:
         r = measure(n, a.sample)
-        print(f"{r['segments']:8d} {r['nodes']:6d} {r['edges']:7d} {r['map_s']:7.3f} {r['path_s']:7.3f} "
-              f"{r['plan_s']:7.3f} {r['plan_cpu']:7.3f} {r['edge_s']:8.3f} {r['brute_s']:8.2f} {r['ratio']:7.1f} "
-              f"{'yes' if r['agree'] else 'NO':>5} {'yes' if r['reached'] else 'NO':>7} {r['clearance']:9.3f}")
+        print(
+            f"{r['segments']:8d} {r['nodes']:6d} {r['edges']:7d} {r['map_s']:7.3f} {r['path_s']:7.3f} "
+            f"{r['plan_s']:7.3f} {r['plan_cpu']:7.3f} {r['edge_s']:8.3f} {r['brute_s']:8.2f} {r['ratio']:7.1f} "
+            f"{'yes' if r['agree'] else 'NO':>5} {'yes' if r['reached'] else 'NO':>7} {r['clearance']:9.3f}"
+        )
         ok &= r["agree"] and r["reached"] and r["clearance"] >= planning.ROBOT_RADIUS - 1e-9
         if r["segments"] >= FLOOR_SEGMENTS and r["segments"] <= 1.1 * FLOOR_SEGMENTS:
             met = r["plan_cpu"] <= FLOOR_SECONDS
-            print(f"floor: {r['segments']} segments plan in {r['plan_cpu']:.3f} s of CPU ({r['plan_s']:.3f} s wall) "
-                  f"(<= {FLOOR_SECONDS:g} s): {'PASS' if met else 'FAIL'}")
+            print(
+                f"floor: {r['segments']} segments plan in {r['plan_cpu']:.3f} s of CPU ({r['plan_s']:.3f} s wall) "
+                f"(<= {FLOOR_SECONDS:g} s): {'PASS' if met else 'FAIL'}"
+            )
             ok &= met
     print("result: " + ("PASS" if ok else "FAIL"))
     return 0 if ok else 1

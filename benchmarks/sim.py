@@ -31,18 +31,18 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from subsume import Machine, load_stack  # noqa: E402
-from subsume.layer import unpack_fields  # noqa: E402
-from subsume.sim.episodes import run_episodes  # noqa: E402
-from subsume.sim.laser import pymunk_space, reference_scan  # noqa: E402
-from subsume.sim.robot import load_robot  # noqa: E402
-from subsume.sim.world_spec import load_world  # noqa: E402
+from subsume import Machine, load_stack  # noqa: E402 - imported after the line that makes it possible
+from subsume.layer import unpack_fields  # noqa: E402 - imported after the line that makes it possible
+from subsume.sim.episodes import run_episodes  # noqa: E402 - imported after the line that makes it possible
+from subsume.sim.laser import pymunk_space, reference_scan  # noqa: E402 - imported after the line that makes it possible
+from subsume.sim.robot import load_robot  # noqa: E402 - imported after the line that makes it possible
+from subsume.sim.world_spec import load_world  # noqa: E402 - imported after the line that makes it possible
 
-FLOOR_RATE = 100_000     # robot-steps/s at B = 100 (issue 3)
-FLOOR_RATIO = 100.0      # x the reference
+FLOOR_RATE = 100_000  # robot-steps/s at B = 100 (issue 3)
+FLOOR_RATIO = 100.0  # x the reference
 SWEEP = (8, 100, 500, 2000, 10_000)
-SWEEP_FLOORS = {8: 400_000, 2000: 100_000, 10_000: 40_000}   # robot-steps/s at B = 300 on 2 cores (issue 11)
-ENV_FLOOR = 50_000       # RobotEnv steps/s at B = 1 (issue 11)
+SWEEP_FLOORS = {8: 400_000, 2000: 100_000, 10_000: 40_000}  # robot-steps/s at B = 300 on 2 cores (issue 11)
+ENV_FLOOR = 50_000  # RobotEnv steps/s at B = 1 (issue 11)
 
 
 def clutter_world(n_segments: int, seed: int = 0, side: float = 0.25, per_box: float = 0.64):
@@ -65,11 +65,16 @@ def clutter_world(n_segments: int, seed: int = 0, side: float = 0.25, per_box: f
     for k, (cx, cy) in enumerate(centres):
         a = rng.uniform(0, math.pi / 2)
         c, s = math.cos(a) * side / 2, math.sin(a) * side / 2
-        pts = np.array([[cx + c - s, cy + s + c], [cx - c - s, cy - s + c], [cx - c + s, cy - s - c],
-                        [cx + c + s, cy + s - c]])
+        pts = np.array(
+            [[cx + c - s, cy + s + c], [cx - c - s, cy - s + c], [cx - c + s, cy - s - c], [cx + c + s, cy + s - c]]
+        )
         obstacles.append(Obstacle(f"box{k}", "obstacle", pts))
-    world = World(f"clutter{n_segments}", (size, size), tuple(obstacles) + tuple(arena_walls(size, size)),
-                  goal=(size / 2, size / 2))
+    world = World(
+        f"clutter{n_segments}",
+        (size, size),
+        tuple(obstacles) + tuple(arena_walls(size, size)),
+        goal=(size / 2, size / 2),
+    )
     starts = []
     while len(starts) < 64:
         p = (rng.uniform(0.1, size - 0.1), rng.uniform(0.1, size - 0.1), rng.uniform(-math.pi, math.pi))
@@ -90,9 +95,10 @@ def env_replay(stack, world, robot, steps: int):
     start, seed = world.starts[0], 1
     ep = run_episodes(stack, world, robot, [start], [seed], max_steps=steps, record=True)
     n = int(ep.n_steps[0])
-    cmds = list(zip(ep.ticks["dir"][0, :n].tolist(), ep.ticks["mag"][0, :n].tolist(),
-                    ep.ticks["valid"][0, :n].tolist()))
-    path = ep.poses[0, :n + 1]
+    cmds = list(
+        zip(ep.ticks["dir"][0, :n].tolist(), ep.ticks["mag"][0, :n].tolist(), ep.ticks["valid"][0, :n].tolist())
+    )
+    path = ep.poses[0, : n + 1]
     RobotEnv(world, robot, start, seed=seed).sense()  # load the kernels
 
     def replay() -> float:
@@ -104,11 +110,24 @@ def env_replay(stack, world, robot, steps: int):
         rate = n / (time.perf_counter() - t0)
         assert np.array_equal(np.array(env.trajectory), path), "the replay left the recorded path"
         return rate
+
     return replay
 
 
-def sweep(stack, robot, paper_world, batch: int, steps: int, rounds: int, ref_robots: int, ref_steps: int,
-          sizes: tuple[int, ...], check: bool, parallel: bool, each_round=None) -> bool:
+def sweep(
+    stack,
+    robot,
+    paper_world,
+    batch: int,
+    steps: int,
+    rounds: int,
+    ref_robots: int,
+    ref_steps: int,
+    sizes: tuple[int, ...],
+    check: bool,
+    parallel: bool,
+    each_round=None,
+) -> bool:
     """Each size's best of ``rounds``, the sizes timed in turn in every round.
 
     This machine is shared: its speed changes by up to 2x from one minute to the next, and
@@ -117,17 +136,20 @@ def sweep(stack, robot, paper_world, batch: int, steps: int, rounds: int, ref_ro
     the best of them is the rate of the code on these cores (interference only ever slows
     a run down). ``each_round()``, if given, runs at the end of every round."""
     ok = True
-    print(f"segments sweep: B = {batch}, {robot.rays} rays cast, noise on, K = {steps}, "
-          f"{'robots shared by all numba threads' if parallel else 'one thread'}, best of {rounds} rounds taken in "
-          f"turn; the CPU-second rate counts every thread")
+    print(
+        f"segments sweep: B = {batch}, {robot.rays} rays cast, noise on, K = {steps}, "
+        f"{'robots shared by all numba threads' if parallel else 'one thread'}, best of {rounds} rounds taken in "
+        f"turn; the CPU-second rate counts every thread"
+    )
     runs = []
     for n in sizes:
         world = paper_world if n == 8 else clutter_world(n)
         base = np.array(world.starts)
         starts = base[np.arange(batch) % len(base)]
         ref = reference_rate(stack, world, robot, base[np.arange(ref_robots) % len(base)], ref_steps)
-        run_episodes(stack, world, robot, starts, np.arange(len(starts)), max_steps=2, cast_all=True,
-                     parallel=parallel)   # compile, and build the world's caches
+        run_episodes(
+            stack, world, robot, starts, np.arange(len(starts)), max_steps=2, cast_all=True, parallel=parallel
+        )  # compile, and build the world's caches
         runs.append((n, world, starts, ref))
     best = {n: (0.0, 0.0) for n in sizes}
     for _ in range(rounds):
@@ -138,8 +160,10 @@ def sweep(stack, robot, paper_world, batch: int, steps: int, rounds: int, ref_ro
             each_round()
     for n, world, _starts, ref in runs:
         rate, cpu = best[n]
-        line = (f"segments {len(world.segments):6d}: batched {rate:12,.0f} robot-steps/s  reference {ref:10,.0f}  "
-                f"ratio {rate / ref:8.1f}x  ({cpu:,.0f} per CPU-second)")
+        line = (
+            f"segments {len(world.segments):6d}: batched {rate:12,.0f} robot-steps/s  reference {ref:10,.0f}  "
+            f"ratio {rate / ref:8.1f}x  ({cpu:,.0f} per CPU-second)"
+        )
         if check and n in SWEEP_FLOORS:
             good = rate >= SWEEP_FLOORS[n]
             ok &= good
@@ -163,7 +187,7 @@ def reference_rate(stack, world, robot, starts: np.ndarray, steps: int, seed: in
             rays = reference_scan(space, robot, np.array([x, y, th]))
             hit = rays < robot.max_range
             rays[hit] = np.clip(rays[hit] + rng.normal(0, robot.range_noise.scale, hit.sum()), 0, robot.max_range)
-            bits = {name: int(rays[s:s + c].mean() < thr) for name, s, c, thr in regions}
+            bits = {name: int(rays[s : s + c].mean() < thr) for name, s, c, thr in regions}
             out = m.step({k: bits[k] for k in stack.sensors})["motors"]
             f = unpack_fields(fields, out.data)
             d, mag = int(f["dir"]), int(f["mag"])
@@ -174,18 +198,22 @@ def reference_rate(stack, world, robot, starts: np.ndarray, steps: int, seed: in
                 else:
                     s = (robot.advance[mag] + rng.uniform(-1, 1) * robot.advance_noise.scale) * (1 if d == 0 else -1)
                     ex, ey = x + s * math.cos(th), y + s * math.sin(th)
-                    hits = [q.alpha for q in (sh.segment_query((x, y), (ex, ey), robot.radius) for sh in shapes)
-                            if q is not None]
+                    hits = [
+                        q.alpha
+                        for q in (sh.segment_query((x, y), (ex, ey), robot.radius) for sh in shapes)
+                        if q is not None
+                    ]
                     a = max(min(hits) - 1e-9 / abs(s), 0.0) if hits else 1.0
                     x, y = x + a * (ex - x), y + a * (ey - y)
             n += 1
     return n / (time.perf_counter() - t0)
 
 
-def fast_rate(stack, world, robot, starts: np.ndarray, steps: int, repeats: int, parallel: bool = False,
-              warm: bool = True) -> tuple[float, int]:
+def fast_rate(
+    stack, world, robot, starts: np.ndarray, steps: int, repeats: int, parallel: bool = False, warm: bool = True
+) -> tuple[float, int]:
     seeds = np.arange(len(starts))
-    if warm:   # compile, and build the world's caches
+    if warm:  # compile, and build the world's caches
         run_episodes(stack, world, robot, starts[:2], seeds[:2], max_steps=2, cast_all=True, parallel=parallel)
     best, total = 0.0, 0
     global LAST_CPU_RATE
@@ -200,16 +228,23 @@ def fast_rate(stack, world, robot, starts: np.ndarray, steps: int, repeats: int,
     return best, total
 
 
-LAST_CPU_RATE = 0.0   # robot-steps per CPU-second of this process in the last fast_rate (all threads)
+LAST_CPU_RATE = 0.0  # robot-steps per CPU-second of this process in the last fast_rate (all threads)
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="tiny sizes (a smoke test, no floors checked)")
-    ap.add_argument("--parallel", action="store_true", help="also time the paper-world batches with the robots "
-                    "split over all threads")
-    ap.add_argument("--one-thread", action="store_true", help="run the segments sweep on one thread (by default "
-                    "its robots are split over every numba thread: the floors are for 2 cores)")
+    ap.add_argument(
+        "--parallel",
+        action="store_true",
+        help="also time the paper-world batches with the robots split over all threads",
+    )
+    ap.add_argument(
+        "--one-thread",
+        action="store_true",
+        help="run the segments sweep on one thread (by default "
+        "its robots are split over every numba thread: the floors are for 2 cores)",
+    )
     args = ap.parse_args(argv)
     world = load_world(ROOT / "examples/paper/world.yaml")
     robot = load_robot("paper")
@@ -217,11 +252,15 @@ def main(argv: list[str] | None = None) -> int:
     base = np.array(world.starts)
     steps, repeats, ref_robots, ref_steps = (20, 1, 2, 3) if args.quick else (300, 3, 10, 20)
     sizes = (10,) if args.quick else (100, 2000)
-    print(f"world {world.name}: {len(world.segments)} segments; robot {robot.name}: {robot.rays} rays cast, "
-          f"noise on; stack {stack.name}; K = {steps}")
+    print(
+        f"world {world.name}: {len(world.segments)} segments; robot {robot.name}: {robot.rays} rays cast, "
+        f"noise on; stack {stack.name}; K = {steps}"
+    )
     ref = reference_rate(stack, world, robot, base[np.arange(ref_robots) % len(base)], ref_steps)
-    print(f"reference (per robot, per ray pymunk segment queries): {ref:12,.0f} robot-steps/s "
-          f"({ref_robots} robots x {ref_steps} steps)")
+    print(
+        f"reference (per robot, per ray pymunk segment queries): {ref:12,.0f} robot-steps/s "
+        f"({ref_robots} robots x {ref_steps} steps)"
+    )
     ok = True
     for b in sizes:
         starts = base[np.arange(b) % len(base)]
@@ -229,8 +268,10 @@ def main(argv: list[str] | None = None) -> int:
         for par in modes:
             rate, n = fast_rate(stack, world, robot, starts, steps, repeats, par)
             tag = f"B = {b:4d}{' parallel' if par else ''}"
-            line = f"batched {tag}: {rate:12,.0f} robot-steps/s  ({n:,} steps, best of {repeats})  " \
-                   f"ratio {rate / ref:7.1f}x"
+            line = (
+                f"batched {tag}: {rate:12,.0f} robot-steps/s  ({n:,} steps, best of {repeats})  "
+                f"ratio {rate / ref:7.1f}x"
+            )
             if b == 100 and not par and not args.quick:
                 good = rate >= FLOOR_RATE and rate / ref >= FLOOR_RATIO
                 ok &= good
@@ -240,14 +281,19 @@ def main(argv: list[str] | None = None) -> int:
     # with the sweep's sizes, like them
     env_steps = 300 if args.quick else 20_000
     replay, env = env_replay(stack, world, robot, env_steps), []
-    each_round = lambda: env.append(replay())  # noqa: E731
+
+    def each_round() -> None:
+        env.append(replay())
+
     if args.quick:
         ok &= sweep(stack, robot, world, 30, 10, 2, 1, 2, (8, 100, 500), False, not args.one_thread, each_round)
     else:
         ok &= sweep(stack, robot, world, 300, 100, 5, 4, 10, SWEEP, True, not args.one_thread, each_round)
     er = max(env)
-    line = (f"RobotEnv B = 1: {er:12,.0f} steps/s  (up to {env_steps:,} steps of sense + act, the avoider's commands, "
-            f"best of {len(env)} rounds)")
+    line = (
+        f"RobotEnv B = 1: {er:12,.0f} steps/s  (up to {env_steps:,} steps of sense + act, the avoider's commands, "
+        f"best of {len(env)} rounds)"
+    )
     if not args.quick:
         good = er >= ENV_FLOOR
         ok &= good

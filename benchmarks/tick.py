@@ -18,11 +18,10 @@ import numpy as np
 from subsume import BatchMachine, Machine, load_stack
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "tests"))   # the random sensor streams the tests use too
-from support.randstack import random_sensor_stream  # noqa: E402
+sys.path.insert(0, str(ROOT / "tests"))  # the random sensor streams the tests use too
+from support.randstack import random_sensor_stream  # noqa: E402 - imported after the line that makes it possible
 
-
-FLOOR = 30   # batched robot-ticks/s over the per-robot loop, at B = 1000
+FLOOR = 30  # batched robot-ticks/s over the per-robot loop, at B = 1000
 
 
 def measure(batch: int, ticks: int, loop_robots: int, seed: int = 1, repeat: int = 5) -> dict[str, float]:
@@ -66,7 +65,7 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="tiny sizes, for the smoke test")
     args = ap.parse_args()
     if args.quick:
-        args.batch, args.ticks, args.loop_robots = 1000, 20, 5   # big enough a batch for the floor to hold
+        args.batch, args.ticks, args.loop_robots = 1000, 20, 5  # big enough a batch for the floor to hold
     r = measure(args.batch, args.ticks, args.loop_robots)
     print(f"three-layer stack, batch {args.batch}, {args.ticks} ticks")
     print(f"  batched engine  : {r['batched']:>14,.0f} robot-ticks/s")

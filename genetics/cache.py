@@ -11,8 +11,8 @@ from typing import Any
 
 import numpy as np
 
-from genetics.fitness import TERMS
-from genetics.parallel import Backend, EvalContext, Timing
+from subsume.genetics.fitness import TERMS
+from subsume.genetics.parallel import Backend, EvalContext, Timing
 
 __all__ = ["FitnessCache", "chromosome_key"]
 
@@ -29,9 +29,9 @@ class FitnessCache:
         self.backend = backend
         self.timing = timing if timing is not None else Timing()
         self.context: EvalContext | None = None
-        self.key: Any = None           # what the current context is (the schedule's key)
+        self.key: Any = None  # what the current context is (the schedule's key)
         self._memo: dict[bytes, tuple[float, dict]] = {}
-        self.new = 0                   # tables simulated since the last reset_counter()
+        self.new = 0  # tables simulated since the last reset_counter()
 
     def use(self, key: Any, ctx: EvalContext) -> None:
         """Score under ``ctx`` from now on; the memory is kept only if ``key`` is unchanged."""

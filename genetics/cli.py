@@ -1,4 +1,4 @@
-"""``subsume evolve`` (and, through :mod:`genetics.evaluate_cmd`, ``subsume evaluate``)."""
+"""``subsume evolve`` (and, through :mod:`subsume.genetics.evaluate_cmd`, ``subsume evaluate``)."""
 
 from __future__ import annotations
 
@@ -13,10 +13,13 @@ from subsume.cli import args as types
 
 
 def register(sub: Any) -> None:
-    p = sub.add_parser("evolve", help="evolve one layer of a stack with the GA (others frozen)",
-                       description="Evolve one layer's table with the GA while every other layer stays frozen. "
-                                   "Writes a run directory with history, checkpoints, the evolved layer, "
-                                   "a fitness curve, the best paths and a rerun recording.")
+    p = sub.add_parser(
+        "evolve",
+        help="evolve one layer of a stack with the GA (others frozen)",
+        description="Evolve one layer's table with the GA while every other layer stays frozen. "
+        "Writes a run directory with history, checkpoints, the evolved layer, "
+        "a fitness curve, the best paths and a rerun recording.",
+    )
     p.add_argument("stack", nargs="?", help="the stack file (optional with --resume)")
     p.add_argument("--layer", help="the layer to evolve")
     p.add_argument("--config", help="the evolve config (YAML)")
@@ -26,17 +29,24 @@ def register(sub: Any) -> None:
     p.add_argument("--force", action="store_true", help="start afresh even if the run directory has a checkpoint")
     p.add_argument("--workers", type=types.workers, default=0, help="local worker processes (default: in-process)")
     p.add_argument("--dask", metavar="local|tcp://HOST:PORT", help="evaluate on a Dask distributed cluster")
-    p.add_argument("--write", nargs="?", const=True, default=None, metavar="STACK_OUT",
-                   help="write the evolved layer into the layer library and point the stack file at it "
-                        "(in place, or a new stack file STACK_OUT)")
+    p.add_argument(
+        "--write",
+        nargs="?",
+        const=True,
+        default=None,
+        metavar="STACK_OUT",
+        help="write the evolved layer into the layer library and point the stack file at it "
+        "(in place, or a new stack file STACK_OUT)",
+    )
     p.add_argument("--layers-dir", help="with --write: where the layer file goes (default: beside the current one)")
-    p.add_argument("--trials", type=types.trials_or_zero, default=100,
-                   help="noisy trials to evaluate the best on (0: skip)")
+    p.add_argument(
+        "--trials", type=types.trials_or_zero, default=100, help="noisy trials to evaluate the best on (0: skip)"
+    )
     p.add_argument("--no-pictures", action="store_true", help="skip fitness.png, paths.png and best.rrd")
     p.add_argument("--quiet", action="store_true", help="no per-generation progress")
     p.set_defaults(func=cmd_evolve, extras=("sim", "viz"))
 
-    from genetics.evaluate_cmd import register_evaluate
+    from subsume.genetics.evaluate_cmd import register_evaluate
 
     register_evaluate(sub)
 
@@ -60,7 +70,7 @@ def _sigterm_as_exit() -> None:
 
 
 def cmd_evolve(args: argparse.Namespace) -> int:
-    from genetics.rundir import RunLock
+    from subsume.genetics.rundir import RunLock
 
     locks: list[RunLock] = []
 
@@ -69,8 +79,10 @@ def cmd_evolve(args: argparse.Namespace) -> int:
         lock = RunLock(run_dir).acquire()
         locks.append(lock)
         if lock.took_over and not args.quiet:
-            print(f"note: {run_dir}: the last run here ({lock.took_over}) ended without releasing it; "
-                  "taking it over", file=sys.stderr)
+            print(
+                f"note: {run_dir}: the last run here ({lock.took_over}) ended without releasing it; taking it over",
+                file=sys.stderr,
+            )
 
     try:
         return _evolve(args, hold)
@@ -82,16 +94,16 @@ def cmd_evolve(args: argparse.Namespace) -> int:
 def _evolve(args: argparse.Namespace, hold: Any) -> int:
     import yaml
 
-    from genetics.config import load_config
-    from genetics.evolve import Evolution, prepare
-    from genetics.outputs import (
+    from subsume.genetics.config import load_config
+    from subsume.genetics.evolve import Evolution, prepare
+    from subsume.genetics.outputs import (
         plot_fitness,
         show_best,
         write_into_stack,
         write_targets,
     )
-    from genetics.parallel import make_backend
-    from genetics.rundir import RunDir
+    from subsume.genetics.parallel import make_backend
+    from subsume.genetics.rundir import RunDir
     from subsume.yamlio import SpecError
 
     resume_dir = Path(args.resume) if args.resume else None
@@ -125,8 +137,12 @@ def _evolve(args: argparse.Namespace, hold: Any) -> int:
             raise SpecError("is a file; --out names a run directory", str(run_dir), key="--out")
         hold(run_dir)
         if RunDir(run_dir).holds_run() and not args.force:
-            raise SpecError("the run directory already holds a run: continue it with --resume, or pass --force "
-                            "to start afresh (or --out elsewhere)", str(run_dir), key="--out")
+            raise SpecError(
+                "the run directory already holds a run: continue it with --resume, or pass --force "
+                "to start afresh (or --out elsewhere)",
+                str(run_dir),
+                key="--out",
+            )
         if args.force:
             RunDir(run_dir).clear()
     prep = prepare(stack_path, layer, config)
@@ -134,15 +150,21 @@ def _evolve(args: argparse.Namespace, hold: Any) -> int:
         # refused now, not after the run: the layer library file may be another stack's
         target, _ = write_targets(prep, stack_path, args.layers_dir, None if args.write is True else args.write)
         if target.exists() and not args.force:
-            raise SpecError(f"--write would replace {target}, which exists (another stack may use it): pass --force "
-                            "to replace it, or --layers-dir to write it elsewhere", str(target), key="--write")
+            raise SpecError(
+                f"--write would replace {target}, which exists (another stack may use it): pass --force "
+                "to replace it, or --layers-dir to write it elsewhere",
+                str(target),
+                key="--write",
+            )
     console = _console()
     _sigterm_as_exit()
 
     if not args.quiet:
         console.print(f"[bold]evolve[/] layer [cyan]{layer}[/] of {prep.base.name}: {prep.geometry.describe()}")
-        console.print(f"  chromosome {prep.encoding.describe()}; GA {config.ga.selection}, N={config.ga.population}, "
-                      f"Pc={config.ga.crossover}, Pm={config.ga.mutation}; seed {seed}; run {run_dir}")
+        console.print(
+            f"  chromosome {prep.encoding.describe()}; GA {config.ga.selection}, N={config.ga.population}, "
+            f"Pc={config.ga.crossover}, Pm={config.ga.mutation}; seed {seed}; run {run_dir}"
+        )
         console.print("  stages: " + ", ".join(f"{s.name} ({s.generations} gen)" for s in config.stages))
 
     bar = None
@@ -155,30 +177,43 @@ def _evolve(args: argparse.Namespace, hold: Any) -> int:
             TimeElapsedColumn,
         )
 
-        bar = Progress(TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
-                       TextColumn("{task.fields[fit]}"), TimeElapsedColumn(), console=console, transient=True)
+        bar = Progress(
+            TextColumn("[bold]{task.description}"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TextColumn("{task.fields[fit]}"),
+            TimeElapsedColumn(),
+            console=console,
+            transient=True,
+        )
         task = bar.add_task("generations", total=config.total_generations, fit="")
 
     def progress(row: dict) -> None:
         if args.quiet:
             return
         if bar is not None:
-            bar.update(task, completed=row["total_generation"],
-                       fit=f"best {row['best']:.3f}  mean {row['mean']:.3f}")
-        console.print(f"  [dim]{row['stage_name']:>10}[/] gen {row['generation']:>3}  best [bold]{row['best']:.4f}[/]"
-                      f"  mean {row['mean']:.4f}  worst {row['worst']:.4f}  div {row['diversity']:.3f}"
-                      f"  best reached {row['best_reached']:.0%}"
-                      + (f"  validation {row['validation']:.4f} ({row['validation_reached']:.0%})"
-                         if row.get("validation") not in (None, "") else "")
-                      + f"  new {row['new_evaluations']:>3}"
-                      f"  {row['wall_s']:.2f}s")
+            bar.update(task, completed=row["total_generation"], fit=f"best {row['best']:.3f}  mean {row['mean']:.3f}")
+        console.print(
+            f"  [dim]{row['stage_name']:>10}[/] gen {row['generation']:>3}  best [bold]{row['best']:.4f}[/]"
+            f"  mean {row['mean']:.4f}  worst {row['worst']:.4f}  div {row['diversity']:.3f}"
+            f"  best reached {row['best_reached']:.0%}"
+            + (
+                f"  validation {row['validation']:.4f} ({row['validation_reached']:.0%})"
+                if row.get("validation") not in (None, "")
+                else ""
+            )
+            + f"  new {row['new_evaluations']:>3}"
+            f"  {row['wall_s']:.2f}s"
+        )
 
     if resume_dir is not None and not args.quiet and (run_dir / "checkpoint.npz").exists():
         state, _ = RunDir(run_dir).load()
         if state.done:
             console.print("  the run had finished: writing its outputs again")
         else:
-            console.print(f"  resuming: stage {config.stages[state.stage].name}, after generation {state.ga.generation}")
+            console.print(
+                f"  resuming: stage {config.stages[state.stage].name}, after generation {state.ga.generation}"
+            )
     backend = make_backend(args.workers, args.dask, config.chunk)
     try:
         if bar is not None:
@@ -193,21 +228,27 @@ def _evolve(args: argparse.Namespace, hold: Any) -> int:
         plot_fitness(run_dir / "fitness.png", result.history, f"{config.name}: layer {layer}, seed {seed}")
         show_best(prep, result, seed, png=run_dir / "paths.png", rrd=run_dir / "best.rrd")
     if not args.quiet:
-        console.print(f"best fitness {result.best_fitness:.4f} after {result.generations} generations "
-                      f"({result.wall_seconds:.1f} s; simulation {result.timing.sim_seconds:.1f} s, fitness "
-                      f"{result.timing.fitness_seconds:.1f} s this session)")
+        console.print(
+            f"best fitness {result.best_fitness:.4f} after {result.generations} generations "
+            f"({result.wall_seconds:.1f} s; simulation {result.timing.sim_seconds:.1f} s, fitness "
+            f"{result.timing.fitness_seconds:.1f} s this session)"
+        )
         console.print(f"layer written to {run_dir / 'layers' / (layer + '.yaml')}; stack {run_dir / 'stack.yaml'}")
         if result.validation:
             v = result.validation
-            console.print(f"champion: generation {v['total_generation']} by the validation set (score "
-                          f"{v['score']:.4f}, reached {v['terms']['reached']:.0%} of its scenarios)")
+            console.print(
+                f"champion: generation {v['total_generation']} by the validation set (score "
+                f"{v['score']:.4f}, reached {v['terms']['reached']:.0%} of its scenarios)"
+            )
         if result.effective_states is not None:
-            console.print(f"effective states of the champion: {result.effective_states} of {result.layer.n_states} "
-                          f"(reachable, inequivalent: subsume table --minimise)")
+            console.print(
+                f"effective states of the champion: {result.effective_states} of {result.layer.n_states} "
+                f"(reachable, inequivalent: subsume table --minimise)"
+            )
     if args.trials > 0 and prep.training is not None and prep.training.validation_worlds():
         import numpy as np
 
-        from genetics.worldeval import (
+        from subsume.genetics.worldeval import (
             WorldCase,
             evaluate_rows,
             family_name,
@@ -216,22 +257,36 @@ def _evolve(args: argparse.Namespace, hold: Any) -> int:
 
         # over many worlds the check is on the validation set (the run never trained on it)
         vworlds = prep.training.validation_worlds()
-        cases = [WorldCase(w, w.source or w.name, family_name(w), np.asarray(w.starts, float).reshape(-1, 3))
-                 for w in vworlds]
+        cases = [
+            WorldCase(w, w.source or w.name, family_name(w), np.asarray(w.starts, float).reshape(-1, 3))
+            for w in vworlds
+        ]
         per = max(1, round(args.trials / len(cases)))
-        rows = evaluate_rows([(f"evolved {layer}", result.stack, prep.robot, None)], cases, per, seed + 1,
-                             config.noise, config.stages[-1].max_steps)
+        rows = evaluate_rows(
+            [(f"evolved {layer}", result.stack, prep.robot, None)],
+            cases,
+            per,
+            seed + 1,
+            config.noise,
+            config.stages[-1].max_steps,
+        )
         console.print(f"{len(cases)} validation worlds x {per} trials:")
         console.print(format_rows(rows, cases))
         from subsume.yamlio import atomic_write
 
         atomic_write(run_dir / "evaluation.json", json.dumps([r.as_dict(cases) for r in rows], indent=2))
     elif args.trials > 0:
-        from genetics.evaluate import evaluate_stacks, format_reports
+        from subsume.genetics.evaluate import evaluate_stacks, format_reports
 
         stage = config.stages[-1]
-        reports = evaluate_stacks([(f"evolved {layer}", result.stack, prep.robot)], prep.world, args.trials,
-                                  seed=seed + 1, noise=config.noise, max_steps=stage.max_steps)
+        reports = evaluate_stacks(
+            [(f"evolved {layer}", result.stack, prep.robot)],
+            prep.world,
+            args.trials,
+            seed=seed + 1,
+            noise=config.noise,
+            max_steps=stage.max_steps,
+        )
         console.print(format_reports(reports))
         from subsume.yamlio import atomic_write
 

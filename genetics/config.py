@@ -31,18 +31,27 @@ from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Any
 
-from genetics.encoding import Constraints
-from genetics.ga import CROSSOVERS, MUTATIONS, SELECTIONS, GAParams
+from subsume.genetics.encoding import Constraints
+from subsume.genetics.ga import CROSSOVERS, MUTATIONS, SELECTIONS, GAParams
 from subsume.layer import MOTOR_FIELDS, Field, TableLayer
-from subsume.spec import check_keys, number
 from subsume.layer_spec import parse_fields, parse_ports
+from subsume.spec import check_keys, number
 from subsume.yamlio import SpecError, SpecErrors, Where, YList, YMap, load_file
 
 TOP_KEYS = {"evolve", "notes", "world", "robot", "layer", "ga", "fitness", "curriculum", "seed", "train", "validation"}
-LAYER_KEYS = {"states", "inputs", "outputs", "valid", "fixed", "allowed", "range", "directions", "magnitude",
-              "init"}
-GA_KEYS = {"selection", "population", "generations", "crossover", "mutation", "mutation_mode",
-           "crossover_kind", "tournament", "elitism", "stop"}
+LAYER_KEYS = {"states", "inputs", "outputs", "valid", "fixed", "allowed", "range", "directions", "magnitude", "init"}
+GA_KEYS = {
+    "selection",
+    "population",
+    "generations",
+    "crossover",
+    "mutation",
+    "mutation_mode",
+    "crossover_kind",
+    "tournament",
+    "elitism",
+    "stop",
+}
 STOP_KEYS = {"epsilon", "patience"}
 WEIGHT_KEYS = ("K1", "K2", "K3", "K4", "K5", "K6")
 FITNESS_KEYS = set(WEIGHT_KEYS) | {"max_steps", "noise", "noise_draws", "path_scale", "chunk"}
@@ -70,8 +79,8 @@ class Stage:
 
     name: str
     generations: int
-    starts: tuple[tuple[float, float, float], ...] | None = None   # None: the world's start poses
-    goal: tuple[float, ...] | None = None                            # None: the world's goal
+    starts: tuple[tuple[float, float, float], ...] | None = None  # None: the world's start poses
+    goal: tuple[float, ...] | None = None  # None: the world's goal
     noise_draws: int = 1
     max_steps: int = 100
     weights: Weights = Weights()
@@ -90,34 +99,43 @@ class LayerSpec:
     fixed: tuple[tuple[str, Any], ...] = ()
     allowed: tuple[tuple[str, tuple[Any, ...]], ...] = ()
     ranges: tuple[tuple[str, tuple[int, int]], ...] = ()
-    init: str = "random"          # "random" or "stack": start from the stack's own table (same geometry)
+    init: str = "random"  # "random" or "stack": start from the stack's own table (same geometry)
 
     def build(self, current: TableLayer) -> TableLayer:
         """An empty layer of the declared geometry, defaulting to the stack's layer's."""
-        return TableLayer(current.name, self.states or current.n_states,
-                          self.inputs if self.inputs is not None else current.inputs,
-                          self.fields or current.fields, self.valid or current.valid)
+        return TableLayer(
+            current.name,
+            self.states or current.n_states,
+            self.inputs if self.inputs is not None else current.inputs,
+            self.fields or current.fields,
+            self.valid or current.valid,
+        )
 
     def constraints(self, layer: TableLayer) -> Constraints:
-        return Constraints.build(layer.fields, layer.valid == "stored", dict(self.fixed),
-                                 {k: list(v) for k, v in self.allowed}, {k: list(v) for k, v in self.ranges})
+        return Constraints.build(
+            layer.fields,
+            layer.valid == "stored",
+            dict(self.fixed),
+            {k: list(v) for k, v in self.allowed},
+            {k: list(v) for k, v in self.ranges},
+        )
 
 
 @dataclass(frozen=True)
 class EvolveConfig:
     name: str
-    world: str                    # absolute path
+    world: str  # absolute path
     robot: str | None
     layer: LayerSpec
     ga: GAParams
     stages: tuple[Stage, ...]
-    chunk: int = 0                # individuals per simulator batch (0: automatic)
-    noise: bool = True            # sensor and motion noise during evolution
+    chunk: int = 0  # individuals per simulator batch (0: automatic)
+    noise: bool = True  # sensor and motion noise during evolution
     seed: int | None = None
     source: str | None = None
     text: str = ""
-    train: Any = None             # genetics.worldsets.WorldSetSpec: evolve over many worlds
-    validation: Any = None        # genetics.worldsets.WorldSetSpec: the set that picks the champion
+    train: Any = None  # subsume.genetics.worldsets.WorldSetSpec: evolve over many worlds
+    validation: Any = None  # subsume.genetics.worldsets.WorldSetSpec: the set that picks the champion
 
     @property
     def total_generations(self) -> int:
@@ -157,10 +175,11 @@ def parse_config(doc: Any, file: str | None = None) -> EvolveConfig:
     world_path = ""
     sets = _parse_world_sets(doc, base, errors)
     if world is None and sets[0] is not None:
-        pass   # the training set's worlds replace the single world
+        pass  # the training set's worlds replace the single world
     elif not isinstance(world, str):
-        errors.append((doc.at("world") if "world" in doc else top).error(
-            "world must be the path of a world file", "world"))
+        errors.append(
+            (doc.at("world") if "world" in doc else top).error("world must be the path of a world file", "world")
+        )
     else:
         world_path = str((base / world).resolve())
         if not Path(world_path).exists():
@@ -183,16 +202,30 @@ def parse_config(doc: Any, file: str | None = None) -> EvolveConfig:
     stages = _parse_curriculum(doc, ga, stop, weights, fit_opts, errors)
     if errors:
         raise SpecErrors(errors)
-    return EvolveConfig(str(name), world_path, robot, layer, ga, tuple(stages), int(fit_opts.get("chunk", 0)),
-                        bool(fit_opts.get("noise", True)), seed, file, train=sets[0], validation=sets[1])
+    return EvolveConfig(
+        str(name),
+        world_path,
+        robot,
+        layer,
+        ga,
+        tuple(stages),
+        int(fit_opts.get("chunk", 0)),
+        bool(fit_opts.get("noise", True)),
+        seed,
+        file,
+        train=sets[0],
+        validation=sets[1],
+    )
 
 
 def _parse_world_sets(doc: YMap, base: Path, errors: list[SpecError]) -> tuple[Any, Any]:
-    """``train:`` and ``validation:`` (see :mod:`genetics.worldsets`)."""
-    from genetics.worldsets import parse_world_set
+    """``train:`` and ``validation:`` (see :mod:`subsume.genetics.worldsets`)."""
+    from subsume.genetics.worldsets import parse_world_set
 
-    return tuple(parse_world_set(doc[k], doc.at(k), base, k, errors) if k in doc else None  # type: ignore[return-value]
-                 for k in ("train", "validation"))
+    return tuple(
+        parse_world_set(doc[k], doc.at(k), base, k, errors) if k in doc else None  # type: ignore[return-value]
+        for k in ("train", "validation")
+    )
 
 
 def _parse_layer_spec(spec: Any, where: Where, errors: list[SpecError]) -> LayerSpec:
@@ -227,26 +260,43 @@ def _parse_layer_spec(spec: Any, where: Where, errors: list[SpecError]) -> Layer
         ranges["mag"] = spec["magnitude"]
     for k, v in list(allowed.items()):
         if not isinstance(v, list) or not v:
-            errors.append(spec.at("directions" if k == "dir" and "directions" in spec else "allowed").error(
-                f"allowed values for {k} must be a non-empty list", str(k)))
+            errors.append(
+                spec.at("directions" if k == "dir" and "directions" in spec else "allowed").error(
+                    f"allowed values for {k} must be a non-empty list", str(k)
+                )
+            )
             allowed.pop(k)
     for k, v in list(ranges.items()):
-        if (not isinstance(v, list) or len(v) != 2
-                or not all(isinstance(x, int) and not isinstance(x, bool) for x in v)):
-            errors.append(spec.at("magnitude" if k == "mag" and "magnitude" in spec else "range").error(
-                f"range for {k} must be [lo, hi] integers", str(k)))
+        if not isinstance(v, list) or len(v) != 2 or not all(isinstance(x, int) and not isinstance(x, bool) for x in v):
+            errors.append(
+                spec.at("magnitude" if k == "mag" and "magnitude" in spec else "range").error(
+                    f"range for {k} must be [lo, hi] integers", str(k)
+                )
+            )
             ranges.pop(k)
     init = spec.get("init", "random")
     if init not in ("random", "stack"):
         errors.append(spec.at("init").error("init must be random or stack", "init"))
         init = "random"
-    out = LayerSpec(states, inputs, fields, valid, tuple(fixed.items()),
-                    tuple((k, tuple(v)) for k, v in allowed.items()),
-                    tuple((k, (int(v[0]), int(v[1]))) for k, v in ranges.items()), init)
+    out = LayerSpec(
+        states,
+        inputs,
+        fields,
+        valid,
+        tuple(fixed.items()),
+        tuple((k, tuple(v)) for k, v in allowed.items()),
+        tuple((k, (int(v[0]), int(v[1]))) for k, v in ranges.items()),
+        init,
+    )
     # check the constraints against the declared fields now, so the error points at the config
     try:
-        Constraints.build(fields or MOTOR_FIELDS, (valid or "always") == "stored", dict(out.fixed),
-                          {k: list(v) for k, v in out.allowed}, {k: list(v) for k, v in out.ranges})
+        Constraints.build(
+            fields or MOTOR_FIELDS,
+            (valid or "always") == "stored",
+            dict(out.fixed),
+            {k: list(v) for k, v in out.allowed},
+            {k: list(v) for k, v in out.ranges},
+        )
     except ValueError as exc:
         errors.append(where.error(f"gene constraints: {exc}", "layer"))
     return out
@@ -271,8 +321,9 @@ def _parse_ga(spec: Any, where: Where, errors: list[SpecError]) -> tuple[GAParam
     kw["generations"] = number(spec, "generations", errors, d.generations, integer=True, lo=0, hi=100000)
     kw["crossover"] = number(spec, "crossover", errors, d.crossover, lo=0, hi=1)
     kw["mutation"] = number(spec, "mutation", errors, d.mutation, lo=0, hi=1)
-    kw["tournament"] = number(spec, "tournament", errors, d.tournament, integer=True, lo=1,
-                              hi=max(1, min(1000, kw["population"])))   # a tournament draws from the population
+    kw["tournament"] = number(
+        spec, "tournament", errors, d.tournament, integer=True, lo=1, hi=max(1, min(1000, kw["population"]))
+    )  # a tournament draws from the population
     kw["elitism"] = number(spec, "elitism", errors, d.elitism, integer=True, lo=0, hi=kw["population"])
     stop: dict = {}
     if "stop" in spec:
@@ -291,8 +342,9 @@ def _parse_ga(spec: Any, where: Where, errors: list[SpecError]) -> tuple[GAParam
         return GAParams(), stop
 
 
-def _parse_fitness(spec: Any, where: Where, base: Weights, errors: list[SpecError],
-                   stage: bool = False) -> tuple[Weights, dict]:
+def _parse_fitness(
+    spec: Any, where: Where, base: Weights, errors: list[SpecError], stage: bool = False
+) -> tuple[Weights, dict]:
     if spec is None:
         return base, {}
     if not isinstance(spec, YMap):
@@ -313,19 +365,32 @@ def _parse_fitness(spec: Any, where: Where, base: Weights, errors: list[SpecErro
 
 
 def _starts(v: Any, where: Where, errors: list[SpecError]) -> tuple | None:
-    ok = isinstance(v, list) and v and all(
-        isinstance(p, list) and len(p) in (2, 3) and all(isinstance(x, (int, float)) and not isinstance(x, bool)
-                                                          for x in p) for p in v)
+    ok = (
+        isinstance(v, list)
+        and v
+        and all(
+            isinstance(p, list)
+            and len(p) in (2, 3)
+            and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in p)
+            for p in v
+        )
+    )
     if not ok:
         errors.append(where.error("starts must be a list of [x, y, theta] poses (theta in radians)", "starts"))
         return None
     return tuple((float(p[0]), float(p[1]), float(p[2]) if len(p) == 3 else 0.0) for p in v)
 
 
-def _parse_curriculum(doc: YMap, ga: GAParams, stop: dict, weights: Weights, opts: dict,
-                      errors: list[SpecError]) -> list[Stage]:
-    defaults = dict(max_steps=opts.get("max_steps", 100), noise_draws=opts.get("noise_draws", 1),
-                    weights=weights, epsilon=ga.epsilon, patience=ga.patience)
+def _parse_curriculum(
+    doc: YMap, ga: GAParams, stop: dict, weights: Weights, opts: dict, errors: list[SpecError]
+) -> list[Stage]:
+    defaults = dict(
+        max_steps=opts.get("max_steps", 100),
+        noise_draws=opts.get("noise_draws", 1),
+        weights=weights,
+        epsilon=ga.epsilon,
+        patience=ga.patience,
+    )
     spec = doc.get("curriculum")
     if spec is None:
         return [Stage("main", ga.generations, **defaults)]
@@ -351,8 +416,11 @@ def _parse_curriculum(doc: YMap, ga: GAParams, stop: dict, weights: Weights, opt
         goal = None
         if "goal" in s:
             g = s["goal"]
-            if not (isinstance(g, list) and len(g) in (2, 3)
-                    and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in g)):
+            if not (
+                isinstance(g, list)
+                and len(g) in (2, 3)
+                and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in g)
+            ):
                 errors.append(s.at("goal").error("goal must be [x, y] or [x, y, tolerance]", "goal"))
             else:
                 goal = tuple(float(x) for x in g)
@@ -366,7 +434,17 @@ def _parse_curriculum(doc: YMap, ga: GAParams, stop: dict, weights: Weights, opt
                 pat = number(st, "patience", errors, pat, integer=True, lo=1, hi=100000)
             else:
                 errors.append(s.at("stop").error("stop must be {epsilon: E, patience: G}", "stop"))
-        stages.append(Stage(str(name), gens, starts, goal,
-                            number(s, "noise_draws", errors, defaults["noise_draws"], integer=True, lo=1, hi=10000),
-                            number(s, "max_steps", errors, defaults["max_steps"], integer=True, lo=1, hi=1_000_000), w, eps, pat))
+        stages.append(
+            Stage(
+                str(name),
+                gens,
+                starts,
+                goal,
+                number(s, "noise_draws", errors, defaults["noise_draws"], integer=True, lo=1, hi=10000),
+                number(s, "max_steps", errors, defaults["max_steps"], integer=True, lo=1, hi=1_000_000),
+                w,
+                eps,
+                pat,
+            )
+        )
     return stages

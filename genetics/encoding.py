@@ -23,8 +23,9 @@ code, so ``encode(decode(c)) == canonical(c)`` for every bit string and
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -53,9 +54,13 @@ class Constraints:
     allowed: tuple[tuple[str, tuple[int, ...]], ...] = ()
 
     @staticmethod
-    def build(fields: Sequence[Field], valid_stored: bool, fixed: Mapping[str, Any] | None = None,
-              allowed: Mapping[str, Sequence[Any]] | None = None,
-              ranges: Mapping[str, Sequence[int]] | None = None) -> "Constraints":
+    def build(
+        fields: Sequence[Field],
+        valid_stored: bool,
+        fixed: Mapping[str, Any] | None = None,
+        allowed: Mapping[str, Sequence[Any]] | None = None,
+        ranges: Mapping[str, Sequence[int]] | None = None,
+    ) -> Constraints:
         """Resolve value names (``forward``) and ranges into plain numbers; raises ValueError."""
         by_name = {f.name: f for f in fields}
         if valid_stored:
@@ -142,8 +147,9 @@ class Encoding:
     def describe(self) -> str:
         parts = " + ".join(f"{g.name}[{g.bits}]" for g in self.genes) or "nothing"
         fixed = ", ".join(f"{n}={v}" for n, v in self.constraints.fixed)
-        return (f"{self.n_segments} segments x {self.segment_bits} bits ({parts}) = {self.length} bits"
-                + (f"; fixed {fixed}" if fixed else ""))
+        return f"{self.n_segments} segments x {self.segment_bits} bits ({parts}) = {self.length} bits" + (
+            f"; fixed {fixed}" if fixed else ""
+        )
 
     # decoding --------------------------------------------------------------------------
     def codes(self, chromosomes: np.ndarray) -> list[np.ndarray]:
@@ -153,7 +159,7 @@ class Encoding:
         out, off = [], 0
         for g in self.genes:
             weights = 1 << np.arange(g.bits - 1, -1, -1, dtype=np.int64)
-            out.append(seg[..., off:off + g.bits] @ weights)
+            out.append(seg[..., off : off + g.bits] @ weights)
             off += g.bits
         return out
 
@@ -166,7 +172,7 @@ class Encoding:
         for g, lut, code in zip(self.genes, self._luts, self.codes(chromosomes)):
             words |= lut[code] << self._slot_shift[g.name]
         full = np.zeros(chromosomes.shape[:-1] + (self.layer.n_words,), dtype=np.int64)
-        full[..., :self.n_segments] = words
+        full[..., : self.n_segments] = words
         return full
 
     def decode_layer(self, chromosome: np.ndarray, name: str | None = None, notes: str = "") -> TableLayer:
@@ -181,7 +187,7 @@ class Encoding:
         words = np.asarray(words, dtype=np.int64)
         if words.shape[-1] != self.layer.n_words:
             raise ValueError(f"table of {words.shape[-1]} words, layer needs {self.layer.n_words}")
-        reach = words[..., :self.n_segments]
+        reach = words[..., : self.n_segments]
         for name, value in self.constraints.fixed:
             got = (reach >> self._slot_shift[name]) & ((1 << self._slot_width[name]) - 1)
             if np.any(got != value):

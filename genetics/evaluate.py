@@ -11,12 +11,13 @@ approximation is not.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any, Callable, Sequence
+from typing import Any
 
 import numpy as np
 
-Z95 = 1.959963984540054   # the 0.975 quantile of the standard normal
+Z95 = 1.959963984540054  # the 0.975 quantile of the standard normal
 
 
 def wilson(successes: int, trials: int, z: float = Z95) -> tuple[float, float]:
@@ -39,20 +40,29 @@ class Report:
     trials: int
     successes: int
     ci: tuple[float, float]
-    mean_steps: float          # over the trials that reached the goal (nan if none did)
+    mean_steps: float  # over the trials that reached the goal (nan if none did)
     mean_steps_all: float
-    hits: float                # mean hits (nStuck) per trial
-    backs: float               # mean backward moves per trial
-    dist: float                # mean final distance to the goal (m)
+    hits: float  # mean hits (nStuck) per trial
+    backs: float  # mean backward moves per trial
+    dist: float  # mean final distance to the goal (m)
 
     @property
     def rate(self) -> float:
         return self.successes / self.trials if self.trials else 0.0
 
     def as_dict(self) -> dict:
-        return {"name": self.name, "trials": self.trials, "successes": self.successes, "rate": self.rate,
-                "ci95": list(self.ci), "mean_steps_reached": self.mean_steps, "mean_steps": self.mean_steps_all,
-                "hits_per_trial": self.hits, "backward_per_trial": self.backs, "final_dist_m": self.dist}
+        return {
+            "name": self.name,
+            "trials": self.trials,
+            "successes": self.successes,
+            "rate": self.rate,
+            "ci95": list(self.ci),
+            "mean_steps_reached": self.mean_steps,
+            "mean_steps": self.mean_steps_all,
+            "hits_per_trial": self.hits,
+            "backward_per_trial": self.backs,
+            "final_dist_m": self.dist,
+        }
 
 
 def trial_set(starts: np.ndarray, trials: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
@@ -67,14 +77,29 @@ def report_from(name: str, episodes: Any) -> Report:
     reached = np.asarray(episodes.reached, dtype=bool)
     steps = np.asarray(episodes.n_steps, dtype=np.float64)
     n, k = len(reached), int(reached.sum())
-    return Report(name, n, k, wilson(k, n), float(steps[reached].mean()) if k else float("nan"),
-                  float(steps.mean()), float(np.mean(episodes.n_stuck)), float(np.mean(episodes.n_back)),
-                  float(np.mean(episodes.dist_dest)))
+    return Report(
+        name,
+        n,
+        k,
+        wilson(k, n),
+        float(steps[reached].mean()) if k else float("nan"),
+        float(steps.mean()),
+        float(np.mean(episodes.n_stuck)),
+        float(np.mean(episodes.n_back)),
+        float(np.mean(episodes.dist_dest)),
+    )
 
 
-def evaluate_stacks(stacks: Sequence[tuple[str, Any, Any]], world: Any, trials: int = 100, seed: int = 0,
-                    noise: bool = True, max_steps: int = 200, starts: np.ndarray | None = None,
-                    progress: Callable[[str, int, int], None] | None = None) -> list[Report]:
+def evaluate_stacks(
+    stacks: Sequence[tuple[str, Any, Any]],
+    world: Any,
+    trials: int = 100,
+    seed: int = 0,
+    noise: bool = True,
+    max_steps: int = 200,
+    starts: np.ndarray | None = None,
+    progress: Callable[[str, int, int], None] | None = None,
+) -> list[Report]:
     """Run each ``(name, stack, robot)`` on the same ``trials`` noisy trials in ``world``.
 
     ``progress(name, tick, max_steps)`` is called after every tick of each stack's batch.
@@ -95,22 +120,38 @@ def format_reports(reports: Sequence[Report]) -> Any:
     from rich.table import Table
 
     t = Table(show_header=True, header_style="bold")
-    for col, just in (("stack", "left"), ("reached", "right"), ("rate [95% CI]", "right"),
-                      ("steps (reached)", "right"), ("hits/trial", "right"), ("backward/trial", "right"),
-                      ("final dist m", "right")):
+    for col, just in (
+        ("stack", "left"),
+        ("reached", "right"),
+        ("rate [95% CI]", "right"),
+        ("steps (reached)", "right"),
+        ("hits/trial", "right"),
+        ("backward/trial", "right"),
+        ("final dist m", "right"),
+    ):
         t.add_column(col, justify=just)  # type: ignore[arg-type]
     for r in reports:
-        t.add_row(r.name, f"{r.successes}/{r.trials}", f"{r.rate:.2f} [{r.ci[0]:.2f}, {r.ci[1]:.2f}]",
-                  "-" if math.isnan(r.mean_steps) else f"{r.mean_steps:.1f}", f"{r.hits:.2f}", f"{r.backs:.2f}",
-                  f"{r.dist:.2f}")
+        t.add_row(
+            r.name,
+            f"{r.successes}/{r.trials}",
+            f"{r.rate:.2f} [{r.ci[0]:.2f}, {r.ci[1]:.2f}]",
+            "-" if math.isnan(r.mean_steps) else f"{r.mean_steps:.1f}",
+            f"{r.hits:.2f}",
+            f"{r.backs:.2f}",
+            f"{r.dist:.2f}",
+        )
     return t
 
 
 def markdown_table(reports: Sequence[Report]) -> str:
-    lines = ["| stack | reached | rate [95% CI] | steps (reached) | hits/trial | backward/trial | final dist m |",
-             "|---|---:|---:|---:|---:|---:|---:|"]
+    lines = [
+        "| stack | reached | rate [95% CI] | steps (reached) | hits/trial | backward/trial | final dist m |",
+        "|---|---:|---:|---:|---:|---:|---:|",
+    ]
     for r in reports:
         steps = "-" if math.isnan(r.mean_steps) else f"{r.mean_steps:.1f}"
-        lines.append(f"| {r.name} | {r.successes}/{r.trials} | {r.rate:.2f} [{r.ci[0]:.2f}, {r.ci[1]:.2f}] | "
-                     f"{steps} | {r.hits:.2f} | {r.backs:.2f} | {r.dist:.2f} |")
+        lines.append(
+            f"| {r.name} | {r.successes}/{r.trials} | {r.rate:.2f} [{r.ci[0]:.2f}, {r.ci[1]:.2f}] | "
+            f"{steps} | {r.hits:.2f} | {r.backs:.2f} | {r.dist:.2f} |"
+        )
     return "\n".join(lines)

@@ -1,11 +1,11 @@
 """Layered evolution: one layer's table found by the GA, every other layer frozen — the loop.
 
-The parts live apart and are tested alone: :mod:`genetics.cache` (a table is simulated
-once per scoring context), :mod:`genetics.rundir` (the run directory: checkpoints,
-history, result, resume checks), :mod:`genetics.schedule` (which scenarios score which
-generation: curriculum stages, training-set resampling) and :mod:`genetics.outputs`
+The parts live apart and are tested alone: :mod:`subsume.genetics.cache` (a table is simulated
+once per scoring context), :mod:`subsume.genetics.rundir` (the run directory: checkpoints,
+history, result, resume checks), :mod:`subsume.genetics.schedule` (which scenarios score which
+generation: curriculum stages, training-set resampling) and :mod:`subsume.genetics.outputs`
 (the evolved layer and stack, pictures, ``--write``). This module prepares a run from
-its inputs and drives the GA: one stop rule, :meth:`genetics.ga.GA.should_stop`.
+its inputs and drives the GA: one stop rule, :meth:`subsume.genetics.ga.GA.should_stop`.
 
 A stage starts from the previous stage's final population, re-scored under the new
 scenarios; a resampled training set re-scores the population the same way, keeping its
@@ -28,12 +28,12 @@ from typing import Any
 
 import numpy as np
 
-from genetics.cache import FitnessCache, chromosome_key
-from genetics.config import EvolveConfig, load_config
-from genetics.encoding import Encoding
-from genetics.ga import GA, diversity
-from genetics.parallel import MAX_BATCH, Backend, InProcess, Timing
-from genetics.rundir import (
+from subsume.genetics.cache import FitnessCache, chromosome_key
+from subsume.genetics.config import EvolveConfig, load_config
+from subsume.genetics.encoding import Encoding
+from subsume.genetics.ga import GA, diversity
+from subsume.genetics.parallel import MAX_BATCH, Backend, InProcess, Timing
+from subsume.genetics.rundir import (
     DETERMINISTIC_FIELDS,
     HISTORY_FIELDS,
     RunDir,
@@ -45,15 +45,30 @@ from genetics.rundir import (
     save_checkpoint,
     write_history,
 )
-from genetics.schedule import StageSchedule, stage_scenarios, stage_starts, stage_world
+from subsume.genetics.schedule import StageSchedule, stage_scenarios, stage_starts, stage_world
 from subsume.layer import TableLayer
 from subsume.stack import Stack
 from subsume.stack_spec import dump_stack, load_stack
 from subsume.yamlio import SpecError, SpecErrors
 
-__all__ = ["DETERMINISTIC_FIELDS", "HISTORY_FIELDS", "Evolution", "EvolveResult", "Prepared", "RunState",
-           "chromosome_key", "digest_text", "load_checkpoint", "prepare", "save_checkpoint", "stage_scenarios",
-           "stage_starts", "stage_world", "wire_layer", "write_history"]
+__all__ = [
+    "DETERMINISTIC_FIELDS",
+    "HISTORY_FIELDS",
+    "Evolution",
+    "EvolveResult",
+    "Prepared",
+    "RunState",
+    "chromosome_key",
+    "digest_text",
+    "load_checkpoint",
+    "prepare",
+    "save_checkpoint",
+    "stage_scenarios",
+    "stage_starts",
+    "stage_world",
+    "wire_layer",
+    "write_history",
+]
 
 GA_STREAM = 0x4741
 
@@ -67,8 +82,8 @@ class Prepared:
     """Everything a run needs, built from the inputs."""
 
     config: EvolveConfig
-    base: Stack                 # the input stack
-    stack: Stack                # the stack with the evolved layer's geometry wired in
+    base: Stack  # the input stack
+    stack: Stack  # the stack with the evolved layer's geometry wired in
     layer: str
     geometry: TableLayer
     encoding: Encoding
@@ -76,9 +91,9 @@ class Prepared:
     robot: Any
     robot_name: str
     stack_digest: str
-    env_digest: str = ""        # world file(s) + robot description
-    training: Any = None        # genetics.worldsets.TrainingPlan, when the config names world sets
-    inputs: dict = field(default_factory=dict)   # {file: digest} of every file read (rundir.input_digests)
+    env_digest: str = ""  # world file(s) + robot description
+    training: Any = None  # subsume.genetics.worldsets.TrainingPlan, when the config names world sets
+    inputs: dict = field(default_factory=dict)  # {file: digest} of every file read (rundir.input_digests)
 
 
 def prepare(stack_path: str | os.PathLike, layer: str, config: EvolveConfig | str | os.PathLike) -> Prepared:
@@ -87,8 +102,9 @@ def prepare(stack_path: str | os.PathLike, layer: str, config: EvolveConfig | st
     cfg = config if isinstance(config, EvolveConfig) else load_config(config)
     base = load_stack(stack_path)
     if layer not in base.layers:
-        raise SpecError(f"the stack has no layer {layer!r} (layers: {', '.join(base.layers)})", str(stack_path),
-                        key="--layer")
+        raise SpecError(
+            f"the stack has no layer {layer!r} (layers: {', '.join(base.layers)})", str(stack_path), key="--layer"
+        )
     geometry = cfg.layer.build(base.layers[layer])
     try:
         constraints = cfg.layer.constraints(geometry)
@@ -105,15 +121,28 @@ def prepare(stack_path: str | os.PathLike, layer: str, config: EvolveConfig | st
     training = None
     world_text = Path(cfg.world).read_text(encoding="utf-8") if cfg.world and Path(cfg.world).exists() else ""
     if getattr(cfg, "train", None) is not None or getattr(cfg, "validation", None) is not None:
-        from genetics.worldsets import TrainingPlan
+        from subsume.genetics.worldsets import TrainingPlan
 
         training = TrainingPlan.from_config(cfg, robot)
         world = world if world is not None else training.any_world()
         world_text += "\n" + training.digest_text()
     # what the fitness depends on besides the stack and config: a resume refuses if these changed
     env = digest_text(world_text + "\n" + repr(robot))
-    return Prepared(cfg, base, stack, layer, geometry, encoding, world, robot, robot_name, digest_text(text), env,
-                    training, input_digests(base, cfg, robot, stack_path))
+    return Prepared(
+        cfg,
+        base,
+        stack,
+        layer,
+        geometry,
+        encoding,
+        world,
+        robot,
+        robot_name,
+        digest_text(text),
+        env,
+        training,
+        input_digests(base, cfg, robot, stack_path),
+    )
 
 
 def _check_stage_poses(cfg: EvolveConfig, world: Any, robot: Any) -> None:
@@ -125,20 +154,34 @@ def _check_stage_poses(cfg: EvolveConfig, world: Any, robot: Any) -> None:
         if stage.goal is not None:
             x, y = stage.goal[:2]
             if not (0 <= x <= width and 0 <= y <= height):
-                raise SpecError(f"curriculum stage {stage.name}: goal ({x:g}, {y:g}) is outside the arena "
-                                f"{width:g} x {height:g}", cfg.source, key="goal")
+                raise SpecError(
+                    f"curriculum stage {stage.name}: goal ({x:g}, {y:g}) is outside the arena {width:g} x {height:g}",
+                    cfg.source,
+                    key="goal",
+                )
             if (inside := world.inside_obstacle((x, y))) is not None:
-                raise SpecError(f"curriculum stage {stage.name}: goal ({x:g}, {y:g}) is inside obstacle {inside}",
-                                cfg.source, key="goal")
+                raise SpecError(
+                    f"curriculum stage {stage.name}: goal ({x:g}, {y:g}) is inside obstacle {inside}",
+                    cfg.source,
+                    key="goal",
+                )
         starts = stage_starts(world, stage)
         if len(starts) * stage.noise_draws > MAX_BATCH:
-            raise SpecError(f"curriculum stage {stage.name}: {len(starts)} starts x {stage.noise_draws} noise draws = "
-                            f"{len(starts) * stage.noise_draws:,} episodes per table is more than one batch "
-                            f"({MAX_BATCH:,}); use fewer", cfg.source, key="noise_draws")
+            raise SpecError(
+                f"curriculum stage {stage.name}: {len(starts)} starts x {stage.noise_draws} noise draws = "
+                f"{len(starts) * stage.noise_draws:,} episodes per table is more than one batch "
+                f"({MAX_BATCH:,}); use fewer",
+                cfg.source,
+                key="noise_draws",
+            )
         for k, (x, y, _) in enumerate(starts):
             if not (0 <= x <= width and 0 <= y <= height):
-                raise SpecError(f"curriculum stage {stage.name}: start {k} ({x:g}, {y:g}) is outside the arena "
-                                f"{width:g} x {height:g}", cfg.source, key="starts")
+                raise SpecError(
+                    f"curriculum stage {stage.name}: start {k} ({x:g}, {y:g}) is outside the arena "
+                    f"{width:g} x {height:g}",
+                    cfg.source,
+                    key="starts",
+                )
         try:
             check_starts(stage_world(world, stage), robot, starts)
         except ValueError as exc:
@@ -150,8 +193,11 @@ def wire_layer(stack: Stack, name: str, layer: TableLayer, frozen: bool = False)
     (:meth:`subsume.stack.Stack.replace_layer`), mistakes said in the evolve config's terms."""
     old = stack.layers[name]
     if layer.data_bits != old.data_bits:
-        raise SpecError(f"layer {name}: the evolved outputs are {layer.data_bits} bits, the stack wires "
-                        f"{old.data_bits}-bit messages from it", stack.source)
+        raise SpecError(
+            f"layer {name}: the evolved outputs are {layer.data_bits} bits, the stack wires "
+            f"{old.data_bits}-bit messages from it",
+            stack.source,
+        )
     for port, width in layer.inputs:
         have = stack.sensors.get(port)
         if have is not None and have != width:
@@ -190,9 +236,9 @@ def _check_robot_inputs(robot: Any, layer: TableLayer, cfg: EvolveConfig) -> Non
         return
     missing = [n for n, _ in layer.inputs if n not in have]
     if missing:
-        raise SpecError(f"the robot has no input(s) {', '.join(missing)} (it has {', '.join(have)})", cfg.source,
-                        key="layer.inputs")
-
+        raise SpecError(
+            f"the robot has no input(s) {', '.join(missing)} (it has {', '.join(have)})", cfg.source, key="layer.inputs"
+        )
 
 
 # ------------------------------------------------------------------------------------------
@@ -202,8 +248,8 @@ def _check_robot_inputs(robot: Any, layer: TableLayer, cfg: EvolveConfig) -> Non
 @dataclass
 class EvolveResult:
     run_dir: Path
-    best: np.ndarray            # the champion's chromosome (validation champion, else the last best)
-    best_fitness: float         # its training fitness under the last scoring context
+    best: np.ndarray  # the champion's chromosome (validation champion, else the last best)
+    best_fitness: float  # its training fitness under the last scoring context
     layer: TableLayer
     stack: Stack
     history: list[dict]
@@ -214,7 +260,7 @@ class EvolveResult:
     generations: int
     stopped_early: bool = False
     terms: dict = field(default_factory=dict)
-    validation: dict | None = None    # the champion's validation score and terms
+    validation: dict | None = None  # the champion's validation score and terms
     effective_states: int | None = None
 
 
@@ -224,8 +270,16 @@ Progress = Callable[[dict], None]
 class Evolution:
     """One run: prepare, then :meth:`run` (fresh or resumed from ``run_dir/checkpoint.npz``)."""
 
-    def __init__(self, prep: Prepared, seed: int, run_dir: str | os.PathLike, backend: Backend | None = None,
-                 progress: Progress | None = None, stack_path: str | None = None, config_path: str | None = None):
+    def __init__(
+        self,
+        prep: Prepared,
+        seed: int,
+        run_dir: str | os.PathLike,
+        backend: Backend | None = None,
+        progress: Progress | None = None,
+        stack_path: str | None = None,
+        config_path: str | None = None,
+    ):
         self.prep = prep
         self.seed = int(seed)
         self.dir = RunDir(run_dir)
@@ -249,9 +303,15 @@ class Evolution:
 
     def meta(self) -> dict:
         p = self.prep
-        return {"seed": self.seed, "layer": p.layer, "stack_digest": p.stack_digest,
-                "config_digest": p.config.digest(), "env_digest": p.env_digest, "length": p.encoding.length,
-                "inputs": p.inputs}
+        return {
+            "seed": self.seed,
+            "layer": p.layer,
+            "stack_digest": p.stack_digest,
+            "config_digest": p.config.digest(),
+            "env_digest": p.env_digest,
+            "length": p.encoding.length,
+            "inputs": p.inputs,
+        }
 
     # recording -------------------------------------------------------------------------
     def _clock(self) -> tuple[float, float, float]:
@@ -261,16 +321,29 @@ class Evolution:
         t0, sim0, fit0 = clock
         g = rs.ga
         terms = self.cache.terms_of(g.population[0])
-        row = {"stage": rs.stage, "stage_name": self.schedule.stage(rs.stage).name, "generation": g.generation,
-               "total_generation": self.schedule.total_generation(rs.stage, g.generation),
-               "best": float(g.fitness[0]), "mean": float(g.fitness.mean()), "worst": float(g.fitness[-1]),
-               "diversity": round(diversity(g.population), 6), "best_reached": terms["reached"],
-               "best_path": terms["path"]}
+        row = {
+            "stage": rs.stage,
+            "stage_name": self.schedule.stage(rs.stage).name,
+            "generation": g.generation,
+            "total_generation": self.schedule.total_generation(rs.stage, g.generation),
+            "best": float(g.fitness[0]),
+            "mean": float(g.fitness.mean()),
+            "worst": float(g.fitness[-1]),
+            "diversity": round(diversity(g.population), 6),
+            "best_reached": terms["reached"],
+            "best_path": terms["path"],
+        }
         if self.validator is not None:
             self._validate(rs, row)
         now = time.perf_counter()
-        row.update({"new_evaluations": self.cache.reset_counter(), "sim_s": round(self.timing.sim_seconds - sim0, 4),
-                    "fitness_s": round(self.timing.fitness_seconds - fit0, 4), "wall_s": round(now - t0, 4)})
+        row.update(
+            {
+                "new_evaluations": self.cache.reset_counter(),
+                "sim_s": round(self.timing.sim_seconds - sim0, 4),
+                "fitness_s": round(self.timing.fitness_seconds - fit0, 4),
+                "wall_s": round(now - t0, 4),
+            }
+        )
         rs.history.append(row)
         rs.elapsed += now - self._since
         self._since = now
@@ -284,25 +357,42 @@ class Evolution:
         score, terms = self.validator.score(best)
         row["validation"], row["validation_reached"] = score, terms["reached"]
         if rs.champion is None or score > rs.champion["score"]:
-            rs.champion = {"bits": bits_to_hex(best), "score": score, "terms": terms, "stage": rs.stage,
-                           "generation": rs.ga.generation, "total_generation": row["total_generation"]}
+            rs.champion = {
+                "bits": bits_to_hex(best),
+                "score": score,
+                "terms": terms,
+                "stage": rs.stage,
+                "generation": rs.ga.generation,
+                "total_generation": row["total_generation"],
+            }
         row["champion_validation"] = rs.champion["score"]
 
     def write_inputs(self) -> None:
         p = self.prep
-        info = {"layer": p.layer, "seed": self.seed,
-                "stack": str(Path(self.stack_path).resolve()) if self.stack_path else p.base.source,
-                "config": str(Path(self.config_path).resolve()) if self.config_path else p.config.source,
-                "world": p.config.world, "robot": p.robot_name,
-                "stack_digest": p.stack_digest, "config_digest": p.config.digest(), "inputs": dict(p.inputs),
-                "geometry": p.geometry.describe(), "chromosome": p.encoding.describe(),
-                "stages": [{"name": s.name, "generations": s.generations, "max_steps": s.max_steps,
-                            "noise_draws": s.noise_draws} for s in p.config.stages],
-                "ga": {k: getattr(p.config.ga, k) for k in p.config.ga.__dataclass_fields__}}
+        info = {
+            "layer": p.layer,
+            "seed": self.seed,
+            "stack": str(Path(self.stack_path).resolve()) if self.stack_path else p.base.source,
+            "config": str(Path(self.config_path).resolve()) if self.config_path else p.config.source,
+            "world": p.config.world,
+            "robot": p.robot_name,
+            "stack_digest": p.stack_digest,
+            "config_digest": p.config.digest(),
+            "inputs": dict(p.inputs),
+            "geometry": p.geometry.describe(),
+            "chromosome": p.encoding.describe(),
+            "stages": [
+                {"name": s.name, "generations": s.generations, "max_steps": s.max_steps, "noise_draws": s.noise_draws}
+                for s in p.config.stages
+            ],
+            "ga": {k: getattr(p.config.ga, k) for k in p.config.ga.__dataclass_fields__},
+        }
         if p.training is not None:
             info["world_sets"] = p.training.describe()
-        base = dump_stack(p.stack, header=f"the stack evolved by this run: layer {p.layer} with a fresh "
-                                          f"table of the config's geometry")
+        base = dump_stack(
+            p.stack,
+            header=f"the stack evolved by this run: layer {p.layer} with a fresh table of the config's geometry",
+        )
         self.dir.write_inputs(info, p.config.text, base)
 
     # the loop --------------------------------------------------------------------------
@@ -330,9 +420,15 @@ class Evolution:
                 self._record(rs, clock)
                 continue
             self._use(rs.stage, g)
-            rs.stage_bests.append({"stage": stage.name, "generations": g, "best": float(rs.ga.fitness[0]),
-                                   "stopped_early": g < stage.generations,
-                                   **self.cache.terms_of(rs.ga.population[0])})
+            rs.stage_bests.append(
+                {
+                    "stage": stage.name,
+                    "generations": g,
+                    "best": float(rs.ga.fitness[0]),
+                    "stopped_early": g < stage.generations,
+                    **self.cache.terms_of(rs.ga.population[0]),
+                }
+            )
             if rs.stage + 1 < len(self.schedule):
                 # the next stage starts from this population, scored on the next stage's scenarios
                 clock = self._clock()
@@ -357,8 +453,11 @@ class Evolution:
             try:
                 initial[0] = self.prep.encoding.encode(current.words)
             except ValueError as exc:
-                raise SpecError(f"init: stack: the stack's table does not fit the evolved geometry ({exc})",
-                                cfg.source, key="layer.init") from None
+                raise SpecError(
+                    f"init: stack: the stack's table does not fit the evolved geometry ({exc})",
+                    cfg.source,
+                    key="layer.init",
+                ) from None
         clock = self._clock()
         self._use(0, 0)
         rs = RunState(0, self.ga.start(rng, initial, self.cache.evaluate))
@@ -371,7 +470,7 @@ class Evolution:
         return rs.ga.population[0]
 
     def _finish(self, rs: RunState) -> EvolveResult:
-        from genetics.outputs import effective_states_of, write_run_outputs
+        from subsume.genetics.outputs import effective_states_of, write_run_outputs
 
         self._use(rs.stage, rs.ga.generation)
         best = self.champion(rs)
@@ -380,20 +479,48 @@ class Evolution:
         layer, stack = write_run_outputs(self, rs, best, fitness, terms)
         wall = rs.elapsed
         ga_s = max(0.0, wall - self.timing.sim_seconds - self.timing.fitness_seconds)
-        result = EvolveResult(self.run_dir, best, fitness, layer, stack, rs.history, rs.stage_bests, self.timing,
-                              wall, ga_s, sum(1 for r in rs.history if r["generation"] > 0),
-                              any(s.get("stopped_early") for s in rs.stage_bests), terms, rs.champion,
-                              effective_states_of(layer))
-        self.dir.write_result({
-            "best_fitness": fitness, "best_terms": terms,
-            "best_chromosome_sha256": hashlib.sha256(np.packbits(best).tobytes()).hexdigest(),
-            "champion": ({k: v for k, v in rs.champion.items() if k != "bits"} if rs.champion else
-                         {"chosen_by": "last generation's best (no validation set)"}),
-            "effective_states": result.effective_states, "states": layer.n_states,
-            "stage_bests": rs.stage_bests, "generations": result.generations,
-            "stopped_early": result.stopped_early, "seed": self.seed, "layer": self.prep.layer,
-            "layer_file": f"layers/{self.prep.layer}.yaml", "evaluations": rs.ga.evaluations,
-            "timing_this_session": {"sim_s": self.timing.sim_seconds, "fitness_s": self.timing.fitness_seconds,
-                                    "robot_steps": self.timing.robot_steps},
-            "wall_s_all_sessions": wall})
+        result = EvolveResult(
+            self.run_dir,
+            best,
+            fitness,
+            layer,
+            stack,
+            rs.history,
+            rs.stage_bests,
+            self.timing,
+            wall,
+            ga_s,
+            sum(1 for r in rs.history if r["generation"] > 0),
+            any(s.get("stopped_early") for s in rs.stage_bests),
+            terms,
+            rs.champion,
+            effective_states_of(layer),
+        )
+        self.dir.write_result(
+            {
+                "best_fitness": fitness,
+                "best_terms": terms,
+                "best_chromosome_sha256": hashlib.sha256(np.packbits(best).tobytes()).hexdigest(),
+                "champion": (
+                    {k: v for k, v in rs.champion.items() if k != "bits"}
+                    if rs.champion
+                    else {"chosen_by": "last generation's best (no validation set)"}
+                ),
+                "effective_states": result.effective_states,
+                "states": layer.n_states,
+                "stage_bests": rs.stage_bests,
+                "generations": result.generations,
+                "stopped_early": result.stopped_early,
+                "seed": self.seed,
+                "layer": self.prep.layer,
+                "layer_file": f"layers/{self.prep.layer}.yaml",
+                "evaluations": rs.ga.evaluations,
+                "timing_this_session": {
+                    "sim_s": self.timing.sim_seconds,
+                    "fitness_s": self.timing.fitness_seconds,
+                    "robot_steps": self.timing.robot_steps,
+                },
+                "wall_s_all_sessions": wall,
+            }
+        )
         return result

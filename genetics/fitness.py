@@ -26,7 +26,7 @@ from typing import Any
 
 import numpy as np
 
-from genetics.config import Weights
+from subsume.genetics.config import Weights
 
 TERMS = ("dist", "steps", "stuck", "back", "path", "reached")
 
@@ -35,10 +35,10 @@ TERMS = ("dist", "steps", "stuck", "back", "path", "reached")
 class ScenarioSet:
     """Start poses × noise seeds for one stage, with each start's reference path."""
 
-    starts: np.ndarray          # (S, 3) one row per scenario
-    seeds: np.ndarray           # (S,) int64
-    start_index: np.ndarray     # (S,) which unique start each scenario uses
-    references: list[np.ndarray] = field(default_factory=list)   # per unique start, (m, 2)
+    starts: np.ndarray  # (S, 3) one row per scenario
+    seeds: np.ndarray  # (S,) int64
+    start_index: np.ndarray  # (S,) which unique start each scenario uses
+    references: list[np.ndarray] = field(default_factory=list)  # per unique start, (m, 2)
     max_steps: int = 100
     noise: bool = True
 
@@ -47,8 +47,9 @@ class ScenarioSet:
         return len(self.seeds)
 
 
-def make_scenarios(world: Any, starts: np.ndarray, noise_draws: int, seed_key: list[int], max_steps: int,
-                   noise: bool) -> ScenarioSet:
+def make_scenarios(
+    world: Any, starts: np.ndarray, noise_draws: int, seed_key: list[int], max_steps: int, noise: bool
+) -> ScenarioSet:
     """Every start × ``noise_draws`` seeds, seeds derived from ``seed_key`` (run seed, stage, ...)."""
     from subsume.sim.planning import reference_path
 
@@ -64,11 +65,11 @@ def episode_terms(episodes: Any, scenario_index: np.ndarray, scenarios: Scenario
     """The formula's raw quantities per episode; ``scenario_index[b]`` is episode b's scenario."""
     from subsume.sim.metrics import path_similarity_batch
 
-    lengths = np.asarray(episodes.lengths)            # valid rows of poses (n_steps + 1)
+    lengths = np.asarray(episodes.lengths)  # valid rows of poses (n_steps + 1)
     poses = np.asarray(episodes.poses)
     start_of = scenarios.start_index[np.asarray(scenario_index)]
-    path = np.zeros(len(lengths))   # no reference paths (K5 = 0): Path is 0
-    for k, ref in enumerate(scenarios.references):   # one batched call per reference path
+    path = np.zeros(len(lengths))  # no reference paths (K5 = 0): Path is 0
+    for k, ref in enumerate(scenarios.references):  # one batched call per reference path
         rows = np.flatnonzero(start_of == k)
         if len(rows):
             path[rows] = path_similarity_batch(poses[rows], lengths[rows], ref)
@@ -84,12 +85,14 @@ def episode_terms(episodes: Any, scenario_index: np.ndarray, scenarios: Scenario
 
 def combine(weights: Weights, terms: dict[str, np.ndarray]) -> np.ndarray:
     """The paper's formula on per-episode terms."""
-    return (weights.K1 / (terms["dist"] + 1.0)
-            + weights.K2 / np.maximum(terms["steps"], 1.0)
-            + weights.K3 / (terms["stuck"] + 1.0)
-            + weights.K4 / (terms["back"] + 1.0)
-            + weights.K5 * terms["path"]
-            + weights.K6 * terms["reached"])
+    return (
+        weights.K1 / (terms["dist"] + 1.0)
+        + weights.K2 / np.maximum(terms["steps"], 1.0)
+        + weights.K3 / (terms["stuck"] + 1.0)
+        + weights.K4 / (terms["back"] + 1.0)
+        + weights.K5 * terms["path"]
+        + weights.K6 * terms["reached"]
+    )
 
 
 def best_possible(weights: Weights) -> float:

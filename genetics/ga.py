@@ -16,8 +16,8 @@ from a checkpoint continues bit for bit as if it had never stopped.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Callable
 
 import numpy as np
 
@@ -35,15 +35,15 @@ class GAParams:
 
     population: int = 100
     generations: int = 20
-    crossover: float = 0.8            # Pc, per pair
-    mutation: float = 0.01            # Pm: per bit ("bit") or per child ("individual": one bit flips)
+    crossover: float = 0.8  # Pc, per pair
+    mutation: float = 0.01  # Pm: per bit ("bit") or per child ("individual": one bit flips)
     mutation_mode: str = "bit"
     crossover_kind: str = "one_point"
     selection: str = "vasconcelos"
-    tournament: int = 3               # tournament size
-    elitism: int = 1                  # roulette/tournament: parents kept over the worst offspring
-    epsilon: float | None = None      # stop when the best gains less than this ...
-    patience: int = 5                 # ... over this many generations
+    tournament: int = 3  # tournament size
+    elitism: int = 1  # roulette/tournament: parents kept over the worst offspring
+    epsilon: float | None = None  # stop when the best gains less than this ...
+    patience: int = 5  # ... over this many generations
 
     def __post_init__(self) -> None:
         if self.selection not in SELECTIONS:
@@ -67,8 +67,8 @@ class GAState:
     """Everything needed to continue a run: population (best first), its fitness, the RNG."""
 
     generation: int
-    population: np.ndarray            # (N, L) uint8, sorted best first
-    fitness: np.ndarray               # (N,) float64
+    population: np.ndarray  # (N, L) uint8, sorted best first
+    fitness: np.ndarray  # (N,) float64
     rng_state: dict
     best_history: list[float] = field(default_factory=list)
     evaluations: int = 0
@@ -109,7 +109,7 @@ class GA:
         self.params = params
         self.length = length
         self.canonical = canonical or (lambda c: c)
-        self.segment = max(1, segment)   # bits per memory word: "segment" crossover cuts only between words
+        self.segment = max(1, segment)  # bits per memory word: "segment" crossover cuts only between words
 
     # the run ------------------------------------------------------------------------
     def start(self, rng: np.random.Generator, initial: np.ndarray, evaluate: Evaluate) -> GAState:
@@ -133,29 +133,35 @@ class GA:
         rng.bit_generator.state = state.rng_state
         p = self.params
         if p.selection == "vasconcelos":
-            parents = state.population[vasconcelos_pairs(p.population)]      # (pairs, 2, L)
-            children = self._offspring(rng, parents)[:p.population]
+            parents = state.population[vasconcelos_pairs(p.population)]  # (pairs, 2, L)
+            children = self._offspring(rng, parents)[: p.population]
             child_fit = np.asarray(evaluate(children), dtype=np.float64)
             pop = np.concatenate([state.population, children])
             fit = np.concatenate([state.fitness, child_fit])
             pop, fit = rank(pop, fit)
-            pop, fit = pop[:p.population], fit[:p.population]
+            pop, fit = pop[: p.population], fit[: p.population]
         else:
             idx = self._select(rng, state.fitness, p.population + (p.population % 2))
             parents = state.population[idx].reshape(-1, 2, self.length)
-            children = self._offspring(rng, parents)[:p.population]
+            children = self._offspring(rng, parents)[: p.population]
             child_fit = np.asarray(evaluate(children), dtype=np.float64)
             children, child_fit = rank(children, child_fit)
             e = p.elitism
             if e:
                 # the best parents replace the worst offspring; ties favour the parents (placed first)
-                pop = np.concatenate([state.population[:e], children[:p.population - e]])
-                fit = np.concatenate([state.fitness[:e], child_fit[:p.population - e]])
+                pop = np.concatenate([state.population[:e], children[: p.population - e]])
+                fit = np.concatenate([state.fitness[:e], child_fit[: p.population - e]])
             else:
                 pop, fit = children, child_fit
             pop, fit = rank(pop, fit)
-        return GAState(state.generation + 1, pop, fit, rng.bit_generator.state,
-                       state.best_history + [float(fit[0])], state.evaluations + len(children))
+        return GAState(
+            state.generation + 1,
+            pop,
+            fit,
+            rng.bit_generator.state,
+            state.best_history + [float(fit[0])],
+            state.evaluations + len(children),
+        )
 
     def rescore(self, state: GAState, evaluate: Evaluate) -> GAState:
         """The same population, generation and RNG, scored by a resampled fitness (a new training set).
@@ -165,11 +171,22 @@ class GA:
         """
         fit = np.asarray(evaluate(state.population), dtype=np.float64)
         pop, fit = rank(state.population, fit)
-        return GAState(state.generation, pop, fit, state.rng_state, state.best_history[:-1] + [float(fit[0])],
-                       state.evaluations + len(pop))
+        return GAState(
+            state.generation,
+            pop,
+            fit,
+            state.rng_state,
+            state.best_history[:-1] + [float(fit[0])],
+            state.evaluations + len(pop),
+        )
 
-    def should_stop(self, state: GAState, generations: int | None = None, epsilon: float | None | object = ...,
-                    patience: int | None = None) -> bool:
+    def should_stop(
+        self,
+        state: GAState,
+        generations: int | None = None,
+        epsilon: float | None | object = ...,
+        patience: int | None = None,
+    ) -> bool:
         """After ``generations``, or when the best gained < ``epsilon`` over ``patience`` generations.
 
         The one stop rule of a run: the driver passes each curriculum stage's own budget and
@@ -190,7 +207,7 @@ class GA:
         p = self.params
         if p.selection == "roulette":
             f = np.asarray(fitness, dtype=np.float64)
-            w = f - min(0.0, float(f.min()))          # negative fitness would break proportions
+            w = f - min(0.0, float(f.min()))  # negative fitness would break proportions
             total = w.sum()
             prob = w / total if total > 0 else np.full(len(f), 1.0 / len(f))
             return rng.choice(len(f), size=n, p=prob)

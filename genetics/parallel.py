@@ -18,8 +18,8 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from genetics.config import Weights
-from genetics.fitness import TERMS, ScenarioSet, combine, episode_terms
+from subsume.genetics.config import Weights
+from subsume.genetics.fitness import TERMS, ScenarioSet, combine, episode_terms
 
 
 @dataclass
@@ -32,13 +32,13 @@ class EvalContext:
     robot: Any
     scenarios: ScenarioSet
     weights: Weights
-    token: str = ""               # identifies the context, so workers unpickle it once
+    token: str = ""  # identifies the context, so workers unpickle it once
 
 
 @dataclass
 class ChunkResult:
-    fitness: np.ndarray                    # (P,)
-    terms: dict[str, np.ndarray]           # (P,) mean of each raw term over the scenarios
+    fitness: np.ndarray  # (P,)
+    terms: dict[str, np.ndarray]  # (P,) mean of each raw term over the scenarios
     sim_seconds: float = 0.0
     fitness_seconds: float = 0.0
     robot_steps: int = 0
@@ -70,18 +70,27 @@ def evaluate_words(ctx: EvalContext, words: np.ndarray, max_batch: int = MAX_BAT
     from subsume.sim.episodes import run_episodes
 
     parts = getattr(ctx, "parts", None)
-    if parts is not None:   # a genetics.worldsets.MultiContext: one batch per world, episodes weighted alike
-        return _merge_parts([evaluate_words(part, words, max_batch) for part in parts],
-                            [p.scenarios.size for p in parts])
+    if parts is not None:  # a subsume.genetics.worldsets.MultiContext: one batch per world, episodes weighted alike
+        return _merge_parts(
+            [evaluate_words(part, words, max_batch) for part in parts], [p.scenarios.size for p in parts]
+        )
     words = np.asarray(words, dtype=np.int64)
     p, s = len(words), ctx.scenarios.size
     if p > 1 and p * s > max_batch:
         step = max(1, max_batch // max(s, 1))
-        return _merge([evaluate_words(ctx, words[i:i + step], max_batch) for i in range(0, p, step)])
+        return _merge([evaluate_words(ctx, words[i : i + step], max_batch) for i in range(0, p, step)])
     sc = ctx.scenarios
     t0 = time.perf_counter()
-    eps = run_episodes(ctx.stack, ctx.world, ctx.robot, np.tile(sc.starts, (p, 1)), np.tile(sc.seeds, p),
-                       max_steps=sc.max_steps, tables={ctx.layer: np.repeat(words, s, axis=0)}, noise=sc.noise)
+    eps = run_episodes(
+        ctx.stack,
+        ctx.world,
+        ctx.robot,
+        np.tile(sc.starts, (p, 1)),
+        np.tile(sc.seeds, p),
+        max_steps=sc.max_steps,
+        tables={ctx.layer: np.repeat(words, s, axis=0)},
+        noise=sc.noise,
+    )
     t1 = time.perf_counter()
     terms = episode_terms(eps, np.tile(np.arange(s), p), sc)
     per_episode = combine(ctx.weights, terms)
@@ -92,18 +101,24 @@ def evaluate_words(ctx: EvalContext, words: np.ndarray, max_batch: int = MAX_BAT
 
 
 def _merge(results: list[ChunkResult]) -> ChunkResult:
-    return ChunkResult(np.concatenate([r.fitness for r in results]),
-                       {k: np.concatenate([r.terms[k] for r in results]) for k in TERMS},
-                       sum(r.sim_seconds for r in results), sum(r.fitness_seconds for r in results),
-                       sum(r.robot_steps for r in results))
+    return ChunkResult(
+        np.concatenate([r.fitness for r in results]),
+        {k: np.concatenate([r.terms[k] for r in results]) for k in TERMS},
+        sum(r.sim_seconds for r in results),
+        sum(r.fitness_seconds for r in results),
+        sum(r.robot_steps for r in results),
+    )
 
 
 def _merge_parts(results: list[ChunkResult], sizes: list[int]) -> ChunkResult:
     w = np.asarray(sizes, dtype=np.float64) / max(sum(sizes), 1)
-    return ChunkResult(sum(wi * r.fitness for wi, r in zip(w, results)),
-                       {k: sum(wi * r.terms[k] for wi, r in zip(w, results)) for k in TERMS},
-                       sum(r.sim_seconds for r in results), sum(r.fitness_seconds for r in results),
-                       sum(r.robot_steps for r in results))
+    return ChunkResult(
+        sum(wi * r.fitness for wi, r in zip(w, results)),
+        {k: sum(wi * r.terms[k] for wi, r in zip(w, results)) for k in TERMS},
+        sum(r.sim_seconds for r in results),
+        sum(r.fitness_seconds for r in results),
+        sum(r.robot_steps for r in results),
+    )
 
 
 def split(n: int, parts: int, chunk: int) -> list[slice]:
@@ -172,10 +187,10 @@ def die_with_parent(parent: int, poll_s: float = 0.5) -> None:
         import ctypes
 
         libc = ctypes.CDLL(None, use_errno=True)
-        libc.prctl(1, int(signal.SIGKILL), 0, 0, 0)   # 1 = PR_SET_PDEATHSIG
+        libc.prctl(1, int(signal.SIGKILL), 0, 0, 0)  # 1 = PR_SET_PDEATHSIG
     except (OSError, AttributeError):
         pass
-    if os.getppid() != parent:       # the parent died before the call above took effect
+    if os.getppid() != parent:  # the parent died before the call above took effect
         os._exit(1)
 
     def watch() -> None:
@@ -197,8 +212,12 @@ class Processes:
         self.workers = workers
         self.chunk = chunk
         # spawn: a fresh interpreter per worker, no inherited threads or locks
-        self.pool = ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"),
-                                        initializer=die_with_parent, initargs=(os.getpid(),))
+        self.pool = ProcessPoolExecutor(
+            max_workers=workers,
+            mp_context=mp.get_context("spawn"),
+            initializer=die_with_parent,
+            initargs=(os.getpid(),),
+        )
         self.token = ""
         self.blob: bytes | None = None
 
@@ -209,8 +228,10 @@ class Processes:
     def evaluate(self, words: np.ndarray) -> ChunkResult:
         if len(words) == 0:
             return _empty()
-        futures = [self.pool.submit(_worker_eval, self.token, self.blob, words[sl])
-                   for sl in split(len(words), self.workers, self.chunk)]
+        futures = [
+            self.pool.submit(_worker_eval, self.token, self.blob, words[sl])
+            for sl in split(len(words), self.workers, self.chunk)
+        ]
         return _merge([f.result() for f in futures])
 
     def close(self) -> None:
@@ -221,9 +242,9 @@ def _dask_eval(ctx: EvalContext, words: np.ndarray) -> ChunkResult:
     return evaluate_words(ctx, words)
 
 
-DASK_CONNECT_S = 8.0      # s: an unreachable scheduler is reported after this, not after dask's 30 s
-DASK_WORKERS_S = 30.0     # s: how long a reachable scheduler may take to show its first worker
-EVAL_RETRIES = 2          # a generation's chunks run again this often after a cancellation, the scheduler up
+DASK_CONNECT_S = 8.0  # s: an unreachable scheduler is reported after this, not after dask's 30 s
+DASK_WORKERS_S = 30.0  # s: how long a reachable scheduler may take to show its first worker
+EVAL_RETRIES = 2  # a generation's chunks run again this often after a cancellation, the scheduler up
 
 
 def _quiet_dask_logs() -> None:
@@ -275,8 +296,9 @@ class DaskBackend:
             self.own_client = False
         elif address in (None, "local"):
             n = workers or min(2, os.cpu_count() or 1)
-            self.cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                        dashboard_address=None, silence_logs=40)
+            self.cluster = LocalCluster(
+                n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40
+            )
             self.client = Client(self.cluster)
             self.own_client = True
         else:
@@ -284,15 +306,19 @@ class DaskBackend:
                 self.client = Client(address, timeout=DASK_CONNECT_S)
             except (OSError, TimeoutError, ValueError) as e:
                 _quiet_dask_logs()
-                raise UserError(f"cannot reach the Dask scheduler at {address}: {e} (start one with "
-                                f"`dask scheduler`, and workers with `dask worker {address}`)") from None
+                raise UserError(
+                    f"cannot reach the Dask scheduler at {address}: {e} (start one with "
+                    f"`dask scheduler`, and workers with `dask worker {address}`)"
+                ) from None
             self.own_client = True
             try:
                 self.client.wait_for_workers(1, timeout=DASK_WORKERS_S)
             except (OSError, TimeoutError) as e:
                 self.close()
-                raise UserError(f"the Dask scheduler at {address} has no workers after {DASK_WORKERS_S:g} s "
-                                f"(start some with `dask worker {address}`): {e}") from None
+                raise UserError(
+                    f"the Dask scheduler at {address} has no workers after {DASK_WORKERS_S:g} s "
+                    f"(start some with `dask worker {address}`): {e}"
+                ) from None
         _no_dask_tracebacks()
         self.chunk = chunk
         self.ctx_future: Any = None
@@ -306,8 +332,10 @@ class DaskBackend:
         from subsume.errors import UserError
 
         _quiet_dask_logs()
-        return UserError(f"lost the Dask scheduler at {self.address} ({type(e).__name__}: {e}); the run stopped "
-                         f"after its last checkpoint: continue it with `subsume evolve --resume RUN_DIR`")
+        return UserError(
+            f"lost the Dask scheduler at {self.address} ({type(e).__name__}: {e}); the run stopped "
+            f"after its last checkpoint: continue it with `subsume evolve --resume RUN_DIR`"
+        )
 
     def _connected(self) -> bool:
         return self.client.status == "running"
@@ -317,7 +345,7 @@ class DaskBackend:
         self._ctx = ctx
         try:
             self.ctx_future = self.client.scatter(ctx, broadcast=True, hash=False)
-        except Exception as e:  # noqa: BLE001 - which one depends on where the connection broke
+        except Exception as e:
             if self._connected() and not isinstance(e, OSError):
                 raise
             raise self._lost(e) from None
@@ -334,7 +362,7 @@ class DaskBackend:
                 return _merge(self.client.gather(futures))
             except (OSError, TimeoutError) as e:
                 raise self._lost(e) from None
-            except Exception as e:  # noqa: BLE001 - distributed's cancellation types vary by version
+            except Exception as e:
                 cancelled = isinstance(e, concurrent.futures.CancelledError)
                 if not self._connected() or (cancelled and attempt == EVAL_RETRIES):
                     raise self._lost(e) from None
@@ -345,7 +373,7 @@ class DaskBackend:
             # context again and run the chunks again
             try:
                 self.ctx_future = self.client.scatter(self._ctx, broadcast=True, hash=False)
-            except Exception as e:  # noqa: BLE001 - the connection may break here too
+            except Exception as e:
                 raise self._lost(e) from None
         raise AssertionError("unreachable")  # pragma: no cover
 
@@ -357,7 +385,7 @@ class DaskBackend:
                 self.client.close(timeout=5)
             if self.cluster is not None:
                 self.cluster.close()
-        except Exception:  # noqa: BLE001 - closing a client whose scheduler died may raise anything
+        except Exception:
             if self._connected():
                 raise
 

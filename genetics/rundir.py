@@ -37,21 +37,61 @@ from typing import Any
 import numpy as np
 import yaml
 
-from genetics.ga import GAState
 from subsume.errors import UserError
+from subsume.genetics.ga import GAState
 from subsume.yamlio import SpecError, atomic_write, atomic_write_many, load_file
 
-__all__ = ["CHECKPOINT_VERSION", "DETERMINISTIC_FIELDS", "HISTORY_FIELDS", "RESUME_KEYS", "RunDir", "RunLock",
-           "RunState", "input_digests", "load_checkpoint", "read_history", "save_checkpoint", "write_history"]
+__all__ = [
+    "CHECKPOINT_VERSION",
+    "DETERMINISTIC_FIELDS",
+    "HISTORY_FIELDS",
+    "RESUME_KEYS",
+    "RunDir",
+    "RunLock",
+    "RunState",
+    "input_digests",
+    "load_checkpoint",
+    "read_history",
+    "save_checkpoint",
+    "write_history",
+]
 
 CHECKPOINT_VERSION = 1
-HISTORY_FIELDS = ("stage", "stage_name", "generation", "total_generation", "best", "mean", "worst", "diversity",
-                  "best_reached", "best_path", "validation", "validation_reached", "champion_validation",
-                  "new_evaluations", "sim_s", "fitness_s", "wall_s")
+HISTORY_FIELDS = (
+    "stage",
+    "stage_name",
+    "generation",
+    "total_generation",
+    "best",
+    "mean",
+    "worst",
+    "diversity",
+    "best_reached",
+    "best_path",
+    "validation",
+    "validation_reached",
+    "champion_validation",
+    "new_evaluations",
+    "sim_s",
+    "fitness_s",
+    "wall_s",
+)
 # the columns that must agree between an interrupted-and-resumed run and an uninterrupted one
-DETERMINISTIC_FIELDS = ("stage", "stage_name", "generation", "total_generation", "best", "mean", "worst",
-                        "diversity", "best_reached", "best_path", "validation", "validation_reached",
-                        "champion_validation")
+DETERMINISTIC_FIELDS = (
+    "stage",
+    "stage_name",
+    "generation",
+    "total_generation",
+    "best",
+    "mean",
+    "worst",
+    "diversity",
+    "best_reached",
+    "best_path",
+    "validation",
+    "validation_reached",
+    "champion_validation",
+)
 # what a resume compares between the checkpoint and the inputs given now
 RESUME_KEYS = ("seed", "stack_digest", "config_digest", "env_digest", "length", "layer", "inputs")
 LOCK = ".lock"
@@ -72,13 +112,28 @@ class RunState:
 
 
 def save_checkpoint(path: str | os.PathLike, rs: RunState, meta: Mapping[str, Any]) -> Path:
-    info = {"version": CHECKPOINT_VERSION, "stage": rs.stage, "generation": rs.ga.generation,
-            "rng_state": rs.ga.rng_state, "best_history": rs.ga.best_history, "evaluations": rs.ga.evaluations,
-            "history": rs.history, "stage_bests": rs.stage_bests, "done": rs.done, "elapsed": rs.elapsed,
-            "champion": rs.champion, **meta}
+    info = {
+        "version": CHECKPOINT_VERSION,
+        "stage": rs.stage,
+        "generation": rs.ga.generation,
+        "rng_state": rs.ga.rng_state,
+        "best_history": rs.ga.best_history,
+        "evaluations": rs.ga.evaluations,
+        "history": rs.history,
+        "stage_bests": rs.stage_bests,
+        "done": rs.done,
+        "elapsed": rs.elapsed,
+        "champion": rs.champion,
+        **meta,
+    }
     buf = io.BytesIO()
-    np.savez_compressed(buf, population=np.packbits(rs.ga.population, axis=1), fitness=rs.ga.fitness,
-                        length=np.array(rs.ga.population.shape[1]), info=np.array(json.dumps(info)))
+    np.savez_compressed(
+        buf,
+        population=np.packbits(rs.ga.population, axis=1),
+        fitness=rs.ga.fitness,
+        length=np.array(rs.ga.population.shape[1]),
+        info=np.array(json.dumps(info)),
+    )
     return atomic_write(path, buf.getvalue())
 
 
@@ -86,8 +141,10 @@ CHECKPOINT_ARRAYS = {"population": np.uint8, "fitness": np.floating, "length": n
 
 
 def _corrupt(path: Path, why: str) -> SpecError:
-    return SpecError(f"the checkpoint is damaged or not a checkpoint ({why}); it cannot be resumed: "
-                     "start afresh with --force", str(path))
+    return SpecError(
+        f"the checkpoint is damaged or not a checkpoint ({why}); it cannot be resumed: start afresh with --force",
+        str(path),
+    )
 
 
 def load_checkpoint(path: str | os.PathLike) -> tuple[RunState, dict]:
@@ -123,8 +180,15 @@ def load_checkpoint(path: str | os.PathLike) -> tuple[RunState, dict]:
         if info.get("version") != CHECKPOINT_VERSION:
             raise SpecError(f"checkpoint version {info.get('version')} is not {CHECKPOINT_VERSION}", str(path))
         ga = GAState(int(info["generation"]), pop, fit, info["rng_state"], info["best_history"], info["evaluations"])
-        rs = RunState(int(info["stage"]), ga, list(info["history"]), list(info["stage_bests"]), bool(info["done"]),
-                      float(info["elapsed"]), info.get("champion"))
+        rs = RunState(
+            int(info["stage"]),
+            ga,
+            list(info["history"]),
+            list(info["stage_bests"]),
+            bool(info["done"]),
+            float(info["elapsed"]),
+            info.get("champion"),
+        )
     except SpecError:
         raise
     except (ValueError, TypeError, KeyError, AttributeError) as exc:
@@ -171,8 +235,9 @@ def _world_files(path: Path) -> list[Path]:
     return out
 
 
-def input_digests(stack: Any, config: Any, robot: Any = None, stack_path: str | os.PathLike | None = None
-                  ) -> dict[str, str]:
+def input_digests(
+    stack: Any, config: Any, robot: Any = None, stack_path: str | os.PathLike | None = None
+) -> dict[str, str]:
     """``{file: sha256 prefix}`` of every file a run reads: the config, the stack, each of its layer
     files, the world and the lab files it references, and the robot file. A resume compares them."""
     files: list[Path] = []
@@ -209,7 +274,7 @@ class RunLock:
     def __init__(self, run_dir: str | os.PathLike):
         self.path = Path(run_dir) / LOCK
         self.fd: int | None = None
-        self.took_over: str | None = None     # the holder of a lock left by a run that ended without releasing
+        self.took_over: str | None = None  # the holder of a lock left by a run that ended without releasing
 
     def acquire(self) -> RunLock:
         try:
@@ -223,14 +288,16 @@ class RunLock:
             holder = _read_holder(fd)
             os.close(fd)
             if exc.errno in (errno.EWOULDBLOCK, errno.EAGAIN, errno.EACCES):
-                raise UserError(f"{self.path.parent}: the run directory is in use by another run"
-                                f"{' (' + holder + ')' if holder else ''}; wait for it to end, or use another --out"
-                                ) from None
+                raise UserError(
+                    f"{self.path.parent}: the run directory is in use by another run"
+                    f"{' (' + holder + ')' if holder else ''}; wait for it to end, or use another --out"
+                ) from None
             raise UserError(f"{self.path.parent}: cannot lock the run directory: {exc.strerror or exc}") from None
         self.took_over = _read_holder(fd) or None
         os.ftruncate(fd, 0)
-        os.pwrite(fd, f"pid {os.getpid()} on {socket.gethostname()} since {time.strftime('%Y-%m-%d %H:%M:%S')}\n"
-                  .encode(), 0)
+        os.pwrite(
+            fd, f"pid {os.getpid()} on {socket.gethostname()} since {time.strftime('%Y-%m-%d %H:%M:%S')}\n".encode(), 0
+        )
         self.fd = fd
         return self
 
@@ -239,7 +306,7 @@ class RunLock:
             try:
                 os.ftruncate(self.fd, 0)
             finally:
-                os.close(self.fd)      # closing releases the flock
+                os.close(self.fd)  # closing releases the flock
                 self.fd = None
 
     def __enter__(self) -> RunLock:
@@ -305,8 +372,13 @@ class RunDir:
         """run.yaml, config.yaml and base_stack.yaml: what this run is, for people and for --resume."""
         self.create()
         # all three or none: a resume reads them as one description of the run
-        atomic_write_many({self.path / "run.yaml": yaml.safe_dump(dict(info), sort_keys=False, width=100),
-                           self.path / "config.yaml": config_text, self.path / "base_stack.yaml": base_stack_text})
+        atomic_write_many(
+            {
+                self.path / "run.yaml": yaml.safe_dump(dict(info), sort_keys=False, width=100),
+                self.path / "config.yaml": config_text,
+                self.path / "base_stack.yaml": base_stack_text,
+            }
+        )
 
     def read_info(self) -> dict:
         p = self.path / "run.yaml"
@@ -328,14 +400,20 @@ class RunDir:
 
     def holds_run(self) -> bool:
         """Whether the directory holds any state of a run (a checkpoint, history rows or a result)."""
-        return (self.has_checkpoint() or (self.path / "result.json").exists()
-                or bool(read_history(self.path / "history.csv")))
+        return (
+            self.has_checkpoint()
+            or (self.path / "result.json").exists()
+            or bool(read_history(self.path / "history.csv"))
+        )
 
     def check_restart(self) -> None:
         """``--resume`` without a checkpoint: a fresh start only if no generation was ever recorded."""
         if not self.has_checkpoint() and self.holds_run():
-            raise SpecError("the run has a history but no checkpoint.npz: it cannot be resumed exactly; "
-                            "start afresh with --force", str(self.path), key="--resume")
+            raise SpecError(
+                "the run has a history but no checkpoint.npz: it cannot be resumed exactly; start afresh with --force",
+                str(self.path),
+                key="--resume",
+            )
 
     def resume(self, meta: Mapping[str, Any]) -> RunState:
         """The checkpointed state, refused if the inputs differ from the run's, or if it does not
@@ -343,15 +421,22 @@ class RunDir:
         rs, info = self.load()
         for key in RESUME_KEYS:
             if key != "inputs" and info.get(key) != meta.get(key):
-                raise SpecError(f"cannot resume: {key} differs from the run's ({info.get(key)!r} vs "
-                                f"{meta.get(key)!r}); the inputs changed since the run started", str(self.checkpoint))
+                raise SpecError(
+                    f"cannot resume: {key} differs from the run's ({info.get(key)!r} vs "
+                    f"{meta.get(key)!r}); the inputs changed since the run started",
+                    str(self.checkpoint),
+                )
         # the files themselves: a .wrl, a layer file or a robot file can change what the digests above do not see
         old, new = info.get("inputs"), meta.get("inputs")
         if old != new:
             old, new = old if isinstance(old, dict) else {}, new if isinstance(new, dict) else {}
             changed = sorted(k for k in old.keys() | new.keys() if old.get(k) != new.get(k)) or ["(unrecorded)"]
-            raise SpecError("cannot resume: an input file changed since the run started: " + ", ".join(changed[:4])
-                            + (f" and {len(changed) - 4} more" if len(changed) > 4 else ""), str(self.checkpoint))
+            raise SpecError(
+                "cannot resume: an input file changed since the run started: "
+                + ", ".join(changed[:4])
+                + (f" and {len(changed) - 4} more" if len(changed) > 4 else ""),
+                str(self.checkpoint),
+            )
         self._check_history(rs)
         return rs
 
@@ -360,14 +445,20 @@ class RunDir:
         rows = read_history(self.path / "history.csv")
         n = len(rs.history)
         if not n - 1 <= len(rows) <= n:
-            raise SpecError(f"the checkpoint records {n} generations but history.csv has {len(rows)}: the two are "
-                            "from different runs or moments; start afresh with --force", str(self.checkpoint))
+            raise SpecError(
+                f"the checkpoint records {n} generations but history.csv has {len(rows)}: the two are "
+                "from different runs or moments; start afresh with --force",
+                str(self.checkpoint),
+            )
         for i, row in enumerate(rows):
             for k in DETERMINISTIC_FIELDS:
                 want = rs.history[i].get(k)
                 if ("" if want is None else str(want)) != row.get(k, ""):
-                    raise SpecError(f"history.csv row {i + 1} ({k}) does not match the checkpoint: the two are from "
-                                    "different runs; start afresh with --force", str(self.checkpoint))
+                    raise SpecError(
+                        f"history.csv row {i + 1} ({k}) does not match the checkpoint: the two are from "
+                        "different runs; start afresh with --force",
+                        str(self.checkpoint),
+                    )
         # the history beside the state is the state's (a resume that ends at once still leaves them agreeing)
         write_history(self.path / "history.csv", rs.history)
 

@@ -15,9 +15,9 @@ from typing import Any
 
 import numpy as np
 
-from genetics.config import Stage
-from genetics.fitness import ScenarioSet, make_scenarios
-from genetics.parallel import EvalContext
+from subsume.genetics.config import Stage
+from subsume.genetics.fitness import ScenarioSet, make_scenarios
+from subsume.genetics.parallel import EvalContext
 
 __all__ = ["SCENARIO_STREAM", "StageSchedule", "stage_scenarios", "stage_starts", "stage_world"]
 
@@ -44,13 +44,19 @@ def stage_scenarios(prep: Any, stage_index: int, seed: int) -> tuple[Any, Scenar
     """A single-world stage's world and scenarios (the paper's way)."""
     stage = prep.config.stages[stage_index]
     world = stage_world(prep.world, stage)
-    sc = make_scenarios(world, stage_starts(world, stage), stage.noise_draws, [seed, SCENARIO_STREAM, stage_index],
-                        stage.max_steps, prep.config.noise)
+    sc = make_scenarios(
+        world,
+        stage_starts(world, stage),
+        stage.noise_draws,
+        [seed, SCENARIO_STREAM, stage_index],
+        stage.max_steps,
+        prep.config.noise,
+    )
     return world, sc
 
 
 class StageSchedule:
-    """Scoring contexts of one run (``prep`` from :func:`genetics.evolve.prepare`, run ``seed``)."""
+    """Scoring contexts of one run (``prep`` from :func:`subsume.genetics.evolve.prepare`, run ``seed``)."""
 
     def __init__(self, prep: Any, seed: int):
         self.prep = prep
@@ -79,7 +85,7 @@ class StageSchedule:
         key = self.key(stage, generation)
         ctx = self._contexts.get(key)
         if ctx is None:
-            self._contexts.clear()    # one at a time: a context holds worlds and reference paths
+            self._contexts.clear()  # one at a time: a context holds worlds and reference paths
             ctx = self._build(*key)
             self._contexts[key] = ctx
         return ctx

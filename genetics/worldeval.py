@@ -19,11 +19,21 @@ from typing import Any
 
 import numpy as np
 
-from genetics.evaluate import wilson
 from subsume.errors import UserError
+from subsume.genetics.evaluate import wilson
 
-__all__ = ["PERTURB_KEYS", "Row", "WorldCase", "evaluate_rows", "family_name", "format_rows", "load_cases",
-           "markdown_rows", "parse_perturb", "perturb_robot"]
+__all__ = [
+    "PERTURB_KEYS",
+    "Row",
+    "WorldCase",
+    "evaluate_rows",
+    "family_name",
+    "format_rows",
+    "load_cases",
+    "markdown_rows",
+    "parse_perturb",
+    "perturb_robot",
+]
 
 PERTURB_KEYS = ("noise", "advance", "turn", "max_range", "threshold")
 _VALUE = re.compile(r"^\s*(?:(?P<x>[0-9.]+)x|(?P<pct>[+-][0-9.]+)%|(?P<abs>[0-9.]+))\s*$")
@@ -60,6 +70,7 @@ def parse_perturb(text: str) -> dict[str, tuple[str, float]]:
 
 def perturb_robot(robot: Any, perturb: dict[str, tuple[str, float]]) -> Any:
     """The robot model with the perturbations applied (the controller is not told)."""
+
     def app(x: float, ov: tuple[str, float]) -> float:
         return x * ov[1] if ov[0] == "x" else ov[1]
 
@@ -75,8 +86,10 @@ def perturb_robot(robot: Any, perturb: dict[str, tuple[str, float]]) -> Any:
     if "max_range" in perturb:
         changes["max_range"] = app(robot.max_range, perturb["max_range"])
     if "threshold" in perturb:
-        changes["inputs"] = tuple(replace(i, threshold=app(i.threshold, perturb["threshold"]))
-                                  if i.kind == "region" else i for i in robot.inputs)
+        changes["inputs"] = tuple(
+            replace(i, threshold=app(i.threshold, perturb["threshold"])) if i.kind == "region" else i
+            for i in robot.inputs
+        )
     return replace(robot, **changes)
 
 
@@ -94,8 +107,9 @@ class WorldCase:
     starts: np.ndarray
 
 
-def load_cases(paths: Sequence[str], goal: Sequence[float] | None = None, starts: np.ndarray | None = None,
-               diameter: float = 0.0) -> list[WorldCase]:
+def load_cases(
+    paths: Sequence[str], goal: Sequence[float] | None = None, starts: np.ndarray | None = None, diameter: float = 0.0
+) -> list[WorldCase]:
     """The worlds to evaluate on, each with its goal and starts checked (UserError, never a traceback)."""
     from subsume.sim.world_spec import load_world
 
@@ -114,8 +128,9 @@ def load_cases(paths: Sequence[str], goal: Sequence[float] | None = None, starts
             if inside is not None:
                 raise UserError(f"{p}: start ({pose[0]:g}, {pose[1]:g}) is inside obstacle {inside}")
             if not w.in_arena(pose, diameter / 2):
-                raise UserError(f"{p}: start ({pose[0]:g}, {pose[1]:g}) is outside the arena "
-                                f"{w.width:g} x {w.height:g} m")
+                raise UserError(
+                    f"{p}: start ({pose[0]:g}, {pose[1]:g}) is outside the arena {w.width:g} x {w.height:g} m"
+                )
         if not w.in_arena(w.goal):
             raise UserError(f"{p}: goal ({w.goal[0]:g}, {w.goal[1]:g}) is outside the arena")
         cases.append(WorldCase(w, str(p), family_name(w), s))
@@ -129,7 +144,7 @@ class Row:
     """One controller's results over every world."""
 
     name: str
-    reached: list[np.ndarray] = field(default_factory=list)     # per world, (trials,) bool
+    reached: list[np.ndarray] = field(default_factory=list)  # per world, (trials,) bool
     hits: list[np.ndarray] = field(default_factory=list)
     steps: list[np.ndarray] = field(default_factory=list)
     dist: list[np.ndarray] = field(default_factory=list)
@@ -140,12 +155,17 @@ class Row:
         r = np.concatenate([self.reached[i] for i in idx]) if idx else np.zeros(0, bool)
         st = np.concatenate([self.steps[i] for i in idx]) if idx else np.zeros(0)
         n, k = len(r), int(r.sum())
-        return {"trials": n, "successes": k, "rate": k / n if n else 0.0, "ci95": list(wilson(k, n)),
-                "hits_per_trial": float(np.mean(np.concatenate([self.hits[i] for i in idx]))) if n else 0.0,
-                "backward_per_trial": float(np.mean(np.concatenate([self.backs[i] for i in idx]))) if n else 0.0,
-                "mean_steps": float(st.mean()) if n else float("nan"),
-                "mean_steps_reached": float(st[r].mean()) if k else float("nan"),
-                "final_dist_m": float(np.mean(np.concatenate([self.dist[i] for i in idx]))) if n else float("nan")}
+        return {
+            "trials": n,
+            "successes": k,
+            "rate": k / n if n else 0.0,
+            "ci95": list(wilson(k, n)),
+            "hits_per_trial": float(np.mean(np.concatenate([self.hits[i] for i in idx]))) if n else 0.0,
+            "backward_per_trial": float(np.mean(np.concatenate([self.backs[i] for i in idx]))) if n else 0.0,
+            "mean_steps": float(st.mean()) if n else float("nan"),
+            "mean_steps_reached": float(st[r].mean()) if k else float("nan"),
+            "final_dist_m": float(np.mean(np.concatenate([self.dist[i] for i in idx]))) if n else float("nan"),
+        }
 
     def as_dict(self, cases: Sequence[WorldCase]) -> dict:
         fams = sorted({c.family for c in cases})
@@ -154,12 +174,19 @@ class Row:
         return out
 
 
-Entry = tuple[str, Any, Any, Any]   # (name, stack or None, robot, controller name or None)
+Entry = tuple[str, Any, Any, Any]  # (name, stack or None, robot, controller name or None)
 
 
-def evaluate_rows(entries: Sequence[Entry], cases: Sequence[WorldCase], trials: int, seed: int = 0,
-                  noise: bool = True, max_steps: int = 400, perturb: dict | None = None,
-                  progress: Callable[[str, int, int], None] | None = None) -> list[Row]:
+def evaluate_rows(
+    entries: Sequence[Entry],
+    cases: Sequence[WorldCase],
+    trials: int,
+    seed: int = 0,
+    noise: bool = True,
+    max_steps: int = 400,
+    perturb: dict | None = None,
+    progress: Callable[[str, int, int], None] | None = None,
+) -> list[Row]:
     """Every entry on ``trials`` trials of every world, the same trials for all entries."""
     from subsume.sim.baselines import baseline
     from subsume.sim.episodes import run_episodes
@@ -170,10 +197,18 @@ def evaluate_rows(entries: Sequence[Entry], cases: Sequence[WorldCase], trials: 
         poses = case.starts[idx]
         seeds = np.random.SeedSequence([int(seed), 0x4556, w]).generate_state(trials, dtype=np.uint32)
         seeds = seeds.astype(np.int64)
-        for row, (name, stack, robot, ctrl) in zip(rows, entries):
+        for row, (_name, stack, robot, ctrl) in zip(rows, entries):
             rb = perturb_robot(robot, perturb) if perturb else robot
-            eps = run_episodes(stack, case.world, rb, poses, seeds, max_steps=max_steps, noise=noise,
-                               controller=baseline(ctrl) if ctrl else None)
+            eps = run_episodes(
+                stack,
+                case.world,
+                rb,
+                poses,
+                seeds,
+                max_steps=max_steps,
+                noise=noise,
+                controller=baseline(ctrl) if ctrl else None,
+            )
             row.reached.append(np.asarray(eps.reached, bool))
             row.hits.append(np.asarray(eps.n_stuck, np.float64))
             row.steps.append(np.asarray(eps.n_steps, np.float64))
@@ -198,19 +233,31 @@ def format_rows(rows: Sequence[Row], cases: Sequence[WorldCase]) -> Any:
     for r in rows:
         d = r.as_dict(cases)
         steps = "-" if math.isnan(d["mean_steps_reached"]) else f"{d['mean_steps_reached']:.0f}"
-        t.add_row(r.name, f"{d['successes']}/{d['trials']}", _fmt_rate(d), f"{d['hits_per_trial']:.2f}", steps,
-                  f"{d['final_dist_m']:.2f}", *(f"{d['families'][f]['rate']:.2f}" for f in fams))
+        t.add_row(
+            r.name,
+            f"{d['successes']}/{d['trials']}",
+            _fmt_rate(d),
+            f"{d['hits_per_trial']:.2f}",
+            steps,
+            f"{d['final_dist_m']:.2f}",
+            *(f"{d['families'][f]['rate']:.2f}" for f in fams),
+        )
     return t
 
 
 def markdown_rows(rows: Sequence[Row], cases: Sequence[WorldCase]) -> str:
     fams = sorted({c.family for c in cases})
-    lines = ["| controller | reached | rate [95% CI] | hits/trial | steps (reached) | final dist m | "
-             + " | ".join(fams) + " |", "|---|" + "---:|" * (5 + len(fams))]
+    lines = [
+        "| controller | reached | rate [95% CI] | hits/trial | steps (reached) | final dist m | "
+        + " | ".join(fams)
+        + " |",
+        "|---|" + "---:|" * (5 + len(fams)),
+    ]
     for r in rows:
         d = r.as_dict(cases)
         steps = "-" if math.isnan(d["mean_steps_reached"]) else f"{d['mean_steps_reached']:.0f}"
-        lines.append(f"| {r.name} | {d['successes']}/{d['trials']} | {_fmt_rate(d)} | {d['hits_per_trial']:.2f} | "
-                     f"{steps} | {d['final_dist_m']:.2f} | "
-                     + " | ".join(f"{d['families'][f]['rate']:.2f}" for f in fams) + " |")
+        lines.append(
+            f"| {r.name} | {d['successes']}/{d['trials']} | {_fmt_rate(d)} | {d['hits_per_trial']:.2f} | "
+            f"{steps} | {d['final_dist_m']:.2f} | " + " | ".join(f"{d['families'][f]['rate']:.2f}" for f in fams) + " |"
+        )
     return "\n".join(lines)

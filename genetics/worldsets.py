@@ -31,12 +31,19 @@ from typing import Any
 
 import numpy as np
 
-from genetics.fitness import ScenarioSet
-from genetics.parallel import EvalContext, InProcess, Timing
+from subsume.genetics.fitness import ScenarioSet
+from subsume.genetics.parallel import EvalContext, InProcess, Timing
 from subsume.yamlio import SpecError, Where, YMap
 
-__all__ = ["MultiContext", "TrainingPlan", "Validator", "WorldSetSpec", "parse_world_set", "resolve_worlds",
-           "world_files"]
+__all__ = [
+    "MultiContext",
+    "TrainingPlan",
+    "Validator",
+    "WorldSetSpec",
+    "parse_world_set",
+    "resolve_worlds",
+    "world_files",
+]
 
 SET_KEYS = {"worlds", "generate", "sample", "resample", "starts", "noise_draws", "max_steps"}
 TRAIN_STREAM, VALID_STREAM = 0x5457, 0x5641
@@ -44,9 +51,9 @@ TRAIN_STREAM, VALID_STREAM = 0x5457, 0x5641
 
 @dataclass(frozen=True)
 class WorldSetSpec:
-    role: str                         # "train" or "validation"
-    files: tuple[str, ...] = ()       # world files (resolved), or
-    generate: tuple = ()              # a families.from_spec spec as sorted items
+    role: str  # "train" or "validation"
+    files: tuple[str, ...] = ()  # world files (resolved), or
+    generate: tuple = ()  # a families.from_spec spec as sorted items
     sample: int = 0
     resample: int = 0
     starts: int = 0
@@ -93,8 +100,9 @@ def parse_world_set(spec: Any, where: Where, base: Path, role: str, errors: list
     from subsume.spec import check_keys, number
 
     if not isinstance(spec, YMap):
-        errors.append(where.error(f"{role} must be a mapping with worlds: (folder, glob, list) or generate: {{...}}",
-                                  role))
+        errors.append(
+            where.error(f"{role} must be a mapping with worlds: (folder, glob, list) or generate: {{...}}", role)
+        )
         return None
     check_keys(spec, SET_KEYS, errors, role)
     files: list[str] = []
@@ -114,16 +122,21 @@ def parse_world_set(spec: Any, where: Where, base: Path, role: str, errors: list
     else:
         g = spec["generate"]
         if not isinstance(g, dict) or "family" not in g:
-            errors.append(spec.at("generate").error("generate is a spec {family:, count:, seed:, params: {}}",
-                                                    "generate"))
+            errors.append(
+                spec.at("generate").error("generate is a spec {family:, count:, seed:, params: {}}", "generate")
+            )
             return None
         gen = _freeze(_plain(g))
-    return WorldSetSpec(role, tuple(files), gen,
-                        number(spec, "sample", errors, 0, integer=True, lo=0, hi=100000),
-                        number(spec, "resample", errors, 0, integer=True, lo=0, hi=100000),
-                        number(spec, "starts", errors, 0, integer=True, lo=0, hi=10000),
-                        number(spec, "noise_draws", errors, None, integer=True, lo=1, hi=10000, allow_none=True),
-                        number(spec, "max_steps", errors, None, integer=True, lo=1, hi=1_000_000, allow_none=True))
+    return WorldSetSpec(
+        role,
+        tuple(files),
+        gen,
+        number(spec, "sample", errors, 0, integer=True, lo=0, hi=100000),
+        number(spec, "resample", errors, 0, integer=True, lo=0, hi=100000),
+        number(spec, "starts", errors, 0, integer=True, lo=0, hi=10000),
+        number(spec, "noise_draws", errors, None, integer=True, lo=1, hi=10000, allow_none=True),
+        number(spec, "max_steps", errors, None, integer=True, lo=1, hi=1_000_000, allow_none=True),
+    )
 
 
 def _plain(v: Any) -> Any:
@@ -141,7 +154,7 @@ def resolve_worlds(files: list[str] | tuple[str, ...]) -> list[Any]:
 
 
 def _seed_of(*parts: int) -> int:
-    return int(np.random.SeedSequence([int(p) for p in parts]).generate_state(1)[0] % (2 ** 31 - 1))
+    return int(np.random.SeedSequence([int(p) for p in parts]).generate_state(1)[0] % (2**31 - 1))
 
 
 # ------------------------------------------------------------------------------------------
@@ -170,10 +183,11 @@ class MultiContext:
         return _Size(sum(p.scenarios.size for p in self.parts))
 
 
-def world_scenarios(world: Any, starts: int, noise_draws: int, seed_key: list[int], max_steps: int, noise: bool,
-                    references: bool) -> ScenarioSet:
+def world_scenarios(
+    world: Any, starts: int, noise_draws: int, seed_key: list[int], max_steps: int, noise: bool, references: bool
+) -> ScenarioSet:
     """A world's start poses (at most ``starts``, 0 = all) × noise draws; reference paths only if scored."""
-    from genetics.fitness import make_scenarios
+    from subsume.genetics.fitness import make_scenarios
 
     if world.goal is None:
         raise SpecError("a world of the training or validation set has no goal", world.source)
@@ -189,8 +203,9 @@ def world_scenarios(world: Any, starts: int, noise_draws: int, seed_key: list[in
     return ScenarioSet(poses[idx], seeds.astype(np.int64), idx, [], max_steps, noise)
 
 
-def multi_context(prep: Any, worlds: list[Any], spec: WorldSetSpec, stage: Any, key: list[int], token: str
-                  ) -> MultiContext:
+def multi_context(
+    prep: Any, worlds: list[Any], spec: WorldSetSpec, stage: Any, key: list[int], token: str
+) -> MultiContext:
     draws = spec.noise_draws or stage.noise_draws
     steps = spec.max_steps or stage.max_steps
     refs = stage.weights.K5 != 0
@@ -205,7 +220,7 @@ class Validator:
     """Scores a chromosome on the validation set (in this process, memoised)."""
 
     def __init__(self, ctx: MultiContext, encoding: Any):
-        from genetics.cache import FitnessCache
+        from subsume.genetics.cache import FitnessCache
 
         self.context = ctx
         self.cache = FitnessCache(encoding, InProcess(), Timing())
@@ -236,12 +251,19 @@ class TrainingPlan:
             return
         shared = set(t.files) & set(v.files)
         if shared:
-            raise SpecError(f"the validation set shares {len(shared)} world file(s) with the training set "
-                            f"(e.g. {min(shared)}): the champion must be chosen on worlds the GA never "
-                            f"trained on", None, key="validation")
+            raise SpecError(
+                f"the validation set shares {len(shared)} world file(s) with the training set "
+                f"(e.g. {min(shared)}): the champion must be chosen on worlds the GA never "
+                f"trained on",
+                None,
+                key="validation",
+            )
         if t.generate and v.generate and t.spec.get("seed", 1) == v.spec.get("seed", 1) and not t.resample:
-            raise SpecError("the validation generator uses the training generator's seed: give it another seed",
-                            None, key="validation.generate.seed")
+            raise SpecError(
+                "the validation generator uses the training generator's seed: give it another seed",
+                None,
+                key="validation.generate.seed",
+            )
 
     # training ---------------------------------------------------------------------------
     def applies(self, stage_index: int) -> bool:
@@ -267,8 +289,12 @@ class TrainingPlan:
 
     def context(self, prep: Any, stage: Any, stage_index: int, epoch: int, seed: int, token: str) -> MultiContext:
         if stage.starts is not None or stage.goal is not None:
-            raise SpecError(f"stage {stage.name}: starts and goal come from the training worlds; a stage with a "
-                            f"training set cannot set them", prep.config.source, key="curriculum")
+            raise SpecError(
+                f"stage {stage.name}: starts and goal come from the training worlds; a stage with a "
+                f"training set cannot set them",
+                prep.config.source,
+                key="curriculum",
+            )
         worlds = self.train_worlds(stage_index, epoch, seed)
         return multi_context(prep, worlds, self.train, stage, [seed, TRAIN_STREAM, stage_index, epoch], token)
 
@@ -291,8 +317,9 @@ class TrainingPlan:
             return None
         stage = prep.config.stages[-1]
         # the validation dice do not depend on the GA seed: every seed's champion is judged alike
-        ctx = multi_context(prep, self.validation_worlds(), self.validation, stage, [VALID_STREAM],
-                            f"{prep.stack_digest}-validation")
+        ctx = multi_context(
+            prep, self.validation_worlds(), self.validation, stage, [VALID_STREAM], f"{prep.stack_digest}-validation"
+        )
         return Validator(ctx, prep.encoding)
 
     # bookkeeping ------------------------------------------------------------------------
@@ -317,6 +344,6 @@ class TrainingPlan:
         out = {}
         for s in (self.train, self.validation):
             if s is not None:
-                out[s.role] = ({"generate": s.spec} if s.generate else {"worlds": len(s.files), "first": s.files[0]})
+                out[s.role] = {"generate": s.spec} if s.generate else {"worlds": len(s.files), "first": s.files[0]}
                 out[s.role].update({"sample": s.sample, "resample": s.resample, "starts": s.starts})
         return out

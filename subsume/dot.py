@@ -48,11 +48,15 @@ def to_dot(stack: Stack) -> str:
     lines = [f"digraph {_quote(stack.name)} {{", f"  rankdir=LR; label={_quote(stack.name)}; {font};"]
     for part, data in stack.graph.nodes(data=True):
         st = STYLE[data["kind"]]
-        lines.append(f'  {_quote(part)} [label={_quote(label(stack, part))}, shape={st["shape"]}, '
-                     f'color="{st["color"]}", {font}];')
+        lines.append(
+            f"  {_quote(part)} [label={_quote(label(stack, part))}, shape={st['shape']}, "
+            f'color="{st["color"]}", {font}];'
+        )
     for u, v, data in stack.graph.edges(data=True):
         style = "dashed" if "by" in data["ports"] else "solid"
-        lines.append(f"  {_quote(u)} -> {_quote(v)} [label={_quote(edge_label(stack, u, data['ports']))}, "
-                     f"style={style}, {font}];")
+        lines.append(
+            f"  {_quote(u)} -> {_quote(v)} [label={_quote(edge_label(stack, u, data['ports']))}, "
+            f"style={style}, {font}];"
+        )
     lines.append("}")
     return "\n".join(lines) + "\n"

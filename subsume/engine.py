@@ -26,8 +26,9 @@ its own table for any layer (what the GA does).
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Mapping, NamedTuple
+from typing import Any, NamedTuple
 
 import networkx as nx
 import numpy as np
@@ -35,8 +36,7 @@ import numpy as np
 from subsume.layer import unpack_fields
 from subsume.stack import Stack
 
-__all__ = ["BatchMachine", "BatchMessages", "Machine", "Message", "Registers", "WON_BY", "WON_IN",
-           "WON_NONE"]
+__all__ = ["BatchMachine", "BatchMessages", "Machine", "Message", "Registers", "WON_BY", "WON_IN", "WON_NONE"]
 
 # who drove a node's output in a tick, for recordings: the dominant/inhibiting side, the
 # subordinate side, or nobody (blocked or both silent)
@@ -50,7 +50,7 @@ class Message(NamedTuple):
 
 @dataclass
 class BatchMessages:
-    data: np.ndarray   # (B,) int64
+    data: np.ndarray  # (B,) int64
     valid: np.ndarray  # (B,) bool
 
     def fields(self, stack: Stack, actuator: str) -> dict[str, np.ndarray]:
@@ -96,8 +96,9 @@ class Machine:
         self._order = stack.node_order()
         self._drivers = {(w.sink, w.port): w.source for w in stack.wires}
         self._decoded = {n: tuple(map(np.ndarray.tolist, layer.decoded())) for n, layer in stack.layers.items()}
-        self._feeds = {n: tuple(self._drivers[(n, port)] for port, _ in layer.inputs)
-                       for n, layer in stack.layers.items()}
+        self._feeds = {
+            n: tuple(self._drivers[(n, port)] for port, _ in layer.inputs) for n, layer in stack.layers.items()
+        }
         self.reset()
 
     def reset(self) -> None:
@@ -128,8 +129,9 @@ class Machine:
         won: dict[str, int] = {}
         for n in self._order:
             node = self.stack.nodes[n]
-            msgs[n], won[n] = _node_out(node.kind, self.count[n], msgs[self._drivers[(n, "in")]],
-                                        msgs[self._drivers[(n, "by")]])
+            msgs[n], won[n] = _node_out(
+                node.kind, self.count[n], msgs[self._drivers[(n, "in")]], msgs[self._drivers[(n, "by")]]
+            )
         return msgs, won
 
     def network(self, sensors: Mapping[str, int]) -> dict[str, Message]:
@@ -179,9 +181,14 @@ class BatchMachine:
         self._hold = {n: node.hold for n, node in stack.nodes.items()}
         self._suppress = {n: node.kind == "suppress" for n, node in stack.nodes.items()}
         self._ones = np.ones(batch, bool)
-        reads_sensor = {n for n in stack.nodes if any(stack.kind(p) == "sensor"
-                                                      for p in nx.ancestors(stack.graph.subgraph(
-                                                          set(stack.nodes) | set(stack.sensors)), n))}
+        reads_sensor = {
+            n
+            for n in stack.nodes
+            if any(
+                stack.kind(p) == "sensor"
+                for p in nx.ancestors(stack.graph.subgraph(set(stack.nodes) | set(stack.sensors)), n)
+            )
+        }
         self._network_is_registered = not reads_sensor
         self._cached: dict | None = None
         self.reset()
@@ -190,8 +197,9 @@ class BatchMachine:
         words = np.asarray(words, dtype=np.int64)
         lay = self.stack.layers[layer]
         if words.shape not in ((lay.n_words,), (self.batch, lay.n_words)):
-            raise ValueError(f"layer {layer}: table shape {words.shape}, expected ({lay.n_words},) or "
-                             f"({self.batch}, {lay.n_words})")
+            raise ValueError(
+                f"layer {layer}: table shape {words.shape}, expected ({lay.n_words},) or ({self.batch}, {lay.n_words})"
+            )
         self._tables[layer] = lay.decoded(words)
 
     def reset(self, mask: np.ndarray | None = None) -> None:
@@ -257,8 +265,9 @@ class BatchMachine:
         msgs = self._network(cols, post_edge=False)
         for n, layer in self.stack.layers.items():
             # invalid messages carry zero data, so data alone is the input value
-            addr = layer.address(self.state[n], layer.pack_inputs([msgs[self._drivers[(n, port)]][0]
-                                                                   for port, _ in layer.inputs]))
+            addr = layer.address(
+                self.state[n], layer.pack_inputs([msgs[self._drivers[(n, port)]][0] for port, _ in layer.inputs])
+            )
             nxt, data, valid = self._tables[n]
             if nxt.ndim == 1:
                 self.state[n], self.data[n], self.valid[n] = nxt[addr], data[addr], valid[addr]

@@ -9,9 +9,10 @@ from __future__ import annotations
 
 import math
 import os
+from collections.abc import Iterable
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any
 
 import numpy as np
 import yaml
@@ -19,8 +20,18 @@ import yaml
 from subsume.spec import MAX_ADDRESS_BITS
 from subsume.yamlio import atomic_write
 
-__all__ = ["DIRECTIONS", "Field", "MOTOR_FIELDS", "SpecDumper", "TableLayer", "VALID_MODES", "fields_width",
-           "pack_fields", "state_bits", "unpack_fields"]
+__all__ = [
+    "DIRECTIONS",
+    "Field",
+    "MOTOR_FIELDS",
+    "SpecDumper",
+    "TableLayer",
+    "VALID_MODES",
+    "fields_width",
+    "pack_fields",
+    "state_bits",
+    "unpack_fields",
+]
 
 VALID_MODES = ("always", "stored")
 
@@ -38,8 +49,10 @@ class Field:
             for name, number in self.values:
                 if name == value:
                     return number
-            raise ValueError(f"unknown value {value!r} for field {self.name!r}"
-                             + (f" (one of {', '.join(n for n, _ in self.values)})" if self.values else ""))
+            raise ValueError(
+                f"unknown value {value!r} for field {self.name!r}"
+                + (f" (one of {', '.join(n for n, _ in self.values)})" if self.values else "")
+            )
         if isinstance(value, bool) or not isinstance(value, int):
             raise ValueError(f"field {self.name!r} needs an integer or a value name, got {value!r}")
         if not 0 <= value < (1 << self.width):
@@ -109,11 +122,10 @@ class TableLayer:
             raise ValueError(f"valid must be one of {VALID_MODES}")
         if self.n_address_bits > MAX_ADDRESS_BITS:
             raise ValueError(f"layer {self.name}: {self.n_address_bits} address bits, at most {MAX_ADDRESS_BITS}")
-        words = np.zeros(self.n_words, dtype=np.int64) if self.words is None else \
-            np.array(self.words, dtype=np.int64)
+        words = np.zeros(self.n_words, dtype=np.int64) if self.words is None else np.array(self.words, dtype=np.int64)
         if words.shape != (self.n_words,):
             raise ValueError(f"layer {self.name}: {words.shape[0]} words, geometry needs {self.n_words}")
-        words.flags.writeable = False   # a layer is a value: change it with with_words()
+        words.flags.writeable = False  # a layer is a value: change it with with_words()
         object.__setattr__(self, "inputs", tuple((str(n), int(w)) for n, w in self.inputs))
         object.__setattr__(self, "fields", tuple(self.fields))
         object.__setattr__(self, "words", words)
@@ -121,16 +133,25 @@ class TableLayer:
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, TableLayer):
             return NotImplemented
-        return ((self.name, self.n_states, self.inputs, self.fields, self.valid, self.notes)
-                == (other.name, other.n_states, other.inputs, other.fields, other.valid, other.notes)
-                and np.array_equal(self.words, other.words))
+        return (self.name, self.n_states, self.inputs, self.fields, self.valid, self.notes) == (
+            other.name,
+            other.n_states,
+            other.inputs,
+            other.fields,
+            other.valid,
+            other.notes,
+        ) and np.array_equal(self.words, other.words)
 
     __hash__ = None  # type: ignore[assignment]
 
-    def same_geometry(self, other: "TableLayer") -> bool:
+    def same_geometry(self, other: TableLayer) -> bool:
         """Same states, inputs, output fields and valid mode: the tables are interchangeable."""
-        return (self.n_states, self.inputs, self.fields, self.valid) == (other.n_states, other.inputs, other.fields,
-                                                                          other.valid)
+        return (self.n_states, self.inputs, self.fields, self.valid) == (
+            other.n_states,
+            other.inputs,
+            other.fields,
+            other.valid,
+        )
 
     # geometry -------------------------------------------------------------------
     @property
@@ -207,7 +228,7 @@ class TableLayer:
         data = np.where(valid, w & ((1 << self.data_bits) - 1), 0)
         return w >> self.data_bits, data, valid
 
-    def with_words(self, words: np.ndarray) -> "TableLayer":
+    def with_words(self, words: np.ndarray) -> TableLayer:
         """The same layer with another table of the same geometry."""
         return replace(self, words=np.array(words, dtype=np.int64))
 
@@ -224,9 +245,11 @@ class TableLayer:
         outs = " ".join(f"{f.name}[{f.width}]" for f in self.fields)
         if self.valid == "stored":
             outs += " valid[1]"
-        return (f"{self.name}: {self.n_states} states (N_b={self.n_state_bits}), inputs {ins} "
-                f"(N_i={self.n_input_bits}), outputs {outs}; memory {self.n_words} words x "
-                f"{self.word_bits} bits = {self.memory_bits} bits")
+        return (
+            f"{self.name}: {self.n_states} states (N_b={self.n_state_bits}), inputs {ins} "
+            f"(N_i={self.n_input_bits}), outputs {outs}; memory {self.n_words} words x "
+            f"{self.word_bits} bits = {self.memory_bits} bits"
+        )
 
     def memory_image(self, states: Iterable[int] | None = None) -> str:
         """The memory as a text table in the layout of the paper's Table I."""
@@ -234,16 +257,19 @@ class TableLayer:
         in_names = " ".join(n for n, _ in self.inputs)
         field_heads = [f.name.upper() for f in self.fields] + (["V"] if self.valid == "stored" else [])
         head_addr = f"{'STATE':<{max(5, 2 * nb)}} {in_names:<{max(len(in_names), 2 * ni)}}"
-        lines = [f"{head_addr} | {'NEXT':<{max(4, 2 * nb)}} " + " ".join(
-            f"{h:<{max(len(h), 2 * w)}}" for h, w in zip(field_heads, self._field_widths()))]
+        lines = [
+            f"{head_addr} | {'NEXT':<{max(4, 2 * nb)}} "
+            + " ".join(f"{h:<{max(len(h), 2 * w)}}" for h, w in zip(field_heads, self._field_widths()))
+        ]
         lines.append("-" * len(lines[0]))
-        for state in (range(self.n_states) if states is None else states):
+        for state in range(self.n_states) if states is None else states:
             for inputs in range(1 << ni):
                 nxt, values, valid = self.entry(state, inputs)
                 cols = [values[f.name] for f in self.fields] + ([int(valid)] if self.valid == "stored" else [])
                 addr = f"{_bits(state, nb):<{max(5, 2 * nb)}} {_bits(inputs, ni):<{max(len(in_names), 2 * ni)}}"
-                body = " ".join(f"{_bits(v, w):<{max(len(h), 2 * w)}}"
-                                for v, w, h in zip(cols, self._field_widths(), field_heads))
+                body = " ".join(
+                    f"{_bits(v, w):<{max(len(h), 2 * w)}}" for v, w, h in zip(cols, self._field_widths(), field_heads)
+                )
                 lines.append(f"{addr} | {_bits(nxt, nb):<{max(4, 2 * nb)}} {body}")
         return "\n".join(lines)
 
@@ -261,11 +287,15 @@ class TableLayer:
                 table[state] = {"any": entries[0]}
             else:
                 table[state] = {_bits(i, ni, sep=""): e for i, e in enumerate(entries)}
-        out: dict = {"layer": self.name, "states": self.n_states,
-                     "inputs": [n if w == 1 else {n: w} for n, w in self.inputs]}
+        out: dict = {
+            "layer": self.name,
+            "states": self.n_states,
+            "inputs": [n if w == 1 else {n: w} for n, w in self.inputs],
+        }
         if self.fields != MOTOR_FIELDS:
-            out["outputs"] = {f.name: ({"width": f.width, "values": dict(f.values)} if f.values else f.width)
-                              for f in self.fields}
+            out["outputs"] = {
+                f.name: ({"width": f.width, "values": dict(f.values)} if f.values else f.width) for f in self.fields
+            }
         if self.valid != "always":
             out["valid"] = self.valid
         if self.notes:

@@ -64,7 +64,7 @@ def parse_ports(spec: Any, where: Where, errors: list[SpecError], what: str) -> 
     if isinstance(spec, YList):
         for i, item in enumerate(spec):
             if isinstance(item, YMap) and len(item) == 1:
-                (k, v), = item.items()
+                ((k, v),) = item.items()
                 items.append((k, v, spec.at(i)))
             else:
                 items.append((item, 1, spec.at(i)))
@@ -104,8 +104,9 @@ def parse_layer(doc: Any, file: str | None = None, name: str | None = None) -> T
         lname = "layer"
     n_states = doc.get("states")
     if isinstance(n_states, bool) or not isinstance(n_states, int) or not 1 <= n_states <= MAX_STATES:
-        raise SpecErrors(errors + [doc.at("states").error(f"states must be an integer from 1 to {MAX_STATES}",
-                                                          "states")])
+        raise SpecErrors(
+            errors + [doc.at("states").error(f"states must be an integer from 1 to {MAX_STATES}", "states")]
+        )
     inputs = parse_ports(doc.get("inputs"), doc.at("inputs"), errors, "inputs")
     fields = parse_fields(doc.get("outputs"), doc.at("outputs"), errors)
     valid = doc.get("valid", "always")
@@ -116,8 +117,12 @@ def parse_layer(doc: Any, file: str | None = None, name: str | None = None) -> T
     # the size is checked before a table of 2^address_bits words is allocated
     address_bits = state_bits(n_states) + sum(w for _, w in inputs)
     if address_bits > MAX_ADDRESS_BITS:
-        errors.append(doc.where.error(f"{address_bits} address bits (states and inputs) is more memory than a layer "
-                                      f"may have (at most {MAX_ADDRESS_BITS})"))
+        errors.append(
+            doc.where.error(
+                f"{address_bits} address bits (states and inputs) is more memory than a layer "
+                f"may have (at most {MAX_ADDRESS_BITS})"
+            )
+        )
         raise SpecErrors(errors)
     layer = TableLayer(lname, n_states, inputs, fields, valid, notes=str(notes), source=file)
     table = doc.get("table")
@@ -141,12 +146,18 @@ def _fill_table(layer: TableLayer, table: YMap, errors: list[SpecError]) -> np.n
             errors.append(kw.error("state keys must be integers", str(state_key)))
             continue
         if not 0 <= state_key < layer.n_states:
-            errors.append(kw.error(f"state {state_key} is outside 0..{layer.n_states - 1}: the table does not "
-                                   f"match the declared {layer.n_states} states", str(state_key)))
+            errors.append(
+                kw.error(
+                    f"state {state_key} is outside 0..{layer.n_states - 1}: the table does not "
+                    f"match the declared {layer.n_states} states",
+                    str(state_key),
+                )
+            )
             continue
         if not isinstance(rows, YMap):
-            errors.append(table.at(state_key).error("a state's rows must map input patterns to entries",
-                                                    str(state_key)))
+            errors.append(
+                table.at(state_key).error("a state's rows must map input patterns to entries", str(state_key))
+            )
             continue
         assigned: dict[int, tuple[int, Where]] = {}
         for pattern, entry in rows.items():
@@ -159,8 +170,12 @@ def _fill_table(layer: TableLayer, table: YMap, errors: list[SpecError]) -> np.n
                 continue
             for i in matches:
                 if i in assigned and assigned[i][0] != word:
-                    errors.append(pw.error(f"conflicts with the entry at line {assigned[i][1].line} for inputs "
-                                           f"{_bits(i, ni, '')}", str(pattern)))
+                    errors.append(
+                        pw.error(
+                            f"conflicts with the entry at line {assigned[i][1].line} for inputs {_bits(i, ni, '')}",
+                            str(pattern),
+                        )
+                    )
                     break
                 assigned[i] = (word, pw)
         missing = [i for i in range(1 << ni) if i not in assigned]
@@ -172,9 +187,13 @@ def _fill_table(layer: TableLayer, table: YMap, errors: list[SpecError]) -> np.n
     listed = {k for k in table if isinstance(k, int) and not isinstance(k, bool)}
     absent = [s for s in range(layer.n_states) if s not in listed]
     if absent:
-        errors.append(table.where.error(
-            f"the table has no rows for state(s) {', '.join(map(str, absent[:8]))}: it does not match the "
-            f"declared {layer.n_states} states", "table"))
+        errors.append(
+            table.where.error(
+                f"the table has no rows for state(s) {', '.join(map(str, absent[:8]))}: it does not match the "
+                f"declared {layer.n_states} states",
+                "table",
+            )
+        )
     return words
 
 
@@ -182,13 +201,23 @@ def _pattern_inputs(pattern: Any, ni: int, where: Where, errors: list[SpecError]
     if pattern == "any":
         return list(range(1 << ni))
     if not isinstance(pattern, str):
-        errors.append(where.error(f"input pattern must be a quoted bit string of {ni} characters "
-                                  f"(0, 1, or - for either) or 'any'; YAML read {pattern!r}", str(pattern)))
+        errors.append(
+            where.error(
+                f"input pattern must be a quoted bit string of {ni} characters "
+                f"(0, 1, or - for either) or 'any'; YAML read {pattern!r}",
+                str(pattern),
+            )
+        )
         return None
     p = pattern.replace(" ", "")
     if len(p) != ni or any(c not in "01-x" for c in p):
-        errors.append(where.error(f"input pattern must have {ni} characters of 0, 1 or - (got {pattern!r}); "
-                                  f"the table does not match the declared inputs", pattern))
+        errors.append(
+            where.error(
+                f"input pattern must have {ni} characters of 0, 1 or - (got {pattern!r}); "
+                f"the table does not match the declared inputs",
+                pattern,
+            )
+        )
         return None
     out = []
     for i in range(1 << ni):
@@ -206,9 +235,14 @@ def _parse_entry(layer: TableLayer, entry: Any, where: Where, errors: list[SpecE
     ok = True
     for key in entry:
         if key not in names | {"next"} | ({"valid"} if layer.valid == "stored" else set()):
-            errors.append(entry.key_at(key).error(
-                f"unknown key (expected next, {', '.join(sorted(names))}"
-                + (", valid" if layer.valid == "stored" else "") + ")", str(key)))
+            errors.append(
+                entry.key_at(key).error(
+                    f"unknown key (expected next, {', '.join(sorted(names))}"
+                    + (", valid" if layer.valid == "stored" else "")
+                    + ")",
+                    str(key),
+                )
+            )
             ok = False
     nxt = entry.get("next")
     if isinstance(nxt, bool) or not isinstance(nxt, int):

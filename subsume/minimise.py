@@ -27,10 +27,10 @@ __all__ = ["Minimised", "effective_states", "minimise", "reachable_states"]
 
 @dataclass(frozen=True)
 class Minimised:
-    layer: TableLayer                 # the minimal layer (same behaviour)
-    original_states: int              # the layer's declared states
-    reachable: int                    # states reachable from state 0
-    classes: tuple[tuple[int, ...], ...]   # original states of each new state, new state k = classes[k]
+    layer: TableLayer  # the minimal layer (same behaviour)
+    original_states: int  # the layer's declared states
+    reachable: int  # states reachable from state 0
+    classes: tuple[tuple[int, ...], ...]  # original states of each new state, new state k = classes[k]
 
     @property
     def states(self) -> int:
@@ -42,9 +42,11 @@ class Minimised:
         def n(k: int, what: str) -> str:
             return f"{k} {what}" + ("" if k == 1 else "s")
 
-        return (f"{self.layer.name}: {n(self.original_states, 'state')} declared, {self.reachable} reachable from "
-                f"state 0, {self.states} after merging {n(merged, 'equivalent state')}: "
-                f"effective states {self.states}")
+        return (
+            f"{self.layer.name}: {n(self.original_states, 'state')} declared, {self.reachable} reachable from "
+            f"state 0, {self.states} after merging {n(merged, 'equivalent state')}: "
+            f"effective states {self.states}"
+        )
 
 
 def _rows(layer: TableLayer) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -58,7 +60,7 @@ def reachable_states(layer: TableLayer) -> list[int]:
     """States reachable from state 0 on any inputs, in breadth-first order."""
     nxt, _, _ = _rows(layer)
     order, seen = [0], {0}
-    for s in order:                    # the list grows while it is walked: a queue
+    for s in order:  # the list grows while it is walked: a queue
         for t in dict.fromkeys(int(v) for v in nxt[s]):
             if t not in seen:
                 seen.add(t)
@@ -70,7 +72,7 @@ def minimise(layer: TableLayer) -> Minimised:
     """The minimal layer with the same messages for every input sequence from reset."""
     nxt, data, valid = _rows(layer)
     order = reachable_states(layer)
-    out = np.where(valid, data + 1, 0)       # one number per message: 0 = invalid
+    out = np.where(valid, data + 1, 0)  # one number per message: 0 = invalid
     # initial classes: the row of messages
     cls: dict[int, int] = {}
     keys: dict[tuple, int] = {}
@@ -90,7 +92,7 @@ def minimise(layer: TableLayer) -> Minimised:
     for s in order:
         members[number[cls[s]]].append(s)
     k = len(members)
-    small = replace(layer, n_states=k, words=None)      # the geometry for k states
+    small = replace(layer, n_states=k, words=None)  # the geometry for k states
     words = np.zeros(small.n_words, np.int64)
     low = (1 << layer.out_bits) - 1
     for c, group in enumerate(members):

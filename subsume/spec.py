@@ -13,13 +13,26 @@ from __future__ import annotations
 
 import math
 import re
-from typing import Any, Iterable
+from collections.abc import Iterable
+from typing import Any
 
 from subsume.yamlio import SpecError, Where, YList, YMap
 
 __all__ = [
-    "IDENT", "MAX_ADDRESS_BITS", "MAX_HOLD", "MAX_STATES", "WIDTH_MAX", "WIDTH_MIN", "WIRE_RE", "as_spec",
-    "check_keys", "finite", "is_name", "number", "numbers", "real",
+    "IDENT",
+    "MAX_ADDRESS_BITS",
+    "MAX_HOLD",
+    "MAX_STATES",
+    "WIDTH_MAX",
+    "WIDTH_MIN",
+    "WIRE_RE",
+    "as_spec",
+    "check_keys",
+    "finite",
+    "is_name",
+    "number",
+    "numbers",
+    "real",
 ]
 
 # names are ASCII identifiers everywhere (parts, ports, fields), so a name accepted in a
@@ -27,10 +40,10 @@ __all__ = [
 IDENT = r"[A-Za-z_][A-Za-z0-9_]*"
 IDENT_RE = re.compile(rf"^{IDENT}$")
 WIRE_RE = re.compile(rf"^\s*({IDENT}(?:\.{IDENT})?)\s*->\s*({IDENT}(?:\.{IDENT})?)\s*$")
-WIDTH_MIN, WIDTH_MAX = 1, 16          # bits of a port or an output field
-MAX_STATES = 4096                     # states of one layer
-MAX_HOLD = 65535                      # ticks of a suppressor/inhibitor hold
-MAX_ADDRESS_BITS = 20                 # state bits + input bits: at most 1 Mi words per layer table
+WIDTH_MIN, WIDTH_MAX = 1, 16  # bits of a port or an output field
+MAX_STATES = 4096  # states of one layer
+MAX_HOLD = 65535  # ticks of a suppressor/inhibitor hold
+MAX_ADDRESS_BITS = 20  # state bits + input bits: at most 1 Mi words per layer table
 
 
 def is_name(value: Any) -> bool:
@@ -43,8 +56,12 @@ def check_keys(doc: YMap, allowed: Iterable[str], errors: list[SpecError], what:
     allowed = set(allowed)
     for k in doc:
         if k not in allowed:
-            errors.append(doc.key_at(k).error(f"unknown key{(' in ' + what) if what else ''} (expected one of "
-                                              f"{', '.join(sorted(allowed))})", str(k)))
+            errors.append(
+                doc.key_at(k).error(
+                    f"unknown key{(' in ' + what) if what else ''} (expected one of {', '.join(sorted(allowed))})",
+                    str(k),
+                )
+            )
 
 
 def finite(value: Any) -> float | None:
@@ -53,7 +70,7 @@ def finite(value: Any) -> float | None:
         return None
     try:
         x = float(value)
-    except OverflowError:   # a 400-digit integer
+    except OverflowError:  # a 400-digit integer
         return None
     return x if math.isfinite(x) else None
 
@@ -90,9 +107,18 @@ def _range_text(integer: bool, lo: float | None, hi: float | None, lo_open: bool
     return f"a finite {kind[2:] if integer else 'number'}" if not integer else kind
 
 
-def number(doc: YMap, key: str, errors: list[SpecError], default: Any, *, integer: bool = False,
-           lo: float | None = None, hi: float | None = None, lo_open: bool = False,
-           allow_none: bool = False) -> Any:
+def number(
+    doc: YMap,
+    key: str,
+    errors: list[SpecError],
+    default: Any,
+    *,
+    integer: bool = False,
+    lo: float | None = None,
+    hi: float | None = None,
+    lo_open: bool = False,
+    allow_none: bool = False,
+) -> Any:
     """``doc[key]`` checked as a finite number (an int if ``integer``) within [lo, hi].
 
     ``lo_open`` excludes ``lo`` itself (a positive length: ``lo=0, lo_open=True``).

@@ -13,8 +13,9 @@ one (:meth:`Stack.with_layer`, :meth:`Stack.replace_layer`).
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
-from typing import Any, Mapping
+from typing import Any
 
 import networkx as nx
 
@@ -42,10 +43,10 @@ class FrozenMap(dict):
     def __reduce__(self) -> tuple:
         return FrozenMap, (dict(self),)
 
-    def __copy__(self) -> "FrozenMap":
+    def __copy__(self) -> FrozenMap:
         return self
 
-    def __deepcopy__(self, memo: dict) -> "FrozenMap":
+    def __deepcopy__(self, memo: dict) -> FrozenMap:
         return self
 
 
@@ -60,9 +61,9 @@ class Node:
 
 @dataclass(frozen=True)
 class Wire:
-    source: str          # a part name: sensor, layer or node
-    sink: str            # a part name: layer, node or actuator
-    port: str            # the sink's port: a layer input, 'in', 'by', or '' for an actuator
+    source: str  # a part name: sensor, layer or node
+    sink: str  # a part name: layer, node or actuator
+    port: str  # the sink's port: a layer input, 'in', 'by', or '' for an actuator
     where: Where | None = field(default=None, compare=False)
 
     def __str__(self) -> str:
@@ -122,7 +123,7 @@ class Stack:
         return self.graph.nodes[part]["kind"]
 
     # new stacks from this one -------------------------------------------------------
-    def with_layer(self, name: str, layer: TableLayer) -> "Stack":
+    def with_layer(self, name: str, layer: TableLayer) -> Stack:
         """The same stack with one layer's table replaced (same geometry); no file behind it any more."""
         old = self.layers[name]
         if not old.same_geometry(layer):
@@ -133,8 +134,15 @@ class Stack:
         files[name] = None
         return replace(self, layers=layers, layer_files=files, graph=None)
 
-    def replace_layer(self, name: str, layer: TableLayer, *, frozen: bool | None = None, file: str | None = None,
-                      sensor_widths: Mapping[str, int] | None = None) -> "Stack":
+    def replace_layer(
+        self,
+        name: str,
+        layer: TableLayer,
+        *,
+        frozen: bool | None = None,
+        file: str | None = None,
+        sensor_widths: Mapping[str, int] | None = None,
+    ) -> Stack:
         """The stack with layer ``name`` replaced by ``layer`` of any geometry, validated anew.
 
         Inputs the new layer declares are wired from the robot sensor of the same name (the
@@ -150,11 +158,19 @@ class Stack:
         old = self.layers[name]
         layer = replace(layer, name=name)
         doc = self.to_dict()
-        entry: dict[str, Any] = {"layer": layer, "frozen": self.frozen.get(name, True) if frozen is None else frozen,
-                                 "file": file}
-        doc["layers"] = {n: (entry if n == name else {"layer": self.layers[n], "frozen": self.frozen.get(n, True),
-                                                        "file": self.layer_files.get(n)})
-                         for n in self.layers}
+        entry: dict[str, Any] = {
+            "layer": layer,
+            "frozen": self.frozen.get(name, True) if frozen is None else frozen,
+            "file": file,
+        }
+        doc["layers"] = {
+            n: (
+                entry
+                if n == name
+                else {"layer": self.layers[n], "frozen": self.frozen.get(n, True), "file": self.layer_files.get(n)}
+            )
+            for n in self.layers
+        }
         if layer.inputs != old.inputs:
             sensors = dict(self.sensors)
             first = next((i for i, w in enumerate(self.wires) if w.sink == name), 0)
@@ -206,21 +222,29 @@ class Stack:
     def describe(self) -> str:
         lines = [f"stack {self.name}" + (f"  ({self.source})" if self.source else "")]
         lines.append("sensors:   " + ", ".join(f"{n}[{w}]" for n, w in self.sensors.items()))
-        lines.append("actuators: " + ", ".join(
-            f"{n}(" + " ".join(f"{f.name}[{f.width}]" for f in fs) + ")" for n, fs in self.actuators.items()))
+        lines.append(
+            "actuators: "
+            + ", ".join(
+                f"{n}(" + " ".join(f"{f.name}[{f.width}]" for f in fs) + ")" for n, fs in self.actuators.items()
+            )
+        )
         lines.append("layers:")
         total = 0
         for name, layer in self.layers.items():
-            lines.append(f"  {layer.describe().replace(layer.name + ':', name + ':', 1)}"
-                         + ("" if self.frozen.get(name, True) else "  [evolvable]"))
+            lines.append(
+                f"  {layer.describe().replace(layer.name + ':', name + ':', 1)}"
+                + ("" if self.frozen.get(name, True) else "  [evolvable]")
+            )
             total += layer.memory_bits
         lines.append(f"  total table memory: {total} bits")
         if self.nodes:
             lines.append("nodes:")
             for name in self.node_order():
                 n = self.nodes[name]
-                lines.append(f"  {name}: {n.kind} hold {n.hold}: {self.driver(name, 'by')} "
-                             f"{'over' if n.kind == 'suppress' else 'inhibits'} {self.driver(name, 'in')}")
+                lines.append(
+                    f"  {name}: {n.kind} hold {n.hold}: {self.driver(name, 'by')} "
+                    f"{'over' if n.kind == 'suppress' else 'inhibits'} {self.driver(name, 'in')}"
+                )
         lines.append("wires:")
         for w in self.wires:
             lines.append(f"  {w.source} -> {w.sink}{'.' + w.port if w.port else ''}  [{self.width(w.source)} bits]")

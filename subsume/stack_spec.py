@@ -12,9 +12,10 @@ doubly driven inputs and combinational cycles, and reports each at its file posi
 from __future__ import annotations
 
 import os
+from collections.abc import Mapping
 from dataclasses import replace
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 import networkx as nx
 import yaml
@@ -25,8 +26,19 @@ from subsume.spec import MAX_HOLD, WIRE_RE, as_spec, check_keys, is_name
 from subsume.stack import NODE_KINDS, Node, Stack, Wire
 from subsume.yamlio import SpecError, SpecErrors, Where, YList, YMap, atomic_write, load_file, load_text
 
-__all__ = ["LAYER_ENTRY_KEYS", "NODE_KEYS", "STACK_KEYS", "build_stack", "dump_stack", "layer_refs_from",
-           "load_stack", "loads_stack", "parse_stack", "robot_ref", "write_stack"]
+__all__ = [
+    "LAYER_ENTRY_KEYS",
+    "NODE_KEYS",
+    "STACK_KEYS",
+    "build_stack",
+    "dump_stack",
+    "layer_refs_from",
+    "load_stack",
+    "loads_stack",
+    "parse_stack",
+    "robot_ref",
+    "write_stack",
+]
 
 STACK_KEYS = {"stack", "notes", "robot", "sensors", "actuators", "layers", "nodes", "wires"}
 LAYER_ENTRY_KEYS = {"file", "frozen"}
@@ -64,8 +76,12 @@ def parse_stack(doc: Any, file: str | None = None, base: str | os.PathLike | Non
         raise SpecErrors([top.error("a stack file must be a mapping with keys: " + ", ".join(sorted(STACK_KEYS)))])
     if not set(doc) & {"sensors", "actuators", "layers", "wires"}:
         # a whole file of unknown keys is usually the wrong kind of file: say which
-        kinds = ((("table", "states"), "a layer file"), (("evolve", "ga", "curriculum"), "an evolve config"),
-                 (("arena", "world", "obstacles"), "a world file"), (("laser", "diameter"), "a robot file"))
+        kinds = (
+            (("table", "states"), "a layer file"),
+            (("evolve", "ga", "curriculum"), "an evolve config"),
+            (("arena", "world", "obstacles"), "a world file"),
+            (("laser", "diameter"), "a robot file"),
+        )
         kind = next((k for keys, k in kinds if set(keys) & set(doc)), None)
         if kind:
             raise SpecErrors([top.error(f"this is {kind}, not a stack file (a stack has sensors, layers, wires)")])
@@ -101,13 +117,27 @@ def parse_stack(doc: Any, file: str | None = None, base: str | os.PathLike | Non
     if errors:
         raise SpecErrors(errors)
 
-    stack = Stack(str(name), sensors, actuators, layers, nodes, wires, frozen, layer_files, robot_path,
-                  str(doc.get("notes", "") or ""), file)
+    stack = Stack(
+        str(name),
+        sensors,
+        actuators,
+        layers,
+        nodes,
+        wires,
+        frozen,
+        layer_files,
+        robot_path,
+        str(doc.get("notes", "") or ""),
+        file,
+    )
     _check_graph(stack, doc, errors)
     if errors:
         raise SpecErrors(errors)
-    idle = [doc.at("layers").error("layer drives nothing", lname) for lname in layers
-            if not any(w.source == lname for w in wires)]
+    idle = [
+        doc.at("layers").error("layer drives nothing", lname)
+        for lname in layers
+        if not any(w.source == lname for w in wires)
+    ]
     return replace(stack, warnings=tuple(idle), graph=stack.graph) if idle else stack
 
 
@@ -121,15 +151,17 @@ def _parse_actuators(spec: Any, where: Where, errors: list[SpecError]) -> dict[s
     out = {}
     for name, fields in spec.items():
         if not is_name(name):
-            errors.append(spec.key_at(name).error("actuator name must be an identifier (ASCII letters, digits, _)",
-                                                  str(name)))
+            errors.append(
+                spec.key_at(name).error("actuator name must be an identifier (ASCII letters, digits, _)", str(name))
+            )
             continue
         out[name] = MOTOR_FIELDS if fields in (None, "motor") else parse_fields(fields, spec.at(name), errors)
     return out
 
 
-def _parse_layers(spec: Any, where: Where, base: Path, errors: list[SpecError]
-                  ) -> tuple[dict[str, TableLayer], dict[str, bool], dict[str, str | None]]:
+def _parse_layers(
+    spec: Any, where: Where, base: Path, errors: list[SpecError]
+) -> tuple[dict[str, TableLayer], dict[str, bool], dict[str, str | None]]:
     layers: dict[str, TableLayer] = {}
     frozen: dict[str, bool] = {}
     files: dict[str, str | None] = {}
@@ -139,8 +171,9 @@ def _parse_layers(spec: Any, where: Where, base: Path, errors: list[SpecError]
     for name, entry in spec.items():
         at = spec.at(name)
         if not is_name(name):
-            errors.append(spec.key_at(name).error("layer name must be an identifier (ASCII letters, digits, _)",
-                                                  str(name)))
+            errors.append(
+                spec.key_at(name).error("layer name must be an identifier (ASCII letters, digits, _)", str(name))
+            )
             continue
         if isinstance(entry, TableLayer) or (isinstance(entry, YMap) and isinstance(entry.get("layer"), TableLayer)):
             # built in Python: already a validated value
@@ -206,8 +239,9 @@ def _parse_nodes(spec: Any, where: Where, errors: list[SpecError]) -> dict[str, 
     for name, entry in spec.items():
         at = spec.at(name)
         if not is_name(name):
-            errors.append(spec.key_at(name).error("node name must be an identifier (ASCII letters, digits, _)",
-                                                  str(name)))
+            errors.append(
+                spec.key_at(name).error("node name must be an identifier (ASCII letters, digits, _)", str(name))
+            )
             continue
         if not isinstance(entry, YMap):
             errors.append(at.error("a node is {type: suppress|inhibit, hold: T}", name))
@@ -227,8 +261,9 @@ def _parse_nodes(spec: Any, where: Where, errors: list[SpecError]) -> dict[str, 
     return nodes
 
 
-def _parse_wires(spec: Any, where: Where, sensors: dict, actuators: dict, layers: dict, nodes: dict,
-                 errors: list[SpecError]) -> list[Wire]:
+def _parse_wires(
+    spec: Any, where: Where, sensors: dict, actuators: dict, layers: dict, nodes: dict, errors: list[SpecError]
+) -> list[Wire]:
     if not isinstance(spec, YList):
         errors.append(where.error("wires must be a list of 'SOURCE -> SINK' strings", "wires"))
         return []
@@ -265,8 +300,9 @@ def _parse_wires(spec: Any, where: Where, sensors: dict, actuators: dict, layers
     return wires
 
 
-def _resolve_source(text: str, sensors: dict, layers: dict, nodes: dict, at: Where,
-                    errors: list[SpecError]) -> str | None:
+def _resolve_source(
+    text: str, sensors: dict, layers: dict, nodes: dict, at: Where, errors: list[SpecError]
+) -> str | None:
     part, _, port = text.partition(".")
     if part in sensors and not port:
         return part
@@ -280,8 +316,9 @@ def _resolve_source(text: str, sensors: dict, layers: dict, nodes: dict, at: Whe
     return None
 
 
-def _resolve_sink(text: str, actuators: dict, layers: dict, nodes: dict, at: Where,
-                  errors: list[SpecError]) -> tuple[str, str] | None:
+def _resolve_sink(
+    text: str, actuators: dict, layers: dict, nodes: dict, at: Where, errors: list[SpecError]
+) -> tuple[str, str] | None:
     part, _, port = text.partition(".")
     if part in actuators and not port:
         return part, ""
@@ -313,9 +350,12 @@ def _check_graph(stack: Stack, doc: YMap, errors: list[SpecError]) -> None:
         k = edges.index((first.source, first.sink))
         edges = edges[k:] + edges[:k]
         loop = " -> ".join([u for u, _ in edges] + [edges[0][0]])
-        errors.append((first.where or doc.where).error(
-            f"combinational cycle through suppress/inhibit nodes only: {loop} (put a registered layer in the loop)",
-            "wires"))
+        errors.append(
+            (first.where or doc.where).error(
+                f"combinational cycle through suppress/inhibit nodes only: {loop} (put a registered layer in the loop)",
+                "wires",
+            )
+        )
         return
     for w in stack.wires:
         if w.port == "by":
@@ -328,17 +368,23 @@ def _check_graph(stack: Stack, doc: YMap, errors: list[SpecError]) -> None:
         else:
             continue  # node 'in': the node takes its width from it
         if have != need:
-            errors.append((w.where or doc.where).error(
-                f"width mismatch: {w.source} is {have} bits, {w.sink}{'.' + w.port if w.port else ''} takes {need}",
-                str(w)))
+            errors.append(
+                (w.where or doc.where).error(
+                    f"width mismatch: {w.source} is {have} bits, {w.sink}{'.' + w.port if w.port else ''} takes {need}",
+                    str(w),
+                )
+            )
     # the subordinate and dominant wires of a suppressor must carry the same data
     for nname, node in stack.nodes.items():
         if node.kind == "suppress":
             a, b = stack.width(stack.driver(nname, "in")), stack.width(stack.driver(nname, "by"))
             if a != b:
                 w = next(w for w in stack.wires if (w.sink, w.port) == (nname, "by"))
-                errors.append((w.where or doc.where).error(
-                    f"width mismatch: suppressor {nname} replaces {a}-bit messages with {b}-bit ones", str(w)))
+                errors.append(
+                    (w.where or doc.where).error(
+                        f"width mismatch: suppressor {nname} replaces {a}-bit messages with {b}-bit ones", str(w)
+                    )
+                )
 
 
 def load_stack(path: str | os.PathLike) -> Stack:
@@ -355,8 +401,9 @@ def loads_stack(text: str, file: str | None = None) -> Stack:
 # writing
 
 
-def dump_stack(stack: Stack, layer_refs: Mapping[str, str | None] | None = None, robot: str | None = None,
-               header: str = "") -> str:
+def dump_stack(
+    stack: Stack, layer_refs: Mapping[str, str | None] | None = None, robot: str | None = None, header: str = ""
+) -> str:
     """The stack as YAML text in the house style; ``header`` lines become comments on top."""
     text = yaml.dump(stack.to_dict(layer_refs, robot), Dumper=SpecDumper, sort_keys=False, width=100)
     if header:
@@ -373,8 +420,9 @@ def robot_ref(stack: Stack, out_dir: str | os.PathLike) -> str | None:
     return os.path.relpath(stack.robot, out_dir)
 
 
-def layer_refs_from(stack: Stack, out_dir: str | os.PathLike, overrides: Mapping[str, str] | None = None
-                    ) -> dict[str, str | None]:
+def layer_refs_from(
+    stack: Stack, out_dir: str | os.PathLike, overrides: Mapping[str, str] | None = None
+) -> dict[str, str | None]:
     """File references for a stack written into ``out_dir``: each layer's file, relative (None: inline)."""
     refs: dict[str, str | None] = {}
     for n in stack.layers:
@@ -384,8 +432,9 @@ def layer_refs_from(stack: Stack, out_dir: str | os.PathLike, overrides: Mapping
     return refs
 
 
-def write_stack(path: str | os.PathLike, stack: Stack, layer_refs: Mapping[str, str | None] | None = None,
-                header: str = "") -> Path:
+def write_stack(
+    path: str | os.PathLike, stack: Stack, layer_refs: Mapping[str, str | None] | None = None, header: str = ""
+) -> Path:
     """Write the stack as a YAML file (atomically); layer and robot paths are made relative to it."""
     path = Path(path)
     return atomic_write(path, dump_stack(stack, layer_refs, robot_ref(stack, path.parent), header))

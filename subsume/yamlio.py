@@ -20,8 +20,20 @@ import yaml
 from subsume.errors import UserError
 
 __all__ = [
-    "MAX_ALIAS_NODES", "MAX_DEPTH", "MAX_FILE_BYTES", "SpecError", "SpecErrors", "Where", "YList", "YMap",
-    "atomic_write", "atomic_write_many", "load_file", "load_text", "read_bytes", "read_text",
+    "MAX_ALIAS_NODES",
+    "MAX_DEPTH",
+    "MAX_FILE_BYTES",
+    "SpecError",
+    "SpecErrors",
+    "Where",
+    "YList",
+    "YMap",
+    "atomic_write",
+    "atomic_write_many",
+    "load_file",
+    "load_text",
+    "read_bytes",
+    "read_text",
 ]
 
 # Bounds on what a user's file may cost before it is refused. A real stack, layer, world,
@@ -36,8 +48,14 @@ MAX_ALIAS_NODES = 200_000
 class SpecError(UserError):
     """A problem in a user's file, reported as ``file:line:col: [key] message``."""
 
-    def __init__(self, message: str, file: str | os.PathLike | None = None,
-                 line: int | None = None, col: int | None = None, key: str | None = None):
+    def __init__(
+        self,
+        message: str,
+        file: str | os.PathLike | None = None,
+        line: int | None = None,
+        col: int | None = None,
+        key: str | None = None,
+    ):
         self.message = message
         self.file = str(file) if file is not None else None
         self.line = line
@@ -111,14 +129,20 @@ def _expanded_size(root: yaml.Node, file: str | None, limit: int) -> int:
     while todo:
         node, done = todo.pop()
         key = id(node)
-        children = ([c for pair in node.value for c in pair] if isinstance(node, yaml.MappingNode)
-                    else list(node.value) if isinstance(node, yaml.SequenceNode) else [])
+        children = (
+            [c for pair in node.value for c in pair]
+            if isinstance(node, yaml.MappingNode)
+            else list(node.value)
+            if isinstance(node, yaml.SequenceNode)
+            else []
+        )
         if done:
             busy.discard(key)
             size[key] = 1 + sum(size[id(c)] for c in children)
             if size[key] > limit:
                 raise _where(file, root).error(
-                    f"the document's aliases expand to more than {limit:,} values; write the data out instead")
+                    f"the document's aliases expand to more than {limit:,} values; write the data out instead"
+                )
             continue
         if key in size:
             continue
@@ -143,8 +167,7 @@ def _make_loader(file: str | None) -> type:
             try:
                 if self._depth > MAX_DEPTH:
                     mark = self.peek_event().start_mark
-                    raise SpecError(f"nested more than {MAX_DEPTH} levels deep", file, mark.line + 1,
-                                    mark.column + 1)
+                    raise SpecError(f"nested more than {MAX_DEPTH} levels deep", file, mark.line + 1, mark.column + 1)
                 return super().compose_node(parent, index)
             finally:
                 self._depth -= 1
@@ -167,8 +190,7 @@ def _make_loader(file: str | None) -> type:
             except TypeError:
                 raise _where(file, key_node).error("a mapping key must be a plain value") from None
             if key in out:
-                raise _where(file, key_node).error(
-                    f"duplicate key (first at line {out.key_where[key].line})", str(key))
+                raise _where(file, key_node).error(f"duplicate key (first at line {out.key_where[key].line})", str(key))
             out[key] = loader.construct_object(value_node, deep=True)
             out.key_where[key] = _where(file, key_node)
             out.value_where[key] = _where(file, value_node)
@@ -188,7 +210,7 @@ def _make_loader(file: str | None) -> type:
 def load_text(text: str, file: str | None = None) -> Any:
     """Parse YAML text into YMap/YList containers; syntax errors become SpecError."""
     try:
-        return yaml.load(text, Loader=_make_loader(file))  # noqa: S506 - SafeLoader subclass
+        return yaml.load(text, Loader=_make_loader(file))
     except SpecError:
         raise
     except yaml.MarkedYAMLError as exc:
@@ -265,7 +287,7 @@ def _sweep_stale_temps(path: Path) -> None:
     except OSError:
         return
     for tmp in leftovers:
-        pid_text = tmp.name[len(path.name) + 2:].split(".", 1)[0]
+        pid_text = tmp.name[len(path.name) + 2 :].split(".", 1)[0]
         if not pid_text.isdigit() or int(pid_text) == os.getpid() or _alive(int(pid_text)):
             continue
         try:
@@ -280,7 +302,7 @@ def _alive(pid: int) -> bool:
     except ProcessLookupError:
         return False
     except OSError:
-        return True      # it exists, under another user
+        return True  # it exists, under another user
     return True
 
 

@@ -34,6 +34,7 @@ def test_graph_png_and_dot(tmp_path):
     assert main(["graph", str(ROOT / "examples" / "three_layers.yaml"), "-o", str(dot)]) == 0
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
     import pydot
+
     (graph,) = pydot.graph_from_dot_data(dot.read_text())
     names = {n.get_name().strip('"') for n in graph.get_nodes()}
     assert {"seek", "avoid", "arrive", "s_avoid", "s_arrive", "motors", "LS"} <= names
@@ -76,18 +77,21 @@ def test_schema_accepts_every_example_and_rejects_a_bad_key(tmp_path, capsys):
 
 
 def test_console_script_is_installed():
-    exe = Path(sys.executable).parent / "subsume"   # the environment running the tests
+    exe = Path(sys.executable).parent / "subsume"  # the environment running the tests
     proc = subprocess.run([str(exe), "--help"], capture_output=True, text=True)
     assert proc.returncode == 0 and "check" in proc.stdout and "graph" in proc.stdout
 
 
 def test_tick_benchmark_smoke():
-    proc = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "tick.py"), "--quick"],
-                          capture_output=True, text=True)
+    proc = subprocess.run(
+        [sys.executable, str(ROOT / "benchmarks" / "tick.py"), "--quick"], capture_output=True, text=True
+    )
     assert proc.returncode == 0, proc.stderr
-    figures = {m.group(1): float(m.group(2).replace(",", ""))
-               for m in re.finditer(r"^\s+(batched engine|per-robot loop|ratio)\s+:\s+([\d,.]+)", proc.stdout, re.M)}
+    figures = {
+        m.group(1): float(m.group(2).replace(",", ""))
+        for m in re.finditer(r"^\s+(batched engine|per-robot loop|ratio)\s+:\s+([\d,.]+)", proc.stdout, re.M)
+    }
     assert set(figures) == {"batched engine", "per-robot loop", "ratio"}, proc.stdout
     assert figures["batched engine"] > 0 and figures["per-robot loop"] > 0
     assert figures["ratio"] == pytest.approx(figures["batched engine"] / figures["per-robot loop"], rel=0.01)
-    assert figures["ratio"] >= 30 and "FAIL" not in proc.stdout, proc.stdout   # the floor holds at B = 1000
+    assert figures["ratio"] >= 30 and "FAIL" not in proc.stdout, proc.stdout  # the floor holds at B = 1000

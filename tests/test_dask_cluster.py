@@ -34,10 +34,16 @@ class Cluster:
         self.address = f"tcp://127.0.0.1:{self.port}"
         env = {**os.environ, "PYTHONPATH": str(ROOT)}
         kw = dict(stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True, env=env, cwd=ROOT)
-        self.scheduler = subprocess.Popen([DASK, "scheduler", "--host", "127.0.0.1", "--port", str(self.port),
-                                           "--no-dashboard"], **kw)
-        self.workers = [subprocess.Popen([DASK, "worker", self.address, "--nthreads", "1", "--no-nanny",
-                                          "--no-dashboard", "--name", f"w{k}"], **kw) for k in range(2)]
+        self.scheduler = subprocess.Popen(
+            [DASK, "scheduler", "--host", "127.0.0.1", "--port", str(self.port), "--no-dashboard"], **kw
+        )
+        self.workers = [
+            subprocess.Popen(
+                [DASK, "worker", self.address, "--nthreads", "1", "--no-nanny", "--no-dashboard", "--name", f"w{k}"],
+                **kw,
+            )
+            for k in range(2)
+        ]
 
     def wait_for_workers(self, n: int, timeout: float = 90.0) -> None:
         from distributed import Client
@@ -76,14 +82,35 @@ def cluster():
 
 
 def _args(cfg: Path, out: Path, *extra: str) -> list[str]:
-    return ["evolve", str(PAPER_STACK), "--layer", "avoider", "--config", str(cfg), "--seed", "5", "--out", str(out),
-            "--trials", "0", "--no-pictures", "--quiet", *extra]
+    return [
+        "evolve",
+        str(PAPER_STACK),
+        "--layer",
+        "avoider",
+        "--config",
+        str(cfg),
+        "--seed",
+        "5",
+        "--out",
+        str(out),
+        "--trials",
+        "0",
+        "--no-pictures",
+        "--quiet",
+        *extra,
+    ]
 
 
 def _start(args: list[str]) -> subprocess.Popen:
-    return subprocess.Popen([sys.executable, "-m", "subsume.cli.main", *args], cwd=ROOT, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True, start_new_session=True,
-                            env={**os.environ, "PYTHONUNBUFFERED": "1"})
+    return subprocess.Popen(
+        [sys.executable, "-m", "subsume.cli.main", *args],
+        cwd=ROOT,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+        env={**os.environ, "PYTHONUNBUFFERED": "1"},
+    )
 
 
 def _wait_rows(proc: subprocess.Popen, run: Path, rows: int, timeout: float = 180.0) -> None:
@@ -120,7 +147,7 @@ def test_a_worker_killed_mid_run_changes_nothing(tmp_path, cluster):
         _wait_rows(proc, dask, 2)
         assert cluster.wait_busy("w0"), "worker w0 never got a chunk"
         victim = cluster.workers[0]
-        os.killpg(victim.pid, signal.SIGKILL)        # while it computes a chunk of a generation
+        os.killpg(victim.pid, signal.SIGKILL)  # while it computes a chunk of a generation
         victim.wait(timeout=30)
         out, err = _finish(proc)
     finally:
@@ -154,7 +181,7 @@ def test_scheduler_lost_is_a_clear_error_and_resume_continues_exactly(tmp_path, 
 
 def test_unreachable_address_fails_fast(tmp_path):
     cfg = tiny_config(tmp_path, generations=1)
-    port = free_port()                                # nobody listens there
+    port = free_port()  # nobody listens there
     r = cli(*_args(cfg, tmp_path / "run", "--dask", f"tcp://127.0.0.1:{port}"), check=False, timeout=25)
     assert r.returncode == 2
     assert "cannot reach the Dask scheduler" in r.stderr and "Traceback" not in r.stderr

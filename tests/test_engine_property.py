@@ -34,8 +34,7 @@ def compare(stack, streams, tables=None):
 
 
 @settings(max_examples=40, deadline=None)
-@given(seed=st.integers(0, 2**32 - 1), n_layers=st.integers(1, 5), batch=st.integers(1, 6),
-       ticks=st.integers(1, 40))
+@given(seed=st.integers(0, 2**32 - 1), n_layers=st.integers(1, 5), batch=st.integers(1, 6), ticks=st.integers(1, 40))
 def test_batched_equals_single_on_random_stacks(seed, n_layers, batch, ticks):
     rng = np.random.default_rng(seed)
     stack = random_stack(rng, n_layers=n_layers)
@@ -53,9 +52,11 @@ def test_per_robot_tables(seed, batch):
     # each robot gets its own random but well-formed table for that layer
     for b in range(batch):
         for addr in layer.used_addresses():
-            words[b, addr] = layer.make_word(int(rng.integers(layer.n_states)),
-                                             {f.name: int(rng.integers(1 << f.width)) for f in layer.fields},
-                                             bool(rng.integers(2)))
+            words[b, addr] = layer.make_word(
+                int(rng.integers(layer.n_states)),
+                {f.name: int(rng.integers(1 << f.width)) for f in layer.fields},
+                bool(rng.integers(2)),
+            )
     compare(stack, random_sensor_stream(rng, stack, 25, batch), {name: words})
 
 
@@ -77,4 +78,4 @@ def test_sensor_array_form_and_partial_reset():
     assert np.array_equal(a.data, b.data) and np.array_equal(a.valid, b.valid)
     bm.reset(np.array([True, False, False]))
     assert bm.state["avoid"][0] == 0 and not bm.valid["avoid"][0] and bm.count["s_avoid"][0] == 0
-    assert bm.state["avoid"][1] == 1 and bm.valid["avoid"][1]   # robot 1 saw RS and is not reset
+    assert bm.state["avoid"][1] == 1 and bm.valid["avoid"][1]  # robot 1 saw RS and is not reset

@@ -12,8 +12,13 @@ ROOT = Path(__file__).resolve().parent.parent
 
 def test_formal_benchmark_quick(tmp_path: Path) -> None:
     rows_json = tmp_path / "rows.json"
-    proc = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "formal.py"), "--quick", "--json",
-                           str(rows_json)], capture_output=True, text=True, timeout=300, check=False)
+    proc = subprocess.run(
+        [sys.executable, str(ROOT / "benchmarks" / "formal.py"), "--quick", "--json", str(rows_json)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
+    )
     assert proc.returncode == 0, proc.stderr[-2000:]
     rows = json.loads(rows_json.read_text())
     assert [r["layers"] for r in rows] == [1, 2] and [r["nodes"] for r in rows] == [0, 1]

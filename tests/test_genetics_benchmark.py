@@ -19,13 +19,16 @@ def number(pattern: str, text: str) -> float:
 
 
 def test_benchmark_quick_prints_the_split_and_ratios():
-    r = subprocess.run([sys.executable, "benchmarks/evolve.py", "--quick"], capture_output=True, text=True, cwd=ROOT,
-                       timeout=300)
+    r = subprocess.run(
+        [sys.executable, "benchmarks/evolve.py", "--quick"], capture_output=True, text=True, cwd=ROOT, timeout=300
+    )
     assert r.returncode == 0, r.stderr
     out = r.stdout
-    wall = number(rf"evolution wall time\s+{NUM} s\s+floor <= 60 s: OK", out)   # the floor holds
-    split = [re.search(rf"{label}\s+{NUM} s\s+\(\s*([\d.]+)%\)", out)
-             for label in ("simulation", r"fitness \(terms, Path\)", r"GA bookkeeping \+ checkpoints")]
+    wall = number(rf"evolution wall time\s+{NUM} s\s+floor <= 60 s: OK", out)  # the floor holds
+    split = [
+        re.search(rf"{label}\s+{NUM} s\s+\(\s*([\d.]+)%\)", out)
+        for label in ("simulation", r"fitness \(terms, Path\)", r"GA bookkeeping \+ checkpoints")
+    ]
     assert all(split), out
     shares = [float(m.group(1)) for m in split]
     percents = [float(m.group(2)) for m in split]
@@ -38,7 +41,7 @@ def test_benchmark_quick_prints_the_split_and_ratios():
     for label in (r"per-episode run_episodes \(B=1\)", r"process per episode \+ files"):
         ref = number(rf"{label}\s+{NUM} s", out)
         ratio = number(rf"{label}\s+[\d.]+ s\s+\(sampled \d+(?: episodes)?\)\s+ratio\s+{NUM}x", out)
-        assert ratio > 1 and ref > 0 and batched > 0   # the batched simulator beats both references
+        assert ratio > 1 and ref > 0 and batched > 0  # the batched simulator beats both references
     first = number(rf"first generation \(ships the context\)\s+{NUM} s", out)
     warm = number(rf"next generation\s+{NUM} s", out)
     assert first > 0 and warm > 0

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from genetics.config import load_config
+from subsume.genetics.config import load_config
 from subsume.yamlio import SpecErrors
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -31,7 +31,10 @@ def test_paper_config_is_the_papers_experiment():
 
 
 def test_defaults_and_stages(tmp_path):
-    cfg = load_config(write(tmp_path, """
+    cfg = load_config(
+        write(
+            tmp_path,
+            """
 evolve: t
 world: world.yaml
 layer: {states: 4, inputs: [FL, FR], directions: [forward, left, right], magnitude: [5, 15]}
@@ -40,7 +43,9 @@ fitness: {K1: 5, K5: 0, max_steps: 50, noise_draws: 2}
 curriculum:
   - {name: a, generations: 2, starts: [[0.2, 0.5], [0.2, 0.4, 0.1]]}
   - {name: b, generations: 4, goal: [0.7, 0.5, 0.2], fitness: {K2: 3}, noise_draws: 1}
-"""))
+""",
+        )
+    )
     assert cfg.world == str((tmp_path / "world.yaml").resolve())
     assert cfg.stages[0].starts == ((0.2, 0.5, 0.0), (0.2, 0.4, 0.1))
     assert cfg.stages[0].noise_draws == 2 and cfg.stages[1].noise_draws == 1
@@ -51,7 +56,9 @@ curriculum:
 
 
 def test_errors_name_file_line_and_key(tmp_path):
-    p = write(tmp_path, """evolve: t
+    p = write(
+        tmp_path,
+        """evolve: t
 world: world.yaml
 ga:
   population: 1
@@ -60,7 +67,8 @@ ga:
 layer: {states: 8, directions: [forward, up]}
 curriculum:
   - {name: a}
-""")
+""",
+    )
     with pytest.raises(SpecErrors) as ei:
         load_config(p)
     text = str(ei.value)
@@ -80,9 +88,24 @@ def test_missing_world_is_reported(tmp_path):
 
 def test_cli_prints_config_errors_without_traceback(tmp_path):
     p = write(tmp_path, "evolve: t\nworld: world.yaml\nga: {mutation: 2}\n")
-    r = subprocess.run([sys.executable, "-m", "subsume.cli.main", "evolve", str(ROOT / "examples/paper/stack.yaml"),
-                        "--layer", "avoider", "--config", str(p), "--out", str(tmp_path / "run")],
-                       capture_output=True, text=True, cwd=ROOT)
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "subsume.cli.main",
+            "evolve",
+            str(ROOT / "examples/paper/stack.yaml"),
+            "--layer",
+            "avoider",
+            "--config",
+            str(p),
+            "--out",
+            str(tmp_path / "run"),
+        ],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+    )
     assert r.returncode == 2
     assert "Traceback" not in r.stderr
     assert f"{p}:3:" in r.stderr and "mutation must be a number from 0 to 1" in r.stderr

@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from genetics.encoding import Constraints, Encoding
+from subsume.genetics.encoding import Constraints, Encoding
 from subsume.layer import MOTOR_FIELDS, Field, TableLayer
 from subsume.layer_spec import load_layer
 
@@ -56,8 +56,9 @@ def geometry_and_constraints(draw):
     if choice in ("fixed", "mixed"):
         fixed[second.name] = draw(st.integers(0, (1 << second.width) - 1))
     if choice in ("allowed", "mixed"):
-        vals = draw(st.lists(st.integers(0, (1 << first.width) - 1), min_size=1, max_size=1 << first.width,
-                             unique=True))
+        vals = draw(
+            st.lists(st.integers(0, (1 << first.width) - 1), min_size=1, max_size=1 << first.width, unique=True)
+        )
         allowed[first.name] = vals
     if choice == "range":
         lo = draw(st.integers(0, (1 << second.width) - 1))
@@ -81,13 +82,13 @@ def test_round_trip_table_chromosome_table(gc, seed):
     assert np.array_equal(enc.decode(enc.encode(words)), words)
     for name, value in cons.fixed:
         shift = enc._slot_shift[name]
-        assert np.all((words[:, :enc.n_segments] >> shift) & ((1 << enc._slot_width[name]) - 1) == value)
+        assert np.all((words[:, : enc.n_segments] >> shift) & ((1 << enc._slot_width[name]) - 1) == value)
     for name, values in cons.allowed:
         shift = enc._slot_shift[name]
-        got = (words[:, :enc.n_segments] >> shift) & ((1 << enc._slot_width[name]) - 1)
+        got = (words[:, : enc.n_segments] >> shift) & ((1 << enc._slot_width[name]) - 1)
         assert set(np.unique(got)) <= set(values)
     nxt, _, _ = layer.decoded(words)
-    assert np.all(nxt[:, :enc.n_segments] < layer.n_states)
+    assert np.all(nxt[:, : enc.n_segments] < layer.n_states)
 
 
 @settings(max_examples=150, deadline=None)
@@ -97,8 +98,8 @@ def test_round_trip_any_bits_through_canonical(gc, seed):
     enc = Encoding(layer, cons)
     bits = np.random.default_rng(seed).integers(0, 2, size=(4, enc.length)).astype(np.uint8)
     canon = enc.canonical(bits)
-    assert np.array_equal(enc.decode(canon), enc.decode(bits))       # canonical changes no meaning
-    assert np.array_equal(enc.encode(enc.decode(bits)), canon)       # and is what encoding gives back
+    assert np.array_equal(enc.decode(canon), enc.decode(bits))  # canonical changes no meaning
+    assert np.array_equal(enc.encode(enc.decode(bits)), canon)  # and is what encoding gives back
     assert np.array_equal(enc.canonical(canon), canon)
 
 
@@ -119,7 +120,9 @@ def test_round_trip_layer_yaml(seed):
 
 def test_constraints_shrink_the_chromosome():
     layer = paper_layer()
-    cons = Constraints.build(layer.fields, False, allowed={"dir": ["forward", "left", "right"]}, ranges={"mag": [3, 15]})
+    cons = Constraints.build(
+        layer.fields, False, allowed={"dir": ["forward", "left", "right"]}, ranges={"mag": [3, 15]}
+    )
     enc = Encoding(layer, cons)
     assert enc.segment_bits == 3 + 2 + 4
     cons = Constraints.build(layer.fields, False, fixed={"mag": 15}, allowed={"dir": ["forward", "left"]})
@@ -133,7 +136,7 @@ def test_encode_rejects_tables_that_break_constraints():
     layer = load_layer("layers/avoider_paper.yaml")
     cons = Constraints.build(layer.fields, False, allowed={"dir": ["forward", "left", "right"]})
     with pytest.raises(ValueError, match="not among the allowed"):
-        Encoding(layer, cons).encode(layer.words)   # the avoider backs up
+        Encoding(layer, cons).encode(layer.words)  # the avoider backs up
 
 
 def test_bad_constraints_are_reported():

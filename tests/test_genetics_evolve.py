@@ -20,15 +20,29 @@ from support.genetics_helpers import (
     tiny_config,
 )
 
-from genetics.evolve import Evolution, load_checkpoint, prepare
-from genetics.parallel import DaskBackend, InProcess
+from subsume.genetics.evolve import Evolution, load_checkpoint, prepare
+from subsume.genetics.parallel import DaskBackend, InProcess
 from subsume.stack_spec import load_stack
 from subsume.yamlio import SpecError
 
 
 def _evolve_args(cfg: Path, out: Path, *extra: str) -> list[str]:
-    return ["evolve", str(PAPER_STACK), "--layer", "avoider", "--config", str(cfg), "--seed", "3",
-            "--out", str(out), "--trials", "0", "--no-pictures", *extra]
+    return [
+        "evolve",
+        str(PAPER_STACK),
+        "--layer",
+        "avoider",
+        "--config",
+        str(cfg),
+        "--seed",
+        "3",
+        "--out",
+        str(out),
+        "--trials",
+        "0",
+        "--no-pictures",
+        *extra,
+    ]
 
 
 @pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM], ids=["SIGKILL", "SIGTERM"])
@@ -38,8 +52,12 @@ def test_killed_run_resumes_to_the_uninterrupted_result(tmp_path, sig):
     cli(*_evolve_args(cfg, full, "--quiet"))
 
     # the same run, killed by a real signal once a few generations are checkpointed
-    proc = subprocess.Popen([sys.executable, "-m", "subsume.cli.main", *_evolve_args(cfg, cut, "--quiet")], cwd=ROOT,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "subsume.cli.main", *_evolve_args(cfg, cut, "--quiet")],
+        cwd=ROOT,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+    )
     deadline = time.monotonic() + 120
     rows = 0
     while time.monotonic() < deadline and proc.poll() is None:
@@ -89,9 +107,11 @@ def test_dask_local_cluster_equals_in_process(tmp_path):
     again = Evolution(prep, 5, tmp_path / "again", InProcess()).run()
     assert np.array_equal(ref.best, again.best) and ref.history[-1]["best"] == again.history[-1]["best"]
 
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None) as cluster, \
-            Client(cluster) as client:
-        backend = DaskBackend(client=client, chunk=5)   # 5 tables per task: many tasks on both workers
+    with (
+        LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None) as cluster,
+        Client(cluster) as client,
+    ):
+        backend = DaskBackend(client=client, chunk=5)  # 5 tables per task: many tasks on both workers
         res = Evolution(prep, 5, tmp_path / "dask", backend).run()
         assert len(client.scheduler_info()["workers"]) == 2
     assert np.array_equal(res.best, ref.best)
@@ -114,15 +134,38 @@ def test_run_directory_pictures_and_write(tmp_path):
     work = tmp_path / "proj"
     (work / "layers").mkdir(parents=True)
     shutil.copy(ROOT / "layers/avoider_lab.yaml", work / "layers/avoider_lab.yaml")
-    text = (PAPER_STACK.read_text().replace("../../layers/", "layers/"))
+    text = PAPER_STACK.read_text().replace("../../layers/", "layers/")
     (work / "stack.yaml").write_text(text)
     cfg = tiny_config(tmp_path, generations=2)
     run = tmp_path / "run"
-    out = cli("evolve", str(work / "stack.yaml"), "--layer", "avoider", "--config", str(cfg), "--out", str(run),
-              "--trials", "20", "--write").stdout
+    out = cli(
+        "evolve",
+        str(work / "stack.yaml"),
+        "--layer",
+        "avoider",
+        "--config",
+        str(cfg),
+        "--out",
+        str(run),
+        "--trials",
+        "20",
+        "--write",
+    ).stdout
     assert "best" in out and "mean" in out and "rate [95% CI]" in out
-    for name in ("run.yaml", "config.yaml", "base_stack.yaml", "checkpoint.npz", "history.csv", "result.json",
-                 "stack.yaml", "layers/avoider.yaml", "fitness.png", "paths.png", "best.rrd", "evaluation.json"):
+    for name in (
+        "run.yaml",
+        "config.yaml",
+        "base_stack.yaml",
+        "checkpoint.npz",
+        "history.csv",
+        "result.json",
+        "stack.yaml",
+        "layers/avoider.yaml",
+        "fitness.png",
+        "paths.png",
+        "best.rrd",
+        "evaluation.json",
+    ):
         assert (run / name).stat().st_size > 0, name
     assert (run / "fitness.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     header = (run / "history.csv").read_text().splitlines()[0]

@@ -9,12 +9,12 @@ import numpy as np
 import pytest
 from support.genetics_helpers import EVOLVE_WORLD, PAPER_STACK, cli
 
-from genetics.config import Weights
-from genetics.encoding import Encoding
-from genetics.evaluate import evaluate_stacks, trial_set, wilson
-from genetics.fitness import combine, make_scenarios
-from genetics.parallel import EvalContext, evaluate_words
-from genetics.evolve import wire_layer
+from subsume.genetics.config import Weights
+from subsume.genetics.encoding import Encoding
+from subsume.genetics.evaluate import evaluate_stacks, trial_set, wilson
+from subsume.genetics.evolve import wire_layer
+from subsume.genetics.fitness import combine, make_scenarios
+from subsume.genetics.parallel import EvalContext, evaluate_words
 from subsume.layer import TableLayer
 from subsume.sim.robot import load_robot
 from subsume.sim.world_spec import load_world
@@ -45,10 +45,10 @@ def _context(starts, draws=2) -> EvalContext:
 
 def test_fitness_prefers_reaching_the_goal_on_real_episodes():
     _, fwd, still = _tables()
-    ctx = _context([[0.4, 1.75, 0.0]])          # the empty upper passage: driving ahead reaches the goal
+    ctx = _context([[0.4, 1.75, 0.0]])  # the empty upper passage: driving ahead reaches the goal
     res = evaluate_words(ctx, np.stack([fwd, still]))
     assert res.terms["reached"].tolist() == [1.0, 0.0]
-    assert res.terms["path"][0] > 0.8 > 0.3 > res.terms["path"][1]   # standing still covers no reference
+    assert res.terms["path"][0] > 0.8 > 0.3 > res.terms["path"][1]  # standing still covers no reference
     assert res.fitness[0] > res.fitness[1]
     assert res.robot_steps > 0 and res.sim_seconds > 0
 
@@ -58,7 +58,7 @@ def test_fitness_of_a_table_does_not_depend_on_its_batch():
     words = enc.decode(enc.random(np.random.default_rng(4), 6))
     ctx = _context([[0.4, 1.0, 0.0], [0.4, 1.4, 0.0]])
     together = evaluate_words(ctx, words).fitness
-    alone = np.concatenate([evaluate_words(ctx, words[i:i + 1]).fitness for i in range(6)])
+    alone = np.concatenate([evaluate_words(ctx, words[i : i + 1]).fitness for i in range(6)])
     assert np.array_equal(together, alone)
 
 
@@ -74,12 +74,13 @@ def test_scenarios_are_starts_times_noise_draws():
 
 # ---- evaluation statistics -------------------------------------------------------------------
 
+
 def test_wilson_interval_solves_its_defining_equation():
     z = 1.959963984540054
     for k, n in [(95, 100), (50, 100), (3, 20), (1, 7)]:
         lo, hi = wilson(k, n)
         p = k / n
-        for bound in (lo, hi):   # the score interval's ends satisfy (p - b)^2 = z^2 b (1 - b) / n
+        for bound in (lo, hi):  # the score interval's ends satisfy (p - b)^2 = z^2 b (1 - b) / n
             assert (p - bound) ** 2 == pytest.approx(z * z * bound * (1 - bound) / n, rel=1e-9)
         assert lo < p < hi
     assert wilson(95, 100) == pytest.approx((0.8882, 0.9785), abs=1e-4)
@@ -101,7 +102,7 @@ def test_every_stack_gets_the_same_trials():
     a = trial_set(world.starts, 12, seed=3)
     b = trial_set(world.starts, 12, seed=3)
     assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
-    assert np.array_equal(a[0][:len(world.starts)], np.array(world.starts))
+    assert np.array_equal(a[0][: len(world.starts)], np.array(world.starts))
     stack = load_stack(PAPER_STACK)
     robot = load_robot("paper")
     r1, r2 = evaluate_stacks([("a", stack, robot), ("b", stack, robot)], world, trials=10, seed=3, max_steps=60)
@@ -109,14 +110,35 @@ def test_every_stack_gets_the_same_trials():
 
 
 def test_evaluate_command_prints_rates_with_intervals():
-    out = cli("evaluate", str(PAPER_STACK), "--world", str(EVOLVE_WORLD), "--trials", "10", "--random", "avoider",
-              "--max-steps", "60", "--json").stdout
+    out = cli(
+        "evaluate",
+        str(PAPER_STACK),
+        "--world",
+        str(EVOLVE_WORLD),
+        "--trials",
+        "10",
+        "--random",
+        "avoider",
+        "--max-steps",
+        "60",
+        "--json",
+    ).stdout
     rows = json.loads(out)
     assert len(rows) == 2 and rows[1]["name"] == "random avoider table"
     for r in rows:
         assert r["trials"] == 10 and 0 <= r["ci95"][0] <= r["rate"] <= r["ci95"][1] <= 1
         assert r["ci95"] == pytest.approx(list(wilson(r["successes"], 10)))
         assert not math.isnan(r["hits_per_trial"])
-    text = cli("evaluate", str(PAPER_STACK), "--world", str(EVOLVE_WORLD), "--trials", "5", "--max-steps", "30",
-               "--noise", "off").stdout
+    text = cli(
+        "evaluate",
+        str(PAPER_STACK),
+        "--world",
+        str(EVOLVE_WORLD),
+        "--trials",
+        "5",
+        "--max-steps",
+        "30",
+        "--noise",
+        "off",
+    ).stdout
     assert "rate [95% CI]" in text and "hits/trial" in text and "backward/trial" in text

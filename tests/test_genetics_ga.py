@@ -7,7 +7,7 @@ import json
 import numpy as np
 import pytest
 
-from genetics.ga import GA, GAParams, GAState, diversity, rank, vasconcelos_pairs
+from subsume.genetics.ga import GA, GAParams, GAState, diversity, rank, vasconcelos_pairs
 
 
 def onemax(pop: np.ndarray) -> np.ndarray:
@@ -56,8 +56,9 @@ def test_vasconcelos_offspring_come_from_paired_ranks():
     for i in range(n // 2):
         a, b = ranked[i], ranked[n - 1 - i]
         c, d = kids[2 * i], kids[2 * i + 1]
-        ok = any(np.array_equal(c, np.r_[a[:k], b[k:]]) and np.array_equal(d, np.r_[b[:k], a[k:]])
-                 for k in range(1, length))
+        ok = any(
+            np.array_equal(c, np.r_[a[:k], b[k:]]) and np.array_equal(d, np.r_[b[:k], a[k:]]) for k in range(1, length)
+        )
         assert ok, f"pair {i} is not a one-point cross of ranks {i} and {n - 1 - i}"
 
 
@@ -75,8 +76,8 @@ def test_vasconcelos_keeps_the_best_n_of_parents_and_offspring():
     s2 = ga.step(s, capture)
     union = np.concatenate([onemax(s.population), onemax(seen["c"])])
     assert np.array_equal(np.sort(s2.fitness)[::-1], np.sort(union)[::-1][:n])
-    assert np.all(np.diff(s2.fitness) <= 0)                # ranked best first
-    assert s2.fitness[0] >= s.fitness[0]                    # full elitism: the best never gets worse
+    assert np.all(np.diff(s2.fitness) <= 0)  # ranked best first
+    assert s2.fitness[0] >= s.fitness[0]  # full elitism: the best never gets worse
 
 
 @pytest.mark.parametrize("selection", ["vasconcelos", "roulette", "tournament"])
@@ -96,8 +97,14 @@ def test_state_through_json_continues_identically(selection):
     straight = run(p, 7, gens=6)
     mid = run(p, 7, gens=3)[-1]
     # what a checkpoint does to the state: JSON for the RNG, copies for arrays
-    mid = GAState(mid.generation, mid.population.copy(), mid.fitness.copy(),
-                  json.loads(json.dumps(mid.rng_state)), list(mid.best_history), mid.evaluations)
+    mid = GAState(
+        mid.generation,
+        mid.population.copy(),
+        mid.fitness.copy(),
+        json.loads(json.dumps(mid.rng_state)),
+        list(mid.best_history),
+        mid.evaluations,
+    )
     ga = GA(p, 64)
     for _ in range(3):
         mid = ga.step(mid, onemax)
@@ -140,7 +147,7 @@ def test_mutation_rate_per_bit():
 def test_stop_on_generations_or_small_gain():
     ga = GA(GAParams(population=4, generations=5, epsilon=0.1, patience=2), 8)
     s = GAState(3, np.zeros((4, 8), np.uint8), np.zeros(4), {}, [1.0, 1.5, 1.55, 1.58])
-    assert ga.should_stop(s)            # gained 0.08 < 0.1 over the last 2 generations
+    assert ga.should_stop(s)  # gained 0.08 < 0.1 over the last 2 generations
     s.best_history = [1.0, 1.5, 1.55, 1.7]
     assert not ga.should_stop(s)
     s.generation = 5

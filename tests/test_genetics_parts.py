@@ -6,12 +6,12 @@ import numpy as np
 import pytest
 from support.genetics_helpers import PAPER_STACK, tiny_config
 
-from genetics.cache import FitnessCache
-from genetics.evolve import prepare
-from genetics.ga import GA, GAParams, GAState
-from genetics.parallel import InProcess, Timing
-from genetics.rundir import HISTORY_FIELDS, RunDir, RunState, bits_to_hex, hex_to_bits
-from genetics.schedule import StageSchedule
+from subsume.genetics.cache import FitnessCache
+from subsume.genetics.evolve import prepare
+from subsume.genetics.ga import GA, GAParams, GAState
+from subsume.genetics.parallel import InProcess, Timing
+from subsume.genetics.rundir import HISTORY_FIELDS, RunDir, RunState, bits_to_hex, hex_to_bits
+from subsume.genetics.schedule import StageSchedule
 from subsume.yamlio import SpecError
 
 
@@ -26,7 +26,7 @@ def test_cache_simulates_each_table_once_per_context(prep):
     cache = FitnessCache(prep.encoding, InProcess(), timing)
     rng = np.random.default_rng(0)
     pop = prep.encoding.random(rng, 4)
-    pop = np.concatenate([pop, pop[:2]])            # two repeats
+    pop = np.concatenate([pop, pop[:2]])  # two repeats
     cache.use(sched.key(0, 0), sched.context(0, 0))
     f = cache.evaluate(pop)
     assert cache.reset_counter() == 4 and len(cache) == 4
@@ -34,9 +34,9 @@ def test_cache_simulates_each_table_once_per_context(prep):
     episodes = timing.episodes
     again = cache.evaluate(pop)
     assert np.array_equal(again, f) and cache.reset_counter() == 0 and timing.episodes == episodes
-    cache.use(sched.key(0, 0), sched.context(0, 0))   # the same key keeps the memory
+    cache.use(sched.key(0, 0), sched.context(0, 0))  # the same key keeps the memory
     assert len(cache) == 4
-    cache.use(sched.key(1, 0), sched.context(1, 0))   # another stage: other scenarios, fresh memory
+    cache.use(sched.key(1, 0), sched.context(1, 0))  # another stage: other scenarios, fresh memory
     assert len(cache) == 0
     other = cache.evaluate(pop[:4])
     assert cache.reset_counter() == 4 and not np.array_equal(other, f[:4])
@@ -50,7 +50,7 @@ def test_schedule_contexts_are_seeded_per_stage(prep):
     ca, cb, cc = a.context(1), b.context(1), c.context(1)
     assert np.array_equal(ca.scenarios.seeds, cb.scenarios.seeds)
     assert not np.array_equal(ca.scenarios.seeds, cc.scenarios.seeds)
-    assert ca.token != cc.token and len(ca.scenarios.starts) == 3 * 2   # 3 starts x 2 noise draws
+    assert ca.token != cc.token and len(ca.scenarios.starts) == 3 * 2  # 3 starts x 2 noise draws
     assert a.context(0).scenarios.size == 1
 
 
@@ -81,8 +81,8 @@ def test_run_directory_round_trip_and_resume_check(tmp_path):
 def test_one_stop_rule_with_stage_settings():
     ga = GA(GAParams(population=4, epsilon=None, patience=2), 8)
     s = GAState(3, np.zeros((4, 8), np.uint8), np.zeros(4), {}, [0.0, 0.5, 0.52, 0.53])
-    assert not ga.should_stop(s, generations=10)                     # the GA's own: no epsilon
-    assert ga.should_stop(s, generations=10, epsilon=0.1, patience=2)   # a stage's: gained 0.03 over 2
+    assert not ga.should_stop(s, generations=10)  # the GA's own: no epsilon
+    assert ga.should_stop(s, generations=10, epsilon=0.1, patience=2)  # a stage's: gained 0.03 over 2
     assert not ga.should_stop(s, generations=10, epsilon=0.01, patience=2)
     assert ga.should_stop(s, generations=3)
 
@@ -95,5 +95,7 @@ def test_rescore_keeps_generation_and_rng():
     s = ga.step(s, lambda p: p.sum(axis=1).astype(float))
     r = ga.rescore(s, lambda p: -p.sum(axis=1).astype(float))
     assert r.generation == s.generation and r.rng_state == s.rng_state
-    assert list(r.fitness) == sorted(r.fitness, reverse=True) and r.fitness[0] == -float(s.population.sum(axis=1, dtype=np.int64).min())
+    assert list(r.fitness) == sorted(r.fitness, reverse=True) and r.fitness[0] == -float(
+        s.population.sum(axis=1, dtype=np.int64).min()
+    )
     assert len(r.best_history) == len(s.best_history) and r.evaluations == s.evaluations + 4

@@ -7,8 +7,8 @@ import json
 import pytest
 from support.genetics_helpers import PAPER_STACK, ROOT, cli
 
-from genetics.worldeval import parse_perturb, perturb_robot
 from subsume.errors import UserError
+from subsume.genetics.worldeval import parse_perturb, perturb_robot
 from subsume.sim.robot import load_robot
 
 
@@ -21,8 +21,23 @@ def worlds(tmp_path_factory):
 
 def test_across_worlds_json_rows_and_families(worlds, tmp_path):
     save = tmp_path / "e.json"
-    cli("evaluate", str(PAPER_STACK), str(PAPER_STACK), "--random", "avoider", "--worlds", str(worlds),
-        "--trials", "3", "--max-steps", "120", "--baseline", "potential-fields", "--save", str(save))
+    cli(
+        "evaluate",
+        str(PAPER_STACK),
+        str(PAPER_STACK),
+        "--random",
+        "avoider",
+        "--worlds",
+        str(worlds),
+        "--trials",
+        "3",
+        "--max-steps",
+        "120",
+        "--baseline",
+        "potential-fields",
+        "--save",
+        str(save),
+    )
     doc = json.loads(save.read_text())
     assert doc["worlds"] == 4 and doc["families"] == {"clutter": 2, "u-trap": 2}
     names = [r["name"] for r in doc["rows"]]
@@ -42,11 +57,34 @@ def test_clean_errors_for_goals_and_starts(worlds):
     wrl = ROOT / "examples/lab/bug.wrl"
     r = cli("evaluate", str(PAPER_STACK), "--world", str(wrl), "--trials", "2", check=False)
     assert r.returncode == 2 and "no goal" in r.stderr and "--goal" in r.stderr and "Traceback" not in r.stderr
-    r = cli("evaluate", str(PAPER_STACK), "--world", str(ROOT / "examples/paper/world.yaml"), "--starts",
-            "1.5,1.0,0", "--trials", "2", check=False)
+    r = cli(
+        "evaluate",
+        str(PAPER_STACK),
+        "--world",
+        str(ROOT / "examples/paper/world.yaml"),
+        "--starts",
+        "1.5,1.0,0",
+        "--trials",
+        "2",
+        check=False,
+    )
     assert r.returncode == 2 and "inside obstacle box" in r.stderr and "Traceback" not in r.stderr
-    r = cli("evaluate", str(PAPER_STACK), "--world", str(wrl), "--goal", "0.9", "0.9", "--starts",
-            "0.1,0.1,0.5", "--trials", "2", "--max-steps", "30", "--json")
+    r = cli(
+        "evaluate",
+        str(PAPER_STACK),
+        "--world",
+        str(wrl),
+        "--goal",
+        "0.9",
+        "0.9",
+        "--starts",
+        "0.1,0.1,0.5",
+        "--trials",
+        "2",
+        "--max-steps",
+        "30",
+        "--json",
+    )
     assert json.loads(r.stdout)["rows"][0]["trials"] == 2
     r = cli("evaluate", str(PAPER_STACK), "--worlds", str(worlds), "--perturb", "noise=2", check=False)
     assert r.returncode == 2 and "Nx or" in r.stderr
@@ -54,8 +92,13 @@ def test_clean_errors_for_goals_and_starts(worlds):
 
 def test_perturbations_change_the_robot_model():
     p = parse_perturb("noise=2x,advance=+10%,turn=-10%,max_range=2.0,threshold=+20%")
-    assert p == {"noise": ("x", 2.0), "advance": ("x", 1.1), "turn": ("x", 0.9), "max_range": ("=", 2.0),
-                 "threshold": ("x", 1.2)}
+    assert p == {
+        "noise": ("x", 2.0),
+        "advance": ("x", 1.1),
+        "turn": ("x", 0.9),
+        "max_range": ("=", 2.0),
+        "threshold": ("x", 1.2),
+    }
     base = load_robot("paper")
     r = perturb_robot(base, p)
     assert r.turn_noise.scale == 2 * base.turn_noise.scale and r.range_noise.scale == 2 * base.range_noise.scale

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 from support.genetics_helpers import PAPER_STACK
 
-from genetics.config import load_config
-from genetics.evolve import Evolution, prepare
-from genetics.rundir import DETERMINISTIC_FIELDS
+from subsume.genetics.config import load_config
+from subsume.genetics.evolve import Evolution, prepare
+from subsume.genetics.rundir import DETERMINISTIC_FIELDS
 from subsume.yamlio import SpecError, SpecErrors
 
 MANY = """evolve: many
@@ -44,7 +44,8 @@ def test_resampled_training_set_resumes_exactly_and_validation_picks_the_champio
 
     def interrupt(row):
         if row["generation"] == 2:
-            raise Stop   # as a kill right after generation 2's checkpoint
+            raise Stop  # as a kill right after generation 2's checkpoint
+
     with pytest.raises(Stop):
         Evolution(prep, 4, tmp_path / "cut", progress=interrupt).run()
     resumed = Evolution(prep, 4, tmp_path / "cut").run(resume=True)
@@ -69,7 +70,11 @@ def test_world_set_config_errors(tmp_path):
     with pytest.raises(SpecError, match="validation generator uses the training generator's seed"):
         prepare(PAPER_STACK, "avoider", _config(tmp_path, resample=0, vseed=7))
     bad = tmp_path / "bad.yaml"
-    bad.write_text(MANY.format(generations=1, resample=1, vseed=8).replace("train: {generate:", "train: {worlds: nowhere/, x: 1, generate:"))
+    bad.write_text(
+        MANY.format(generations=1, resample=1, vseed=8).replace(
+            "train: {generate:", "train: {worlds: nowhere/, x: 1, generate:"
+        )
+    )
     with pytest.raises(SpecErrors) as e:
         load_config(bad)
     text = str(e.value)
@@ -81,9 +86,12 @@ def test_training_folder_sampled_and_validation_kept_apart(tmp_path):
 
     files = write_set(["clutter", "doors"], 4, 11, tmp_path / "train")
     cfg = tmp_path / "folder.yaml"
-    cfg.write_text(MANY.format(generations=1, resample=1, vseed=8).replace(
-        "train: {generate: {family: [clutter, u-trap], count: 2, seed: 7, params: {starts: 2}}, resample: 1}",
-        "train: {worlds: train/, sample: 2, resample: 1, starts: 1}"))
+    cfg.write_text(
+        MANY.format(generations=1, resample=1, vseed=8).replace(
+            "train: {generate: {family: [clutter, u-trap], count: 2, seed: 7, params: {starts: 2}}, resample: 1}",
+            "train: {worlds: train/, sample: 2, resample: 1, starts: 1}",
+        )
+    )
     prep = prepare(PAPER_STACK, "avoider", cfg)
     a = prep.training.train_worlds(0, 0, 1)
     b = prep.training.train_worlds(0, 1, 1)
@@ -92,14 +100,18 @@ def test_training_folder_sampled_and_validation_kept_apart(tmp_path):
     assert [w.source for w in a] != [w.source for w in b] or len(files) == 2
     res = Evolution(prep, 1, tmp_path / "run").run()
     assert res.validation is not None and "validation champion" in res.layer.notes
-    cfg.write_text(cfg.read_text().replace("validation: {generate: {family: [clutter, u-trap], count: 2, seed: 8, "
-                                           "params: {starts: 2}}}", "validation: {worlds: train/000-*.yaml}"))
+    cfg.write_text(
+        cfg.read_text().replace(
+            "validation: {generate: {family: [clutter, u-trap], count: 2, seed: 8, params: {starts: 2}}}",
+            "validation: {worlds: train/000-*.yaml}",
+        )
+    )
     with pytest.raises(SpecError, match="shares 1 world file"):
         prepare(PAPER_STACK, "avoider", cfg)
 
 
 def test_many_worlds_on_worker_processes_equal_in_process(tmp_path):
-    from genetics.parallel import Processes
+    from subsume.genetics.parallel import Processes
 
     prep = prepare(PAPER_STACK, "avoider", _config(tmp_path, generations=2))
     ref = Evolution(prep, 6, tmp_path / "a").run()

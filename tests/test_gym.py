@@ -8,12 +8,12 @@ import pytest
 
 gymnasium = pytest.importorskip("gymnasium")
 
-import subsume.gym  # noqa: E402  (registers subsume/Navigate-v0)
-from gymnasium.utils.env_checker import check_env  # noqa: E402
-from subsume.gym import NavigateEnv, NavigateVectorEnv, StackPolicy  # noqa: E402
-from subsume.sim.episodes import run_episodes  # noqa: E402
-from subsume.sim.world_spec import load_world  # noqa: E402
-from subsume.stack_spec import load_stack  # noqa: E402
+from gymnasium.utils.env_checker import check_env  # noqa: E402 - imported after the line that makes it possible
+
+from subsume.gym import NavigateEnv, NavigateVectorEnv, StackPolicy  # noqa: E402 - imported after the line that makes it possible
+from subsume.sim.episodes import run_episodes  # noqa: E402 - imported after the line that makes it possible
+from subsume.sim.world_spec import load_world  # noqa: E402 - imported after the line that makes it possible
+from subsume.stack_spec import load_stack  # noqa: E402 - imported after the line that makes it possible
 
 ROOT = Path(__file__).resolve().parent.parent
 PAPER = ROOT / "examples" / "paper"
@@ -21,30 +21,37 @@ PAPER = ROOT / "examples" / "paper"
 
 @pytest.mark.parametrize("obs,action", [("bits", "multidiscrete"), ("ranges", "discrete")])
 def test_make_and_check_env(obs, action):
-    env = gymnasium.make("subsume/Navigate-v0", world=str(PAPER / "world.yaml"), robot="paper", obs=obs,
-                         action=action, render_mode="rgb_array")
+    env = gymnasium.make(
+        "subsume/Navigate-v0",
+        world=str(PAPER / "world.yaml"),
+        robot="paper",
+        obs=obs,
+        action=action,
+        render_mode="rgb_array",
+    )
     check_env(env.unwrapped)
     o, info = env.reset(seed=4)
     assert env.observation_space.contains(o) and info["n_steps"] == 0
     frame = env.render()
     assert frame.dtype == np.uint8 and frame.ndim == 3 and frame.shape[2] == 3
-    o2, r, term, trunc, info = env.step(15 if action == "discrete" else np.array([0, 15]))   # forward, full
+    o2, r, term, trunc, info = env.step(15 if action == "discrete" else np.array([0, 15]))  # forward, full
     assert env.observation_space.contains(o2) and np.isfinite(r) and info["tick"] == 1 and not info["hit"]
-    assert not np.array_equal(env.render(), frame)       # the robot moved on the picture
+    assert not np.array_equal(env.render(), frame)  # the robot moved on the picture
 
 
 def test_check_env_through_the_vector_api():
     vec = gymnasium.make_vec("subsume/Navigate-v0", num_envs=2, vectorization_mode="sync", max_steps=20)
     for e in vec.envs:
         check_env(e.unwrapped)
-    native = gymnasium.make_vec("subsume/Navigate-v0", num_envs=3, vectorization_mode="vector_entry_point",
-                                max_steps=20)
+    native = gymnasium.make_vec(
+        "subsume/Navigate-v0", num_envs=3, vectorization_mode="vector_entry_point", max_steps=20
+    )
     assert isinstance(native.unwrapped, NavigateVectorEnv)
     assert native.metadata["autoreset_mode"] == gymnasium.vector.AutoresetMode.NEXT_STEP
     obs, _ = native.reset(seed=5)
     assert native.observation_space.contains(obs)
     obs2, _ = native.reset(seed=5)
-    assert np.array_equal(obs, obs2)                       # seeded resets repeat
+    assert np.array_equal(obs, obs2)  # seeded resets repeat
     o, r, te, tr, info = native.step(native.action_space.sample())
     assert native.observation_space.contains(o) and r.shape == te.shape == tr.shape == (3,)
     assert info["n_steps"].tolist() == [1, 1, 1]
@@ -56,7 +63,7 @@ def _run_single(seed, actions, max_steps):
     obs, _ = env.reset(seed=seed)
     done = False
     for a in actions:
-        if done:                                           # NEXT_STEP: the action is ignored
+        if done:  # NEXT_STEP: the action is ignored
             obs, _ = env.reset()
             out.append((obs, 0.0, False, False))
             done = False
@@ -92,7 +99,7 @@ def test_stack_policy_reproduces_run_episodes_and_the_return_is_the_fitness():
     env = NavigateEnv(world, "paper", max_steps=k)
     policy = StackPolicy(stack, "paper")
     obs, info = env.reset(seed=0, options={"start": start, "noise_seed": noise_seed})
-    phi0 = env.sim.fitness(0) - env.sim.weights["K2"]     # phi at the start (n_steps counted as 1)
+    phi0 = env.sim.fitness(0) - env.sim.weights["K2"]  # phi at the start (n_steps counted as 1)
     total, path, done = 0.0, [info["pose"]], False
     while not done:
         obs, r, term, trunc, info = env.step(policy(obs))
@@ -101,11 +108,12 @@ def test_stack_policy_reproduces_run_episodes_and_the_return_is_the_fitness():
         done = term or trunc
     n = int(ep.n_steps[0])
     assert info["n_steps"] == n and info["n_stuck"] == int(ep.n_stuck[0]) and info["n_back"] == int(ep.n_back[0])
-    assert np.array_equal(np.array(path), ep.poses[0, :n + 1])
+    assert np.array_equal(np.array(path), ep.poses[0, : n + 1])
     assert total == pytest.approx(info["fitness"] - phi0, rel=1e-12, abs=1e-9)
     w = env.sim.weights
-    fitness = (w["K1"] / (ep.dist_dest[0] + 1) + w["K2"] / n + w["K3"] / (ep.n_stuck[0] + 1)
-               + w["K4"] / (ep.n_back[0] + 1))
+    fitness = (
+        w["K1"] / (ep.dist_dest[0] + 1) + w["K2"] / n + w["K3"] / (ep.n_stuck[0] + 1) + w["K4"] / (ep.n_back[0] + 1)
+    )
     assert info["fitness"] == pytest.approx(fitness, rel=1e-12)
 
 
@@ -120,7 +128,7 @@ def test_stack_policy_in_the_vector_env_beside_a_random_policy():
         stack_return += r
         if (te | tr).any():
             break
-    assert np.isfinite(stack_return).all() and (te | tr).all()    # all truncate together at max_steps
+    assert np.isfinite(stack_return).all() and (te | tr).all()  # all truncate together at max_steps
 
 
 def test_bad_arguments_are_errors():

@@ -9,8 +9,8 @@ import pytest
 from amaranth.sim import Simulator
 from support.boardsim import compare_with_model
 
-from hdl.gateware.board import PacedStack, PacedStackModel
-from hdl.gateware.motor import MotorParams, linear_durations
+from subsume.hdl.gateware.board import PacedStack, PacedStackModel
+from subsume.hdl.gateware.motor import MotorParams, linear_durations
 from subsume.stack_spec import load_stack
 
 ROOT = Path(__file__).resolve().parent.parent

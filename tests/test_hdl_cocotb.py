@@ -7,12 +7,12 @@ from pathlib import Path
 
 import pytest
 
-from hdl.gateware.components import rom_words
-from hdl.gateware.top import StackTop
-from hdl.verify.check import run_amaranth
-from hdl.verify.cosim import replay_verilog
-from hdl.verify.stacks import random_stack
-from hdl.verify.vectors import exhaustive_vectors, random_vectors
+from subsume.hdl.gateware.components import rom_words
+from subsume.hdl.gateware.top import StackTop
+from subsume.hdl.verify.check import run_amaranth
+from subsume.hdl.verify.cosim import replay_verilog
+from subsume.hdl.verify.stacks import random_stack
+from subsume.hdl.verify.vectors import exhaustive_vectors, random_vectors
 from subsume.stack_spec import load_stack
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -28,7 +28,7 @@ def test_verilog_equals_machine(tmp_path: Path, name: str, rom: str) -> None:
 
 
 def test_generated_stack_verilog_equals_machine(tmp_path: Path) -> None:
-    stack = random_stack(3)   # four layers, suppressors with holds 1, 3, 7 and an input inhibitor
+    stack = random_stack(3)  # four layers, suppressors with holds 1, 3, 7 and an input inhibitor
     vectors = exhaustive_vectors(stack, "bram") + random_vectors(stack, 10_000, "bram", seed=5)
     assert vectors.stats["held_ticks"] > 100 and vectors.stats["missed"] == 0
     res = replay_verilog(stack, vectors, tmp_path)
@@ -38,7 +38,7 @@ def test_generated_stack_verilog_equals_machine(tmp_path: Path) -> None:
 def test_flipped_bit_fails_both_simulators(tmp_path: Path) -> None:
     stack = load_stack(ROOT / "examples" / "avoid_over_wander.yaml")
     words = rom_words(stack.layers["avoid"])
-    words[5 << 2 | 1] ^= 1 << 4          # state 5, inputs 01: one bit of the magnitude
+    words[5 << 2 | 1] ^= 1 << 4  # state 5, inputs 01: one bit of the magnitude
     tables = {"avoid": words}
     vectors = exhaustive_vectors(stack, "bram") + random_vectors(stack, 1000, "bram")
     # (a) Amaranth's simulator

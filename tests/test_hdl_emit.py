@@ -10,12 +10,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hdl.build.emit import emit, hex_image, mif_image, top_name
-from hdl.gateware.components import rom_words
-from hdl.gateware.top import StackTop, top_ports
-from hdl.verify.stacks import random_layer
 from subsume.cli.main import main
 from subsume.engine import Machine
+from subsume.hdl.build.emit import emit, hex_image, mif_image, top_name
+from subsume.hdl.gateware.components import rom_words
+from subsume.hdl.gateware.top import StackTop, top_ports
+from subsume.hdl.verify.stacks import random_layer
 from subsume.layer import unpack_fields
 from subsume.stack_spec import load_stack, loads_stack
 from subsume.yamlio import SpecError
@@ -36,20 +36,30 @@ def test_emit_writes_top_layers_and_images(tmp_path: Path) -> None:
         assert (tmp_path / "layers" / f"{layer}.il").read_text().startswith(("attribute", "autoidx", "module", "\\"))
     assert (tmp_path / f"{name}.il").exists()
     ports = json.loads(files["ports"].read_text())
-    assert [p["name"] for p in ports["ports"]] == ["clk", "rst", "LS", "RS", "GL", "GR", "AT",
-                                                   "motors_dir", "motors_mag", "motors_valid"]
+    assert [p["name"] for p in ports["ports"]] == [
+        "clk",
+        "rst",
+        "LS",
+        "RS",
+        "GL",
+        "GR",
+        "AT",
+        "motors_dir",
+        "motors_mag",
+        "motors_valid",
+    ]
 
 
 def test_memory_images_match_the_table() -> None:
     stack = load_stack(ROOT / "examples" / "avoid.yaml")
-    lay = stack.layers["avoider"]        # 12 states -> 4 state bits, 2 inputs: 64 words x 10 bits
+    lay = stack.layers["avoider"]  # 12 states -> 4 state bits, 2 inputs: 64 words x 10 bits
     hex_lines = [ln for ln in hex_image(lay).splitlines() if not ln.startswith("//")]
     assert len(hex_lines) == 64 and all(len(ln) == 3 for ln in hex_lines)
     assert [int(h, 16) for h in hex_lines] == [int(w) for w in lay.words]
     # the paper's Table I, state 0 inputs 00: next 0000, dir 00, magnitude 1111
     assert int(hex_lines[0], 16) == 0b0000_00_1111
     mif = mif_image(lay)
-    assert "WIDTH=10;" in mif and "DEPTH=64;" in mif and "    01 : 040;" in mif   # 01 -> state 1, stop
+    assert "WIDTH=10;" in mif and "DEPTH=64;" in mif and "    01 : 040;" in mif  # 01 -> state 1, stop
     assert mif.rstrip().endswith("END;")
 
 
@@ -58,7 +68,7 @@ def test_hex_image_equals_subsume_table_hex(tmp_path: Path, capsys) -> None:
     lines as `subsume table --format hex`. Only the Verilog's ROM clears those data bits."""
     lay = random_layer("evolved", 3, [("a", 1), ("b", 2)], "stored", np.random.default_rng(2))
     words = np.asarray(lay.words)
-    assert ((words & 1) == 0).any() and (words[(words & 1) == 0] >> 1 & 0x3F).any()   # invalid, with data
+    assert ((words & 1) == 0).any() and (words[(words & 1) == 0] >> 1 & 0x3F).any()  # invalid, with data
     path = lay.save(tmp_path / "evolved.yaml")
     assert main(["table", str(path), "--format", "hex"]) == 0
     printed = capsys.readouterr().out.split()
@@ -72,13 +82,16 @@ def test_hex_image_equals_subsume_table_hex(tmp_path: Path, capsys) -> None:
 
 
 def test_port_name_clash_is_a_spec_error() -> None:
-    stack = loads_stack("""
+    stack = loads_stack(
+        """
 sensors: {rst: 1}
 actuators: {motors: motor}
 layers:
   a: {states: 1, inputs: [x], table: {0: {any: {next: 0, dir: forward, mag: 1}}}}
 wires: [rst -> a.x, a -> motors]
-""", "clash.yaml")
+""",
+        "clash.yaml",
+    )
     with pytest.raises(SpecError, match="rst"):
         top_ports(stack)
     with pytest.raises(SpecError):
@@ -90,8 +103,11 @@ def test_plain_verilog_testbench_drives_the_top(tmp_path: Path) -> None:
     stack = load_stack(ROOT / "examples" / "avoid.yaml")
     emit(stack, tmp_path)
     seq = [(0, 0), (0, 1), (0, 0), (0, 0), (1, 1), (0, 0), (0, 0), (0, 0), (0, 0), (0, 0), (1, 0), (0, 0)]
-    body = "\n".join(f"    LS = {ls}; RS = {rs}; #5 clk = 1; #5 $display(\"%0d %0d %0d\", motors_dir, motors_mag, "
-                     f"motors_valid); clk = 0;" for ls, rs in seq)
+    body = "\n".join(
+        f'    LS = {ls}; RS = {rs}; #5 clk = 1; #5 $display("%0d %0d %0d", motors_dir, motors_mag, '
+        f"motors_valid); clk = 0;"
+        for ls, rs in seq
+    )
     (tmp_path / "tb.v").write_text(f"""`timescale 1ns/1ps
 module tb;
   reg clk = 0, rst = 1, LS = 0, RS = 0;
@@ -132,8 +148,10 @@ def test_cli_hdl_with_check(tmp_path: Path, capsys) -> None:
 
 def test_cli_hdl_reports_spec_errors(tmp_path: Path, capsys) -> None:
     bad = tmp_path / "bad.yaml"
-    bad.write_text("sensors: {clk: 1}\nactuators: {motors: motor}\nlayers:\n"
-                   "  a: {states: 1, inputs: [x], table: {0: {any: {next: 0, dir: forward, mag: 1}}}}\n"
-                   "wires: [clk -> a.x, a -> motors]\n")
+    bad.write_text(
+        "sensors: {clk: 1}\nactuators: {motors: motor}\nlayers:\n"
+        "  a: {states: 1, inputs: [x], table: {0: {any: {next: 0, dir: forward, mag: 1}}}}\n"
+        "wires: [clk -> a.x, a -> motors]\n"
+    )
     assert main(["hdl", str(bad), "-o", str(tmp_path / "b")]) == 2
     assert "clk" in capsys.readouterr().err

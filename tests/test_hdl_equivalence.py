@@ -10,11 +10,11 @@ import numpy as np
 import pytest
 from support.randstack import random_stack as core_random_stack
 
-from hdl.gateware.components import rom_words
-from hdl.gateware.top import StackTop
-from hdl.verify.check import run_amaranth
-from hdl.verify.stacks import chain_stack, random_stack
-from hdl.verify.vectors import exhaustive_vectors, random_vectors
+from subsume.hdl.gateware.components import rom_words
+from subsume.hdl.gateware.top import StackTop
+from subsume.hdl.verify.check import run_amaranth
+from subsume.hdl.verify.stacks import chain_stack, random_stack
+from subsume.hdl.verify.vectors import exhaustive_vectors, random_vectors
 from subsume.stack_spec import load_stack
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -9,11 +9,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hdl.gateware.components import NodeHW, TableLayerHW, rom_words
-from hdl.gateware.spec import LayerCheck, NodeCheck
-from hdl.gateware.top import StackTop
-from hdl.verify.formal import prove, prove_stack
-from hdl.verify.stacks import chain_stack, random_stack
+from subsume.hdl.gateware.components import NodeHW, TableLayerHW, rom_words
+from subsume.hdl.gateware.spec import LayerCheck, NodeCheck
+from subsume.hdl.gateware.top import StackTop
+from subsume.hdl.verify.formal import prove, prove_stack
+from subsume.hdl.verify.stacks import chain_stack, random_stack
 from subsume.stack_spec import load_stack
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -27,7 +27,7 @@ def _only(results):
 def _failed_with_trace(res) -> None:
     assert not res.passed and res.status == "FAIL", res.log[-2000:]
     assert res.vcd and all(p.stat().st_size > 0 for p in res.vcd)
-    assert res.vcd[0].read_text().startswith("$")   # a VCD header
+    assert res.vcd[0].read_text().startswith("$")  # a VCD header
 
 
 @pytest.mark.parametrize("rom", ["bram", "lut"])
@@ -38,10 +38,16 @@ def test_three_layers_every_part_and_the_top_proved(tmp_path, rom):
     assert all(r.passed for r in results), [r.summary() for r in results]
 
 
-@pytest.mark.parametrize("make", [lambda: load_stack(ROOT / "examples/paper/stack.yaml"),
-                                  lambda: chain_stack(4, seed=2, hold=3, n_states=4),
-                                  lambda: random_stack(5), lambda: random_stack(11)],
-                         ids=["paper", "chain4", "random5", "random11"])
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda: load_stack(ROOT / "examples/paper/stack.yaml"),
+        lambda: chain_stack(4, seed=2, hold=3, n_states=4),
+        lambda: random_stack(5),
+        lambda: random_stack(11),
+    ],
+    ids=["paper", "chain4", "random5", "random11"],
+)
 def test_stacks_proved(tmp_path, make):
     res = _only(prove_stack(make(), tmp_path, parts=False))
     assert res.passed, res.log[-2000:]
@@ -56,7 +62,7 @@ def test_node_every_counter_value(tmp_path, kind, hold):
 def test_mutant_table_bit_fails_with_vcd(tmp_path):
     stack = chain_stack(4, seed=1, hold=2, n_states=4)
     words = np.array(rom_words(stack.layers["l2"]))
-    words[int(np.flatnonzero(words)[3])] ^= 1 << 2     # one data bit of one reachable word
+    words[int(np.flatnonzero(words)[3])] ^= 1 << 2  # one data bit of one reachable word
     res = _only(prove_stack(stack, tmp_path, top=StackTop(stack, tables={"l2": words}), parts=False))
     _failed_with_trace(res)
     # the same mutant caught by the layer's own spec
@@ -69,15 +75,17 @@ def test_mutant_hold_fails_with_vcd(tmp_path):
     node = stack.nodes["s2"]
     wrong = dataclasses.replace(stack, nodes={**stack.nodes, "s2": dataclasses.replace(node, hold=3)}, graph=None)
     _failed_with_trace(_only(prove_stack(stack, tmp_path, top=StackTop(wrong), parts=False)))
-    _failed_with_trace(prove(NodeCheck("suppress", 6, 2, NodeHW("suppress", 6, 3)), tmp_path / "n", name="node",
-                             depth=6))
+    _failed_with_trace(
+        prove(NodeCheck("suppress", 6, 2, NodeHW("suppress", 6, 3)), tmp_path / "n", name="node", depth=6)
+    )
 
 
 def test_mutant_swapped_priority_fails_with_vcd(tmp_path):
     # s2's two wires swapped: the layer below now dominates the one above
     stack = chain_stack(4, seed=4, hold=1, n_states=4)
-    wires = tuple(dataclasses.replace(w, port={"in": "by", "by": "in"}[w.port]) if w.sink == "s2" else w
-                  for w in stack.wires)
+    wires = tuple(
+        dataclasses.replace(w, port={"in": "by", "by": "in"}[w.port]) if w.sink == "s2" else w for w in stack.wires
+    )
     wrong = dataclasses.replace(stack, wires=wires, graph=None)
     _failed_with_trace(_only(prove_stack(stack, tmp_path, top=StackTop(wrong), parts=False)))
 
@@ -106,5 +114,10 @@ def test_pipelined_top_proved_and_its_mutant_refused(tmp_path, pipeline):
     assert res.passed and res.induction and res.depth > pipeline, res.log[-2000:]
     words = np.array(rom_words(stack.layers["l3"]))
     words[int(np.flatnonzero(words)[2])] ^= 1 << 1
-    _failed_with_trace(_only(prove_stack(stack, tmp_path / "bad", parts=False,
-                                         top=StackTop(stack, pipeline=pipeline, tables={"l3": words}))))
+    _failed_with_trace(
+        _only(
+            prove_stack(
+                stack, tmp_path / "bad", parts=False, top=StackTop(stack, pipeline=pipeline, tables={"l3": words})
+            )
+        )
+    )

@@ -16,10 +16,10 @@ from amaranth.hdl import Fragment
 from amaranth.sim import Simulator
 from support.boardsim import compare_with_model
 
-from hdl.gateware.components import bram_image, rom_words
-from hdl.gateware.loader import FrameLoader, LoadableTop, divisor_for
-from hdl.gateware.uart import UartRx, UartTx
-from hdl.host.protocol import (
+from subsume.hdl.gateware.components import bram_image, rom_words
+from subsume.hdl.gateware.loader import FrameLoader, LoadableTop, divisor_for
+from subsume.hdl.gateware.uart import UartRx, UartTx
+from subsume.hdl.host.protocol import (
     ACK,
     CHECK,
     COUNT,
@@ -33,7 +33,7 @@ from hdl.host.protocol import (
     hardware_words,
     stack_frames,
 )
-from hdl.verify.stacks import random_stack
+from subsume.hdl.verify.stacks import random_stack
 from subsume.stack_spec import load_stack
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -41,13 +41,13 @@ THREE = ROOT / "examples/three_layers.yaml"
 
 
 def test_crc_and_words():
-    assert crc8(b"123456789") == 0xF4            # the CRC-8/SMBUS check value
+    assert crc8(b"123456789") == 0xF4  # the CRC-8/SMBUS check value
     f = frame(2, 0x1234, 0x0ABC)
-    assert f[:5] == bytes([2, 0x12, 0x34, 0x0A, 0xBC]) and crc8(f) == 0   # a good frame checks to 0
+    assert f[:5] == bytes([2, 0x12, 0x34, 0x0A, 0xBC]) and crc8(f) == 0  # a good frame checks to 0
     for stack in (load_stack(THREE), random_stack(3)):
         for lay in stack.layers.values():
             # the words the host sends are the ones the BRAM image holds
-            assert hardware_words(lay) == bram_image(lay, rom_words(lay))[:lay.n_words]
+            assert hardware_words(lay) == bram_image(lay, rom_words(lay))[: lay.n_words]
 
 
 def test_model_refuses_and_recovers():
@@ -57,17 +57,25 @@ def test_model_refuses_and_recovers():
     bad = bytearray(frame(0, 1, 3))
     bad[3] ^= 0x10
     assert model.feed_all(bytes(bad)) == bytes([NAK]) and model.memories[0][1] == 0
-    assert model.feed_all(frame(len(geo), 0, 1) + frame(0, geo[0].n_words, 1)
-                          + frame(0, 0, 1 << geo[0].word_bits)) == bytes([NAK]) * 3
+    assert (
+        model.feed_all(frame(len(geo), 0, 1) + frame(0, geo[0].n_words, 1) + frame(0, 0, 1 << geo[0].word_bits))
+        == bytes([NAK]) * 3
+    )
     model.feed_all(frame(0, 1, 3)[:4])
-    model.gap()                                   # a pause drops the half frame
+    model.gap()  # a pause drops the half frame
     assert model.feed_all(frame(0, 1, 3) + control_frame(True)) == bytes([ACK, ACK])
     assert model.memories[0][1] == 3 and model.halt
     # geometry questions: the right answers are acknowledged, wrong ones refused, nothing written
     before = [list(m) for m in model.memories]
     assert model.feed_all(b"".join(check_frames(stack))) == bytes([ACK]) * (len(geo) + 1)
-    assert model.feed_all(frame(CHECK, COUNT, len(geo) + 1) + frame(CHECK, 1, geo[1].check_word + 1)
-                          + frame(CHECK, len(geo), geo[0].check_word)) == bytes([NAK]) * 3
+    assert (
+        model.feed_all(
+            frame(CHECK, COUNT, len(geo) + 1)
+            + frame(CHECK, 1, geo[1].check_word + 1)
+            + frame(CHECK, len(geo), geo[0].check_word)
+        )
+        == bytes([NAK]) * 3
+    )
     assert model.memories == before
 
 
@@ -78,7 +86,7 @@ def _loader_stimulus(stack) -> bytes:
     for f in stack_frames(stack)[:40]:
         g = bytearray(f)
         if rng.random() < 0.2:
-            g[rng.randrange(6)] ^= 1 << rng.randrange(8)     # a bit error: NAK, nothing written
+            g[rng.randrange(6)] ^= 1 << rng.randrange(8)  # a bit error: NAK, nothing written
         out.append(bytes(g))
     out += [control_frame(True), frame(len(geo), 0, 0), frame(0, 0xFFFF, 0), control_frame(False)]
     return b"".join(out)
@@ -167,10 +175,11 @@ def test_divisor_and_port_names():
     top = LoadableTop(load_stack(THREE), divisor=8)
     names = set(top.signature.members)
     assert {"uart_rx", "uart_tx", "loader_halt"} <= names and any(n.startswith("motors") for n in names), names
-    Fragment.get(top, None)   # it elaborates
+    Fragment.get(top, None)  # it elaborates
 
 
 # the host side ------------------------------------------------------------------------------
+
 
 class _Peer:
     """A TCP peer on 127.0.0.1 that is the loader (its Python model); ``corrupt`` flips a bit of
@@ -230,8 +239,9 @@ def test_subsume_load_no_answer_is_a_user_error(capsys):
     peer = _Peer(stack, silent=True)
     t0 = time.monotonic()
     try:
-        code = main(["load", str(THREE), "--port", f"socket://127.0.0.1:{peer.port}", "--timeout", "0.1",
-                     "--retries", "1"])
+        code = main(
+            ["load", str(THREE), "--port", f"socket://127.0.0.1:{peer.port}", "--timeout", "0.1", "--retries", "1"]
+        )
     finally:
         peer.close()
     assert code == 2 and time.monotonic() - t0 < 10
@@ -242,7 +252,7 @@ def test_subsume_load_no_answer_is_a_user_error(capsys):
 def test_subsume_load_refuses_a_design_of_another_geometry(capsys):
     from subsume.cli.main import main
 
-    peer = _Peer(load_stack(ROOT / "examples/paper/stack.yaml"))     # one 12-state layer
+    peer = _Peer(load_stack(ROOT / "examples/paper/stack.yaml"))  # one 12-state layer
     try:
         code = main(["load", str(THREE), "--port", f"socket://127.0.0.1:{peer.port}", "--retries", "0"])
     finally:
@@ -250,20 +260,29 @@ def test_subsume_load_refuses_a_design_of_another_geometry(capsys):
         peer.close()
     assert code == 2
     assert "the design does not have 3 layers" in capsys.readouterr().err
-    assert peer.model.frames == 1 and not peer.model.halt     # asked, nothing halted or written
+    assert peer.model.frames == 1 and not peer.model.halt  # asked, nothing halted or written
 
 
 # end to end in cocotb ------------------------------------------------------------------------
 
+
 def test_load_then_closed_loop_equals_python(tmp_path):
-    from hdl.verify.loader import run_load_loop
+    from subsume.hdl.verify.loader import run_load_loop
     from subsume.sim.world_spec import load_world
 
     world = load_world(ROOT / "examples/paper/world.yaml")
     stack = load_stack(THREE)
     zeros = {n: np.zeros(lay.n_words, dtype=np.int64) for n, lay in stack.layers.items()}
-    res = run_load_loop(THREE, ROOT / "examples/paper/world.yaml", tmp_path, start=world.starts[0], seed=1,
-                        max_steps=120, initial=zeros, divisor=4)
+    res = run_load_loop(
+        THREE,
+        ROOT / "examples/paper/world.yaml",
+        tmp_path,
+        start=world.starts[0],
+        seed=1,
+        max_steps=120,
+        initial=zeros,
+        divisor=4,
+    )
     rep = res.report
     assert res.passed, (rep.get("answer_mismatches"), rep.get("first_difference"))
     assert rep["answers"][:2] == ["15", "15"] and set(rep["answers"][2:]) == {"06"}
@@ -275,6 +294,7 @@ def test_load_then_closed_loop_equals_python(tmp_path):
 
 
 # the CLI and the board ------------------------------------------------------------------------
+
 
 def test_cli_hdl_rom_ram(tmp_path):
     import json
@@ -288,7 +308,7 @@ def test_cli_hdl_rom_ram(tmp_path):
     names = {p["name"]: p["dir"] for p in ports["ports"]}
     assert names["uart_rx"] == "in" and names["uart_tx"] == "out" and "104 cycles per bit" in ports["loader"]["uart"]
     assert [g["name"] for g in ports["loader"]["layers"]] == ["seek", "avoid", "arrive"]
-    for g in ("-g2005", "-g2012"):      # plain Icarus takes the Verilog in both modes
+    for g in ("-g2005", "-g2012"):  # plain Icarus takes the Verilog in both modes
         subprocess.run(["iverilog", g, "-o", str(tmp_path / "a.out"), str(out / "arrive_avoid_seek.v")], check=True)
 
 
@@ -305,13 +325,14 @@ def test_cli_board_bitstream_with_the_loader(tmp_path):
     from subsume.cli.main import main
 
     out = tmp_path / "icebreaker"
-    assert main(["synth", str(ROOT / "examples/avoid.yaml"), "--board", "icebreaker", "--rom", "ram",
-                 "-o", str(out)]) == 0
+    assert (
+        main(["synth", str(ROOT / "examples/avoid.yaml"), "--board", "icebreaker", "--rom", "ram", "-o", str(out)]) == 0
+    )
     assert (out / "paper_avoider.bin").stat().st_size > 100_000
     summary = json.loads((out / "board.json").read_text())
     assert "table loader" in summary["pins"]["uart"]
     used, _ = summary["utilization"]["ICESTORM_RAM"].split("/")
-    assert int(used) >= 1          # the writable table is still a block RAM
+    assert int(used) >= 1  # the writable table is still a block RAM
     assert summary["fmax_mhz"] > 12
 
 
@@ -321,9 +342,9 @@ def test_board_logic_loaded_over_the_uart_equals_the_model():
     of the loaded stack. The decision pace's clock enable must not gate the loader's writes."""
     from amaranth import ClockDomain, Module
 
-    from hdl.gateware.board import PacedStack, PacedStackModel
-    from hdl.gateware.loader import Loadable
-    from hdl.gateware.motor import MotorParams, linear_durations
+    from subsume.hdl.gateware.board import PacedStack, PacedStackModel
+    from subsume.hdl.gateware.loader import Loadable
+    from subsume.hdl.gateware.motor import MotorParams, linear_durations
 
     stack = load_stack(THREE)
     empty = stack
@@ -350,7 +371,7 @@ def test_board_logic_loaded_over_the_uart_equals_the_model():
             halted.append(ctx.get(dut.loader_halt))
         await ctx.tick().repeat(12 * div)
         halted.append(ctx.get(dut.loader_halt))
-        ctx.set(sync.rst, 1)        # the board's reset: the loader's tables stay
+        ctx.set(sync.rst, 1)  # the board's reset: the loader's tables stay
         await ctx.tick()
         ctx.set(sync.rst, 0)
         await compare_with_model(ctx, dut, model, {s: 0 for s in stack.sensors}, rng, 3000, bad)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from amaranth.sim import Simulator
 
-from hdl.gateware.motor import (
+from subsume.hdl.gateware.motor import (
     MotorDriver,
     MotorDriverModel,
     MotorParams,
@@ -44,10 +44,14 @@ def _compare(params: MotorParams, cycles: int, seed: int, p_start: float = 0.3) 
     return bad, seen
 
 
-@pytest.mark.parametrize("params", [
-    MotorParams(linear_durations(3), linear_durations(2), period=4, duty=3),
-    MotorParams(tuple(range(0, 32, 2)), (0, 1, 1, 2, 3, 5, 8, 13, 21, 34, 1, 1, 1, 1, 1, 40), period=5, duty=5),
-], ids=["linear", "calibration-table"])
+@pytest.mark.parametrize(
+    "params",
+    [
+        MotorParams(linear_durations(3), linear_durations(2), period=4, duty=3),
+        MotorParams(tuple(range(0, 32, 2)), (0, 1, 1, 2, 3, 5, 8, 13, 21, 34, 1, 1, 1, 1, 1, 40), period=5, duty=5),
+    ],
+    ids=["linear", "calibration-table"],
+)
 def test_driver_equals_model(params: MotorParams) -> None:
     bad, seen = _compare(params, 4000, seed=1)
     assert not bad, bad[:5]

@@ -6,17 +6,20 @@ from __future__ import annotations
 
 import pytest
 
-from hdl.gateware.components import rom_words
-from hdl.gateware.priority import pipeline_cuts
-from hdl.gateware.top import StackTop
-from hdl.verify.check import decision_latency, run_amaranth
-from hdl.verify.stacks import chain_stack, random_stack, stress_stack
-from hdl.verify.vectors import exhaustive_vectors, random_vectors
+from subsume.hdl.gateware.components import rom_words
+from subsume.hdl.gateware.priority import pipeline_cuts
+from subsume.hdl.gateware.top import StackTop
+from subsume.hdl.verify.check import decision_latency, run_amaranth
+from subsume.hdl.verify.stacks import chain_stack, random_stack, stress_stack
+from subsume.hdl.verify.vectors import exhaustive_vectors, random_vectors
 
 
 @pytest.mark.parametrize("network", ["tree", "flat"])
-@pytest.mark.parametrize("make", [lambda: chain_stack(8, seed=2, hold=3), lambda: stress_stack("deep16", 3),
-                                  lambda: stress_stack("chain", 2)], ids=["chain8", "deep16", "chain"])
+@pytest.mark.parametrize(
+    "make",
+    [lambda: chain_stack(8, seed=2, hold=3), lambda: stress_stack("deep16", 3), lambda: stress_stack("chain", 2)],
+    ids=["chain8", "deep16", "chain"],
+)
 def test_networks_equal_machine(make, network: str) -> None:
     stack = make()
     vectors = exhaustive_vectors(stack) + random_vectors(stack, 1000, seed=1)
@@ -24,9 +27,16 @@ def test_networks_equal_machine(make, network: str) -> None:
 
 
 @pytest.mark.parametrize("pipeline", [1, 3])
-@pytest.mark.parametrize("make", [lambda: chain_stack(8, seed=2, hold=3), lambda: random_stack(3),
-                                  lambda: stress_stack("loop", 1), lambda: stress_stack("deep16", 3)],
-                         ids=["chain8", "random3", "loop", "deep16"])
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda: chain_stack(8, seed=2, hold=3),
+        lambda: random_stack(3),
+        lambda: stress_stack("loop", 1),
+        lambda: stress_stack("deep16", 3),
+    ],
+    ids=["chain8", "random3", "loop", "deep16"],
+)
 def test_pipeline_is_the_default_mode_later(make, pipeline: int) -> None:
     """random3 wires a sensor straight to an actuator; loop has nodes off any chain; deep16
     has a chain whose output a layer reads back."""
@@ -40,7 +50,7 @@ def test_pipeline_catches_a_flipped_bit() -> None:
     stack = chain_stack(4, seed=5, hold=3)
     vectors = random_vectors(stack, 2000, seed=2)
     words = rom_words(stack.layers["l3"])
-    words[0] ^= 1 << 3          # state 0, inputs 0000: a data bit of the top layer
+    words[0] ^= 1 << 3  # state 0, inputs 0000: a data bit of the top layer
     assert run_amaranth(StackTop(stack, pipeline=2, tables={"l3": words}), vectors)
 
 

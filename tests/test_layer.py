@@ -55,7 +55,7 @@ def test_paper_geometry():
     avoider = load_layer(ROOT / "layers" / "avoider_paper.yaml")
     assert (avoider.n_state_bits, avoider.n_input_bits, avoider.n_words) == (4, 2, 64)
     evolved = TableLayer("avoid", 8, (("FL", 1), ("FR", 1), ("L", 1), ("R", 1)))
-    assert (evolved.n_words, evolved.word_bits) == (128, 9)   # the paper: 128 locations x 9 bits
+    assert (evolved.n_words, evolved.word_bits) == (128, 9)  # the paper: 128 locations x 9 bits
     assert TableLayer("one", 1, ()).n_state_bits == 1
 
 
@@ -69,7 +69,7 @@ def test_completion_follows_the_lab_machine_mirrored():
             n2, v2, _ = lab.entry(state, inputs)
             assert n1 == n2 and v1["mag"] == v2["mag"]
             assert v1["dir"] == mirror[v2["dir"]]
-            if state > 0:   # states 1-11 ignore the inputs
+            if state > 0:  # states 1-11 ignore the inputs
                 assert layer.entry(state, inputs) == layer.entry(state, 0)
 
 
@@ -79,7 +79,12 @@ def test_shipped_layers_round_trip(name):
     again = parse_layer(load_text(layer.to_yaml(), "again.yaml"), "again.yaml")
     assert np.array_equal(again.words, layer.words)
     assert (again.n_states, again.inputs, again.fields, again.valid, again.notes) == (
-        layer.n_states, layer.inputs, layer.fields, layer.valid, layer.notes)
+        layer.n_states,
+        layer.inputs,
+        layer.fields,
+        layer.valid,
+        layer.notes,
+    )
     assert again.to_yaml() == layer.to_yaml()
 
 
@@ -89,8 +94,9 @@ def test_random_tables_round_trip(data):
     n_states = data.draw(st.integers(1, 10))
     widths = data.draw(st.lists(st.integers(1, 2), max_size=3))
     stored = data.draw(st.booleans())
-    layer = TableLayer("t", n_states, tuple((f"i{k}", w) for k, w in enumerate(widths)), MOTOR_FIELDS,
-                       "stored" if stored else "always")
+    layer = TableLayer(
+        "t", n_states, tuple((f"i{k}", w) for k, w in enumerate(widths)), MOTOR_FIELDS, "stored" if stored else "always"
+    )
     words = np.zeros(layer.n_words, np.int64)
     for addr in layer.used_addresses():
         nxt = data.draw(st.integers(0, n_states - 1))
@@ -102,7 +108,8 @@ def test_random_tables_round_trip(data):
 
 
 def test_patterns_with_wildcards():
-    layer = parse_layer(load_text("""
+    layer = parse_layer(
+        load_text("""
 states: 2
 inputs: [a, b, c]
 table:
@@ -111,7 +118,8 @@ table:
     "0-1": {next: 0, dir: right, mag: 2}
     "0-0": {next: 0, dir: forward, mag: 3}
   1: {any: {next: 0, dir: backward, mag: 4}}
-"""))
+""")
+    )
     for i in range(8):
         nxt, values, _ = layer.entry(0, i)
         if i & 4:
@@ -121,7 +129,7 @@ table:
 
 
 def test_word_layout_and_decoding():
-    layer = load_layer(ROOT / "layers" / "avoid.yaml")   # stored valid bit
+    layer = load_layer(ROOT / "layers" / "avoid.yaml")  # stored valid bit
     assert layer.word_bits == 4 + 6 + 1
     nxt, data, valid = layer.decoded()
     assert not valid[layer.address(0, 0)] and data[layer.address(0, 0)] == 0

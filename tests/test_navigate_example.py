@@ -7,11 +7,11 @@ import itertools
 
 import numpy as np
 import pytest
+from support.genetics_helpers import ROOT
 
 from subsume.layer_spec import build_layer, load_layer
 from subsume.sim.robot import resolve_robot
 from subsume.stack_spec import load_stack
-from support.genetics_helpers import ROOT
 
 NAV = ROOT / "examples/navigate"
 
@@ -23,7 +23,9 @@ def _make_follow():
     return mod
 
 
-@pytest.mark.parametrize("name", ["seek.yaml", "avoid.yaml", "avoid_over_seek.yaml", "stack.yaml", "stack_evolved.yaml"])
+@pytest.mark.parametrize(
+    "name", ["seek.yaml", "avoid.yaml", "avoid_over_seek.yaml", "stack.yaml", "stack_evolved.yaml"]
+)
 def test_stacks_load_on_their_robot(name):
     stack = load_stack(NAV / name)
     robot = resolve_robot(stack=stack)[0]
@@ -43,8 +45,8 @@ def test_rule_leaves_the_wall_only_on_progress_with_the_way_clear():
         v = dict(zip(mf.INPUTS, bits))
         nxt, _, _, valid = mf.rule(state, v)
         clear = not (v["F"] or v["FC"])
-        assert (nxt == 0) == (bool(v["P"]) and clear)      # leaves exactly then
-        assert valid == (nxt != 0)                          # and speaks whenever it follows
+        assert (nxt == 0) == (bool(v["P"]) and clear)  # leaves exactly then
+        assert valid == (nxt != 0)  # and speaks whenever it follows
     # free: silent until something is ahead, then it takes a wall
     for bits in itertools.product((0, 1), repeat=len(mf.INPUTS)):
         v = dict(zip(mf.INPUTS, bits))

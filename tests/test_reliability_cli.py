@@ -23,9 +23,13 @@ STACK = str(PAPER / "stack.yaml")
 WORLD = str(PAPER / "world.yaml")
 LAYER = str(ROOT / "layers/avoid.yaml")
 
-ALIAS_BOMB = "\n".join(["notes: x", "a: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]"]
-                       + [f"{chr(98 + i)}: &{chr(98 + i)} [" + ", ".join([f"*{chr(97 + i)}"] * 9) + "]"
-                          for i in range(8)]) + "\n"
+ALIAS_BOMB = (
+    "\n".join(
+        ["notes: x", "a: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]"]
+        + [f"{chr(98 + i)}: &{chr(98 + i)} [" + ", ".join([f"*{chr(97 + i)}"] * 9) + "]" for i in range(8)]
+    )
+    + "\n"
+)
 
 
 @pytest.fixture(scope="module")
@@ -40,37 +44,59 @@ def hostile(tmp_path_factory: pytest.TempPathFactory) -> dict[str, str]:
     nan = tiny_config(d, name="nan_config.yaml")
     nan.write_text(nan.read_text().replace("K1: 10", "K1: .nan"))
     assert "K1: .nan" in nan.read_text()
-    for name, old, new in [("tournament", "population: 16,", "population: 16, tournament: 500,"),
-                           ("inside", "starts: [[0.4, 1.75, 0.0]]", "starts: [[1.5, 1.0, 0.0]]"),
-                           ("far_goal", "starts: [[0.4, 1.75, 0.0]]", "starts: [[0.4, 1.75, 0.0]], goal: [9.0, 9.0]"),
-                           ("draws", "noise_draws: 2", "noise_draws: 10000")]:
+    for name, old, new in [
+        ("tournament", "population: 16,", "population: 16, tournament: 500,"),
+        ("inside", "starts: [[0.4, 1.75, 0.0]]", "starts: [[1.5, 1.0, 0.0]]"),
+        ("far_goal", "starts: [[0.4, 1.75, 0.0]]", "starts: [[0.4, 1.75, 0.0]], goal: [9.0, 9.0]"),
+        ("draws", "noise_draws: 2", "noise_draws: 10000"),
+    ]:
         p = tiny_config(d, name=f"{name}.yaml")
         assert old in p.read_text()
         p.write_text(p.read_text().replace(old, new))
-    draws = d / "draws.yaml"     # 6 starts x 10,000 draws: more episodes per table than one batch
+    draws = d / "draws.yaml"  # 6 starts x 10,000 draws: more episodes per table than one batch
     assert "[0.4, 0.6, 0.0]]" in draws.read_text()
-    draws.write_text(draws.read_text().replace("[0.4, 0.6, 0.0]]", "[0.4, 0.6, 0.0], [0.4, 0.7, 0.0], "
-                                                                   "[0.4, 0.8, 0.0], [0.4, 1.2, 0.0]]"))
+    draws.write_text(
+        draws.read_text().replace(
+            "[0.4, 0.6, 0.0]]", "[0.4, 0.6, 0.0], [0.4, 0.7, 0.0], [0.4, 0.8, 0.0], [0.4, 1.2, 0.0]]"
+        )
+    )
     inputs = ", ".join(f"i{k}" for k in range(40))
-    (d / "wide.yaml").write_text(f"layer: wide\nstates: 2\ninputs: [{inputs}]\n"
-                                 "table:\n  0: {any: {next: 0, dir: forward, mag: 0}}\n"
-                                 "  1: {any: {next: 0, dir: forward, mag: 0}}\n")
+    (d / "wide.yaml").write_text(
+        f"layer: wide\nstates: 2\ninputs: [{inputs}]\n"
+        "table:\n  0: {any: {next: 0, dir: forward, mag: 0}}\n"
+        "  1: {any: {next: 0, dir: forward, mag: 0}}\n"
+    )
     (d / "adir").mkdir()
     robot = (ROOT / "subsume/sim/robots/paper.yaml").read_text()
     assert "rays: 682" in robot
     (d / "rays.yaml").write_text(robot.replace("rays: 682", "rays: 1000000000"))
-    (d / "unicode.yaml").write_text("layer: u\nstates: 1\ninputs: [\u00e9]\n"
-                                    "table:\n  0: {any: {next: 0, dir: forward, mag: 0}}\n")
-    return {k: str(v) for k, v in {
-        "fifo": fifo, "bomb": d / "bomb.yaml", "deep": d / "deep.yaml", "digits": d / "digits.yaml",
-        "nan_config": d / "nan_config.yaml", "tournament": d / "tournament.yaml", "inside": d / "inside.yaml",
-        "far_goal": d / "far_goal.yaml", "draws": d / "draws.yaml", "rays": d / "rays.yaml", "unicode": d / "unicode.yaml", "wide": d / "wide.yaml", "dir": d / "adir"}.items()}
+    (d / "unicode.yaml").write_text(
+        "layer: u\nstates: 1\ninputs: [\u00e9]\ntable:\n  0: {any: {next: 0, dir: forward, mag: 0}}\n"
+    )
+    return {
+        k: str(v)
+        for k, v in {
+            "fifo": fifo,
+            "bomb": d / "bomb.yaml",
+            "deep": d / "deep.yaml",
+            "digits": d / "digits.yaml",
+            "nan_config": d / "nan_config.yaml",
+            "tournament": d / "tournament.yaml",
+            "inside": d / "inside.yaml",
+            "far_goal": d / "far_goal.yaml",
+            "draws": d / "draws.yaml",
+            "rays": d / "rays.yaml",
+            "unicode": d / "unicode.yaml",
+            "wide": d / "wide.yaml",
+            "dir": d / "adir",
+        }.items()
+    }
 
 
 def run(argv: list[str], capsys: pytest.CaptureFixture) -> tuple[int, str]:
     try:
         rc = main(argv)
-    except SystemExit as exc:      # argparse's own errors
+    except SystemExit as exc:  # argparse's own errors
         rc = exc.code
     return rc, capsys.readouterr().err
 
@@ -99,23 +125,41 @@ PROBES = [
     ("robot /dev/zero", ["scan", WORLD, "--pose", "1", "1", "0", "--robot", "/dev/zero"], "not a regular file"),
     ("robot 10^9 rays", ["scan", WORLD, "--pose", "1", "1", "0", "--robot", "{rays}"], "rays"),
     ("layer unicode name", ["check", "{unicode}"], "identifier"),
-    ("config /dev/zero", ["evolve", STACK, "--layer", "avoider", "--config", "/dev/zero", "--out", "{dir}/r"],
-     "not a regular file"),
+    (
+        "config /dev/zero",
+        ["evolve", STACK, "--layer", "avoider", "--config", "/dev/zero", "--out", "{dir}/r"],
+        "not a regular file",
+    ),
     ("config K1 nan", ["evolve", STACK, "--layer", "avoider", "--config", "{nan_config}", "--out", "{dir}/r"], "K1"),
-    ("config tournament > population", ["evolve", STACK, "--layer", "avoider", "--config", "{tournament}",
-                                        "--out", "{dir}/r"], "tournament"),
-    ("curriculum start in obstacle", ["evolve", STACK, "--layer", "avoider", "--config", "{inside}",
-                                      "--out", "{dir}/r"], "inside obstacle"),
-    ("curriculum goal outside", ["evolve", STACK, "--layer", "avoider", "--config", "{far_goal}",
-                                 "--out", "{dir}/r"], "outside the arena"),
-    ("curriculum episodes per table", ["evolve", STACK, "--layer", "avoider", "--config", "{draws}",
-                                       "--out", "{dir}/r"], "episodes per table"),
+    (
+        "config tournament > population",
+        ["evolve", STACK, "--layer", "avoider", "--config", "{tournament}", "--out", "{dir}/r"],
+        "tournament",
+    ),
+    (
+        "curriculum start in obstacle",
+        ["evolve", STACK, "--layer", "avoider", "--config", "{inside}", "--out", "{dir}/r"],
+        "inside obstacle",
+    ),
+    (
+        "curriculum goal outside",
+        ["evolve", STACK, "--layer", "avoider", "--config", "{far_goal}", "--out", "{dir}/r"],
+        "outside the arena",
+    ),
+    (
+        "curriculum episodes per table",
+        ["evolve", STACK, "--layer", "avoider", "--config", "{draws}", "--out", "{dir}/r"],
+        "episodes per table",
+    ),
     ("evaluate world fifo", ["evaluate", STACK, "--world", "{fifo}", "--trials", "1"], "not a regular file"),
     # numbers out of range
     ("evaluate negative trials", ["evaluate", STACK, "--world", WORLD, "--trials", "-1"], "--trials"),
     ("evaluate huge trials", ["evaluate", STACK, "--world", WORLD, "--trials", "100000000"], "--trials"),
-    ("evaluate trials x steps", ["evaluate", STACK, "--world", WORLD, "--trials", "1000000", "--max-steps", "1000"],
-     "robot-steps"),
+    (
+        "evaluate trials x steps",
+        ["evaluate", STACK, "--world", WORLD, "--trials", "1000000", "--max-steps", "1000"],
+        "robot-steps",
+    ),
     ("evaluate huge seed", ["evaluate", STACK, "--world", WORLD, "--seed", "9" * 30], "--seed"),
     ("evaluate negative seed", ["evaluate", STACK, "--world", WORLD, "--seed", "-3"], "--seed"),
     ("evaluate steps 1e9", ["evaluate", STACK, "--world", WORLD, "--max-steps", "1000000000"], "--max-steps"),
@@ -136,17 +180,26 @@ PROBES = [
     ("graph into a directory", ["graph", STACK, "-o", "{dir}"], "is a directory"),
     ("graph into a missing directory", ["graph", STACK, "-o", "/nonexistent-subsume/d/g.png"], "does not exist"),
     ("schema into a missing directory", ["schema", "-o", "/nonexistent-subsume/d/s.json"], "does not exist"),
-    ("table -o into a missing directory", ["table", LAYER, "--minimise", "-o", "/nonexistent-subsume/d/l.yaml"],
-     "does not exist"),
+    (
+        "table -o into a missing directory",
+        ["table", LAYER, "--minimise", "-o", "/nonexistent-subsume/d/l.yaml"],
+        "does not exist",
+    ),
     ("schema into /proc", ["schema", "-o", "/proc/subsume-schema.json"], "/proc"),
     ("hdl -o a file", ["hdl", STACK, "-o", LAYER], "is a file"),
     ("synth -o a file", ["synth", STACK, "-o", LAYER], "is a file"),
     ("synth json = md", ["synth", STACK, "--json", "{dir}/r.json", "--md", "{dir}/r.json"], "one file"),
     ("evaluate save not json", ["evaluate", STACK, "--world", WORLD, "--save", "{dir}/notes.md"], ".json"),
-    ("evaluate save missing dir", ["evaluate", STACK, "--world", WORLD, "--save", "/nonexistent/dir/r.json"],
-     "does not exist"),
-    ("evolve out is a file", ["evolve", STACK, "--layer", "avoider", "--config", str(PAPER / "evolve.yaml"),
-                              "--out", LAYER], "is a file"),
+    (
+        "evaluate save missing dir",
+        ["evaluate", STACK, "--world", WORLD, "--save", "/nonexistent/dir/r.json"],
+        "does not exist",
+    ),
+    (
+        "evolve out is a file",
+        ["evolve", STACK, "--layer", "avoider", "--config", str(PAPER / "evolve.yaml"), "--out", LAYER],
+        "is a file",
+    ),
     ("resume not a run", ["evolve", "--resume", "{dir}"], "run directory"),
 ]
 
@@ -164,21 +217,42 @@ def test_broken_pipe_is_quiet(tmp_path):
     import sys
 
     # a reader that goes away after one line: no BrokenPipeError traceback, success
-    p = subprocess.run(f"{sys.executable} -m subsume.cli.main table {LAYER} --format bin | head -1",
-                       shell=True, capture_output=True, text=True, cwd=ROOT, check=False)
+    p = subprocess.run(
+        f"{sys.executable} -m subsume.cli.main table {LAYER} --format bin | head -1",
+        shell=True,
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        check=False,
+    )
     assert p.stdout.count("\n") == 1 and "Traceback" not in p.stderr and "Error" not in p.stderr
 
 
 def test_evaluate_save_keeps_a_users_table_and_writes_json_and_md_together(tmp_path, capsys):
     (tmp_path / "results.md").write_text("my notes\n")
-    refused(["evaluate", STACK, "--world", WORLD, "--trials", "1", "--max-steps", "5",
-             "--save", str(tmp_path / "results.json")], capsys, "--force")
+    refused(
+        [
+            "evaluate",
+            STACK,
+            "--world",
+            WORLD,
+            "--trials",
+            "1",
+            "--max-steps",
+            "5",
+            "--save",
+            str(tmp_path / "results.json"),
+        ],
+        capsys,
+        "--force",
+    )
     assert (tmp_path / "results.md").read_text() == "my notes\n" and not (tmp_path / "results.json").exists()
     # a new name: both files; again: its own table is replaced without --force
     out = tmp_path / "fresh.json"
     for _ in range(2):
-        rc, err = run(["evaluate", STACK, "--world", WORLD, "--trials", "1", "--max-steps", "5", "--save", str(out)],
-                      capsys)
+        rc, err = run(
+            ["evaluate", STACK, "--world", WORLD, "--trials", "1", "--max-steps", "5", "--save", str(out)], capsys
+        )
         assert rc == 0, err
     assert out.read_text().lstrip().startswith("[") and "| stack |" in out.with_suffix(".md").read_text()
     assert not list(tmp_path.glob(".*.tmp"))
@@ -209,7 +283,20 @@ def test_evolve_write_refuses_a_layer_file_another_stack_uses(tmp_path, capsys):
     shutil.copytree(ROOT / "layers", tmp_path / "layers")
     target = tmp_path / "layers/avoider_evolved.yaml"
     before = target.read_bytes()
-    refused(["evolve", str(tmp_path / "examples/paper/stack_evolved.yaml"), "--layer", "avoider", "--config",
-             str(PAPER / "evolve.yaml"), "--out", str(tmp_path / "run"), "--write"], capsys, "--force",
-            str(target))
+    refused(
+        [
+            "evolve",
+            str(tmp_path / "examples/paper/stack_evolved.yaml"),
+            "--layer",
+            "avoider",
+            "--config",
+            str(PAPER / "evolve.yaml"),
+            "--out",
+            str(tmp_path / "run"),
+            "--write",
+        ],
+        capsys,
+        "--force",
+        str(target),
+    )
     assert target.read_bytes() == before

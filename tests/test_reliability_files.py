@@ -46,7 +46,7 @@ def test_a_failed_multi_file_write_replaces_nothing_and_leaves_no_temp(tmp_path)
     a.write_text("old a")
     b.write_text("old b")
     with pytest.raises(TypeError):
-        atomic_write_many({a: "new a", b: 12345})       # the second cannot be written
+        atomic_write_many({a: "new a", b: 12345})  # the second cannot be written
     assert a.read_text() == "old a" and b.read_text() == "old b"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["a.json", "a.md"]
     with pytest.raises(UserError, match="two outputs"):
@@ -57,16 +57,18 @@ def test_a_failed_multi_file_write_replaces_nothing_and_leaves_no_temp(tmp_path)
 def test_a_killed_writers_temp_file_is_removed_by_the_next_write(tmp_path):
     target = tmp_path / "out.txt"
     # a real process that dies (SIGKILL) in the middle of atomic_write, after its temp file exists
-    code = ("import os, signal, subsume.yamlio as y\n"
-            "real = y._write_temp\n"
-            "def die(path, data):\n    real(path, data)\n    os.kill(os.getpid(), signal.SIGKILL)\n"
-            "y._write_temp = die\n"
-            f"y.atomic_write({str(target)!r}, 'half')\n")
+    code = (
+        "import os, signal, subsume.yamlio as y\n"
+        "real = y._write_temp\n"
+        "def die(path, data):\n    real(path, data)\n    os.kill(os.getpid(), signal.SIGKILL)\n"
+        "y._write_temp = die\n"
+        f"y.atomic_write({str(target)!r}, 'half')\n"
+    )
     r = subprocess.run([sys.executable, "-c", code], check=False)
     assert r.returncode == -9
     left = list(tmp_path.glob(".out.txt.*.tmp"))
     assert len(left) == 1 and not target.exists()
-    live = tmp_path / f".out.txt.{os.getpid()}.keep.tmp"      # a temp of a running writer stays
+    live = tmp_path / f".out.txt.{os.getpid()}.keep.tmp"  # a temp of a running writer stays
     live.write_text("busy")
     atomic_write(target, "whole")
     assert target.read_text() == "whole"

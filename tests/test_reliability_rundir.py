@@ -19,8 +19,8 @@ import numpy as np
 import pytest
 from support.genetics_helpers import PAPER_STACK, ROOT, cli
 
-from genetics.rundir import RunLock
 from subsume.cli.main import main
+from subsume.genetics.rundir import RunLock
 
 CONFIG = """evolve: tiny
 world: {world}
@@ -42,8 +42,20 @@ def finished(tmp_path_factory: pytest.TempPathFactory) -> Path:
     (d / "world.yaml").write_text(WORLD)
     (d / "tiny.yaml").write_text(CONFIG.format(world=d / "world.yaml"))
     run = d / "run"
-    cli("evolve", str(PAPER_STACK), "--layer", "avoider", "--config", str(d / "tiny.yaml"), "--out", str(run),
-        "--trials", "0", "--no-pictures", "--quiet")
+    cli(
+        "evolve",
+        str(PAPER_STACK),
+        "--layer",
+        "avoider",
+        "--config",
+        str(d / "tiny.yaml"),
+        "--out",
+        str(run),
+        "--trials",
+        "0",
+        "--no-pictures",
+        "--quiet",
+    )
     return run
 
 
@@ -79,15 +91,31 @@ def test_an_unchanged_finished_run_resumes(run_copy, capsys):
 def test_a_locked_run_directory_is_refused(run_copy, capsys):
     with RunLock(run_copy):
         err = refused(run_copy, capsys, "in use by another run", f"pid {os.getpid()}")
-        rc = main(["evolve", str(PAPER_STACK), "--layer", "avoider", "--config", str(run_copy / "config.yaml"),
-                   "--out", str(run_copy), "--force", "--trials", "0", "--quiet"])
+        rc = main(
+            [
+                "evolve",
+                str(PAPER_STACK),
+                "--layer",
+                "avoider",
+                "--config",
+                str(run_copy / "config.yaml"),
+                "--out",
+                str(run_copy),
+                "--force",
+                "--trials",
+                "0",
+                "--quiet",
+            ]
+        )
         assert rc == 2 and "in use" in capsys.readouterr().err
-    assert (run_copy / "checkpoint.npz").exists(), err      # the refused --force deleted nothing
+    assert (run_copy / "checkpoint.npz").exists(), err  # the refused --force deleted nothing
 
 
 def test_a_killed_runs_lock_is_taken_over(tmp_path):
-    code = ("import time\nfrom genetics.rundir import RunLock\n"
-            f"RunLock({str(tmp_path)!r}).acquire()\nprint('locked', flush=True)\ntime.sleep(60)")
+    code = (
+        "import time\nfrom subsume.genetics.rundir import RunLock\n"
+        f"RunLock({str(tmp_path)!r}).acquire()\nprint('locked', flush=True)\ntime.sleep(60)"
+    )
     holder = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True, cwd=ROOT)
     try:
         assert holder.stdout.readline().strip() == "locked"
@@ -117,15 +145,18 @@ def test_a_changed_wrl_is_refused(run_copy, finished, capsys):
 def test_a_damaged_checkpoint_is_a_clear_error(run_copy, capsys, damage):
     ck = run_copy / "checkpoint.npz"
     data = ck.read_bytes()
-    ck.write_bytes({"zeroed": bytes(len(data)), "truncated": data[: len(data) // 2],
-                    "foreign": b"PK\x03\x04 not a checkpoint"}[damage])
+    ck.write_bytes(
+        {"zeroed": bytes(len(data)), "truncated": data[: len(data) // 2], "foreign": b"PK\x03\x04 not a checkpoint"}[
+            damage
+        ]
+    )
     err = refused(run_copy, capsys, "checkpoint is damaged")
     assert "allow_pickle" not in err
 
 
 def test_a_checkpoint_without_its_history_rows_is_refused(run_copy, capsys):
     lines = (run_copy / "history.csv").read_text().splitlines()
-    (run_copy / "history.csv").write_text("\n".join(lines[:-2]) + "\n")   # two generations behind
+    (run_copy / "history.csv").write_text("\n".join(lines[:-2]) + "\n")  # two generations behind
     refused(run_copy, capsys, "history.csv has")
 
 
@@ -136,15 +167,28 @@ def test_a_deleted_checkpoint_is_not_a_silent_restart(run_copy, capsys):
 
 
 def test_a_fresh_run_into_a_used_directory_needs_force(run_copy, capsys):
-    (run_copy / "checkpoint.npz").unlink()     # history alone is still a run
-    rc = main(["evolve", str(PAPER_STACK), "--layer", "avoider", "--config", str(run_copy / "config.yaml"),
-               "--out", str(run_copy), "--trials", "0", "--quiet"])
+    (run_copy / "checkpoint.npz").unlink()  # history alone is still a run
+    rc = main(
+        [
+            "evolve",
+            str(PAPER_STACK),
+            "--layer",
+            "avoider",
+            "--config",
+            str(run_copy / "config.yaml"),
+            "--out",
+            str(run_copy),
+            "--trials",
+            "0",
+            "--quiet",
+        ]
+    )
     assert rc == 2 and "--force" in capsys.readouterr().err
 
 
 ORPHAN = """
 import os, signal
-from genetics.parallel import Processes
+from subsume.genetics.parallel import Processes
 if __name__ == "__main__":
     backend = Processes(2)
     pids = {f.result() for f in [backend.pool.submit(os.getpid) for _ in range(16)]}
@@ -156,18 +200,19 @@ if __name__ == "__main__":
 def test_workers_die_with_a_killed_parent(tmp_path):
     script = tmp_path / "parent.py"
     script.write_text(ORPHAN)
-    parent = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-                              text=True, cwd=ROOT)
+    parent = subprocess.Popen(
+        [sys.executable, str(script)], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True, cwd=ROOT
+    )
     pids = [int(p) for p in parent.stdout.readline().split()]
     parent.wait()
     assert pids and parent.returncode == -signal.SIGKILL
     alive = list(pids)
-    for _ in range(100):            # a wait, not a timed assertion: they must go, however long it takes here
+    for _ in range(100):  # a wait, not a timed assertion: they must go, however long it takes here
         alive = [p for p in alive if _alive(p)]
         if not alive:
             break
         time.sleep(0.1)
-    for p in alive:                 # never leave them behind, even when the test fails
+    for p in alive:  # never leave them behind, even when the test fails
         os.kill(p, signal.SIGKILL)
     assert not alive
 
@@ -187,11 +232,11 @@ def _alive(pid: int) -> bool:
 def test_a_big_population_is_scored_in_bounded_batches_with_the_same_fitness():
     from support.genetics_helpers import EVOLVE_WORLD
 
-    from genetics.config import Weights
-    from genetics.encoding import Encoding
-    from genetics.evolve import wire_layer
-    from genetics.fitness import make_scenarios
-    from genetics.parallel import EvalContext, evaluate_words
+    from subsume.genetics.config import Weights
+    from subsume.genetics.encoding import Encoding
+    from subsume.genetics.evolve import wire_layer
+    from subsume.genetics.fitness import make_scenarios
+    from subsume.genetics.parallel import EvalContext, evaluate_words
     from subsume.layer import TableLayer
     from subsume.sim.robot import load_robot
     from subsume.sim.world_spec import load_world
@@ -200,19 +245,27 @@ def test_a_big_population_is_scored_in_bounded_batches_with_the_same_fitness():
     geom = TableLayer("avoider", 4, (("FL", 1), ("FR", 1), ("L", 1), ("R", 1)))
     world = load_world(EVOLVE_WORLD)
     sc = make_scenarios(world, np.array([[0.4, 1.0, 0.0], [0.4, 1.4, 0.0]]), 2, [1, 2], max_steps=30, noise=True)
-    ctx = EvalContext(wire_layer(load_stack(PAPER_STACK), "avoider", geom), "avoider", world, load_robot("paper"),
-                      sc, Weights(K1=10, K2=200, K3=3, K4=0.5, K5=1))
+    ctx = EvalContext(
+        wire_layer(load_stack(PAPER_STACK), "avoider", geom),
+        "avoider",
+        world,
+        load_robot("paper"),
+        sc,
+        Weights(K1=10, K2=200, K3=3, K4=0.5, K5=1),
+    )
     enc = Encoding(geom)
     words = enc.decode(enc.random(np.random.default_rng(5), 7))
     whole = evaluate_words(ctx, words, max_batch=10_000)
-    pieces = evaluate_words(ctx, words, max_batch=sc.size * 2)      # 4 batches of <= 2 tables
+    pieces = evaluate_words(ctx, words, max_batch=sc.size * 2)  # 4 batches of <= 2 tables
     assert np.array_equal(whole.fitness, pieces.fitness)
     assert whole.robot_steps == pieces.robot_steps
 
 
 def test_resume_takes_over_the_lock_of_a_killed_run(run_copy, capsys):
-    code = (f"from genetics.rundir import RunLock\nRunLock({str(run_copy)!r}).acquire()\n"
-            "import os, signal\nos.kill(os.getpid(), signal.SIGKILL)\n")
+    code = (
+        f"from subsume.genetics.rundir import RunLock\nRunLock({str(run_copy)!r}).acquire()\n"
+        "import os, signal\nos.kill(os.getpid(), signal.SIGKILL)\n"
+    )
     killed = subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=False)
     assert killed.returncode == -signal.SIGKILL
     rc = main(["evolve", "--resume", str(run_copy), "--trials", "0", "--no-pictures"])

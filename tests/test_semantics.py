@@ -32,7 +32,7 @@ def run(stack_text: str, streams: dict[str, str]) -> list[int | None]:
         bits = {n: int(s[t]) for n, s in streams.items()}
         m = single.step(bits)["out"]
         b = batch.step({n: np.array([v, v]) for n, v in bits.items()})["out"]
-        assert (bool(b.valid[0]), int(b.data[0])) == (m.valid, m.data)   # both engines, every tick
+        assert (bool(b.valid[0]), int(b.data[0])) == (m.valid, m.data)  # both engines, every tick
         trace.append(m.data if m.valid else None)
     return trace
 
@@ -55,12 +55,15 @@ A = "1000100001000"
 B = "1111111111110"
 
 
-@pytest.mark.parametrize("hold, expected", [
-    # tick:   0  1  2  3  4  5  6  7  8  9 10 11 12
-    (0, [1, 2, 2, 2, 1, 2, 2, 2, 2, 1, 2, 2, _]),
-    (1, [1, _, 2, 2, 1, _, 2, 2, 2, 1, _, 2, _]),
-    (3, [1, _, _, _, 1, _, _, _, 2, 1, _, _, _]),
-])
+@pytest.mark.parametrize(
+    "hold, expected",
+    [
+        # tick:   0  1  2  3  4  5  6  7  8  9 10 11 12
+        (0, [1, 2, 2, 2, 1, 2, 2, 2, 2, 1, 2, 2, _]),
+        (1, [1, _, 2, 2, 1, _, 2, 2, 2, 1, _, 2, _]),
+        (3, [1, _, _, _, 1, _, _, _, 2, 1, _, _, _]),
+    ],
+)
 def test_suppressor_hold(hold, expected):
     assert run(suppress_stack(hold), {"A": A, "B": B}) == expected
 

@@ -40,24 +40,26 @@ def test_a_controller_moves_under_the_same_motion_and_noise_as_the_stack():
     assert np.array_equal(ref.poses, rep.poses)
     assert np.array_equal(ref.n_stuck, rep.n_stuck) and np.array_equal(ref.reached, rep.reached)
     other = run_episodes(None, world, "paper", starts, seeds + 1, max_steps=60, controller=Replay(ref.ticks))
-    assert not np.array_equal(ref.poses, other.poses)          # the noise is the seeds'
+    assert not np.array_equal(ref.poses, other.poses)  # the noise is the seeds'
 
 
 def test_potential_fields_reach_an_open_goal_and_stick_in_a_u_trap():
     open_world = parse_world(load_text("arena: [3, 2]\nstarts: [[0.4, 1.0, 2.0]]\ngoal: {at: [2.5, 1.2]}\n"))
-    ep = run_baseline("potential-fields", open_world, "paper", np.array(open_world.starts), np.array([1], np.uint64),
-                      max_steps=80)
+    ep = run_baseline(
+        "potential-fields", open_world, "paper", np.array(open_world.starts), np.array([1], np.uint64), max_steps=80
+    )
     assert ep.reached.all() and ep.n_stuck.sum() == 0 and ep.n_steps[0] < 40
     trap = fam.generate("u-trap", 5, flip=False)
     starts, seeds = np.array(trap.starts), np.arange(5, dtype=np.uint64)
     pf = run_baseline("potential-fields", trap, "paper", starts, seeds, max_steps=250)
     pfm = run_baseline("potential-fields+map", trap, "paper", starts, seeds, max_steps=250)
-    assert pf.reached.sum() == 0                   # the local minimum inside the U (paper Fig. 7)
-    assert pfm.reached.sum() >= 4                  # waypoints lead around it (Fig. 8)
+    assert pf.reached.sum() == 0  # the local minimum inside the U (paper Fig. 7)
+    assert pfm.reached.sum() >= 4  # waypoints lead around it (Fig. 8)
     rec = run_baseline("potential-fields", trap, "paper", starts[:2], seeds[:2], max_steps=30, record=True)
-    assert np.array_equal(rec.poses, run_baseline("potential-fields", trap, "paper", starts[:2], seeds[:2],
-                                                  max_steps=30).poses)
-    assert rec.ticks["valid"][:, :rec.n_steps.min()].all() and set(np.unique(rec.ticks["dir"])) <= {0, 1, 2}
+    assert np.array_equal(
+        rec.poses, run_baseline("potential-fields", trap, "paper", starts[:2], seeds[:2], max_steps=30).poses
+    )
+    assert rec.ticks["valid"][:, : rec.n_steps.min()].all() and set(np.unique(rec.ticks["dir"])) <= {0, 1, 2}
 
 
 def test_unknown_baseline_is_a_user_error():

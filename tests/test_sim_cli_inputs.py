@@ -20,7 +20,7 @@ RUN = ["run", STACK, "--world", WORLD, "--no-png", "--no-rrd", "--steps", "5"]
 def probe(argv: list[str], capsys) -> tuple[int, str]:
     try:
         code = main(argv)
-    except SystemExit as exc:          # argparse's own errors
+    except SystemExit as exc:  # argparse's own errors
         code = exc.code
     err = capsys.readouterr().err
     return code, err
@@ -55,7 +55,7 @@ def test_run_refuses(name, tmp_path, monkeypatch, capsys):
     assert code == 2, err
     assert "error:" in err and message in err, err
     assert "Traceback" not in err
-    assert "stack.yaml" not in err                # never blamed on the stack file
+    assert "stack.yaml" not in err  # never blamed on the stack file
     assert list(tmp_path.iterdir()) == []
 
 
@@ -65,16 +65,17 @@ def test_run_output_paths(tmp_path, monkeypatch, capsys):
     missing = Path("/nonexistent-subsume-probe")
     assert not missing.exists()
     for extra, message in (
-            (["--png", f"{missing}/dir/x.png", "--no-rrd"], "does not exist"),
-            (["--rrd", f"{missing}/x.rrd", "--no-png"], "does not exist"),
-            (["--png", str(tmp_path), "--no-rrd"], "is a directory"),
-            (["--png", "same", "--rrd", "same"], "name one file"),
-            (["--png", "f/x.png", "--no-rrd"], "is not a directory")):
+        (["--png", f"{missing}/dir/x.png", "--no-rrd"], "does not exist"),
+        (["--rrd", f"{missing}/x.rrd", "--no-png"], "does not exist"),
+        (["--png", str(tmp_path), "--no-rrd"], "is a directory"),
+        (["--png", "same", "--rrd", "same"], "name one file"),
+        (["--png", "f/x.png", "--no-rrd"], "is not a directory"),
+    ):
         if extra[1] == "f/x.png":
             (tmp_path / "f").write_text("a file, not a directory")
         code, err = probe(base + extra, capsys)
         assert code == 2 and message in err and "Traceback" not in err, (extra, err)
-    assert not missing.exists()                    # no directories made at the filesystem root
+    assert not missing.exists()  # no directories made at the filesystem root
     assert sorted(p.name for p in tmp_path.iterdir()) == ["f"]
 
 
@@ -85,8 +86,10 @@ SCAN_PROBES = {
     "pose in a wall": (["--pose", "0.01", "1.0", "0"], "less than the robot's radius"),
     "tick negative": (["--pose", "0.5", "1", "0", "--tick", "-1"], "argument --tick"),
     "seed negative": (["--pose", "0.5", "1", "0", "--seed", "-7"], "argument --seed"),
-    "png in a missing directory": (["--pose", "0.5", "1", "0", "--png", "/nonexistent-subsume-probe/s.png"],
-                                   "does not exist"),
+    "png in a missing directory": (
+        ["--pose", "0.5", "1", "0", "--png", "/nonexistent-subsume-probe/s.png"],
+        "does not exist",
+    ),
     "png is a directory": (["--pose", "0.5", "1", "0", "--png", "."], "is a directory"),
 }
 
@@ -128,8 +131,23 @@ def test_good_inputs_still_run(tmp_path, monkeypatch, capsys):
     assert main(["scan", WORLD, "--pose", "0.5", "1", "0", "--tick", "3", "--noise"]) == 0
     assert main(["plan", WORLD, "--start", "0.4", "0.3", "--goal", "2.6", "1.7", "-o", "p.png"]) == 0
     # the lab's documented example: a start nearer a wall than the planner's disc is fine for plan
-    assert main(["plan", str(ROOT / "examples/lab/obstacles.wrl"), "--start", "0.1", "0.1", "--goal", "0.9", "0.9",
-                 "-o", "lab.png"]) == 0
+    assert (
+        main(
+            [
+                "plan",
+                str(ROOT / "examples/lab/obstacles.wrl"),
+                "--start",
+                "0.1",
+                "0.1",
+                "--goal",
+                "0.9",
+                "0.9",
+                "-o",
+                "lab.png",
+            ]
+        )
+        == 0
+    )
     out = capsys.readouterr().out
     assert "reached" in out and "inputs:" in out and "Dijkstra waypoints" in out
     assert (tmp_path / "p.png").exists()
@@ -137,8 +155,10 @@ def test_good_inputs_still_run(tmp_path, monkeypatch, capsys):
 
 def test_plan_says_when_the_map_has_no_way(tmp_path, capsys):
     world = tmp_path / "walled.yaml"
-    world.write_text("world: walled\narena: [3.0, 2.0]\nobstacles:\n  - {name: wall, rect: [1.4, 0.0, 1.6, 2.0]}\n"
-                     "starts: [[0.4, 1.0, 0.0]]\ngoal: {at: [2.6, 1.0]}\n")
+    world.write_text(
+        "world: walled\narena: [3.0, 2.0]\nobstacles:\n  - {name: wall, rect: [1.4, 0.0, 1.6, 2.0]}\n"
+        "starts: [[0.4, 1.0, 0.0]]\ngoal: {at: [2.6, 1.0]}\n"
+    )
     assert main(["plan", str(world), "-o", str(tmp_path / "p.png")]) == 0
     assert "no way from the start to the goal" in capsys.readouterr().out
     assert main(["plan", str(PAPER / "world.yaml"), "-o", str(tmp_path / "p.png")]) == 0

@@ -35,7 +35,7 @@ def _alphas(segs, moves, radii):
 def pymunk_alphas(segs, moves, radii):
     space = pymunk.Space()
     shapes = [pymunk.Segment(space.static_body, (ax, ay), (bx, by), 0.0) for ax, ay, bx, by in segs.tolist()]
-    space.add(*shapes)   # a shape's world-space geometry is cached when it joins a space
+    space.add(*shapes)  # a shape's world-space geometry is cached when it joins a space
     out = np.empty(len(segs))
     for i, (sh, (x, y, ex, ey), r) in enumerate(zip(shapes, moves.tolist(), radii.tolist())):
         q = sh.segment_query((x, y), (ex, ey), r)
@@ -61,14 +61,14 @@ def constructed_moves(n, seed):
     moves[:, 2:] = moves[:, :2] + rng.normal(0, 0.3, (n, 2))
     radii = rng.choice([0.0, 0.05, 0.1, 0.3], n)
     k = n // 6
-    segs[:k, 3] = segs[:k, 1]                                   # horizontal
-    segs[k:2 * k, 2] = segs[k:2 * k, 0]                         # vertical
-    segs[2 * k:3 * k, 2:] = segs[2 * k:3 * k, :2]               # a point
-    on = slice(3 * k, 4 * k)                                    # along the segment's own line
+    segs[:k, 3] = segs[:k, 1]  # horizontal
+    segs[k : 2 * k, 2] = segs[k : 2 * k, 0]  # vertical
+    segs[2 * k : 3 * k, 2:] = segs[2 * k : 3 * k, :2]  # a point
+    on = slice(3 * k, 4 * k)  # along the segment's own line
     u, v = rng.uniform(-0.5, 1.5, (k, 1)), rng.uniform(-0.5, 1.5, (k, 1))
     moves[on, :2] = segs[on, :2] + u * (segs[on, 2:] - segs[on, :2])
     moves[on, 2:] = segs[on, :2] + v * (segs[on, 2:] - segs[on, :2])
-    cap = slice(4 * k, 5 * k)                                   # starting a radius from an end
+    cap = slice(4 * k, 5 * k)  # starting a radius from an end
     ang = rng.uniform(0, 2 * np.pi, k)
     moves[cap, 0] = segs[cap, 0] + radii[cap] * np.cos(ang)
     moves[cap, 1] = segs[cap, 1] + radii[cap] * np.sin(ang)
@@ -90,8 +90,17 @@ coord = st.floats(-2.0, 2.0, allow_nan=False, allow_subnormal=False)
 
 
 @settings(max_examples=400, deadline=None)
-@given(ax=coord, ay=coord, bx=coord, by=coord, s=st.floats(-0.5, 1.5), off=st.floats(0.0, 0.4),
-       heading=st.floats(-math.pi, math.pi), length=st.floats(1e-6, 0.5), radius=st.sampled_from([0.0, 0.05, 0.1]))
+@given(
+    ax=coord,
+    ay=coord,
+    bx=coord,
+    by=coord,
+    s=st.floats(-0.5, 1.5),
+    off=st.floats(0.0, 0.4),
+    heading=st.floats(-math.pi, math.pi),
+    length=st.floats(1e-6, 0.5),
+    radius=st.sampled_from([0.0, 0.05, 0.1]),
+)
 def test_grazing_moves_match_pymunk(ax, ay, bx, by, s, off, heading, length, radius):
     # starts at a chosen distance from the segment's line (often exactly the radius), any heading
     dx, dy = bx - ax, by - ay
@@ -129,19 +138,20 @@ def test_motion_stops_where_pymunk_does(family):
     world = generate(family, 5)
     rng = np.random.default_rng(1)
     poses = []
-    while len(poses) < 400:   # many near a wall, so that most moves meet one
+    while len(poses) < 400:  # many near a wall, so that most moves meet one
         p = (rng.uniform(0, world.width), rng.uniform(0, world.height), rng.uniform(-math.pi, math.pi))
         if world.inside_obstacle(p) is None and robot.radius <= world.clearance(p) < robot.radius + 0.03:
             poses.append(p)
     poses = np.array(poses)
-    poses[:50, :2] = poses[:50, :2].round(1)    # some on grid lines, the walls' coordinates
+    poses[:50, :2] = poses[:50, :2].round(1)  # some on grid lines, the walls' coordinates
     poses = np.array([p for p in poses if world.inside_obstacle(p) is None and world.clearance(p) >= robot.radius])
     n = len(poses)
     mags = rng.integers(1, 16, n)
     dirs = rng.choice([0, 3], n)
     before = poses.copy()
-    hit, _ = Motion(world, robot).move(np.arange(n), poses, np.arange(n, dtype=np.uint64), 0, dirs, mags,
-                                       np.ones(n, bool), noise=False)
+    hit, _ = Motion(world, robot).move(
+        np.arange(n), poses, np.arange(n, dtype=np.uint64), 0, dirs, mags, np.ones(n, bool), noise=False
+    )
     _, shapes = pymunk_space(world, with_shapes=True)
     for b in range(n):
         x, y, th = before[b]

@@ -38,7 +38,7 @@ def test_every_robot_is_claimed_by_exactly_one_thread_in_every_run():
             seen, who = np.zeros(n, np.int64), np.full(n, -1, np.int64)
             crew.run(_mark, lambda i: (crew.ctrl, chunk, seen, who, i, i == 0))
             assert (seen == 1).all() and set(np.unique(who)) <= {0, 1, 2}
-            assert crew.ctrl[0] >= n     # each thread's last claim found nothing left
+            assert crew.ctrl[0] >= n  # each thread's last claim found nothing left
 
 
 def test_claim_returns_the_old_value_and_adds():
@@ -67,7 +67,7 @@ def test_closing_a_crew_ends_its_threads():
     assert threading.active_count() == before + 3
     crew.close()
     assert threading.active_count() == before
-    solo = Crew(1)                      # no helpers: the caller alone
+    solo = Crew(1)  # no helpers: the caller alone
     seen, who = np.zeros(9, np.int64), np.zeros(9, np.int64)
     solo.run(_mark, lambda i: (solo.ctrl, 2, seen, who, i, i == 0))
     assert (seen == 1).all() and (who == 0).all()
@@ -78,7 +78,7 @@ def test_a_helper_that_fell_asleep_between_calls_still_takes_its_part():
     import time
 
     with Crew(2) as crew:
-        for pause in (0.0, 0.02, 0.0, 0.05):      # 20 ms and 50 ms: far beyond a helper's spin
+        for pause in (0.0, 0.02, 0.0, 0.05):  # 20 ms and 50 ms: far beyond a helper's spin
             time.sleep(pause)
             seen, who = np.zeros(4000, np.int64), np.zeros(4000, np.int64)
             crew.run(_mark, lambda i: (crew.ctrl, 1, seen, who, i, i == 0))

@@ -57,8 +57,12 @@ def hard_poses(world, n, seed):
             s = rng.uniform(1.05, 3.0)
             x, y = ax + s * (bx - ax), ay + s * (by - ay)
         p = (x, y, math.atan2(ay - y, ax - x) - ang[k])
-        if 0 < x < world.width and 0 < y < world.height and world.inside_obstacle(p) is None \
-                and world.clearance(p) >= ROBOT.radius:
+        if (
+            0 < x < world.width
+            and 0 < y < world.height
+            and world.inside_obstacle(p) is None
+            and world.clearance(p) >= ROBOT.radius
+        ):
             out.append(p)
     return out
 
@@ -83,7 +87,7 @@ def test_culled_readings_are_the_full_readings(family):
 @pytest.mark.parametrize("name", ["obstacles.wrl", "room.wrl", "bug.wrl", "obstacle.wrl", "empty.wrl"])
 def test_culled_readings_are_the_full_readings_in_the_lab(name):
     world = load_world(ROOT / "examples" / "lab" / name)
-    assert (world.segment_sides != 0).all()              # the lab's walls are polygons too
+    assert (world.segment_sides != 0).all()  # the lab's walls are polygons too
     poses = robot_poses(world, 150, seed=3) + hard_poses(world, 150, seed=4)
     assert np.array_equal(readings(world, poses, True), readings(world, poses, False))
 
@@ -93,7 +97,7 @@ def test_culled_readings_are_the_full_readings_in_the_lab(name):
 def test_random_polygons(n, seed, clockwise):
     """Star-shaped polygons (convex and not) of either orientation, seen from around them."""
     rng = np.random.default_rng(seed)
-    a = (np.arange(n) + rng.uniform(0.1, 0.9, n)) * (2 * math.pi / n)   # the centre inside
+    a = (np.arange(n) + rng.uniform(0.1, 0.9, n)) * (2 * math.pi / n)  # the centre inside
     r = rng.uniform(0.2, 1.0, n)
     pts = np.stack([2.5 + r * np.cos(a), 2.5 + r * np.sin(a)], 1)
     pts = pts[::-1] if clockwise else pts
@@ -110,8 +114,8 @@ def test_culling_is_in_effect():
     world = World("inside", (3.0, 3.0), (box,) + tuple(arena_walls(3.0, 3.0)))
     pose = [(1.5, 1.5, 0.0)]
     full, culled = readings(world, pose, False)[0], readings(world, pose, True)[0]
-    assert full.max() < 0.75                                   # every ray meets the box
-    assert culled.min() > 0.9                                  # every ray leaves it: the arena walls
+    assert full.max() < 0.75  # every ray meets the box
+    assert culled.min() > 0.9  # every ray leaves it: the arena walls
 
 
 @pytest.mark.parametrize("world", [f"family:{f}" for f in FAMILIES] + ["lab:obstacles.wrl", "lab:room.wrl"])
@@ -121,7 +125,7 @@ def test_chains_read_what_lone_segments_read(world):
     kind, name = world.split(":")
     w = generate(name, 12) if kind == "family" else load_world(ROOT / "examples" / "lab" / name)
     gs = chain_grid(w.segments)[7]
-    assert np.diff(gs).max() > 1                                 # there are chains to share vertices
+    assert np.diff(gs).max() > 1  # there are chains to share vertices
     poses = robot_poses(w, 100, seed=5) + hard_poses(w, 100, seed=6)
     assert np.array_equal(readings(w, poses, True), readings(w, poses, True, max_edges=1))
     assert np.array_equal(readings(w, poses, False), readings(w, poses, False, max_edges=1))

@@ -36,17 +36,27 @@ def drive(stack, world, robot, start, seed, steps, noise=True):
 
 def random_tables(layer, b, rng):
     """b random tables for the paper's evolvable layer (next states within the 12 used ones)."""
-    return np.array([[layer.make_word(int(rng.integers(12)), {"dir": int(rng.integers(4)),
-                                                             "mag": int(rng.integers(16))})
-                      for _ in range(layer.n_words)] for _ in range(b)])
+    return np.array(
+        [
+            [
+                layer.make_word(int(rng.integers(12)), {"dir": int(rng.integers(4)), "mag": int(rng.integers(16))})
+                for _ in range(layer.n_words)
+            ]
+            for _ in range(b)
+        ]
+    )
 
 
 def assert_same(ep, b, traj, counters, dist):
     n = int(ep.lengths[b])
     assert len(traj) == n
-    assert np.array_equal(ep.poses[b, :n], traj)            # bit for bit, every step
-    assert (ep.n_steps[b], ep.n_stuck[b], ep.n_back[b], bool(ep.reached[b])) == \
-        (counters["n_steps"], counters["n_stuck"], counters["n_back"], counters["reached"])
+    assert np.array_equal(ep.poses[b, :n], traj)  # bit for bit, every step
+    assert (ep.n_steps[b], ep.n_stuck[b], ep.n_back[b], bool(ep.reached[b])) == (
+        counters["n_steps"],
+        counters["n_stuck"],
+        counters["n_back"],
+        counters["reached"],
+    )
     assert ep.dist_dest[b] == dist
 
 
@@ -57,7 +67,7 @@ def test_batch_equals_single_robots_step_for_step(world, stack_file):
     starts = np.array(list(world.starts) + [(2.2, 1.0, 0.1), (2.0, 1.7, -0.3)])
     seeds = np.arange(len(starts)) * 7 + 3
     ep = run_episodes(stack, world, robot, starts, seeds, max_steps=120)
-    assert ep.n_stuck.sum() > 0 and ep.n_back.sum() > 0      # contacts and backing up were exercised
+    assert ep.n_stuck.sum() > 0 and ep.n_back.sum() > 0  # contacts and backing up were exercised
     for b in range(len(starts)):
         assert_same(ep, b, *drive(stack, world, robot, starts[b], seeds[b], 120))
 
@@ -74,7 +84,7 @@ def test_per_robot_tables_equal_single_robots_with_those_tables(world):
     for k in range(b):
         single = stack.with_layer("avoider", layer.with_words(words[k]))
         assert_same(ep, k, *drive(single, world, robot, starts[k], seeds[k], 80))
-    assert len({ep.poses[k, -1, 0] for k in range(b)}) > 1        # the tables really differed
+    assert len({ep.poses[k, -1, 0] for k in range(b)}) > 1  # the tables really differed
 
 
 def test_noise_seeds(world):
@@ -91,18 +101,18 @@ def test_translation_stops_at_contact_and_counts_a_hit(world):
     env = RobotEnv(world, "paper", (1.03, 1.0, 0.0), seed=0, noise=False)
     env.act(0, 15)
     assert env.pose[0] == pytest.approx(1.13) and env.counters["n_stuck"] == 0
-    env.act(0, 15)                                  # the face is at x = 1.25: contact at 1.20
+    env.act(0, 15)  # the face is at x = 1.25: contact at 1.20
     assert env.pose[0] == pytest.approx(1.25 - 0.05, abs=2e-9) and env.counters["n_stuck"] == 1
-    env.act(0, 15)                                  # pushing again: no motion, another hit
+    env.act(0, 15)  # pushing again: no motion, another hit
     assert env.pose[0] == pytest.approx(1.20, abs=2e-9) and env.counters["n_stuck"] == 2
-    env.act(1, 15)                                  # turn in place, pi/2 left
+    env.act(1, 15)  # turn in place, pi/2 left
     assert env.pose[:2] == pytest.approx((1.20, 1.0), abs=2e-9) and env.pose[2] == pytest.approx(math.pi / 2)
-    env.act(0, 15)                                  # slide along the face: free
+    env.act(0, 15)  # slide along the face: free
     assert env.pose[1] == pytest.approx(1.10) and env.counters["n_stuck"] == 2
     env.act(2, 15)
-    env.act(3, 15)                                  # backward, away from the face
+    env.act(3, 15)  # backward, away from the face
     assert env.pose[0] == pytest.approx(1.10, abs=2e-9) and env.counters["n_back"] == 1
-    env.act(0, 0)                                   # magnitude 0 and invalid messages: no movement
+    env.act(0, 0)  # magnitude 0 and invalid messages: no movement
     env.act(0, 15, valid=False)
     env.act(3, 0)
     assert env.pose[0] == pytest.approx(1.10, abs=2e-9) and env.counters["n_back"] == 1
@@ -127,7 +137,7 @@ def test_goal_freezes_the_robot(world):
     ep = run_episodes(stack, world, "paper", np.array([[2.3, 1.0, 0.0], [0.4, 1.0, 0.0]]), [0, 1], max_steps=50)
     assert ep.reached.tolist() == [True, False]
     assert ep.n_steps.tolist() == [2, 50] and ep.lengths.tolist() == [3, 51]
-    assert np.all(ep.poses[0, 2:] == ep.poses[0, 2])           # frozen rows repeat the last pose
+    assert np.all(ep.poses[0, 2:] == ep.poses[0, 2])  # frozen rows repeat the last pose
     assert ep.dist_dest[0] <= world.goal_tolerance
     ep = run_episodes(stack, world, "paper", np.array([[2.55, 1.0, 0.0]]), [0], max_steps=5)
     assert ep.reached[0] and ep.n_steps[0] == 0 and ep.lengths[0] == 1
@@ -188,10 +198,9 @@ def test_parallel_episodes_are_the_serial_ones(world):
         assert np.array_equal(getattr(a, name), getattr(c, name)), name
     assert a.ticks.keys() == c.ticks.keys() and all(np.array_equal(a.ticks[k], c.ticks[k]) for k in a.ticks)
     assert ticks == list(range(1, len(ticks) + 1)) and len(ticks) > 10
-    assert len({a.poses[k, -1, 0] for k in range(b)}) > 1        # the tables really differed
+    assert len({a.poses[k, -1, 0] for k in range(b)}) > 1  # the tables really differed
     with pytest.raises(ValueError, match=r"table shape \(6, 64\)"):
-        run_episodes(stack, world, "paper", starts, seeds, max_steps=5, parallel=True,
-                     tables={"avoider": words[:6]})
+        run_episodes(stack, world, "paper", starts, seeds, max_steps=5, parallel=True, tables={"avoider": words[:6]})
 
 
 def test_a_parallel_controller_moves_as_a_serial_one(world):
@@ -201,10 +210,20 @@ def test_a_parallel_controller_moves_as_a_serial_one(world):
 
     starts = np.array((world.starts * 5)[:30])
     seeds = np.arange(30) + 11
-    a = run_episodes(None, world, "paper", starts, seeds, max_steps=50, record=True,
-                     controller=baseline("potential-fields"))
-    c = run_episodes(None, world, "paper", starts, seeds, max_steps=50, record=True, parallel=True,
-                     controller=baseline("potential-fields"))
+    a = run_episodes(
+        None, world, "paper", starts, seeds, max_steps=50, record=True, controller=baseline("potential-fields")
+    )
+    c = run_episodes(
+        None,
+        world,
+        "paper",
+        starts,
+        seeds,
+        max_steps=50,
+        record=True,
+        parallel=True,
+        controller=baseline("potential-fields"),
+    )
     assert np.array_equal(a.poses, c.poses) and np.array_equal(a.ticks["rays"], c.ticks["rays"])
     assert np.array_equal(a.n_stuck, c.n_stuck) and a.n_stuck.sum() > 0
 

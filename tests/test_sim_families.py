@@ -39,19 +39,21 @@ def test_u_trap_opens_toward_the_start():
         back = next(o for o in w.obstacles if o.name == "u_back")
         south = next(o for o in w.obstacles if o.name == "u_south")
         mouth_x = south.points[:, 0].min()
-        assert back.points[:, 0].min() > mouth_x                # closed side east, open side west
+        assert back.points[:, 0].min() > mouth_x  # closed side east, open side west
         for x, y, _ in w.starts:
-            assert x < mouth_x                                  # every start faces the mouth
-            assert south.points[:, 1].max() < y                 # and lies between the arms
+            assert x < mouth_x  # every start faces the mouth
+            assert south.points[:, 1].max() < y  # and lies between the arms
         assert w.goal[0] > back.points[:, 0].max()
 
 
 def test_solvability_sees_a_closed_wall_and_a_narrow_gap():
-    text = ("arena: [2.0, 1.0]\nobstacles:\n  - {name: w, rect: [0.95, %s, 1.05, 1.0]}\n"
-            "  - {name: v, rect: [0.95, 0.0, 1.05, %s]}\nstarts: [[0.3, 0.5, 0]]\ngoal: {at: [1.7, 0.5]}\n")
+    text = (
+        "arena: [2.0, 1.0]\nobstacles:\n  - {name: w, rect: [0.95, %s, 1.05, 1.0]}\n"
+        "  - {name: v, rect: [0.95, 0.0, 1.05, %s]}\nstarts: [[0.3, 0.5, 0]]\ngoal: {at: [1.7, 0.5]}\n"
+    )
     closed = parse_world(load_text(text % ("0.5", "0.5")))
-    narrow = parse_world(load_text(text % ("0.54", "0.46")))      # an 8 cm gap: narrower than the robot
-    wide = parse_world(load_text(text % ("0.6", "0.4")))          # 20 cm
+    narrow = parse_world(load_text(text % ("0.54", "0.46")))  # an 8 cm gap: narrower than the robot
+    wide = parse_world(load_text(text % ("0.6", "0.4")))  # 20 cm
     assert not solvable(closed, 0.10)
     assert not solvable(narrow, 0.10) and solvable(narrow, 0.03)
     assert solvable(wide, 0.10)
@@ -72,8 +74,27 @@ def test_bad_parameters_are_user_errors():
 
 def test_generate_and_show_commands(tmp_path, capsys):
     out = tmp_path / "w"
-    assert main(["worlds", "generate", "--family", "clutter", "--family", "u-trap", "--count", "4", "--seed", "2",
-                 "--param", "density=0.2", "-o", str(out)]) == 0
+    assert (
+        main(
+            [
+                "worlds",
+                "generate",
+                "--family",
+                "clutter",
+                "--family",
+                "u-trap",
+                "--count",
+                "4",
+                "--seed",
+                "2",
+                "--param",
+                "density=0.2",
+                "-o",
+                str(out),
+            ]
+        )
+        == 0
+    )
     files = sorted(out.iterdir())
     assert [f.name for f in files] == ["000-clutter.yaml", "001-u-trap.yaml", "002-clutter.yaml", "003-u-trap.yaml"]
     w = load_world(files[0])
@@ -102,7 +123,24 @@ def test_robot_diameter_sets_the_solvability_check(tmp_path):
     robot.write_text("robot: big\ndiameter: 0.42\ninputs:\n  A: {region: [0, 10], threshold: 0.3}\n")
     out = tmp_path / "w"
     assert main(["worlds", "generate", "--family", "doors", "--count", "1", "--robot", str(robot), "-o", str(out)]) == 2
-    assert main(["worlds", "generate", "--family", "doors", "--count", "1", "--param", "door=0.6",
-                 "--robot", str(robot), "-o", str(out)]) == 0
+    assert (
+        main(
+            [
+                "worlds",
+                "generate",
+                "--family",
+                "doors",
+                "--count",
+                "1",
+                "--param",
+                "door=0.6",
+                "--robot",
+                str(robot),
+                "-o",
+                str(out),
+            ]
+        )
+        == 0
+    )
     w = load_world(next(out.iterdir()))
     assert "diameter=0.42" in w.notes and solvable(w, 0.42)

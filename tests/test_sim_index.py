@@ -60,8 +60,8 @@ def test_grid_is_a_real_index(clutter):
     g = segment_grid(clutter.segments)
     assert not g.flat and g.nx * g.ny > 50
     counts = np.diff(g.starts)
-    assert counts.max() < len(clutter.segments) / 5      # a cell lists a few segments, not all
-    assert segment_grid(clutter.segments) is g            # built once per world
+    assert counts.max() < len(clutter.segments) / 5  # a cell lists a few segments, not all
+    assert segment_grid(clutter.segments) is g  # built once per world
     assert segment_grid(np.array(clutter.segments)[:8]).flat
 
 
@@ -70,10 +70,10 @@ def test_laser_through_the_grid_is_bit_for_bit_the_flat_loop(clutter, robot, spa
     poses = random_poses(clutter, 150, seed=1)
     seeds = np.arange(150, dtype=np.uint64)
     las = Laser(clutter, robot)
-    las.set_span(span)                                     # None: the regions' rays only
+    las.set_span(span)  # None: the regions' rays only
     a, b = np.zeros((150, robot.rays)), np.zeros((150, robot.rays))
     bits_a = las.sense(poses, seeds, 4, rays_out=a).copy()
-    las.grid = flat_chains(las.segs, max_edges=1)   # every segment on its own, every end found twice
+    las.grid = flat_chains(las.segs, max_edges=1)  # every segment on its own, every end found twice
     bits_b = las.sense(poses, seeds, 4, rays_out=b)
     assert np.array_equal(a, b) and np.array_equal(bits_a, bits_b)
     assert (a[:, 100:500] < robot.max_range).mean() > 0.5 and las.n_cast > 300
@@ -83,17 +83,17 @@ def test_chains_are_runs_of_segments_that_continue_each_other(clutter):
     segs = np.asarray(clutter.segments)
     ox, oy, cs, nx, ny, cstart, citems, gstart, gclosed = chain_grid(segs)
     assert gstart[0] == 0 and gstart[-1] == len(segs) and np.all(np.diff(gstart) >= 1)
-    assert np.diff(gstart).max() <= 8 and np.diff(gstart).mean() > 3   # the boxes' edges go together
+    assert np.diff(gstart).max() <= 8 and np.diff(gstart).mean() > 3  # the boxes' edges go together
     for g in range(len(gstart) - 1):
         s, e = gstart[g], gstart[g + 1]
-        assert np.array_equal(segs[s + 1:e, :2], segs[s:e - 1, 2:])     # each starts where the last ended
+        assert np.array_equal(segs[s + 1 : e, :2], segs[s : e - 1, 2:])  # each starts where the last ended
         assert bool(gclosed[g]) == bool(np.array_equal(segs[e - 1, 2:], segs[s, :2]))
     # a cell lists every chain with a segment the segment grid lists there
     g = segment_grid(segs)
     owner = np.repeat(np.arange(len(gstart) - 1), np.diff(gstart))
     for c in range(nx * ny):
-        want = np.unique(owner[g.items[g.starts[c]:g.starts[c + 1]]])
-        assert np.array_equal(citems[cstart[c]:cstart[c + 1]], want)
+        want = np.unique(owner[g.items[g.starts[c] : g.starts[c + 1]]])
+        assert np.array_equal(citems[cstart[c] : cstart[c + 1]], want)
 
 
 def test_laser_through_the_grid_matches_pymunk(clutter, robot):
@@ -113,9 +113,9 @@ def test_the_ray_table_window_is_bit_for_bit_the_atan2_window(clutter, robot):
     for ax, ay, bx, by in np.asarray(clutter.segments)[rng.choice(len(clutter.segments), 60, replace=False)]:
         p = random_poses(clutter, 1, seed=int(rng.integers(1 << 30)))[0]
         k = int(rng.integers(0, robot.rays))
-        poses.append((p[0], p[1], math.atan2(ay - p[1], ax - p[0]) - ang[k]))   # ray k through vertex a
+        poses.append((p[0], p[1], math.atan2(ay - p[1], ax - p[0]) - ang[k]))  # ray k through vertex a
         s = rng.uniform(1.2, 2.0)
-        x, y = ax + s * (bx - ax), ay + s * (by - ay)                          # on the edge's line
+        x, y = ax + s * (bx - ax), ay + s * (by - ay)  # on the edge's line
         if 0 < x < clutter.width and 0 < y < clutter.height and clutter.inside_obstacle((x, y, 0.0)) is None:
             poses.append((x, y, math.atan2(ay - by, ax - bx) - ang[k]))
     poses = np.array(poses)
@@ -124,8 +124,8 @@ def test_the_ray_table_window_is_bit_for_bit_the_atan2_window(clutter, robot):
     las.set_span((0, robot.rays))
     a, b = np.zeros((len(poses), robot.rays)), np.zeros((len(poses), robot.rays))
     las.sense(poses, seeds, 2, rays_out=a)
-    assert las.fan[2] > 0.0                                # the table is in use for this robot
-    las.fan = (np.full(1, np.inf), np.zeros(1, np.int64), 0.0)   # scale 0: every window from atan2
+    assert las.fan[2] > 0.0  # the table is in use for this robot
+    las.fan = (np.full(1, np.inf), np.zeros(1, np.int64), 0.0)  # scale 0: every window from atan2
     las.sense(poses, seeds, 2, rays_out=b)
     assert np.array_equal(a, b)
 
@@ -145,7 +145,7 @@ def test_motion_through_the_grid_is_bit_for_bit_the_flat_loop(clutter, robot):
         hb, _ = b.move(rows, pb, seeds, t, dirs, mags, np.ones(n, bool))
         assert np.array_equal(pa, pb) and np.array_equal(ha, hb)
         hits += ha.sum()
-    assert hits > 20                                     # the robots met the boxes
+    assert hits > 20  # the robots met the boxes
 
 
 def test_issue_example_robot_on_an_edge_line(robot):
@@ -173,8 +173,9 @@ def _edge_oracle(world, robot, pose, ref):
     out, exact = ref.copy(), np.ones(robot.rays, bool)
     segs = world.segments
     lengths = np.hypot(segs[:, 2] - segs[:, 0], segs[:, 3] - segs[:, 1])
-    along_all = np.abs(d[:, :1] * (segs[:, 3] - segs[:, 1]) - d[:, 1:] * (segs[:, 2] - segs[:, 0])) \
-        <= 1e-9 * lengths                                    # (rays, segments)
+    along_all = (
+        np.abs(d[:, :1] * (segs[:, 3] - segs[:, 1]) - d[:, 1:] * (segs[:, 2] - segs[:, 0])) <= 1e-9 * lengths
+    )  # (rays, segments)
     for k in np.flatnonzero(along_all.any(axis=1)):
         space, shapes = pymunk_space(world, with_shapes=True)
         space.remove(*[shapes[j] for j in np.flatnonzero(along_all[k])])
@@ -225,13 +226,16 @@ _SPACE = pymunk_space(_EDGE_WORLD)
 
 def test_free_segment_seen_end_on_is_invisible(robot):
     # documented in docs/sim.md: a zero-thickness segment has nothing to cross end-on
-    world = World("end-on", (3.0, 3.0), (Obstacle("s", "segment", np.array([[1.0, 1.5], [2.0, 1.5]]), False),)
-                  + tuple(arena_walls(3.0, 3.0)))
+    world = World(
+        "end-on",
+        (3.0, 3.0),
+        (Obstacle("s", "segment", np.array([[1.0, 1.5], [2.0, 1.5]]), False),) + tuple(arena_walls(3.0, 3.0)),
+    )
     k = int(np.argmin(np.abs(robot.ray_angles())))
     rays, _ = scan(world, robot, np.array([0.5, 1.5, -robot.ray_angles()[k]]))
-    assert rays[k] == pytest.approx(2.5, abs=1e-9)        # the far wall, through the segment
+    assert rays[k] == pytest.approx(2.5, abs=1e-9)  # the far wall, through the segment
     ref = reference_scan(pymunk_space(world), robot, np.array([0.5, 1.5, -robot.ray_angles()[k]]))
-    assert ref[k] == pytest.approx(2.5, abs=1e-9)          # pymunk sees through it too
+    assert ref[k] == pytest.approx(2.5, abs=1e-9)  # pymunk sees through it too
 
 
 def test_a_robot_touching_a_wall_can_leave_it(robot):
@@ -239,25 +243,35 @@ def test_a_robot_touching_a_wall_can_leave_it(robot):
     r = robot.radius
     for heading, free in ((0.0, True), (math.pi / 2, True), (math.pi, False), (0.3, True), (2.5, False)):
         mo = Motion(world, robot)
-        p = np.array([[r, 1.0, heading]])              # touching the wall x = 0
-        hit, _ = mo.move(np.zeros(1, np.int64), p, np.zeros(1, np.uint64), 0, np.zeros(1, np.int64),
-                         np.full(1, 15), np.ones(1, bool), noise=False)
+        p = np.array([[r, 1.0, heading]])  # touching the wall x = 0
+        hit, _ = mo.move(
+            np.zeros(1, np.int64),
+            p,
+            np.zeros(1, np.uint64),
+            0,
+            np.zeros(1, np.int64),
+            np.full(1, 15),
+            np.ones(1, bool),
+            noise=False,
+        )
         moved = math.hypot(p[0, 0] - r, p[0, 1] - 1.0)
         if free:
             assert not hit[0] and moved == pytest.approx(robot.advance[15], abs=1e-12), heading
         else:
             assert hit[0] and moved < 1e-6, heading
-        assert p[0, 0] >= r - 1e-12                    # never into the wall
+        assert p[0, 0] >= r - 1e-12  # never into the wall
 
 
 def test_benchmark_smoke_parses_the_sweep():
-    res = subprocess.run([sys.executable, str(ROOT / "benchmarks/sim.py"), "--quick"], capture_output=True,
-                         text=True, timeout=300)
+    res = subprocess.run(
+        [sys.executable, str(ROOT / "benchmarks/sim.py"), "--quick"], capture_output=True, text=True, timeout=300
+    )
     assert res.returncode == 0, res.stderr
-    rows = re.findall(r"segments\s+(\d+): batched\s+([\d,]+) robot-steps/s\s+reference\s+([\d,]+)\s+ratio\s+([\d.]+)x",
-                      res.stdout)
+    rows = re.findall(
+        r"segments\s+(\d+): batched\s+([\d,]+) robot-steps/s\s+reference\s+([\d,]+)\s+ratio\s+([\d.]+)x", res.stdout
+    )
     assert [int(n) for n, *_ in rows][0] == 8 and len(rows) == 3, res.stdout
-    for n, rate, ref, ratio in rows:
+    for _n, rate, ref, ratio in rows:
         rate, ref, ratio = (float(v.replace(",", "")) for v in (rate, ref, ratio))
         assert rate > 0 and ref > 0 and ratio == pytest.approx(rate / ref, rel=0.05, abs=0.1)
     env = re.search(r"RobotEnv B = 1:\s+([\d,]+) steps/s", res.stdout)
@@ -277,7 +291,10 @@ def test_clearance_near_a_start_through_the_grid_is_the_full_clearance(clutter, 
         assert inside.any() and (~inside).any()
         assert np.allclose(near[inside], full[inside], rtol=0, atol=1e-12) and np.isinf(near[~inside]).all()
     # a start that overlaps a box is refused, with its true clearance
-    k = next(int(k) for k in np.flatnonzero((full < robot.radius - 1e-3) & (full > 1e-3))
-             if clutter.inside_obstacle(pts[k]) is None)
+    k = next(
+        int(k)
+        for k in np.flatnonzero((full < robot.radius - 1e-3) & (full > 1e-3))
+        if clutter.inside_obstacle(pts[k]) is None
+    )
     with pytest.raises(ValueError, match=f"clearance {full[k]:.3f} m"):
         check_starts(clutter, robot, np.array([[pts[k, 0], pts[k, 1], 0.0]]))

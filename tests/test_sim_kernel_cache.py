@@ -5,15 +5,15 @@ from subsume.sim import _kernel_cache as kc
 
 def test_a_changed_source_drops_the_cached_kernels(tmp_path, monkeypatch):
     monkeypatch.setattr(kc, "_cache_dirs", lambda: [tmp_path / "cache"])
-    kc.drop_stale_kernels()                                   # first import: the stamp is written
+    kc.drop_stale_kernels()  # first import: the stamp is written
     assert (tmp_path / "cache" / kc._STAMP).read_text() == kc.sources_digest()
     kernel = tmp_path / "cache" / "laser._sense_rows-181.py311.nbi"
     kernel.write_bytes(b"compiled")
     (tmp_path / "cache" / "notes.pyc").write_bytes(b"python")
-    kc.drop_stale_kernels()                                   # sources unchanged: the kernel stays
+    kc.drop_stale_kernels()  # sources unchanged: the kernel stays
     assert kernel.exists()
     monkeypatch.setattr(kc, "sources_digest", lambda: "another cast.py")
-    kc.drop_stale_kernels()                                   # a source changed: kernels go, the rest stays
+    kc.drop_stale_kernels()  # a source changed: kernels go, the rest stays
     assert not kernel.exists() and (tmp_path / "cache" / "notes.pyc").exists()
     assert (tmp_path / "cache" / kc._STAMP).read_text() == "another cast.py"
 

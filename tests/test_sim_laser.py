@@ -12,7 +12,7 @@ from subsume.sim.robot import load_robot
 from subsume.sim.world_spec import load_world
 
 ROOT = Path(__file__).resolve().parent.parent
-LAB = ROOT / "examples" / "lab"   # the lab's own world files
+LAB = ROOT / "examples" / "lab"  # the lab's own world files
 
 
 def free_poses(world, n, seed, margin=0.0):
@@ -34,18 +34,20 @@ def paper():
 def test_batched_laser_matches_pymunk_reference(world_file):
     world, robot = load_world(world_file), load_robot("paper")
     poses = free_poses(world, 60, seed=7)
-    rays, _ = scan(world, robot, poses)             # all robots at once, compiled
+    rays, _ = scan(world, robot, poses)  # all robots at once, compiled
     space = pymunk_space(world)
     ref = np.array([reference_scan(space, robot, p) for p in poses])
     assert np.abs(rays - ref).max() < 1e-9
-    assert (ref < robot.max_range).mean() > 0.5     # the test saw hits, not only max-range readings
+    assert (ref < robot.max_range).mean() > 0.5  # the test saw hits, not only max-range readings
 
 
 def test_laser_with_free_segments_and_short_range(tmp_path):
     p = tmp_path / "w.yaml"
-    p.write_text("arena: [3, 3]\nwalls: false\nobstacles:\n"
-                 "  - {name: a, segment: [1.0, 0.2, 1.0, 2.8]}\n  - {name: b, segment: [0.5, 2.0, 2.5, 1.5]}\n"
-                 "  - {name: c, polygon: [[2, 0.3], [2.6, 0.5], [2.2, 1.0]]}\n")
+    p.write_text(
+        "arena: [3, 3]\nwalls: false\nobstacles:\n"
+        "  - {name: a, segment: [1.0, 0.2, 1.0, 2.8]}\n  - {name: b, segment: [0.5, 2.0, 2.5, 1.5]}\n"
+        "  - {name: c, polygon: [[2, 0.3], [2.6, 0.5], [2.2, 1.0]]}\n"
+    )
     world = load_world(p)
     robot = load_robot("paper")
     poses = free_poses(world, 60, seed=3)
@@ -53,7 +55,7 @@ def test_laser_with_free_segments_and_short_range(tmp_path):
     space = pymunk_space(world)
     ref = np.array([reference_scan(space, robot, q) for q in poses])
     assert np.abs(rays - ref).max() < 1e-9
-    assert (ref == robot.max_range).any()           # open world: some rays see nothing
+    assert (ref == robot.max_range).any()  # open world: some rays see nothing
 
 
 def test_bits_are_region_means_below_threshold(paper):
@@ -63,7 +65,7 @@ def test_bits_are_region_means_below_threshold(paper):
         rays, bits = scan(world, robot, poses, seeds=np.arange(40), tick=2, noise=noise)
         for i, inp in enumerate(robot.inputs):
             if inp.kind == "region":
-                mean = rays[:, inp.start:inp.start + inp.count].mean(axis=1)
+                mean = rays[:, inp.start : inp.start + inp.count].mean(axis=1)
                 assert np.array_equal(bits[:, i], (mean < inp.threshold).astype(int))
     # in front of the obstacle's face both front halves fire, the sides do not
     _, b = scan(world, robot, np.array([1.1, 1.0, 0.0]))
@@ -111,12 +113,14 @@ def test_casting_only_wanted_regions_gives_the_same_bits(paper):
 
 
 def test_goal_bits(paper):
-    world, robot = paper                       # goal at (2.6, 1.0), tolerance 0.15
-    cases = [((2.0, 1.0, 0.0), (0, 0, 0)),      # ahead
-             ((2.0, 1.0, -0.5), (1, 0, 0)),     # goal 29 deg to the left
-             ((2.0, 1.0, 0.5), (0, 1, 0)),      # to the right
-             ((2.0, 1.0, math.pi), (1, 1, 0)),  # behind
-             ((2.55, 1.0, 0.0), (0, 0, 1))]     # within tolerance
+    world, robot = paper  # goal at (2.6, 1.0), tolerance 0.15
+    cases = [
+        ((2.0, 1.0, 0.0), (0, 0, 0)),  # ahead
+        ((2.0, 1.0, -0.5), (1, 0, 0)),  # goal 29 deg to the left
+        ((2.0, 1.0, 0.5), (0, 1, 0)),  # to the right
+        ((2.0, 1.0, math.pi), (1, 1, 0)),  # behind
+        ((2.55, 1.0, 0.0), (0, 0, 1)),
+    ]  # within tolerance
     for pose, want in cases:
         _, b = scan(world, robot, np.array(pose))
         got = dict(zip(robot.input_names, b))

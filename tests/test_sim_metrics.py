@@ -41,9 +41,9 @@ def test_batch_equals_single():
     poses = np.cumsum(rng.normal(0, 0.05, (5, 40, 3)), axis=1)
     lengths = np.array([40, 10, 1, 25, 2])
     got = path_similarity_batch(poses, lengths, ref, spacing=None)
-    want = [path_similarity(poses[b, :lengths[b]], ref) for b in range(5)]
+    want = [path_similarity(poses[b, : lengths[b]], ref) for b in range(5)]
     assert np.allclose(got, want, rtol=1e-12)
-    approx = path_similarity_batch(poses, lengths, ref)                 # reference resampled at 5 cm
+    approx = path_similarity_batch(poses, lengths, ref)  # reference resampled at 5 cm
     assert np.allclose(approx, want, atol=0.02)
 
 

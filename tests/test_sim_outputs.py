@@ -49,8 +49,14 @@ def recorded():
 
 def test_plot_episodes_png(tmp_path, recorded):
     stack, world, robot, ep = recorded
-    out = plot_episodes(tmp_path / "ep.png", world, ep, reference=reference_path(world, world.starts[0][:2]),
-                        rays_at=[0, 10], robot=robot)
+    out = plot_episodes(
+        tmp_path / "ep.png",
+        world,
+        ep,
+        reference=reference_path(world, world.starts[0][:2]),
+        rays_at=[0, 10],
+        robot=robot,
+    )
     h, w, _ = png_shape(out)
     assert w > 500 and h > 300
     # without recorded rays the laser is recast for the poses
@@ -62,23 +68,58 @@ def test_plot_episodes_png(tmp_path, recorded):
 
 def test_record_episodes_rrd(tmp_path, recorded):
     stack, world, robot, ep = recorded
-    out = record_episodes(tmp_path / "ep.rrd", stack, world, robot, ep,
-                          reference=reference_path(world, world.starts[0][:2]), ray_robots=(0, 1))
+    out = record_episodes(
+        tmp_path / "ep.rrd",
+        stack,
+        world,
+        robot,
+        ep,
+        reference=reference_path(world, world.starts[0][:2]),
+        ray_robots=(0, 1),
+    )
     listing = rrd_ok(out)
-    assert out.stat().st_size > 100_000          # 2 robots x 30 ticks x 682 rays and the scalars
-    for entity in ("/robots/0/pose", "/robots/1/laser", "/robots/0/layers/seek/state", "/robots/0/layers/avoid/data",
-                   "/robots/0/layers/arrive/valid", "/robots/1/nodes/s_avoid/won", "/robots/0/nodes/s_arrive/won",
-                   "/robots/0/inputs/GL", "/robots/0/motor/dir", "/world/obstacles", "/world/reference"):
+    assert out.stat().st_size > 100_000  # 2 robots x 30 ticks x 682 rays and the scalars
+    for entity in (
+        "/robots/0/pose",
+        "/robots/1/laser",
+        "/robots/0/layers/seek/state",
+        "/robots/0/layers/avoid/data",
+        "/robots/0/layers/arrive/valid",
+        "/robots/1/nodes/s_avoid/won",
+        "/robots/0/nodes/s_arrive/won",
+        "/robots/0/inputs/GL",
+        "/robots/0/motor/dir",
+        "/world/obstacles",
+        "/world/reference",
+    ):
         assert entity in listing, entity
     with pytest.raises(ValueError, match="record=True"):
-        record_episodes(tmp_path / "x.rrd", stack, world, robot,
-                        run_episodes(stack, world, robot, np.array(world.starts[:1]), [1], max_steps=3))
+        record_episodes(
+            tmp_path / "x.rrd",
+            stack,
+            world,
+            robot,
+            run_episodes(stack, world, robot, np.array(world.starts[:1]), [1], max_steps=3),
+        )
 
 
 def test_run_command(tmp_path, monkeypatch, capsys):
     monkeypatch.chdir(tmp_path)
-    rc = main(["run", str(PAPER / "stack.yaml"), "--world", str(PAPER / "world.yaml"), "--trials", "3",
-               "--steps", "40", "--seed", "5", "--json"])
+    rc = main(
+        [
+            "run",
+            str(PAPER / "stack.yaml"),
+            "--world",
+            str(PAPER / "world.yaml"),
+            "--trials",
+            "3",
+            "--steps",
+            "40",
+            "--seed",
+            "5",
+            "--json",
+        ]
+    )
     assert rc == 0
     out = json.loads(capsys.readouterr().out)
     assert out["robot"] == "paper" and out["summary"]["trials"] == 3 and len(out["trials"]) == 3
@@ -91,8 +132,22 @@ def test_run_command(tmp_path, monkeypatch, capsys):
     rrd_ok(rrd)
     # the table form, other output paths (in a directory that exists: a missing one is refused)
     (tmp_path / "a").mkdir()
-    rc = main(["run", str(PAPER / "stack.yaml"), "--world", str(PAPER / "world.yaml"), "--trials", "2",
-               "--steps", "20", "--png", "a/b.png", "--no-rrd", "--no-noise"])
+    rc = main(
+        [
+            "run",
+            str(PAPER / "stack.yaml"),
+            "--world",
+            str(PAPER / "world.yaml"),
+            "--trials",
+            "2",
+            "--steps",
+            "20",
+            "--png",
+            "a/b.png",
+            "--no-rrd",
+            "--no-noise",
+        ]
+    )
     assert rc == 0 and (tmp_path / "a/b.png").exists()
     text = capsys.readouterr().out
     assert "DistDest" in text and "reached 0/2" in text
@@ -103,7 +158,7 @@ def test_scan_command(tmp_path, capsys):
     assert main(["scan", world, "--pose", "1.1", "1.0", "0", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert len(out["readings"]) == 682 and out["bits"]["LS"] == 1 and out["bits"]["RS"] == 1
-    assert min(out["readings"]) == pytest.approx(0.15, abs=1e-5)     # the face is 0.15 m ahead
+    assert min(out["readings"]) == pytest.approx(0.15, abs=1e-5)  # the face is 0.15 m ahead
     assert main(["scan", world, "--pose", "0.5", "1.0", "0", "--noise", "--png", str(tmp_path / "s.png")]) == 0
     text = capsys.readouterr().out
     assert "LS = 0" in text and "681:" not in text and " 680: " in text
@@ -127,6 +182,19 @@ def test_user_errors_exit_2(tmp_path, capsys):
     bad.write_text("arena: [1, 1]\nobstacles: [{name: tri, polygon: [[0.1, 0.1], [0.2, 0.2]]}]\n")
     assert main(["plan", str(bad)]) == 2
     assert "tri" in capsys.readouterr().err
-    assert main(["run", str(PAPER / "stack.yaml"), "--world", str(PAPER / "world.yaml"), "--robot", "paper4",
-                 "--no-png", "--no-rrd"]) == 2
+    assert (
+        main(
+            [
+                "run",
+                str(PAPER / "stack.yaml"),
+                "--world",
+                str(PAPER / "world.yaml"),
+                "--robot",
+                "paper4",
+                "--no-png",
+                "--no-rrd",
+            ]
+        )
+        == 2
+    )
     assert "not an input of robot paper4" in capsys.readouterr().err

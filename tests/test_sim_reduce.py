@@ -10,7 +10,13 @@ from subsume.sim.robot import load_robot, parse_robot
 from subsume.sim.world_spec import parse_world
 from subsume.yamlio import SpecErrors, load_text
 
-WORLD = "arena: [3, 2]\nobstacles:\n  - {name: b, rect: [1.0, 1.0, 1.5, 1.5]}\nstarts: [[0.5, 0.5, 0]]\ngoal: {at: [2.5, 1.5]}\n"
+WORLD = (
+    "arena: [3, 2]\n"
+    "obstacles:\n"
+    "  - {name: b, rect: [1.0, 1.0, 1.5, 1.5]}\n"
+    "starts: [[0.5, 0.5, 0]]\n"
+    "goal: {at: [2.5, 1.5]}\n"
+)
 ROBOT = """inputs:
   F: {degrees: [-45, 45], threshold: 0.25}
   Fmin: {degrees: [-45, 45], threshold: 0.25, reduce: min}
@@ -21,7 +27,7 @@ ROBOT = """inputs:
 
 def test_min_and_quantile_see_a_corner_the_mean_misses():
     world, robot = parse_world(load_text(WORLD)), parse_robot(load_text(ROBOT))
-    pose = np.array([0.9, 0.9, math.radians(45)])       # 9 cm from the box corner, facing it
+    pose = np.array([0.9, 0.9, math.radians(45)])  # 9 cm from the box corner, facing it
     rays, bits = scan(world, robot, pose)
     v = region_values(robot, rays)
     assert v["Fmin"] == pytest.approx(math.hypot(0.1, 0.1), abs=2e-3)
@@ -44,7 +50,7 @@ def test_noisy_bits_are_the_statistic_of_the_noisy_readings():
     for b in range(40):
         v = region_values(robot, rays[b])
         assert list(bits[b]) == [int(v[n] < 0.25) for n in ("F", "Fmin", "Fq", "Fmean")]
-    assert bits[:, 1].sum() >= bits[:, 2].sum() >= bits[:, 0].sum()   # min >= q0.1 >= mean, in hits
+    assert bits[:, 1].sum() >= bits[:, 2].sum() >= bits[:, 0].sum()  # min >= q0.1 >= mean, in hits
     assert bits[:, 1].sum() > bits[:, 0].sum()
 
 

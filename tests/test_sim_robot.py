@@ -18,7 +18,7 @@ def test_paper_preset():
     assert r.diameter == 0.10 and r.rays == 682
     assert r.span_deg == pytest.approx(682 * 360 / 1024)
     a = r.ray_angles()
-    assert a[0] < 0 < a[-1] and a[0] == pytest.approx(-a[-1])          # ray 0 rightmost
+    assert a[0] < 0 < a[-1] and a[0] == pytest.approx(-a[-1])  # ray 0 rightmost
     ls, rs = r.input("LS"), r.input("RS")
     assert a[ls.start] > 0 and math.degrees(a[ls.start + ls.count - 1]) == pytest.approx(45, abs=0.5)
     assert a[rs.start + rs.count - 1] < 0 and math.degrees(a[rs.start]) == pytest.approx(-45, abs=0.5)
@@ -64,14 +64,17 @@ inputs:
     assert math.degrees(a[f.start - 1]) < -10 and math.degrees(a[f.start + f.count]) > 10
 
 
-@pytest.mark.parametrize("body, message", [
-    ("inputs: {X: {region: [680, 10], threshold: 0.2}}", "does not fit"),
-    ("inputs: {X: {region: [0, 10]}}", "threshold"),
-    ("inputs: {X: goal_up}", "virtual input"),
-    ("motion: {advance: [0, 1, 2]}\ninputs: {X: at_goal}", "16"),
-    ("noise: {range: {type: pink, scale: 1}}\ninputs: {X: at_goal}", "noise is"),
-    ("diameter: -1\ninputs: {X: at_goal}", "positive"),
-])
+@pytest.mark.parametrize(
+    "body, message",
+    [
+        ("inputs: {X: {region: [680, 10], threshold: 0.2}}", "does not fit"),
+        ("inputs: {X: {region: [0, 10]}}", "threshold"),
+        ("inputs: {X: goal_up}", "virtual input"),
+        ("motion: {advance: [0, 1, 2]}\ninputs: {X: at_goal}", "16"),
+        ("noise: {range: {type: pink, scale: 1}}\ninputs: {X: at_goal}", "noise is"),
+        ("diameter: -1\ninputs: {X: at_goal}", "positive"),
+    ],
+)
 def test_bad_robot_files(tmp_path, body, message):
     p = tmp_path / "bad.yaml"
     p.write_text(body + "\n")
@@ -81,21 +84,27 @@ def test_bad_robot_files(tmp_path, body, message):
 
 
 def test_stack_names_a_preset_or_a_file(tmp_path):
-    base = "sensors: {LS: 1, RS: 1}\nactuators: {motors: motor}\nlayers:\n  a: {file: %s}\n" \
-           "wires: [LS -> a.LS, RS -> a.RS, a -> motors]\n" % (ROOT / "layers/avoider_lab.yaml")
+    base = (
+        "sensors: {LS: 1, RS: 1}\nactuators: {motors: motor}\nlayers:\n  a: {file: %s}\n"
+        "wires: [LS -> a.LS, RS -> a.RS, a -> motors]\n" % (ROOT / "layers/avoider_lab.yaml")
+    )
     st = loads_stack("robot: paper2\n" + base, str(tmp_path / "s.yaml"))
     assert st.robot == "paper2" and robot_for(st).name == "paper2"
     (tmp_path / "robots").mkdir()
-    (tmp_path / "robots/r.yaml").write_text((ROOT / "subsume/sim/robots/paper2.yaml").read_text().replace("paper2", "mine"))
+    (tmp_path / "robots/r.yaml").write_text(
+        (ROOT / "subsume/sim/robots/paper2.yaml").read_text().replace("paper2", "mine")
+    )
     st = loads_stack("robot: robots/r.yaml\n" + base, str(tmp_path / "s.yaml"))
     assert st.robot == str((tmp_path / "robots/r.yaml").resolve()) and robot_for(st).name == "mine"
-    assert robot_for(st, "paper").name == "paper"                   # a flag overrides the stack
+    assert robot_for(st, "paper").name == "paper"  # a flag overrides the stack
     assert robot_for(loads_stack(base, str(tmp_path / "s.yaml"))).name == "paper"
 
 
 def test_stack_sensor_missing_from_robot(tmp_path):
-    st = loads_stack("sensors: {LS: 1, RS: 1}\nactuators: {motors: motor}\nlayers:\n  a: {file: %s}\n"
-                     "wires: [LS -> a.LS, RS -> a.RS, a -> motors]\n" % (ROOT / "layers/avoider_lab.yaml"))
+    st = loads_stack(
+        "sensors: {LS: 1, RS: 1}\nactuators: {motors: motor}\nlayers:\n  a: {file: %s}\n"
+        "wires: [LS -> a.LS, RS -> a.RS, a -> motors]\n" % (ROOT / "layers/avoider_lab.yaml")
+    )
     assert load_robot("paper").input_columns(st) == [0, 1]
     with pytest.raises(SpecErrors, match="not an input of robot paper4"):
         load_robot("paper4").input_columns(st)

@@ -11,7 +11,7 @@ from subsume.sim.world_spec import load_world
 from subsume.yamlio import SpecErrors
 
 ROOT = Path(__file__).resolve().parent.parent
-LAB = ROOT / "examples" / "lab"   # the lab's own world files
+LAB = ROOT / "examples" / "lab"  # the lab's own world files
 
 
 def write(tmp_path: Path, text: str, name: str = "w.yaml") -> Path:
@@ -23,26 +23,28 @@ def write(tmp_path: Path, text: str, name: str = "w.yaml") -> Path:
 def test_paper_world_geometry():
     w = load_world(ROOT / "examples/paper/world.yaml")
     assert w.size == (3.0, 2.0)
-    assert len(w.segments) == 8          # the box's 4 edges and the 4 arena walls
+    assert len(w.segments) == 8  # the box's 4 edges and the 4 arena walls
     box = [o for o in w.obstacles if o.kind == "obstacle"]
     assert len(box) == 1
     xs, ys = box[0].points[:, 0], box[0].points[:, 1]
-    assert (xs.max() - xs.min(), ys.max() - ys.min()) == (0.5, 1.0)   # the paper's 1.0 x 0.5 m obstacle
+    assert (xs.max() - xs.min(), ys.max() - ys.min()) == (0.5, 1.0)  # the paper's 1.0 x 0.5 m obstacle
     assert w.goal == (2.6, 1.0) and w.goal_tolerance == 0.15
     assert len(w.starts) >= 5 and all(s[0] < 1.25 for s in w.starts)  # starts in front of it
     assert w.topo is None
 
 
-@pytest.mark.parametrize("name, n_obstacles, n_nodes", [("bug", 1, 8), ("obstacle", 1, 4), ("obstacles", 9, 61),
-                                                        ("room", 1, None), ("empty", 0, None)])
+@pytest.mark.parametrize(
+    "name, n_obstacles, n_nodes",
+    [("bug", 1, 8), ("obstacle", 1, 4), ("obstacles", 9, 61), ("room", 1, None), ("empty", 0, None)],
+)
 def test_lab_worlds_load(name, n_obstacles, n_nodes):
     w = load_world(LAB / f"{name}.wrl")
     assert w.size == (1.0, 1.0)
     assert sum(o.kind == "obstacle" for o in w.obstacles) == n_obstacles
     assert sum(o.kind == "wall" for o in w.obstacles) == 4
-    assert not w.walls                   # the lab draws its walls as polygons
+    assert not w.walls  # the lab draws its walls as polygons
     if n_nodes is None:
-        assert w.topo is None            # empty .top beside it
+        assert w.topo is None  # empty .top beside it
     else:
         assert w.topo.number_of_nodes() == n_nodes
         assert all("pos" in d for _, d in w.topo.nodes(data=True))
@@ -59,15 +61,18 @@ def test_top_file_given_explicitly(tmp_path):
 
 
 def test_yaml_world_with_wrl_geometry_and_map(tmp_path):
-    p = write(tmp_path, f"""
+    p = write(
+        tmp_path,
+        f"""
 world: lab-room
-wrl: {LAB / 'room.wrl'}
+wrl: {LAB / "room.wrl"}
 starts: [[0.2, 0.45, 0.0]]
 goal: {{at: [0.8, 0.45], tolerance: 0.05}}
 map:
   nodes: {{a: [0.3, 0.2], b: [0.7, 0.2]}}
   edges: [[a, b]]
-""")
+""",
+    )
     w = load_world(p)
     assert w.goal == (0.8, 0.45) and w.starts == ((0.2, 0.45, 0.0),)
     assert w.topo.edges["a", "b"]["weight"] == pytest.approx(0.4)
@@ -75,7 +80,9 @@ map:
 
 
 def test_yaml_shapes(tmp_path):
-    p = write(tmp_path, """
+    p = write(
+        tmp_path,
+        """
 arena: {width: 2, height: 1}
 walls: false
 obstacles:
@@ -83,7 +90,8 @@ obstacles:
   - {name: fence, segment: [1.0, 0.0, 1.0, 0.5]}
 starts: [{x: 0.1, y: 0.8, theta_deg: 90}]
 goal: [1.5, 0.5]
-""")
+""",
+    )
     w = load_world(p)
     assert len(w.segments) == 4
     assert w.starts[0][2] == pytest.approx(np.pi / 2)
@@ -93,10 +101,16 @@ goal: [1.5, 0.5]
 BAD = [
     ("obstacles: [{name: box, rect: [0.5, .nan, 1.0, 1.0]}]", "box", "NaN"),
     ("obstacles: [{name: sliver, polygon: [[0.5, 0.5], [1.0, 0.5]]}]", "sliver", "at least 3 vertices"),
-    ("obstacles: [{name: bowtie, polygon: [[0.2, 0.2], [0.6, 0.6], [0.6, 0.2], [0.2, 0.6]]}]", "bowtie",
-     "self-intersecting"),
-    ("obstacles: [{name: box, rect: [0.5, 0.5, 1.0, 1.0]}]\nstarts: [[0.7, 0.7, 0]]", "starts[0]",
-     "inside obstacle box"),
+    (
+        "obstacles: [{name: bowtie, polygon: [[0.2, 0.2], [0.6, 0.6], [0.6, 0.2], [0.2, 0.6]]}]",
+        "bowtie",
+        "self-intersecting",
+    ),
+    (
+        "obstacles: [{name: box, rect: [0.5, 0.5, 1.0, 1.0]}]\nstarts: [[0.7, 0.7, 0]]",
+        "starts[0]",
+        "inside obstacle box",
+    ),
     ("goal: {at: [5.0, 0.5]}", "goal", "outside the arena"),
     ("starts: [[-1, 0.5, 0]]", "starts[0]", "outside the arena"),
     ("obstacles: [{name: box, rect: [0.5, 0.5, 0.4, 1.0]}]", "box", "x1 > x0"),
@@ -132,7 +146,7 @@ def test_missing_arena(tmp_path):
 def test_intersection_helpers():
     a, b = np.array([0.0, 0.0]), np.array([1.0, 1.0])
     assert segments_intersect(a, b, np.array([0.0, 1.0]), np.array([1.0, 0.0]))
-    assert segments_intersect(a, b, np.array([1.0, 1.0]), np.array([2.0, 0.0]))      # touching at an end
+    assert segments_intersect(a, b, np.array([1.0, 1.0]), np.array([2.0, 0.0]))  # touching at an end
     assert not segments_intersect(a, b, np.array([0.0, 0.5]), np.array([0.4, 0.9]))
     square = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], float)
     assert self_intersection(square) is None

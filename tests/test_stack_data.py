@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import pickle
 from dataclasses import replace
 from pathlib import Path
@@ -17,24 +18,44 @@ from subsume.yamlio import SpecErrors
 
 ROOT = Path(__file__).resolve().parent.parent
 
-SEEK = {"states": 1, "inputs": ["GL", "GR"], "table": {0: {
-    "00": {"next": 0, "dir": "forward", "mag": 15}, "01": {"next": 0, "dir": "right", "mag": 3},
-    "10": {"next": 0, "dir": "left", "mag": 3}, "11": {"next": 0, "dir": "forward", "mag": 15}}}}
+SEEK = {
+    "states": 1,
+    "inputs": ["GL", "GR"],
+    "table": {
+        0: {
+            "00": {"next": 0, "dir": "forward", "mag": 15},
+            "01": {"next": 0, "dir": "right", "mag": 3},
+            "10": {"next": 0, "dir": "left", "mag": 3},
+            "11": {"next": 0, "dir": "forward", "mag": 15},
+        }
+    },
+}
 
 
 def data() -> dict:
-    return {"stack": "seek-avoid", "sensors": {"GL": 1, "GR": 1, "LS": 1, "RS": 1}, "actuators": {"motors": "motor"},
-            "layers": {"seek": SEEK, "avoid": load_layer(ROOT / "layers" / "avoid.yaml")},
-            "nodes": {"s": {"type": "suppress", "hold": 2}},
-            "wires": ["GL -> seek.GL", "GR -> seek.GR", "LS -> avoid.LS", "RS -> avoid.RS", "seek -> s.in",
-                      "avoid -> s.by", "s -> motors"]}
+    return {
+        "stack": "seek-avoid",
+        "sensors": {"GL": 1, "GR": 1, "LS": 1, "RS": 1},
+        "actuators": {"motors": "motor"},
+        "layers": {"seek": SEEK, "avoid": load_layer(ROOT / "layers" / "avoid.yaml")},
+        "nodes": {"s": {"type": "suppress", "hold": 2}},
+        "wires": [
+            "GL -> seek.GL",
+            "GR -> seek.GR",
+            "LS -> avoid.LS",
+            "RS -> avoid.RS",
+            "seek -> s.in",
+            "avoid -> s.by",
+            "s -> motors",
+        ],
+    }
 
 
 def test_a_stack_from_data_equals_the_same_stack_from_yaml(tmp_path):
     built = build_stack(data())
     path = write_stack(tmp_path / "s.yaml", built)
     loaded = load_stack(path)
-    assert loaded == built                        # same parts, wires, tables
+    assert loaded == built  # same parts, wires, tables
     assert build_stack(loaded.to_dict()) == built  # and back through plain data
     # both step identically
     a, b = Machine(built), Machine(loaded)
@@ -58,35 +79,47 @@ def test_models_are_frozen_and_copies_share_nothing_mutable():
     st = build_stack(data())
     with pytest.raises(TypeError):
         st.layers["seek"] = st.layers["avoid"]
-    with pytest.raises(Exception):
+    with pytest.raises(dataclasses.FrozenInstanceError):
         st.name = "x"  # type: ignore[misc]
     with pytest.raises(ValueError):
         st.layers["seek"].words[0] = 1
     other = st.with_layer("seek", st.layers["seek"].with_words(np.zeros(st.layers["seek"].n_words, np.int64)))
     assert other.layer_files is not st.layer_files and other.layers is not st.layers
     assert np.array_equal(st.layers["seek"].words, build_stack(data()).layers["seek"].words)
-    assert pickle.loads(pickle.dumps(st)) == st   # worker processes and Dask get it whole
+    assert pickle.loads(pickle.dumps(st)) == st  # worker processes and Dask get it whole
 
 
 def test_replace_layer_rewires_a_new_geometry_from_sensors():
     st = build_stack(data())
-    four = build_layer({"states": 2, "inputs": ["FL", "FR", "L", "R"],
-                        "table": {0: {"any": {"next": 1, "dir": "forward", "mag": 15}},
-                                  1: {"any": {"next": 0, "dir": "left", "mag": 3}}}})
+    four = build_layer(
+        {
+            "states": 2,
+            "inputs": ["FL", "FR", "L", "R"],
+            "table": {
+                0: {"any": {"next": 1, "dir": "forward", "mag": 15}},
+                1: {"any": {"next": 0, "dir": "left", "mag": 3}},
+            },
+        }
+    )
     new = st.replace_layer("avoid", four, frozen=False, file="/tmp/avoid4.yaml")
-    assert [str(w) for w in new.wires if w.sink == "avoid"] == ["FL -> avoid.FL", "FR -> avoid.FR", "L -> avoid.L",
-                                                                 "R -> avoid.R"]
+    assert [str(w) for w in new.wires if w.sink == "avoid"] == [
+        "FL -> avoid.FL",
+        "FR -> avoid.FR",
+        "L -> avoid.L",
+        "R -> avoid.R",
+    ]
     assert "LS" not in new.sensors and new.sensors["FL"] == 1 and new.frozen["avoid"] is False
     assert new.layer_files["avoid"] == "/tmp/avoid4.yaml" and st.layers["avoid"].inputs == (("LS", 1), ("RS", 1))
     assert "avoid:" in dump_stack(new)
-    wide = build_layer({"states": 1, "inputs": ["LS"], "outputs": {"x": 3},
-                        "table": {0: {"any": {"next": 0, "x": 1}}}})
+    wide = build_layer({"states": 1, "inputs": ["LS"], "outputs": {"x": 3}, "table": {0: {"any": {"next": 0, "x": 1}}}})
     with pytest.raises(SpecErrors, match="width mismatch"):
         st.replace_layer("avoid", wide)
 
 
 def test_registers_round_trip_and_network_is_pure():
-    st = loads_stack((ROOT / "examples" / "three_layers.yaml").read_text(), str(ROOT / "examples" / "three_layers.yaml"))
+    st = loads_stack(
+        (ROOT / "examples" / "three_layers.yaml").read_text(), str(ROOT / "examples" / "three_layers.yaml")
+    )
     m = Machine(st)
     rng = np.random.default_rng(3)
     sensors = [{n: int(rng.integers(2)) for n in st.sensors} for _ in range(40)]
@@ -94,11 +127,12 @@ def test_registers_round_trip_and_network_is_pure():
         m.step(s)
     snap = m.registers()
     before = m.network(sensors[20])
-    assert m.registers() == snap and m.network(sensors[20]) == before   # looking changes nothing
+    assert m.registers() == snap and m.network(sensors[20]) == before  # looking changes nothing
     tail = [m.step(s) for s in sensors[20:]]
     m.reset()
-    assert m.registers() == Registers({n: 0 for n in st.layers}, {n: Message(0, False) for n in st.layers},
-                                      {n: 0 for n in st.nodes})
+    assert m.registers() == Registers(
+        {n: 0 for n in st.layers}, {n: Message(0, False) for n in st.layers}, {n: 0 for n in st.nodes}
+    )
     m.load_registers(snap)
     assert [m.step(s) for s in sensors[20:]] == tail
     # the address a layer reads is the one its table is indexed with

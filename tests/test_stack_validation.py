@@ -102,16 +102,18 @@ def test_input_driven_twice(tmp_path, capsys):
 
 
 def test_combinational_cycle(tmp_path, capsys):
-    wires = ("  - avoider -> a.in\n  - b -> a.by\n  - a -> b.in\n  - avoider -> b.by\n  - a -> motors")
+    wires = "  - avoider -> a.in\n  - b -> a.by\n  - a -> b.in\n  - avoider -> b.by\n  - a -> motors"
     text = GOOD.replace("  - avoider -> motors", wires).replace(
-        "wires:", "nodes:\n  a: {type: suppress, hold: 1}\n  b: {type: inhibit}\nwires:")
+        "wires:", "nodes:\n  a: {type: suppress, hold: 1}\n  b: {type: inhibit}\nwires:"
+    )
     rc, err, path = run_check(tmp_path, text, capsys)
     assert_reported(rc, err, path, line_of(text, "b -> a.by"), "wires", "combinational cycle")
 
 
 def test_loop_through_a_registered_layer_is_legal(tmp_path, capsys):
-    (tmp_path / "tiny.yaml").write_text(TINY_LAYER.replace("[a]", "[a, b, c, d, e, f]").replace(
-        "inputs: [a, b, c, d, e, f]", "inputs: [{x: 6}]"))
+    (tmp_path / "tiny.yaml").write_text(
+        TINY_LAYER.replace("[a]", "[a, b, c, d, e, f]").replace("inputs: [a, b, c, d, e, f]", "inputs: [{x: 6}]")
+    )
     text = textwrap.dedent("""\
         sensors: {LS: 1}
         actuators: {motors: motor}
@@ -138,8 +140,9 @@ def test_table_size_does_not_match(tmp_path, capsys):
 
 
 def test_table_pattern_does_not_match_inputs(tmp_path, capsys):
-    bad = TINY_LAYER.replace("  0: {any: {next: 1, dir: forward, mag: 15}}",
-                             '  0: {"01": {next: 1, dir: forward, mag: 15}}')
+    bad = TINY_LAYER.replace(
+        "  0: {any: {next: 1, dir: forward, mag: 15}}", '  0: {"01": {next: 1, dir: forward, mag: 15}}'
+    )
     rc, err, path = run_check(tmp_path, bad, capsys, name="bad.yaml")
     assert_reported(rc, err, path, line_of(bad, '"01"'), "01", "does not match the declared inputs")
 
@@ -188,11 +191,14 @@ def test_several_errors_are_reported_together(tmp_path, capsys):
 def test_real_process_exit_status_and_no_traceback(tmp_path):
     path = tmp_path / "s.yaml"
     path.write_text(GOOD.replace("  - RS -> avoider.RS\n", ""))
-    proc = subprocess.run([sys.executable, "-m", "subsume.cli.main", "check", str(path)], capture_output=True, text=True)
+    proc = subprocess.run(
+        [sys.executable, "-m", "subsume.cli.main", "check", str(path)], capture_output=True, text=True
+    )
     assert proc.returncode == 2
     assert "undriven input" in proc.stderr and "Traceback" not in proc.stderr
-    missing = subprocess.run([sys.executable, "-m", "subsume.cli.main", "check", str(tmp_path / "nope.yaml")],
-                             capture_output=True, text=True)
+    missing = subprocess.run(
+        [sys.executable, "-m", "subsume.cli.main", "check", str(tmp_path / "nope.yaml")], capture_output=True, text=True
+    )
     assert missing.returncode == 2 and "file not found" in missing.stderr and "Traceback" not in missing.stderr
 
 
@@ -203,8 +209,9 @@ def test_examples_are_valid(example, capsys):
     assert "ok" in out.out and "warning" not in out.err
 
 
-@pytest.mark.parametrize("path, kind", [("examples/paper/world.yaml", "a world file"),
-                                        ("examples/paper/evolve.yaml", "an evolve config")])
+@pytest.mark.parametrize(
+    "path, kind", [("examples/paper/world.yaml", "a world file"), ("examples/paper/evolve.yaml", "an evolve config")]
+)
 def test_the_wrong_kind_of_file_is_named(path, kind, capsys):
     assert main(["graph", str(ROOT / path), "-o", "unused.png"]) == 2
     err = capsys.readouterr().err

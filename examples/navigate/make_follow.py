@@ -30,12 +30,12 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent.parent))
 
 INPUTS = ["F", "FC", "RS", "LS", "P", "GL", "GR", "LB", "RB"]
-TURN_AWAY, TURN_TOWARD, PROBE, FORWARD = 8, 12, 5, 15   # magnitudes: 48, 72, 30 deg; 0.1 m
+TURN_AWAY, TURN_TOWARD, PROBE, FORWARD = 8, 12, 5, 15  # magnitudes: 48, 72, 30 deg; 0.1 m
 
 
 def rule(state: int, v: dict[str, int]) -> tuple[int, str, int, bool]:
     """(next state, direction, magnitude, valid) for one state and input word."""
-    v = {**v, "F": v["F"] | v["FC"]}   # something ahead, or close by ahead and to the side
+    v = {**v, "F": v["F"] | v["FC"]}  # something ahead, or close by ahead and to the side
     if state == 0:
         if not v["F"]:
             return 0, "forward", 2, False
@@ -43,7 +43,7 @@ def rule(state: int, v: dict[str, int]) -> tuple[int, str, int, bool]:
             return 1, "left", TURN_AWAY, True
         if v["LS"] and not v["RS"]:
             return 3, "right", TURN_AWAY, True
-        if v["LB"] and not v["RB"]:     # the wall runs on further to the left: go right
+        if v["LB"] and not v["RB"]:  # the wall runs on further to the left: go right
             return 3, "right", TURN_AWAY, True
         if v["RB"] and not v["LB"]:
             return 1, "left", TURN_AWAY, True
@@ -77,9 +77,15 @@ def layer_doc() -> dict:
                 e["valid"] = False
             row["".join(map(str, bits))] = e
         table[s] = row
-    return {"layer": "follow", "states": 5, "inputs": INPUTS, "valid": "stored",
-            "notes": "Hand-designed wall follower with the DistBug leaving rule, written by make_follow.py: "
-                     "the GA's starting point (evolve_follow.yaml, init: stack).", "table": table}
+    return {
+        "layer": "follow",
+        "states": 5,
+        "inputs": INPUTS,
+        "valid": "stored",
+        "notes": "Hand-designed wall follower with the DistBug leaving rule, written by make_follow.py: "
+        "the GA's starting point (evolve_follow.yaml, init: stack).",
+        "table": table,
+    }
 
 
 if __name__ == "__main__":
@@ -90,10 +96,19 @@ if __name__ == "__main__":
 
     doc = layer_doc()
     table = doc.pop("table")
-    text = yaml.safe_dump(doc, sort_keys=False, width=100) + "table:\n" + "".join(
-        f"  {s}:\n" + "".join(f'    "{a}": {yaml.safe_dump(e, default_flow_style=True, sort_keys=False).strip()}\n'
-                              for a, e in rows.items()) for s, rows in table.items())
+    text = (
+        yaml.safe_dump(doc, sort_keys=False, width=100)
+        + "table:\n"
+        + "".join(
+            f"  {s}:\n"
+            + "".join(
+                f'    "{a}": {yaml.safe_dump(e, default_flow_style=True, sort_keys=False).strip()}\n'
+                for a, e in rows.items()
+            )
+            for s, rows in table.items()
+        )
+    )
     out = HERE / "layers/follow.yaml"
     atomic_write(out, "# Written by make_follow.py (the rule is there); edit the rule, not this file.\n" + text)
-    load_layer(out)   # the file must load as a layer
+    load_layer(out)  # the file must load as a layer
     print(f"wrote {out}")

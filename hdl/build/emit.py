@@ -25,8 +25,8 @@ from typing import Mapping, Sequence
 import numpy as np
 from amaranth.back import rtlil, verilog
 
-from hdl.gateware.components import TableLayerHW
-from hdl.gateware.top import StackTop, module_name, top_ports
+from subsume.hdl.gateware.components import TableLayerHW
+from subsume.hdl.gateware.top import StackTop, module_name, top_ports
 from subsume.layer import TableLayer
 from subsume.stack import Stack
 from subsume.yamlio import atomic_write

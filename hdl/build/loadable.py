@@ -1,8 +1,8 @@
 """Write the ``--rom ram`` design: the stack top with its tables loadable through a UART.
 
-``emit_loadable`` writes what :func:`hdl.build.emit.emit` writes for the BRAM style (the
+``emit_loadable`` writes what :func:`subsume.hdl.build.emit.emit` writes for the BRAM style (the
 layers alone, their .hex/.mif images: the tables the design starts with), then replaces
-the top with :class:`hdl.gateware.loader.LoadableTop` and its port list. There is no
+the top with :class:`subsume.hdl.gateware.loader.LoadableTop` and its port list. There is no
 register map: the registers of a loadable top sit one level deeper (``inner``).
 """
 
@@ -12,9 +12,9 @@ import json
 import os
 from pathlib import Path
 
-from hdl.build.emit import emit, port_list, to_rtlil, to_verilog, top_name
-from hdl.gateware.loader import LoadableTop, divisor_for
-from hdl.host import protocol
+from subsume.hdl.build.emit import emit, port_list, to_rtlil, to_verilog, top_name
+from subsume.hdl.gateware.loader import LoadableTop, divisor_for
+from subsume.hdl.host import protocol
 from subsume.errors import UserError
 from subsume.stack import Stack
 from subsume.yamlio import atomic_write

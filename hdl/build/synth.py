@@ -25,9 +25,9 @@ from typing import Any, Callable
 
 from amaranth.back import rtlil
 
-from hdl.build.emit import layer_module_name, top_name
-from hdl.gateware.components import ROM_WORD_ATTR, TableLayerHW
-from hdl.gateware.top import RegisteredTop, StackTop
+from subsume.hdl.build.emit import layer_module_name, top_name
+from subsume.hdl.gateware.components import ROM_WORD_ATTR, TableLayerHW
+from subsume.hdl.gateware.top import RegisteredTop, StackTop
 from subsume.errors import MissingExtra, UserError
 from subsume.stack import Stack
 from subsume.yamlio import atomic_write_many
@@ -298,7 +298,7 @@ def build_board(stack: Stack, board: str, work_dir: str | os.PathLike, *, motor:
                         f"{target} (drop --target, or drop --board for a {target} report)")
     from amaranth_boards.icebreaker import ICEBreakerPlatform
 
-    from hdl.gateware.board import BoardTop
+    from subsume.hdl.gateware.board import BoardTop
 
     platform = ICEBreakerPlatform()
     design = BoardTop(stack, platform_clk_hz=12e6, motor=motor, rom=rom, decision_hz=decision_hz)

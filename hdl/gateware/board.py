@@ -8,7 +8,7 @@ Pins (iCEBreaker PMOD connectors, pin numbers as printed on the connector):
   4 ``right_dir``; without it, the motor actuator's fields and valid bit on PMOD1B;
 * other actuators' ports on the PMOD pins left over; the green LED shows the motor
   message's valid bit, the red LED that the driver is busy.
-* with ``rom="ram"``: the table loader (:mod:`hdl.gateware.loader`) on the board's UART
+* with ``rom="ram"``: the table loader (:mod:`subsume.hdl.gateware.loader`) on the board's UART
   (the FTDI's second channel): ``subsume load STACK --port /dev/ttyUSB1`` then writes new
   tables into the running design; the stack and the driver are held in reset meanwhile.
 
@@ -35,9 +35,9 @@ from amaranth.lib import io, wiring
 from amaranth.lib.cdc import FFSynchronizer
 from amaranth.lib.wiring import In, Out
 
-from hdl.gateware.motor import MotorDriver, MotorDriverModel, MotorParams
-from hdl.gateware.top import StackTop, actuator_ports
 from subsume.engine import Machine
+from subsume.hdl.gateware.motor import MotorDriver, MotorDriverModel, MotorParams
+from subsume.hdl.gateware.top import StackTop, actuator_ports
 from subsume.layer import unpack_fields
 from subsume.stack import Stack, motor_actuator
 from subsume.yamlio import SpecError
@@ -50,27 +50,38 @@ IO = Attrs(IO_STANDARD="SB_LVCMOS")
 
 
 class BoardTop(Elaboratable):
-    def __init__(self, stack: Stack, *, platform_clk_hz: float = 12e6, motor: bool = True, rom: str = "bram",
-                 decision_hz: float = 10.0, params: MotorParams | None = None, baud: int = 115200):
+    def __init__(
+        self,
+        stack: Stack,
+        *,
+        platform_clk_hz: float = 12e6,
+        motor: bool = True,
+        rom: str = "bram",
+        decision_hz: float = 10.0,
+        params: MotorParams | None = None,
+        baud: int = 115200,
+    ):
         self.stack = stack
         self.motor = motor
         self.params = params or MotorParams.for_clock(platform_clk_hz)
         self.period = max(1, round(platform_clk_hz / decision_hz))
         self.motor_actuator = motor_actuator_of(stack, motor)
-        self.paced = PacedStack(stack, period=self.period, params=self.params, motor=motor,
-                                rom="bram" if rom == "ram" else rom)
+        self.paced = PacedStack(
+            stack, period=self.period, params=self.params, motor=motor, rom="bram" if rom == "ram" else rom
+        )
         # --rom ram: the paced stack (driver included) behind the table loader on the UART
         self.loadable = None
         if rom == "ram":
-            from hdl.gateware.loader import Loadable, divisor_for
-            from hdl.host.protocol import geometry_of
+            from subsume.hdl.gateware.loader import Loadable, divisor_for
+            from subsume.hdl.host.protocol import geometry_of
 
             try:
                 geometry = geometry_of(stack)
             except ValueError as exc:
                 raise SpecError(str(exc), stack.source) from None
-            self.loadable = Loadable(self.paced, list(self.paced.top.layer_hw.values()), geometry,
-                                     divisor=divisor_for(platform_clk_hz, baud))
+            self.loadable = Loadable(
+                self.paced, list(self.paced.top.layer_hw.values()), geometry, divisor=divisor_for(platform_clk_hz, baud)
+            )
         bits = sum(stack.sensors.values())
         if bits > len(SENSOR_PINS):
             raise SpecError(f"{bits} sensor bits do not fit the board's {len(SENSOR_PINS)} input pins", stack.source)
@@ -81,7 +92,7 @@ class BoardTop(Elaboratable):
         for s, w in stack.sensors.items():
             self._sensor_pins[s] = [free_in.pop(0) for _ in range(w)]
             self.pin_map[s] = " ".join(f"PMOD{_name(c)}.{p}" for c, p in self._sensor_pins[s])
-        free_out = list(OUTPUT_PINS) + free_in   # PMOD2 pins no sensor took are outputs
+        free_out = list(OUTPUT_PINS) + free_in  # PMOD2 pins no sensor took are outputs
         self._out_pins: dict[str, list[tuple[int, int]]] = {}
         ports = actuator_ports(stack)
         names: list[tuple[str, int]] = []
@@ -132,8 +143,7 @@ class BoardTop(Elaboratable):
 def motor_actuator_of(stack: Stack, motor: bool) -> str | None:
     found = motor_actuator(stack)
     if motor and found is None:
-        raise SpecError("--board with the motor driver needs an actuator of type motor (dir[2] + mag[4])",
-                        stack.source)
+        raise SpecError("--board with the motor driver needs an actuator of type motor (dir[2] + mag[4])", stack.source)
     return found
 
 
@@ -175,8 +185,13 @@ class PacedStack(wiring.Component):
         if self.motor:
             a = self.motor_actuator
             m.submodules.driver = drv = MotorDriver(self.params)
-            m.d.comb += [drv.dir.eq(getattr(top, f"{a}_dir")), drv.mag.eq(getattr(top, f"{a}_mag")),
-                         drv.valid.eq(getattr(top, f"{a}_valid")), drv.start.eq(pending), self.busy.eq(drv.busy)]
+            m.d.comb += [
+                drv.dir.eq(getattr(top, f"{a}_dir")),
+                drv.mag.eq(getattr(top, f"{a}_mag")),
+                drv.valid.eq(getattr(top, f"{a}_valid")),
+                drv.start.eq(pending),
+                self.busy.eq(drv.busy),
+            ]
             for n in MOTOR_PINS:
                 m.d.comb += getattr(self, n).eq(getattr(drv, n))
         return m

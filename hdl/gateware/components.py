@@ -26,7 +26,7 @@ Two ROM styles for a layer, chosen on purpose (see docs/hdl.md):
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 from amaranth import Cat, Const, Module, Mux, ResetSignal, Signal
@@ -96,7 +96,7 @@ def node_register_values(hold: int, count: int, free: int | None = None) -> dict
     """Values to deposit into a node's flip-flops for hold counter ``count``.
 
     ``free`` is the chain flag of a node in a suppressor/inhibitor chain (1 when this
-    node's and every later chain node's counter is 0, see :func:`hdl.top.node_chains`);
+    node's and every later chain node's counter is 0, see :func:`subsume.hdl.top.node_chains`);
     ``None`` for a node outside a chain.
     """
     regs = {} if hold == 0 else {"count": count, "held": int(count != 0)}
@@ -144,8 +144,7 @@ class TableLayerHW(wiring.Component):
         else:
             # without the attribute Yosys folds the output flip-flops into the read port and
             # puts the "LUT" ROM into a block RAM after all
-            self.rom = Memory(shape=layer.word_bits, depth=layer.n_words, init=self.words,
-                              attrs={"rom_style": "logic"})
+            self.rom = Memory(shape=layer.word_bits, depth=layer.n_words, init=self.words, attrs={"rom_style": "logic"})
             self.rd = self.rom.read_port(domain="comb")
             # reset by hand (see elaborate): no Verilog process that stays x at time 0
             self.state_r = Signal(layer.n_state_bits, init=0, reset_less=True)
@@ -175,10 +174,15 @@ class TableLayerHW(wiring.Component):
                 # rst selects the zero half: a reset edge loads the reset state. The state
                 # and input bits are gated too, so a reset edge reads one known word whatever
                 # the inputs are doing (a testbench may leave its sensors x until reset ends).
-                self.rd.addr.eq(Cat(*([Mux(rst, 0, Cat(*self.input_bits()))] if lay.inputs else []),
-                                    Mux(rst, 0, word[1 + db:]), rst)),
-                self.state.eq(word[1 + db:]),
-                self.data.eq(word[1:1 + db]),
+                self.rd.addr.eq(
+                    Cat(
+                        *([Mux(rst, 0, Cat(*self.input_bits()))] if lay.inputs else []),
+                        Mux(rst, 0, word[1 + db :]),
+                        rst,
+                    )
+                ),
+                self.state.eq(word[1 + db :]),
+                self.data.eq(word[1 : 1 + db]),
                 self.valid.eq(word[0]),
             ]
         else:
@@ -213,7 +217,7 @@ class NodeHW(wiring.Component):
     and ``count`` (the hold counter, for observation). ``held`` is a flip-flop mirroring
     ``count != 0`` so the mux path reads one register instead of comparing a counter.
 
-    ``chained=True`` (a node of a chain of three or more, see :func:`hdl.top.node_chains`)
+    ``chained=True`` (a node of a chain of three or more, see :func:`subsume.hdl.top.node_chains`)
     adds ``own_free_next`` (= ~held'), ``down_free_next`` (from the top: the later chain
     nodes' ``own_free_next`` ANDed) and the registered flag ``free`` (reset 1) = AND of
     ~held over this node and the later ones, which the top's flat chain mux reads.

@@ -1,9 +1,9 @@
 """Tables loadable at run time (``--rom ram``): layer memories written through a UART loader.
 
-:class:`FrameLoader` decodes the frames of :mod:`hdl.host.protocol` (layer id, address,
+:class:`FrameLoader` decodes the frames of :mod:`subsume.hdl.host.protocol` (layer id, address,
 word, CRC-8) from received bytes, writes a good frame's word into that layer's memory
 and answers ``ACK``, or answers ``NAK`` and writes nothing. Its reference model is
-:class:`hdl.host.protocol.LoaderModel`; the cocotb bench drives both with the same bytes.
+:class:`subsume.hdl.host.protocol.LoaderModel`; the cocotb bench drives both with the same bytes.
 
 :class:`Loadable` wraps any design whose layers are :class:`TableLayerHW` in BRAM style
 (the stack top, or the board's paced stack): it adds a write port to each layer memory
@@ -35,10 +35,10 @@ from amaranth import (
 from amaranth.lib import wiring
 from amaranth.lib.wiring import In, Out
 
-from hdl.gateware.components import TableLayerHW
-from hdl.gateware.top import StackTop
-from hdl.gateware.uart import UartRx, UartTx
-from hdl.host.protocol import (
+from subsume.hdl.gateware.components import TableLayerHW
+from subsume.hdl.gateware.top import StackTop
+from subsume.hdl.gateware.uart import UartRx, UartTx
+from subsume.hdl.host.protocol import (
     ACK,
     CHECK,
     CONTROL,
@@ -92,14 +92,23 @@ class FrameLoader(wiring.Component):
     def __init__(self, layers: Sequence[LayerGeometry], gap_cycles: int):
         self.layers = list(layers)
         self.gap_cycles = int(gap_cycles)
-        super().__init__({"in_data": In(8), "in_valid": In(1), "ack_data": Out(8), "ack_valid": Out(1),
-                          "halt": Out(1), "wr_addr": Out(16), "wr_data": Out(16),
-                          "wr_en": Out(max(1, len(self.layers)))})
+        super().__init__(
+            {
+                "in_data": In(8),
+                "in_valid": In(1),
+                "ack_data": Out(8),
+                "ack_valid": Out(1),
+                "halt": Out(1),
+                "wr_addr": Out(16),
+                "wr_data": Out(16),
+                "wr_en": Out(max(1, len(self.layers))),
+            }
+        )
 
     def elaborate(self, platform) -> Module:
         m = Module()
         idx = Signal(range(FRAME_BYTES))
-        body = Signal(8 * (FRAME_BYTES - 1))     # layer ‖ address ‖ word, first byte on top
+        body = Signal(8 * (FRAME_BYTES - 1))  # layer ‖ address ‖ word, first byte on top
         crc = Signal(8)
         quiet = Signal(range(self.gap_cycles + 1))
         layer, address, word = body[32:40], body[16:32], body[0:16]
@@ -107,23 +116,34 @@ class FrameLoader(wiring.Component):
         with m.If(self.in_valid):
             m.d.sync += quiet.eq(0)
             with m.If(idx < FRAME_BYTES - 1):
-                m.d.sync += [body.eq((body << 8)[:len(body)] | self.in_data), crc.eq(crc8_step(m, crc, self.in_data)),
-                             idx.eq(idx + 1)]
+                m.d.sync += [
+                    body.eq((body << 8)[: len(body)] | self.in_data),
+                    crc.eq(crc8_step(m, crc, self.in_data)),
+                    idx.eq(idx + 1),
+                ]
             with m.Else():
                 good = crc == self.in_data
                 ctrl = (layer == CONTROL) & (address == 0) & (word <= 1)
-                fits = [(layer == i) & (address < g.n_words) & (word < (1 << g.word_bits))
-                        for i, g in enumerate(self.layers)]
+                fits = [
+                    (layer == i) & (address < g.n_words) & (word < (1 << g.word_bits))
+                    for i, g in enumerate(self.layers)
+                ]
                 # a geometry question: answered, nothing written
-                asks = (layer == CHECK) & (((address == COUNT) & (word == len(self.layers)))
-                                           | _any([(address == i) & (word == g.check_word)
-                                                   for i, g in enumerate(self.layers)]))
+                asks = (layer == CHECK) & (
+                    ((address == COUNT) & (word == len(self.layers)))
+                    | _any([(address == i) & (word == g.check_word) for i, g in enumerate(self.layers)])
+                )
                 ok = good & (ctrl | asks | _any(fits))
-                m.d.sync += [self.wr_addr.eq(address), self.wr_data.eq(word),
-                             self.wr_en.eq(Const(0) if not fits else
-                                           _cat_bits([good & f for f in fits])),
-                             self.ack_data.eq(Mux(ok, ACK, NAK)), self.ack_valid.eq(1),
-                             idx.eq(0), crc.eq(0), body.eq(0)]
+                m.d.sync += [
+                    self.wr_addr.eq(address),
+                    self.wr_data.eq(word),
+                    self.wr_en.eq(Const(0) if not fits else _cat_bits([good & f for f in fits])),
+                    self.ack_data.eq(Mux(ok, ACK, NAK)),
+                    self.ack_valid.eq(1),
+                    idx.eq(0),
+                    crc.eq(0),
+                    body.eq(0),
+                ]
                 with m.If(good & ctrl):
                     m.d.sync += self.halt.eq(word[0])
         with m.Elif(idx != 0):
@@ -153,8 +173,14 @@ class Loadable(wiring.Component):
     ``inner``'s layers in layer-id order; ``divisor`` is clock cycles per UART bit.
     """
 
-    def __init__(self, inner: wiring.Component, layer_hws: Sequence[TableLayerHW], geometry: Sequence[LayerGeometry],
-                 *, divisor: int):
+    def __init__(
+        self,
+        inner: wiring.Component,
+        layer_hws: Sequence[TableLayerHW],
+        geometry: Sequence[LayerGeometry],
+        *,
+        divisor: int,
+    ):
         members = dict(inner.signature.members)
         clash = set(UART_PORTS) & set(members)
         if clash:
@@ -162,8 +188,10 @@ class Loadable(wiring.Component):
         for hw, g in zip(layer_hws, geometry, strict=True):
             # the BRAM style's memory: the table, then the zero half read in reset
             if hw.rom_style != "bram" or hw.rom.depth != 2 * g.n_words or Shape.cast(hw.rom.shape).width != g.word_bits:
-                raise ValueError(f"layer {g.name}: the loader needs a BRAM-style layer memory of "
-                                 f"{2 * g.n_words} x {g.word_bits} bits")
+                raise ValueError(
+                    f"layer {g.name}: the loader needs a BRAM-style layer memory of "
+                    f"{2 * g.n_words} x {g.word_bits} bits"
+                )
         self.inner, self.divisor, self.geometry = inner, divisor, list(geometry)
         # the write ports exist before anything elaborates the memories
         self.write_ports = [hw.rom.write_port(domain="load") for hw in layer_hws]
@@ -179,15 +207,23 @@ class Loadable(wiring.Component):
         m.submodules.tx = tx = UartTx(self.divisor)
         m.submodules.loader = ld = self.loader
         m.d.comb += [
-            ClockSignal("stack").eq(ClockSignal("sync")), ClockSignal("load").eq(ClockSignal("sync")),
+            ClockSignal("stack").eq(ClockSignal("sync")),
+            ClockSignal("load").eq(ClockSignal("sync")),
             ResetSignal("stack").eq(ResetSignal("sync") | ld.halt),
-            rx.rx.eq(self.uart_rx), ld.in_data.eq(rx.data), ld.in_valid.eq(rx.valid),
-            tx.data.eq(ld.ack_data), tx.start.eq(ld.ack_valid), self.uart_tx.eq(tx.tx),
+            rx.rx.eq(self.uart_rx),
+            ld.in_data.eq(rx.data),
+            ld.in_valid.eq(rx.valid),
+            tx.data.eq(ld.ack_data),
+            tx.start.eq(ld.ack_valid),
+            self.uart_tx.eq(tx.tx),
             self.loader_halt.eq(ld.halt),
         ]
-        for i, (wp, g) in enumerate(zip(self.write_ports, self.geometry)):
-            m.d.comb += [wp.addr.eq(ld.wr_addr[:len(wp.addr) - 1]), wp.data.eq(ld.wr_data[:len(wp.data)]),
-                         wp.en.eq(ld.wr_en[i])]
+        for i, (wp, _g) in enumerate(zip(self.write_ports, self.geometry)):
+            m.d.comb += [
+                wp.addr.eq(ld.wr_addr[: len(wp.addr) - 1]),
+                wp.data.eq(ld.wr_data[: len(wp.data)]),
+                wp.en.eq(ld.wr_en[i]),
+            ]
         m.submodules.inner = DomainRenamer({"sync": "stack"})(self.inner)
         for name, member in self.inner.signature.members.items():
             if member.flow == In:

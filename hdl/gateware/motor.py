@@ -29,8 +29,8 @@ from amaranth import Array, Const, Module, Mux, Signal
 from amaranth.lib import wiring
 from amaranth.lib.wiring import In, Out
 
-MOVE_DIRS = (0, 3)   # forward, backward: translation; 1, 2 turn on the axis
-LEFT_DIR = (1, 0, 1, 0)    # left wheel forward for dir forward, left, right, backward
+MOVE_DIRS = (0, 3)  # forward, backward: translation; 1, 2 turn on the axis
+LEFT_DIR = (1, 0, 1, 0)  # left wheel forward for dir forward, left, right, backward
 RIGHT_DIR = (1, 1, 0, 0)
 
 
@@ -45,8 +45,8 @@ class MotorParams:
 
     move: tuple[int, ...] = field(default_factory=lambda: linear_durations(16))
     turn: tuple[int, ...] = field(default_factory=lambda: linear_durations(8))
-    period: int = 8      # PWM period in cycles
-    duty: int = 6        # cycles high per period
+    period: int = 8  # PWM period in cycles
+    duty: int = 6  # cycles high per period
 
     def __post_init__(self) -> None:
         for name in ("move", "turn"):
@@ -57,13 +57,17 @@ class MotorParams:
             raise ValueError("duty must be 1..period")
 
     @classmethod
-    def for_clock(cls, clk_hz: float, full_move_s: float = 1.0, full_turn_s: float = 0.5,
-                  pwm_hz: float = 20e3, duty: float = 0.75) -> "MotorParams":
+    def for_clock(
+        cls, clk_hz: float, full_move_s: float = 1.0, full_turn_s: float = 0.5, pwm_hz: float = 20e3, duty: float = 0.75
+    ) -> MotorParams:
         """Linear timing for a real clock: full-scale move/turn take the given seconds."""
         period = max(2, round(clk_hz / pwm_hz))
-        return cls(linear_durations(round(clk_hz * full_move_s / 15)),
-                   linear_durations(round(clk_hz * full_turn_s / 15)),
-                   period, max(1, min(period, round(period * duty))))
+        return cls(
+            linear_durations(round(clk_hz * full_move_s / 15)),
+            linear_durations(round(clk_hz * full_turn_s / 15)),
+            period,
+            max(1, min(period, round(period * duty))),
+        )
 
     @property
     def max_cycles(self) -> int:
@@ -76,9 +80,19 @@ class MotorDriver(wiring.Component):
 
     def __init__(self, params: MotorParams = MotorParams()):
         self.params = params
-        super().__init__({"dir": In(2), "mag": In(4), "valid": In(1), "start": In(1),
-                          "left_pwm": Out(1), "left_dir": Out(1), "right_pwm": Out(1), "right_dir": Out(1),
-                          "busy": Out(1)})
+        super().__init__(
+            {
+                "dir": In(2),
+                "mag": In(4),
+                "valid": In(1),
+                "start": In(1),
+                "left_pwm": Out(1),
+                "left_dir": Out(1),
+                "right_pwm": Out(1),
+                "right_dir": Out(1),
+                "busy": Out(1),
+            }
+        )
 
     def elaborate(self, platform) -> Module:
         p = self.params
@@ -99,7 +113,8 @@ class MotorDriver(wiring.Component):
             m.d.sync += [remaining.eq(duration), cmd_dir.eq(self.dir), phase.eq(0), self.busy.eq(1)]
         on = self.busy & (phase < p.duty)
         m.d.comb += [
-            self.left_pwm.eq(on), self.right_pwm.eq(on),
+            self.left_pwm.eq(on),
+            self.right_pwm.eq(on),
             self.left_dir.eq(self.busy & Array(Const(b, 1) for b in LEFT_DIR)[cmd_dir]),
             self.right_dir.eq(self.busy & Array(Const(b, 1) for b in RIGHT_DIR)[cmd_dir]),
         ]
@@ -131,6 +146,10 @@ class MotorDriverModel:
 
     def pins(self) -> dict[str, int]:
         on = int(self.busy and self.phase < self.params.duty)
-        return {"left_pwm": on, "right_pwm": on,
-                "left_dir": int(self.busy and LEFT_DIR[self.cmd_dir]),
-                "right_dir": int(self.busy and RIGHT_DIR[self.cmd_dir]), "busy": int(self.busy)}
+        return {
+            "left_pwm": on,
+            "right_pwm": on,
+            "left_dir": int(self.busy and LEFT_DIR[self.cmd_dir]),
+            "right_dir": int(self.busy and RIGHT_DIR[self.cmd_dir]),
+            "busy": int(self.busy),
+        }

@@ -13,7 +13,8 @@ import re
 __all__ = ["RESERVED", "SYSTEMVERILOG_2017", "VERILOG_2005", "safe_module_name", "verilog_name"]
 
 # IEEE 1364-2005, Annex B
-VERILOG_2005 = frozenset("""
+VERILOG_2005 = frozenset(
+    """
 always and assign automatic begin buf bufif0 bufif1 case casex casez cell cmos config deassign
 default defparam design disable edge else end endcase endconfig endfunction endgenerate endmodule
 endprimitive endspecify endtable endtask event for force forever fork function generate genvar
@@ -24,10 +25,12 @@ pulsestyle_onevent rcmos real realtime reg release repeat rnmos rpmos rtran rtra
 scalared showcancelled signed small specify specparam strong0 strong1 supply0 supply1 table task
 time tran tranif0 tranif1 tri tri0 tri1 triand trior trireg unsigned use uwire vectored wait wand
 weak0 weak1 while wire wor xnor xor
-""".split())
+""".split()
+)
 
 # IEEE 1800-2017, Annex B: the words SystemVerilog adds
-SYSTEMVERILOG_2017 = frozenset("""
+SYSTEMVERILOG_2017 = frozenset(
+    """
 accept_on alias always_comb always_ff always_latch assert assume before bind bins binsof bit break
 byte chandle checker class clocking const constraint context continue cover covergroup coverpoint
 cross dist do endchecker endclass endclocking endgroup endinterface endpackage endprogram
@@ -39,7 +42,8 @@ reject_on restrict return s_always s_eventually s_nexttime s_until s_until_with 
 shortreal soft solve static string strong struct super sync_accept_on sync_reject_on tagged this
 throughout timeprecision timeunit type typedef union unique unique0 until until_with untyped var
 virtual void wait_order weak wildcard with within
-""".split())
+""".split()
+)
 
 RESERVED = VERILOG_2005 | SYSTEMVERILOG_2017
 

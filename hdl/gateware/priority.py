@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from amaranth import Const, Module, Mux, ResetSignal, Signal, Value
 
-from hdl.gateware.components import NodeHW
+from subsume.hdl.gateware.components import NodeHW
 
 __all__ = ["KEEP_TREE_LEVELS", "balanced", "delayed", "pipeline_cuts", "priority_tree", "shadow_leaves"]
 
@@ -19,8 +19,7 @@ def balanced(op, values: list, empty: Value | None = None) -> Value:
     if not values:
         return empty
     while len(values) > 1:
-        values = [op(values[i], values[i + 1]) if i + 1 < len(values) else values[i]
-                  for i in range(0, len(values), 2)]
+        values = [op(values[i], values[i + 1]) if i + 1 < len(values) else values[i] for i in range(0, len(values), 2)]
     return values[0]
 
 
@@ -45,8 +44,9 @@ def _kept(m: Module, value: Value, name: str) -> Signal:
     return wire
 
 
-def priority_tree(m: Module, leaves: list[tuple[Value, Value, Value]], stages: int = 0, keep: bool = True
-                  ) -> tuple[Value, Value]:
+def priority_tree(
+    m: Module, leaves: list[tuple[Value, Value, Value]], stages: int = 0, keep: bool = True
+) -> tuple[Value, Value]:
     """The message of the highest leaf whose ``stop`` is set, as a balanced mux tree.
 
     ``leaves`` run from the chain's ``in`` (stop 1) to its last node, each (data, valid,
@@ -95,8 +95,14 @@ def priority_tree(m: Module, leaves: list[tuple[Value, Value, Value]], stages: i
     return d, v
 
 
-def shadow_leaves(m: Module, hws: list[NodeHW], msg_in: tuple[Value, Value], by: list[tuple[Value, Value]],
-                  by_live: list[Value], width: int) -> list[tuple[Value, Value, Value]]:
+def shadow_leaves(
+    m: Module,
+    hws: list[NodeHW],
+    msg_in: tuple[Value, Value],
+    by: list[tuple[Value, Value]],
+    by_live: list[Value],
+    width: int,
+) -> list[tuple[Value, Value, Value]]:
     """A chain's tree leaves one edge late, for the pipeline: every incoming message goes
     straight from its block RAM into a register (no logic on that long route), and each
     hold counter is run again on the registered ``by`` valid bits. That copy equals the
@@ -123,8 +129,10 @@ def shadow_leaves(m: Module, hws: list[NodeHW], msg_in: tuple[Value, Value], by:
             # synchronous-reset pin, whose routing is slower than one more LUT input
             keep = (~rst_d).replicate(len(count))
             # (count - 1 if count else 0): no `held` term, so a 2-bit counter is one LUT per bit
-            m.d.sync += [count.eq(Mux(bl, hw.hold, Mux(count == 0, 0, count - 1)) & keep),
-                         held.eq(~rst_d & (bl | (count > 1)))]
+            m.d.sync += [
+                count.eq(Mux(bl, hw.hold, Mux(count == 0, 0, count - 1)) & keep),
+                held.eq(~rst_d & (bl | (count > 1))),
+            ]
             stop = bv_r | held
         payload = (reg(bd[:width]), bv_r) if hw.kind == "suppress" else (Const(0, width), Const(0))
         leaves.append((*payload, stop))

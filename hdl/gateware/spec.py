@@ -17,7 +17,7 @@ The harnesses (:class:`LayerCheck`, :class:`NodeCheck`, :class:`StackCheck`) lea
 input and the reset free; they ``Assume`` only the model's invariant that an invalid
 message carries zero data (on free message inputs), and ``Assert`` the outputs equal plus
 the register correspondence that makes the claim inductive (k-induction then proves it
-for all states, not just the ones reached within a bound). :mod:`hdl.verify.formal`
+for all states, not just the ones reached within a bound). :mod:`subsume.hdl.verify.formal`
 runs them.
 """
 
@@ -38,9 +38,9 @@ from amaranth.hdl import Assert, Assume
 from amaranth.lib import wiring
 from amaranth.lib.wiring import In
 
-from hdl.gateware.components import NodeHW, TableLayerHW
-from hdl.gateware.priority import delayed
-from hdl.gateware.top import StackTop
+from subsume.hdl.gateware.components import NodeHW, TableLayerHW
+from subsume.hdl.gateware.priority import delayed
+from subsume.hdl.gateware.top import StackTop
 from subsume.layer import TableLayer, fields_width
 from subsume.stack import Stack
 
@@ -143,7 +143,7 @@ def _after_reset(m: Module) -> Signal:
 
 
 class LayerCheck(wiring.Component):
-    """:class:`~hdl.gateware.components.TableLayerHW` (``hw``) against :class:`LayerSpec` of ``layer``."""
+    """:class:`~subsume.hdl.gateware.components.TableLayerHW` (``hw``) against :class:`LayerSpec` of ``layer``."""
 
     def __init__(self, layer: TableLayer, hw: TableLayerHW | None = None, *, rom: str = "bram"):
         self.layer = layer
@@ -155,16 +155,21 @@ class LayerCheck(wiring.Component):
         m = Module()
         m.submodules.hw, m.submodules.spec = self.hw, self.spec
         for name, _ in self.layer.inputs:
-            m.d.comb += [getattr(self.hw, f"in_{name}").eq(getattr(self, f"in_{name}")),
-                         self.spec.inputs[name].eq(getattr(self, f"in_{name}"))]
+            m.d.comb += [
+                getattr(self.hw, f"in_{name}").eq(getattr(self, f"in_{name}")),
+                self.spec.inputs[name].eq(getattr(self, f"in_{name}")),
+            ]
         with m.If(_after_reset(m)):
-            m.d.comb += [Assert(self.hw.state == self.spec.state), Assert(self.hw.data == self.spec.data),
-                         Assert(self.hw.valid == self.spec.valid)]
+            m.d.comb += [
+                Assert(self.hw.state == self.spec.state),
+                Assert(self.hw.data == self.spec.data),
+                Assert(self.hw.valid == self.spec.valid),
+            ]
         return m
 
 
 class NodeCheck(wiring.Component):
-    """:class:`~hdl.gateware.components.NodeHW` (``hw``) against :class:`NodeSpec`, for every counter value."""
+    """:class:`~subsume.hdl.gateware.components.NodeHW` (``hw``) against :class:`NodeSpec`, for every counter value."""
 
     def __init__(self, kind: str, width: int, hold: int, hw: NodeHW | None = None):
         self.kind, self.width, self.hold = kind, width, hold
@@ -178,13 +183,18 @@ class NodeCheck(wiring.Component):
         _message_invariant(m, self.in_data, self.in_valid)
         _message_invariant(m, self.by_data, self.by_valid)
         for port in ("in_data", "in_valid", "by_valid"):
-            m.d.comb += [getattr(self.hw, port).eq(getattr(self, port)), getattr(self.spec, port).eq(getattr(self, port))]
+            m.d.comb += [
+                getattr(self.hw, port).eq(getattr(self, port)),
+                getattr(self.spec, port).eq(getattr(self, port)),
+            ]
         m.d.comb += self.spec.by_data.eq(self.by_data)
         if self.kind == "suppress":
             m.d.comb += self.hw.by_data.eq(self.by_data)
         with m.If(_after_reset(m)):
-            m.d.comb += [Assert(self.hw.out_valid == self.spec.out_valid),
-                         Assert(self.hw.out_data == self.spec.out_data)]
+            m.d.comb += [
+                Assert(self.hw.out_valid == self.spec.out_valid),
+                Assert(self.hw.out_data == self.spec.out_data),
+            ]
             _node_registers(m, self.hw, self.spec)
         return m
 
@@ -210,10 +220,14 @@ class StackSpec(Elaboratable):
         self.stack = stack
         self.sensors = {s: Signal(w, name=f"spec_{s}") for s, w in stack.sensors.items()}
         self.layers = {n: LayerSpec(lay) for n, lay in stack.layers.items()}
-        self.nodes = {n: NodeSpec(node.kind, stack.width(stack.driver(n, "in")), node.hold, name=n)
-                      for n, node in stack.nodes.items()}
-        self.outputs = {a: (Signal(fields_width(fs), name=f"spec_{a}_data"), Signal(name=f"spec_{a}_valid"))
-                        for a, fs in stack.actuators.items()}
+        self.nodes = {
+            n: NodeSpec(node.kind, stack.width(stack.driver(n, "in")), node.hold, name=n)
+            for n, node in stack.nodes.items()
+        }
+        self.outputs = {
+            a: (Signal(fields_width(fs), name=f"spec_{a}_data"), Signal(name=f"spec_{a}_valid"))
+            for a, fs in stack.actuators.items()
+        }
 
     def elaborate(self, platform) -> Module:
         st = self.stack
@@ -241,7 +255,7 @@ class StackSpec(Elaboratable):
 
 
 class StackCheck(wiring.Component):
-    """A :class:`~hdl.gateware.top.StackTop` (``top``, built from any stack with the same
+    """A :class:`~subsume.hdl.gateware.top.StackTop` (``top``, built from any stack with the same
     part names, e.g. a mutant) against :class:`StackSpec` of ``stack``.
 
     Asserted every cycle: each actuator port equals the spec's message, every layer's
@@ -265,7 +279,10 @@ class StackCheck(wiring.Component):
             m.d.comb += [getattr(self.top, s).eq(getattr(self, s)), self.spec.sensors[s].eq(getattr(self, s))]
         lag = int(getattr(self.top, "pipeline", 0) or 0)
         # the spec's actuator messages `lag` edges late (reset-less, like the pipeline)
-        late = {a: (delayed(m, d, lag, "spec_late"), delayed(m, v, lag, "spec_late")) for a, (d, v) in self.spec.outputs.items()}
+        late = {
+            a: (delayed(m, d, lag, "spec_late"), delayed(m, v, lag, "spec_late"))
+            for a, (d, v) in self.spec.outputs.items()
+        }
         edges = Signal(range(lag + 2), init=0, reset_less=True)
         with m.If(edges <= lag):
             m.d.sync += edges.eq(edges + 1)
@@ -276,12 +293,16 @@ class StackCheck(wiring.Component):
                 shift = fields_width(fs)
                 for f in fs:
                     shift -= f.width
-                    m.d.comb += Assert(getattr(self.top, f"{a}_{f.name}") == data[shift:shift + f.width])
+                    m.d.comb += Assert(getattr(self.top, f"{a}_{f.name}") == data[shift : shift + f.width])
                 m.d.comb += Assert(getattr(self.top, f"{a}_valid") == valid)
         with m.If(checking):
             for n, hw in self.top.layer_hw.items():
                 spec = self.spec.layers[n]
-                m.d.comb += [Assert(hw.state == spec.state), Assert(hw.data == spec.data), Assert(hw.valid == spec.valid)]
+                m.d.comb += [
+                    Assert(hw.state == spec.state),
+                    Assert(hw.data == spec.data),
+                    Assert(hw.valid == spec.valid),
+                ]
             free: dict[str, Value] = {}
             for chain in self.top.chains:
                 for i, n in enumerate(chain):

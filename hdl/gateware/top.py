@@ -16,22 +16,31 @@ Reset: every layer in state 0 with data 0 and valid 0, every hold counter 0.
 from __future__ import annotations
 
 import operator
-from typing import Mapping, Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 from amaranth import Const, Module, Mux, Signal, Value
 from amaranth.lib import wiring
 from amaranth.lib.wiring import In, Out
 
-from hdl.gateware.components import NodeHW, TableLayerHW
-from hdl.gateware.names import safe_module_name
-from hdl.gateware.priority import balanced, delayed, priority_tree, shadow_leaves
+from subsume.hdl.gateware.components import NodeHW, TableLayerHW
+from subsume.hdl.gateware.names import safe_module_name
+from subsume.hdl.gateware.priority import balanced, delayed, priority_tree, shadow_leaves
 from subsume.layer import fields_width
 from subsume.stack import Stack
 from subsume.yamlio import SpecError
 
-__all__ = ["MAX_PIPELINE", "NETWORKS", "RegisteredTop", "StackTop", "actuator_ports", "chain_free_values",
-           "module_name", "node_chains", "top_ports"]
+__all__ = [
+    "MAX_PIPELINE",
+    "NETWORKS",
+    "RegisteredTop",
+    "StackTop",
+    "actuator_ports",
+    "chain_free_values",
+    "module_name",
+    "node_chains",
+    "top_ports",
+]
 
 RESERVED_PORTS = {"clk", "rst"}
 MAX_PIPELINE = 8
@@ -55,9 +64,13 @@ def top_ports(stack: Stack) -> dict[str, tuple[str, int]]:
 
     def add(name: str, direction: str, width: int) -> None:
         if name in ports:
-            raise SpecError(f"port name {name!r} is used twice in the hardware top (clk and rst are reserved, "
-                            f"actuator ports are <actuator>_<field> and <actuator>_valid): rename a sensor, "
-                            f"actuator or field", where, key=name)
+            raise SpecError(
+                f"port name {name!r} is used twice in the hardware top (clk and rst are reserved, "
+                f"actuator ports are <actuator>_<field> and <actuator>_valid): rename a sensor, "
+                f"actuator or field",
+                where,
+                key=name,
+            )
         if not name.isidentifier() or hasattr(wiring.Component, name):
             raise SpecError(f"{name!r} cannot be a port name of the hardware top", where, key=name)
         ports[name] = (direction, width)
@@ -134,13 +147,21 @@ class StackTop(wiring.Component):
         # src_loc_at=1: Amaranth's notes about this object name the caller's line, not this one
         return super().__new__(cls, stack, *args, pipeline=pipeline, network=network, src_loc_at=1, **kwargs)
 
-    def __init__(self, stack: Stack, *, rom: str = "bram", tables: Mapping[str, Sequence[int] | np.ndarray] | None = None,
-                 pipeline: int = 0, network: str = "auto"):
+    def __init__(
+        self,
+        stack: Stack,
+        *,
+        rom: str = "bram",
+        tables: Mapping[str, Sequence[int] | np.ndarray] | None = None,
+        pipeline: int = 0,
+        network: str = "auto",
+    ):
         self.stack = stack
         self.pipeline, self.network = pipeline, network
         ports = top_ports(stack)
-        super().__init__({name: (In if d == "in" else Out)(w) for name, (d, w) in ports.items()
-                          if name not in RESERVED_PORTS})
+        super().__init__(
+            {name: (In if d == "in" else Out)(w) for name, (d, w) in ports.items() if name not in RESERVED_PORTS}
+        )
         tables = dict(tables or {})
         unknown = set(tables) - set(stack.layers)
         if unknown:
@@ -148,8 +169,10 @@ class StackTop(wiring.Component):
         self.layer_hw = {n: TableLayerHW(layer, rom=rom, words=tables.get(n)) for n, layer in stack.layers.items()}
         self.chains = node_chains(stack)
         chained = {n for c in self.chains for n in c}
-        self.node_hw = {n: NodeHW(node.kind, stack.width(stack.driver(n, "in")), node.hold, chained=n in chained)
-                        for n, node in stack.nodes.items()}
+        self.node_hw = {
+            n: NodeHW(node.kind, stack.width(stack.driver(n, "in")), node.hold, chained=n in chained)
+            for n, node in stack.nodes.items()
+        }
 
     def elaborate(self, platform) -> Module:
         st = self.stack
@@ -173,8 +196,9 @@ class StackTop(wiring.Component):
             for i, hw in enumerate(hws):
                 # a balanced AND per node, not a chain through the nodes: a handful of
                 # LUT levels from the `by` valid bits to the free flags for any length
-                m.d.comb += hw.down_free_next.eq(balanced(operator.and_, [h.own_free_next for h in hws[i + 1:]],
-                                                           Const(1)))
+                m.d.comb += hw.down_free_next.eq(
+                    balanced(operator.and_, [h.own_free_next for h in hws[i + 1 :]], Const(1))
+                )
             width = hws[-1].width
             by = [msgs[st.driver(n, "by")] for n in chain]
             in_d, in_v = msgs[st.driver(chain[0], "in")]
@@ -198,8 +222,11 @@ class StackTop(wiring.Component):
                     d, v = by[i]
                     later = range(i + 1, len(chain))
                 first = min(later, default=len(chain))
-                g = balanced(operator.and_, [~by[j][1] for j in later]
-                              + ([hws[first].free] if first < len(chain) else []), Const(1))
+                g = balanced(
+                    operator.and_,
+                    [~by[j][1] for j in later] + ([hws[first].free] if first < len(chain) else []),
+                    Const(1),
+                )
                 data_terms.append(d[:width] & g.replicate(width))
                 valid_terms.append(v & g)
             msgs[chain[-1]] = (balanced(operator.or_, data_terms), balanced(operator.or_, valid_terms))
@@ -229,7 +256,7 @@ class StackTop(wiring.Component):
             shift = fields_width(fields)
             for f in fields:
                 shift -= f.width
-                m.d.comb += getattr(self, f"{act}_{f.name}").eq(d[shift:shift + f.width])
+                m.d.comb += getattr(self, f"{act}_{f.name}").eq(d[shift : shift + f.width])
             m.d.comb += getattr(self, f"{act}_valid").eq(v)
         return m
 
@@ -254,9 +281,9 @@ class StackTop(wiring.Component):
             held = hw.held if hw.hold > 0 else Const(0)
             keep = (~by_v & ~held).replicate(hw.width)
             if hw.kind == "suppress":
-                late[n] = (by_d[:hw.width] | (in_d[:hw.width] & keep), by_v | (~held & in_v))
+                late[n] = (by_d[: hw.width] | (in_d[: hw.width] & keep), by_v | (~held & in_v))
             else:
-                late[n] = (in_d[:hw.width] & keep, ~by_v & ~held & in_v)
+                late[n] = (in_d[: hw.width] & keep, ~by_v & ~held & in_v)
         self._late = late
         piped = {}
         for chain in self.chains:
@@ -266,9 +293,14 @@ class StackTop(wiring.Component):
             width = hws[-1].width
             # payloads and `by` valid bits as the default mode saw them; the counters' own
             # copy is fed the live `by` valid bits, as the real counters are
-            leaves = shadow_leaves(m, hws, late[st.driver(chain[0], "in")],
-                                   [late[st.driver(n, "by")] for n in chain],
-                                   [live[st.driver(n, "by")][1] for n in chain], width)
+            leaves = shadow_leaves(
+                m,
+                hws,
+                late[st.driver(chain[0], "in")],
+                [late[st.driver(n, "by")] for n in chain],
+                [live[st.driver(n, "by")][1] for n in chain],
+                width,
+            )
             piped[chain[-1]] = priority_tree(m, leaves, self.pipeline - 1)
         return piped
 

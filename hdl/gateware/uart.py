@@ -45,7 +45,7 @@ class UartRx(wiring.Component):
                 with m.If(timer != 0):
                     m.d.sync += timer.eq(timer - 1)
                 with m.Elif(rx):
-                    m.next = "idle"                # a glitch, not a start bit
+                    m.next = "idle"  # a glitch, not a start bit
                 with m.Else():
                     m.d.sync += [timer.eq(self.divisor - 1), bit.eq(0)]
                     m.next = "bits"
@@ -57,8 +57,7 @@ class UartRx(wiring.Component):
                     m.d.sync += [self.data.eq(shift), self.valid.eq(rx)]
                     m.next = "idle"
                 with m.Else():
-                    m.d.sync += [shift.eq(Cat(shift[1:], rx)), bit.eq(bit + 1),
-                                 timer.eq(self.divisor - 1)]
+                    m.d.sync += [shift.eq(Cat(shift[1:], rx)), bit.eq(bit + 1), timer.eq(self.divisor - 1)]
         return m
 
 
@@ -72,7 +71,7 @@ class UartTx(wiring.Component):
     def elaborate(self, platform) -> Module:
         m = Module()
         timer = Signal(range(self.divisor))
-        frame = Signal(10, init=0x3FF)           # stop ‖ data ‖ start, shifted out LSB first
+        frame = Signal(10, init=0x3FF)  # stop ‖ data ‖ start, shifted out LSB first
         left = Signal(range(11))
         m.d.comb += [self.tx.eq(frame[0]), self.busy.eq(left != 0)]
         with m.If(left == 0):

@@ -3,7 +3,8 @@
 The port is anything :func:`serial.serial_for_url` opens: a device (``/dev/ttyUSB1``,
 the iCEBreaker's second FTDI channel) or ``socket://HOST:PORT``. The host first asks the design
 whether it has the stack's geometry (layer count, each table's size and word width) and
-stops with an error if not; then it holds the stack in reset (halt), sends every word of every layer as one frame and waits for its
+stops with an error if not; then it holds the stack in reset (halt), sends every word of every
+layer as one frame and waits for its
 answer, sends a frame again after a ``NAK`` or a silence (after a pause that makes the
 loader drop any half frame), and finally lets the stack run from reset with the new
 tables. The design must have been built from a stack of the same geometry (layers in
@@ -17,7 +18,8 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from hdl.host.protocol import (
+from subsume.errors import MissingExtra, UserError
+from subsume.hdl.host.protocol import (
     ACK,
     GAP_BITS,
     NAK,
@@ -26,7 +28,6 @@ from hdl.host.protocol import (
     geometry_of,
     stack_frames,
 )
-from subsume.errors import MissingExtra, UserError
 from subsume.stack import Stack
 
 __all__ = ["LoadReport", "load_tables", "open_port"]
@@ -34,9 +35,9 @@ __all__ = ["LoadReport", "load_tables", "open_port"]
 
 @dataclass
 class LoadReport:
-    frames: int        # frames acknowledged (tables + the two control frames)
-    words: int         # table words written
-    retries: int       # frames sent again after a NAK or no answer
+    frames: int  # frames acknowledged (tables + the two control frames)
+    words: int  # table words written
+    retries: int  # frames sent again after a NAK or no answer
     seconds: float
 
 
@@ -69,12 +70,22 @@ def _send(port, data: bytes, retries: int, gap: float, what: str, refused: str |
     if answer == bytes([NAK]) and refused:
         raise UserError(refused)
     last = {b"": "no answer", bytes([NAK]): "NAK (refused)"}.get(answer, f"unexpected byte {answer.hex()}")
-    raise UserError(f"{what}: {last} after {retries + 1} tries; is the design built with --rom ram from a stack of "
-                    f"this geometry, and is the port and baud rate right?")
+    raise UserError(
+        f"{what}: {last} after {retries + 1} tries; is the design built with --rom ram from a stack of "
+        f"this geometry, and is the port and baud rate right?"
+    )
 
 
-def load_tables(stack: Stack, port_url: str, *, baud: int = 115200, timeout: float = 0.5, retries: int = 3,
-                progress: Callable[[int, int], None] | None = None, port=None) -> LoadReport:
+def load_tables(
+    stack: Stack,
+    port_url: str,
+    *,
+    baud: int = 115200,
+    timeout: float = 0.5,
+    retries: int = 3,
+    progress: Callable[[int, int], None] | None = None,
+    port=None,
+) -> LoadReport:
     """Send every table word of ``stack`` through ``port_url``; raises UserError when the design refuses."""
     try:
         geometry_of(stack)
@@ -90,13 +101,25 @@ def load_tables(stack: Stack, port_url: str, *, baud: int = 115200, timeout: flo
     try:
         # the design's geometry first: nothing is halted or written if it is not this stack's
         checks = check_frames(stack)
-        retried += _send(port, checks[0], retries, gap, "layer count",
-                         f"the design does not have {len(geometry)} layers: build it with --rom ram from a stack "
-                         f"of {stack.name}'s geometry")
+        retried += _send(
+            port,
+            checks[0],
+            retries,
+            gap,
+            "layer count",
+            f"the design does not have {len(geometry)} layers: build it with --rom ram from a stack "
+            f"of {stack.name}'s geometry",
+        )
         for g, f in zip(geometry, checks[1:]):
-            retried += _send(port, f, retries, gap, f"layer {g.name}",
-                             f"the design's layer {g.name} is not a table of {g.n_words} words x {g.word_bits} bits "
-                             f"(hardware word): build it with --rom ram from a stack of {stack.name}'s geometry")
+            retried += _send(
+                port,
+                f,
+                retries,
+                gap,
+                f"layer {g.name}",
+                f"the design's layer {g.name} is not a table of {g.n_words} words x {g.word_bits} bits "
+                f"(hardware word): build it with --rom ram from a stack of {stack.name}'s geometry",
+            )
         retried += _send(port, control_frame(True), retries, gap, "halt")
         for i, f in enumerate(frames):
             retried += _send(port, f, retries, gap, f"layer {f[0]} address {(f[1] << 8) | f[2]}")

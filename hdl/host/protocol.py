@@ -52,7 +52,7 @@ CONTROL = 0xFF
 CHECK = 0xFE
 COUNT = 0xFFFF
 FRAME_BYTES = 6
-GAP_BITS = 40   # four byte times of silence inside a frame restart it
+GAP_BITS = 40  # four byte times of silence inside a frame restart it
 POLY = 0x07
 MAX_WORD_BITS = 16
 MAX_ADDRESS_BITS = 16
@@ -109,8 +109,10 @@ def geometry_of(stack) -> list[LayerGeometry]:
     for name, lay in stack.layers.items():
         g = LayerGeometry(name, lay.n_words, lay.n_state_bits + lay.data_bits + 1)
         if g.word_bits > MAX_WORD_BITS or lay.n_address_bits > MAX_ADDRESS_BITS:
-            raise ValueError(f"layer {name}: {g.word_bits}-bit words at {lay.n_address_bits} address bits do not "
-                             f"fit the loader's frame ({MAX_WORD_BITS}-bit words, {MAX_ADDRESS_BITS}-bit addresses)")
+            raise ValueError(
+                f"layer {name}: {g.word_bits}-bit words at {lay.n_address_bits} address bits do not "
+                f"fit the loader's frame ({MAX_WORD_BITS}-bit words, {MAX_ADDRESS_BITS}-bit addresses)"
+            )
         out.append(g)
     if len(out) >= CHECK:
         raise ValueError(f"{len(out)} layers: the loader addresses at most {CHECK}")
@@ -141,8 +143,9 @@ class LoaderModel:
 
     def __init__(self, layers: Sequence[LayerGeometry], initial: Sequence[Sequence[int]] | None = None):
         self.layers = list(layers)
-        self.memories = [list(initial[i]) if initial is not None else [0] * g.n_words
-                         for i, g in enumerate(self.layers)]
+        self.memories = [
+            list(initial[i]) if initial is not None else [0] * g.n_words for i, g in enumerate(self.layers)
+        ]
         self.halt = False
         self._buf: list[int] = []
         self.frames = self.acks = self.naks = 0
@@ -163,11 +166,17 @@ class LoaderModel:
             if ok:
                 self.halt = bool(word)
         elif ok and layer == CHECK:
-            ok = (word == len(self.layers)) if address == COUNT else \
-                (address < len(self.layers) and word == self.layers[address].check_word)
+            ok = (
+                (word == len(self.layers))
+                if address == COUNT
+                else (address < len(self.layers) and word == self.layers[address].check_word)
+            )
         elif ok:
-            ok = layer < len(self.layers) and address < self.layers[layer].n_words \
+            ok = (
+                layer < len(self.layers)
+                and address < self.layers[layer].n_words
                 and word < 1 << self.layers[layer].word_bits
+            )
             if ok:
                 self.memories[layer][address] = word
         if ok:

@@ -13,8 +13,8 @@ import numpy as np
 from amaranth import ClockDomain, Elaboratable, Module
 from amaranth.sim import Simulator
 
-from hdl.gateware.top import RegisteredTop, StackTop, actuator_ports
-from hdl.verify.vectors import Vectors
+from subsume.hdl.gateware.top import RegisteredTop, StackTop, actuator_ports
+from subsume.hdl.verify.vectors import Vectors
 from subsume.stack import Stack
 
 __all__ = ["Mismatch", "decision_latency", "run_amaranth"]
@@ -113,8 +113,17 @@ class _Pair(Elaboratable):
         return m
 
 
-def decision_latency(stack: Stack, *, rom: str = "bram", registered: bool = False, pipeline: int = 0, trials: int = 40,
-                     warmup: int = 6, horizon: int = 8, seed: int = 0) -> dict:
+def decision_latency(
+    stack: Stack,
+    *,
+    rom: str = "bram",
+    registered: bool = False,
+    pipeline: int = 0,
+    trials: int = 40,
+    warmup: int = 6,
+    horizon: int = 8,
+    seed: int = 0,
+) -> dict:
     """Clock edges from a sensor change to the first actuator change it causes, in simulation.
 
     Two copies of the design run in lock step from reset on the same sensor values; at
@@ -163,5 +172,9 @@ def decision_latency(stack: Stack, *, rom: str = "bram", registered: bool = Fals
     sim.add_clock(1e-6, domain="sync")
     sim.add_testbench(bench)
     sim.run()
-    return {"latency": min(found) if found else None, "trials": trials, "effective": len(found),
-            "histogram": {int(k): found.count(k) for k in sorted(set(found))}}
+    return {
+        "latency": min(found) if found else None,
+        "trials": trials,
+        "effective": len(found),
+        "histogram": {int(k): found.count(k) for k in sorted(set(found))},
+    }

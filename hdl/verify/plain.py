@@ -1,6 +1,6 @@
 """Plain Verilog testbenches for the emitted top: no cocotb, what a new user would write.
 
-:func:`bench_source` turns :class:`~hdl.verify.vectors.Vectors` (from reset, no deposits)
+:func:`bench_source` turns :class:`~subsume.hdl.verify.vectors.Vectors` (from reset, no deposits)
 into one self-checking Verilog module plus two ``$readmemh`` files, and :func:`run_plain`
 compiles it with Icarus (``-g2005`` or ``-g2012``) next to the emitted top and runs it.
 Per tick the bench applies the sensors and ``rst``, checks that no port and no register
@@ -25,9 +25,9 @@ import subprocess
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from hdl.build.emit import emit, top_name
-from hdl.gateware.names import verilog_name
-from hdl.verify.vectors import Vectors
+from subsume.hdl.build.emit import emit, top_name
+from subsume.hdl.gateware.names import verilog_name
+from subsume.hdl.verify.vectors import Vectors
 from subsume.stack import Stack
 from subsume.yamlio import atomic_write
 
@@ -41,9 +41,9 @@ MAX_REPORTS = 20
 @dataclass
 class PlainResult:
     ticks: int = 0
-    errors: int = 0          # compared values that differ from the model
-    unknown: int = 0         # checks that saw an x or z bit
-    lines: list[str] = field(default_factory=list)   # the bench's own messages
+    errors: int = 0  # compared values that differ from the model
+    unknown: int = 0  # checks that saw an x or z bit
+    lines: list[str] = field(default_factory=list)  # the bench's own messages
     log: str = ""
 
     @property
@@ -68,8 +68,11 @@ def _observed(stack: Stack, vectors: Vectors, ports: dict, regmap: dict) -> tupl
         where = f"dut.{verilog_name(regmap['instances'][inst])}."
         # a register the design does not have (the counter of a hold-0 node) reads as 0
         comp.append((f"{inst}.{sig}", where + verilog_name(name) if name else f"{w}'d0", w))
-    hidden = [(f"{inst}.{reg}", f"dut.{verilog_name(regmap['instances'][inst])}.{verilog_name(name)}")
-              for inst, regs in regmap["deposit"].items() for reg, name in regs.items()]
+    hidden = [
+        (f"{inst}.{reg}", f"dut.{verilog_name(regmap['instances'][inst])}.{verilog_name(name)}")
+        for inst, regs in regmap["deposit"].items()
+        for reg, name in regs.items()
+    ]
     return comp, hidden, [(s, stack.sensors[s]) for s in vectors.inputs]
 
 
@@ -80,8 +83,9 @@ def _hexline(values: list[tuple[int, int]]) -> str:
     return f"{word:x}"
 
 
-def bench_source(stack: Stack, vectors: Vectors, ports: dict, regmap: dict, style: str, in_file: str,
-              out_file: str) -> tuple[str, str, str]:
+def bench_source(
+    stack: Stack, vectors: Vectors, ports: dict, regmap: dict, style: str, in_file: str, out_file: str
+) -> tuple[str, str, str]:
     """(bench Verilog, input image, expected image) for ``vectors`` on the emitted top."""
     if style not in STYLES:
         raise ValueError(f"style must be one of {STYLES}")
@@ -93,22 +97,21 @@ def bench_source(stack: Stack, vectors: Vectors, ports: dict, regmap: dict, styl
     iw = 1 + sum(w for _, w in sensors)
     ow = sum(w for _, _, w in comp)
     n = len(vectors.ticks)
-    in_img = "".join(_hexline([(t["rst"], 1)] + list(zip(t["in"], [w for _, w in sensors]))) + "\n"
-                     for t in vectors.ticks)
-    out_img = "".join(_hexline(list(zip(t["out"] + t["regs"], [w for _, _, w in comp]))) + "\n"
-                      for t in vectors.ticks)
+    in_img = "".join(
+        _hexline([(t["rst"], 1)] + list(zip(t["in"], [w for _, w in sensors]))) + "\n" for t in vectors.ticks
+    )
+    out_img = "".join(_hexline(list(zip(t["out"] + t["regs"], [w for _, _, w in comp]))) + "\n" for t in vectors.ticks)
     init = style == "init"
     first = vectors.ticks[0]["in"]
     lines = ["`timescale 1ns/1ps", "module tb;"]
     lines.append("  reg clk = 1'b0;" if init else "  reg clk;")
     lines.append("  reg rst = 1'b1;" if init else "  reg rst;")
-    for k, ((s, w), v) in enumerate(zip(sensors, first)):
+    for k, ((_s, w), v) in enumerate(zip(sensors, first)):
         lines.append(f"  reg [{w - 1}:0] in{k}" + (f" = {w}'d{v};" if init else ";"))
     lines.append(f"  reg [{iw - 1}:0] vin [0:{n - 1}];")
     lines.append(f"  reg [{ow - 1}:0] vexp [0:{n - 1}];")
     lines.append(f"  wire [{ow - 1}:0] obs = {{{', '.join(e for _, e, _ in comp)}}};")
-    lines.append(f"  wire [{len(hidden) + ow - 1}:0] every = {{obs"
-                 + "".join(f", {e}" for _, e in hidden) + "};")
+    lines.append(f"  wire [{len(hidden) + ow - 1}:0] every = {{obs" + "".join(f", {e}" for _, e in hidden) + "};")
     conns = [".clk(clk)", ".rst(rst)"] + [f".{verilog_name(s)}(in{k})" for k, (s, _) in enumerate(sensors)]
     lines.append(f"  {verilog_name(top_name(stack))} dut ({', '.join(conns)});")
     names = [name for name, _, _ in comp]
@@ -119,13 +122,13 @@ def bench_source(stack: Stack, vectors: Vectors, ports: dict, regmap: dict, styl
         "      if (^every === 1'bx) begin",
         "        unknown = unknown + 1;",
         f"        if (reports < {MAX_REPORTS}) begin reports = reports + 1;",
-        "          $display(\"XZ tick %0d phase %0d obs=%b regs=%b\", tick, phase, obs, every); end",
+        '          $display("XZ tick %0d phase %0d obs=%b regs=%b", tick, phase, obs, every); end',
         "      end",
         "    end",
         "  endtask",
         "  initial begin",
-        f"    $readmemh(\"{in_file}\", vin);",
-        f"    $readmemh(\"{out_file}\", vexp);",
+        f'    $readmemh("{in_file}", vin);',
+        f'    $readmemh("{out_file}", vexp);',
         "    errors = 0; unknown = 0; reports = 0;",
     ]
     if not init:
@@ -133,9 +136,11 @@ def bench_source(stack: Stack, vectors: Vectors, ports: dict, regmap: dict, styl
     else:
         # declaration initialisers only: before any edge the design shows its initial values,
         # which are the reset state, so tick 0's expectation already holds
-        lines += ["    #1 check_known(-1, 0);",
-                  "    if (obs !== vexp[0]) begin errors = errors + 1;",
-                  "      $display(\"DIFF tick -1 obs=%b exp=%b\", obs, vexp[0]); end"]
+        lines += [
+            "    #1 check_known(-1, 0);",
+            "    if (obs !== vexp[0]) begin errors = errors + 1;",
+            '      $display("DIFF tick -1 obs=%b exp=%b", obs, vexp[0]); end',
+        ]
     lines += [
         f"    for (k = 0; k < {n}; k = k + 1) begin",
         "      {rst" + "".join(f", in{k}" for k in range(len(sensors))) + "} = vin[k];",
@@ -147,12 +152,12 @@ def bench_source(stack: Stack, vectors: Vectors, ports: dict, regmap: dict, styl
         "      if (obs !== vexp[k]) begin",
         "        errors = errors + 1;",
         f"        if (reports < {MAX_REPORTS}) begin reports = reports + 1;",
-        "          $display(\"DIFF tick %0d obs=%b exp=%b\", k, obs, vexp[k]); end",
+        '          $display("DIFF tick %0d obs=%b exp=%b", k, obs, vexp[k]); end',
         "      end",
         "      #1 clk = 1'b0;",
         "      #1;",
         "    end",
-        "    $display(\"RESULT ticks=%0d errors=%0d unknown=%0d\", k, errors, unknown);",
+        '    $display("RESULT ticks=%0d errors=%0d unknown=%0d", k, errors, unknown);',
         "    $finish;",
         "  end",
         "endmodule",
@@ -161,9 +166,16 @@ def bench_source(stack: Stack, vectors: Vectors, ports: dict, regmap: dict, styl
     return "\n".join(lines) + "\n", in_img, out_img
 
 
-def run_plain(stack: Stack, vectors: Vectors, work_dir: str | os.PathLike, *, rom: str = "bram",
-              styles: tuple[str, ...] = STYLES, generations: tuple[str, ...] = GENERATIONS,
-              tables=None) -> dict[tuple[str, str], PlainResult]:
+def run_plain(
+    stack: Stack,
+    vectors: Vectors,
+    work_dir: str | os.PathLike,
+    *,
+    rom: str = "bram",
+    styles: tuple[str, ...] = STYLES,
+    generations: tuple[str, ...] = GENERATIONS,
+    tables=None,
+) -> dict[tuple[str, str], PlainResult]:
     """Emit ``stack`` once, then for each reset style and ``iverilog -g<generation>``
     compile a plain bench and run it with vvp; returns {(style, generation): result}."""
     for g in generations:
@@ -189,8 +201,13 @@ def run_bench(run_dir: Path, top_verilog: Path, generation: str) -> PlainResult:
     """Compile ``run_dir``/tb.v (from :func:`bench_source`) with ``top_verilog``, run it, parse its result."""
     res = PlainResult()
     image = f"tb{generation}.vvp"
-    comp = subprocess.run(["iverilog", f"-g{generation}", "-o", image, "-s", "tb", "tb.v", str(top_verilog)],
-                          cwd=run_dir, capture_output=True, text=True, check=False)
+    comp = subprocess.run(
+        ["iverilog", f"-g{generation}", "-o", image, "-s", "tb", "tb.v", str(top_verilog)],
+        cwd=run_dir,
+        capture_output=True,
+        text=True,
+        check=False,
+    )
     if comp.returncode != 0:
         res.log = comp.stdout + comp.stderr
         res.errors = 1

@@ -18,8 +18,14 @@ __all__ = ["PAPER_SENSORS", "STRESS", "chain_stack", "random_layer", "random_sta
 PAPER_SENSORS = {"F1": 1, "F2": 1, "L": 1, "R": 1}  # 2 front, left, right (paper §VI)
 
 
-def random_layer(name: str, n_states: int, inputs: list[tuple[str, int]], valid: str,
-                 rng: np.random.Generator, fields: tuple[Field, ...] = MOTOR_FIELDS) -> TableLayer:
+def random_layer(
+    name: str,
+    n_states: int,
+    inputs: list[tuple[str, int]],
+    valid: str,
+    rng: np.random.Generator,
+    fields: tuple[Field, ...] = MOTOR_FIELDS,
+) -> TableLayer:
     """A layer with a random table: random next states (< n_states), data and valid bits."""
     lay = TableLayer(name, n_states, tuple(inputs), fields, valid)
     words = np.zeros(lay.n_words, dtype=np.int64)
@@ -45,8 +51,14 @@ def chain_stack(n_layers: int, seed: int = 0, hold: int = 2, n_states: int = 8) 
         wires += [f"{below} -> s{i}.in", f"l{i} -> s{i}.by"]
         below = f"s{i}"
     wires.append(f"{below} -> motors")
-    doc = {"stack": f"chain{n_layers}", "sensors": dict(PAPER_SENSORS), "actuators": {"motors": "motor"},
-           "layers": layers, "nodes": nodes, "wires": wires}
+    doc = {
+        "stack": f"chain{n_layers}",
+        "sensors": dict(PAPER_SENSORS),
+        "actuators": {"motors": "motor"},
+        "layers": layers,
+        "nodes": nodes,
+        "wires": wires,
+    }
     return build_stack(doc, file=f"<chain{n_layers}>")
 
 
@@ -88,22 +100,27 @@ def random_stack(seed: int, holds: tuple[int, ...] = (0, 1, 2, 3, 5, 7)) -> Stac
         # the lowest layer inhibits a sensor wire of a higher one: an S/I node on an input
         by = [n for n in order[1:] if n != lname] or [order[0]]
         nodes["inh_in"] = {"type": "inhibit", "hold": int(rng.choice(holds))}
-        wires += [f"{s} -> inh_in.in", f"{by[int(rng.integers(0, len(by)))]} -> inh_in.by",
-                  f"inh_in -> {lname}.{port}"]
+        wires += [f"{s} -> inh_in.in", f"{by[int(rng.integers(0, len(by)))]} -> inh_in.by", f"inh_in -> {lname}.{port}"]
     actuators: dict = {"motors": "motor"}
     if rng.random() < 0.5:
         s = names[0]
         actuators["aux"] = {"level": sensors[s]}
         wires.append(f"{s} -> aux")
-    doc = {"stack": f"random{seed}", "sensors": sensors, "actuators": actuators, "layers": layers,
-           "nodes": nodes, "wires": wires}
+    doc = {
+        "stack": f"random{seed}",
+        "sensors": sensors,
+        "actuators": actuators,
+        "layers": layers,
+        "nodes": nodes,
+        "wires": wires,
+    }
     return build_stack(doc, file=f"<random{seed}>")
 
 
 # ---------------------------------------------------------------------------------------
 # stress stacks: the shapes where an undefined register would show (issue 9, item 1)
 
-STRESS_FIELDS = (Field("m", 2),)   # a 2-bit message, so layers can read each other cheaply
+STRESS_FIELDS = (Field("m", 2),)  # a 2-bit message, so layers can read each other cheaply
 STRESS = ("loop", "chain", "deep16", "tiny")
 
 
@@ -160,8 +177,14 @@ def _stress_doc(kind: str, rng: np.random.Generator) -> dict:
         wires.append("n3 -> act")
     else:
         raise ValueError(f"unknown stress stack {kind!r} (one of {', '.join(STRESS)})")
-    return {"stack": f"stress-{kind}", "sensors": sensors, "actuators": actuators, "layers": layers,
-            "nodes": nodes, "wires": wires}
+    return {
+        "stack": f"stress-{kind}",
+        "sensors": sensors,
+        "actuators": actuators,
+        "layers": layers,
+        "nodes": nodes,
+        "wires": wires,
+    }
 
 
 def stress_stack(kind: str, seed: int = 0) -> Stack:

@@ -6,8 +6,8 @@ the hardware before the tick, so that every ROM address can be reached, includin
 no input sequence leads to), and what must be seen after the rising edge: the actuator
 ports and every register (each layer's state, data and valid, each node's hold count).
 
-The same vectors drive Amaranth's simulator (:mod:`hdl.check`) and the emitted Verilog
-under cocotb on Icarus (:mod:`hdl.cocotb_benches.replay`), so both are checked against
+The same vectors drive Amaranth's simulator (:mod:`subsume.hdl.check`) and the emitted Verilog
+under cocotb on Icarus (:mod:`subsume.hdl.cocotb_benches.replay`), so both are checked against
 one model run. The ROM style is needed only to translate a deposited Machine register
 state into the hardware's flip-flops (a BRAM layer keeps one word register, a LUT layer
 three).
@@ -23,9 +23,9 @@ from typing import Any
 
 import numpy as np
 
-from hdl.gateware.components import layer_register_values, node_register_values
-from hdl.gateware.top import actuator_ports, chain_free_values
 from subsume.engine import WON_BY, Machine, Message, Registers
+from subsume.hdl.gateware.components import layer_register_values, node_register_values
+from subsume.hdl.gateware.top import actuator_ports, chain_free_values
 from subsume.layer import unpack_fields
 from subsume.stack import Stack
 from subsume.yamlio import atomic_write
@@ -44,21 +44,32 @@ class Vectors:
     stats: dict[str, Any] = field(default_factory=dict)
 
     def to_json(self) -> str:
-        return json.dumps({"inputs": self.inputs, "outputs": self.outputs, "regs": self.regs,
-                           "ticks": self.ticks, "stats": self.stats}, separators=(",", ":"))
+        return json.dumps(
+            {
+                "inputs": self.inputs,
+                "outputs": self.outputs,
+                "regs": self.regs,
+                "ticks": self.ticks,
+                "stats": self.stats,
+            },
+            separators=(",", ":"),
+        )
 
     def save(self, path: str | os.PathLike) -> Path:
         return atomic_write(path, self.to_json())
 
     @classmethod
-    def load(cls, path: str | os.PathLike) -> "Vectors":
+    def load(cls, path: str | os.PathLike) -> Vectors:
         d = json.loads(Path(path).read_text())
         return cls(d["inputs"], d["outputs"], [tuple(r) for r in d["regs"]], d["ticks"], d.get("stats", {}))
 
-    def __add__(self, other: "Vectors") -> "Vectors":
+    def __add__(self, other: Vectors) -> Vectors:
         assert (self.inputs, self.outputs, self.regs) == (other.inputs, other.outputs, other.regs)
-        stats = {k: self.stats.get(k, 0) + other.stats.get(k, 0) for k in set(self.stats) | set(other.stats)
-                 if isinstance(self.stats.get(k, 0), int) and isinstance(other.stats.get(k, 0), int)}
+        stats = {
+            k: self.stats.get(k, 0) + other.stats.get(k, 0)
+            for k in set(self.stats) | set(other.stats)
+            if isinstance(self.stats.get(k, 0), int) and isinstance(other.stats.get(k, 0), int)
+        }
         return Vectors(self.inputs, self.outputs, self.regs, self.ticks + other.ticks, stats)
 
 
@@ -73,7 +84,8 @@ class Recorder:
             inputs=list(stack.sensors),
             outputs=[p for a in stack.actuators for p in ports[a]],
             regs=[(n, r) for n in stack.layers for r in ("state", "data", "valid")]
-                 + [(n, "count") for n in stack.nodes])
+            + [(n, "count") for n in stack.nodes],
+        )
         self.vectors.stats = {"ticks": 0, "resets": 0, "deposits": 0, "held_ticks": 0, "by_ticks": 0}
 
     def _expect_outputs(self, msgs: dict[str, Message]) -> list[int]:
@@ -118,8 +130,12 @@ class Recorder:
         self.vectors.stats["resets"] += 1
 
     def _record(self, sensors: dict[str, int], rst: int, deposit: dict | None, out: dict[str, Message]) -> None:
-        t = {"rst": rst, "in": [int(sensors[s]) for s in self.stack.sensors],
-             "out": self._expect_outputs(out), "regs": self._expect_regs()}
+        t = {
+            "rst": rst,
+            "in": [int(sensors[s]) for s in self.stack.sensors],
+            "out": self._expect_outputs(out),
+            "regs": self._expect_regs(),
+        }
         if deposit is not None:
             t["dep"] = deposit
             self.vectors.stats["deposits"] += 1
@@ -203,8 +219,9 @@ def exhaustive_vectors(stack: Stack, rom: str = "bram", seed: int = 0, tries: in
     return rec.vectors
 
 
-def random_vectors(stack: Stack, n_ticks: int, rom: str = "bram", seed: int = 0, reset_rate: float = 0.002,
-                   mean_hold: float = 3.0) -> Vectors:
+def random_vectors(
+    stack: Stack, n_ticks: int, rom: str = "bram", seed: int = 0, reset_rate: float = 0.002, mean_hold: float = 3.0
+) -> Vectors:
     """Random ticks from reset: each sensor keeps a value for a geometric number of ticks
     (so layers see patterns, not noise) and a reset edge comes now and then."""
     rng = np.random.default_rng(seed)

@@ -20,9 +20,25 @@ from collections.abc import Callable
 from subsume.errors import UserError
 
 __all__ = [
-    "MAX_BUDGET", "MAX_SEED", "MAX_STEPS", "MAX_TICKS", "MAX_TRIALS", "MAX_WORKERS",
-    "check_budget", "finite_float", "float_range", "int_range", "nonneg_int", "positive_float",
-    "positive_int", "seed", "steps", "ticks", "trials", "trials_or_zero", "workers",
+    "MAX_BUDGET",
+    "MAX_SEED",
+    "MAX_STEPS",
+    "MAX_TICKS",
+    "MAX_TRIALS",
+    "MAX_WORKERS",
+    "check_budget",
+    "finite_float",
+    "float_range",
+    "int_range",
+    "nonneg_int",
+    "positive_float",
+    "positive_int",
+    "seed",
+    "steps",
+    "ticks",
+    "trials",
+    "trials_or_zero",
+    "workers",
 ]
 
 # seeds go into int64 counters as seed + trial index, so both must leave room
@@ -48,19 +64,20 @@ def _parse_int(text: str) -> int:
 
 def int_range(lo: int | None = None, hi: int | None = None) -> Callable[[str], int]:
     """An ``int`` type accepting ``lo <= value <= hi`` (either bound may be None)."""
+
     def parse(text: str) -> int:
         value = _parse_int(text)
         if lo is not None and value < lo or hi is not None and value > hi:
             raise argparse.ArgumentTypeError(f"{value} is outside {_span(lo, hi)}")
         return value
 
-    parse.__name__ = "int"   # argparse names the type in its messages
+    parse.__name__ = "int"  # argparse names the type in its messages
     return parse
 
 
-def float_range(lo: float | None = None, hi: float | None = None, *, lo_open: bool = False
-                ) -> Callable[[str], float]:
+def float_range(lo: float | None = None, hi: float | None = None, *, lo_open: bool = False) -> Callable[[str], float]:
     """A finite ``float`` type accepting ``lo <= value <= hi`` (``lo < value`` with ``lo_open``)."""
+
     def parse(text: str) -> float:
         if len(text) > 60:
             raise argparse.ArgumentTypeError(f"{text[:20]}...: not a number of a usable size")
@@ -71,10 +88,12 @@ def float_range(lo: float | None = None, hi: float | None = None, *, lo_open: bo
         if not math.isfinite(value):
             raise argparse.ArgumentTypeError(f"{text!r} is not a finite number")
         if lo is not None and (value <= lo if lo_open else value < lo) or hi is not None and value > hi:
-            span = (f"more than {lo:g}" + (f" and at most {hi:g}" if hi is not None else "")) if lo_open \
-                else _span(lo, hi)
-            raise argparse.ArgumentTypeError(f"{value:g} is outside {span}" if not lo_open
-                                             else f"{value:g}: must be {span}")
+            span = (
+                (f"more than {lo:g}" + (f" and at most {hi:g}" if hi is not None else "")) if lo_open else _span(lo, hi)
+            )
+            raise argparse.ArgumentTypeError(
+                f"{value:g} is outside {span}" if not lo_open else f"{value:g}: must be {span}"
+            )
         return value
 
     parse.__name__ = "float"
@@ -107,5 +126,7 @@ workers = int_range(1, MAX_WORKERS)
 def check_budget(trials: int, steps: int, what: str = "--trials x --steps") -> None:
     """Refuse a run of ``trials`` episodes of ``steps`` steps before anything is allocated."""
     if trials * steps > MAX_BUDGET:
-        raise UserError(f"{what} = {trials} x {steps} = {trials * steps:,} robot-steps is more than one "
-                        f"command runs ({MAX_BUDGET:,}); use fewer trials or steps")
+        raise UserError(
+            f"{what} = {trials} x {steps} = {trials * steps:,} robot-steps is more than one "
+            f"command runs ({MAX_BUDGET:,}); use fewer trials or steps"
+        )

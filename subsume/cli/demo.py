@@ -26,7 +26,7 @@ def _paper_example() -> Path:
 
     path = example("paper")
     try:
-        rel = Path(os.path.relpath(path))   # relative when it is near, so the printed commands read well
+        rel = Path(os.path.relpath(path))  # relative when it is near, so the printed commands read well
     except ValueError:
         return path
     return rel if not str(rel).startswith("../../..") else path
@@ -39,8 +39,11 @@ STACK, WORLD, CONFIG = PAPER / "stack.yaml", PAPER / "world_evolve.yaml", PAPER 
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("demo", help="the main job: evolve the paper's avoider, evaluate it, synthesize the stack",
-                       description=__doc__.splitlines()[0])
+    p = sub.add_parser(
+        "demo",
+        help="the main job: evolve the paper's avoider, evaluate it, synthesize the stack",
+        description=__doc__.splitlines()[0],
+    )
     p.add_argument("-o", "--out", default="out/demo", help="output folder (default: out/demo)")
     p.add_argument("--seed", type=types.seed, default=1, help="GA seed (default 1)")
     p.add_argument("--trials", type=types.trials, default=100, help="noisy evaluation trials (default 100)")
@@ -61,8 +64,10 @@ class Demo:
         self.out = Path(args.out)
         self.run_dir = self.out / "evolve"
         self.timings: dict[str, float] = {}
-        self.console = Console(highlight=False, width=None if sys.stdout.isatty() else max(
-            110, shutil.get_terminal_size((110, 24)).columns))
+        self.console = Console(
+            highlight=False,
+            width=None if sys.stdout.isatty() else max(110, shutil.get_terminal_size((110, 24)).columns),
+        )
 
     def step(self, title: str, argv: list[str]) -> None:
         from subsume.cli.main import main as subsume
@@ -79,30 +84,77 @@ class Demo:
         args, out, run_dir = self.args, self.out, self.run_dir
         out.mkdir(parents=True, exist_ok=True)
         self.step("1/5 the hand-designed stack", ["graph", str(STACK), "-o", str(out / "stack.png")])
-        self.step("2/5 the hand-designed avoider in the paper world",
-                  ["run", str(STACK), "--world", str(WORLD), "--png", str(out / "hand.png"),
-                   "--rrd", str(out / "hand.rrd")])
+        self.step(
+            "2/5 the hand-designed avoider in the paper world",
+            ["run", str(STACK), "--world", str(WORLD), "--png", str(out / "hand.png"), "--rrd", str(out / "hand.rrd")],
+        )
         checkpoint = (run_dir / "checkpoint.npz").exists()
         if args.resume and checkpoint:
             evolve = ["evolve", "--resume", str(run_dir), "--trials", "0"]
         else:
-            evolve = ["evolve", str(STACK), "--layer", "avoider", "--config", str(CONFIG), "--seed", str(args.seed),
-                      "--out", str(run_dir), "--trials", "0"] + (["--force"] if checkpoint else [])
+            evolve = [
+                "evolve",
+                str(STACK),
+                "--layer",
+                "avoider",
+                "--config",
+                str(CONFIG),
+                "--seed",
+                str(args.seed),
+                "--out",
+                str(run_dir),
+                "--trials",
+                "0",
+            ] + (["--force"] if checkpoint else [])
         self.step("3/5 evolve the avoider layer (paper §VI: 8 states, 4 inputs, N=100, Pc=0.8, Pm=0.01)", evolve)
         evolved = run_dir / "stack.yaml"
         evaluation = out / "evaluation.json"
-        self.step("4/5 hand-designed vs evolved vs random table, the same noisy trials",
-                  ["evaluate", str(STACK), str(evolved), "--random", "avoider", "--world", str(WORLD),
-                   "--trials", str(args.trials), "--seed", str(args.seed), "--max-steps", "100",
-                   "--save", str(evaluation)])
-        self.step("5/5 hardware: check against the model",
-                  ["hdl", str(evolved), "-o", str(out / "hdl"), "--check", "2000", "--cocotb"])
+        self.step(
+            "4/5 hand-designed vs evolved vs random table, the same noisy trials",
+            [
+                "evaluate",
+                str(STACK),
+                str(evolved),
+                "--random",
+                "avoider",
+                "--world",
+                str(WORLD),
+                "--trials",
+                str(args.trials),
+                "--seed",
+                str(args.seed),
+                "--max-steps",
+                "100",
+                "--save",
+                str(evaluation),
+            ],
+        )
+        self.step(
+            "5/5 hardware: check against the model",
+            ["hdl", str(evolved), "-o", str(out / "hdl"), "--check", "2000", "--cocotb"],
+        )
         synth_dir = out / "synth"
-        self.step("5/5 hardware: synthesis", ["synth", str(evolved), "--target", args.target, "-o", str(synth_dir),
-                                              "--json", str(synth_dir / "report.json"),
-                                              "--md", str(synth_dir / "report.md")])
-        self.report(json.loads(evaluation.read_text()), json.loads((synth_dir / "report.json").read_text()),
-                    evaluation.with_suffix(".md"), synth_dir / "report.md")
+        self.step(
+            "5/5 hardware: synthesis",
+            [
+                "synth",
+                str(evolved),
+                "--target",
+                args.target,
+                "-o",
+                str(synth_dir),
+                "--json",
+                str(synth_dir / "report.json"),
+                "--md",
+                str(synth_dir / "report.md"),
+            ],
+        )
+        self.report(
+            json.loads(evaluation.read_text()),
+            json.loads((synth_dir / "report.json").read_text()),
+            evaluation.with_suffix(".md"),
+            synth_dir / "report.md",
+        )
 
     def report(self, evaluation: list[dict], synth: dict, evaluation_md: Path, synth_md: Path) -> None:
         from subsume.yamlio import atomic_write
@@ -110,13 +162,17 @@ class Demo:
         out, run_dir = self.out, self.run_dir
         best = json.loads((run_dir / "result.json").read_text())
         evolve_s = next(v for k, v in self.timings.items() if k.startswith("3/5"))
-        lines = [f"evolved layer: {run_dir / 'layers' / 'avoider.yaml'}  (best fitness "
-                 f"{best.get('best_fitness', float('nan')):.3f}, {best.get('generations', '?')} generations, "
-                 f"{evolve_s:.0f} s)"]
+        lines = [
+            f"evolved layer: {run_dir / 'layers' / 'avoider.yaml'}  (best fitness "
+            f"{best.get('best_fitness', float('nan')):.3f}, {best.get('generations', '?')} generations, "
+            f"{evolve_s:.0f} s)"
+        ]
         for label, r in zip(["hand-designed avoider", "evolved avoider", "random table"], evaluation):
-            lines.append(f"{label:>22}: reached {r['successes']}/{r['trials']}  (95% CI {r['ci95'][0]:.2f}-"
-                         f"{r['ci95'][1]:.2f}), hits/trial {r['hits_per_trial']:.2f}, "
-                         f"backward/trial {r['backward_per_trial']:.2f}")
+            lines.append(
+                f"{label:>22}: reached {r['successes']}/{r['trials']}  (95% CI {r['ci95'][0]:.2f}-"
+                f"{r['ci95'][1]:.2f}), hits/trial {r['hits_per_trial']:.2f}, "
+                f"backward/trial {r['backward_per_trial']:.2f}"
+            )
         lines.append(synth_line(synth))
         pictures = [out / "stack.png", out / "hand.png", run_dir / "fitness.png", run_dir / "paths.png"]
         lines.append("pictures: " + ", ".join(map(str, pictures)))
@@ -135,8 +191,11 @@ def demo(args: argparse.Namespace) -> int:
         job.run()
     except StepFailed as stop:
         title, rc = stop.args
-        hint = (f"; `subsume demo -o {job.out} --resume` continues the evolution from its last checkpoint"
-                if (job.run_dir / "checkpoint.npz").exists() else "")
+        hint = (
+            f"; `subsume demo -o {job.out} --resume` continues the evolution from its last checkpoint"
+            if (job.run_dir / "checkpoint.npz").exists()
+            else ""
+        )
         print(f"demo stopped in step '{title}' (exit status {rc}){hint}", file=sys.stderr)
         return rc
     return 0
@@ -144,8 +203,14 @@ def demo(args: argparse.Namespace) -> int:
 
 def synth_line(report: dict) -> str:
     total = report.get("total", report)
-    parts = [f"{total[k]} {label}" for k, label in (("lcs", "LCs"), ("ffs", "FFs"), ("bram", "BRAM"))
-             if total.get(k) is not None]
+    parts = [
+        f"{total[k]} {label}"
+        for k, label in (("lcs", "LCs"), ("ffs", "FFs"), ("bram", "BRAM"))
+        if total.get(k) is not None
+    ]
     fmax = total.get("fmax_mhz")
-    return (f"synthesis ({report.get('target', '?')}): " + ", ".join(parts)
-            + (f", Fmax {fmax:.1f} MHz" if isinstance(fmax, (int, float)) else ""))
+    return (
+        f"synthesis ({report.get('target', '?')}): "
+        + ", ".join(parts)
+        + (f", Fmax {fmax:.1f} MHz" if isinstance(fmax, (int, float)) else "")
+    )

@@ -1,14 +1,15 @@
 """The ``subsume`` command and its error boundary.
 
-Commands come from the ``subsume.commands`` entry-point group: each entry names a module
-with ``register(subparsers)``, adding parsers whose ``func`` takes the parsed arguments
-and returns an exit status. The core never imports ``genetics`` or ``hdl``; their
-commands reach this parser through their entry points. Heavy imports (Amaranth, pymunk,
+Each command module has ``register(subparsers)``, adding parsers whose ``func`` takes the
+parsed arguments and returns an exit status. The built-in modules (:data:`BUILTIN`) are
+registered here by name, so a plain checkout has every command; add-ons reach the parser
+through the ``subsume.commands`` entry-point group. Heavy imports (Amaranth, pymunk,
 Dask) stay inside the command functions, so ``subsume check`` starts fast and works with
 the core install alone.
 
 A command module declares the extras its commands need with ``set_defaults(extras=(...))``;
-a missing one is named before the command starts. Every user mistake ends here as ``error: ...`` on standard error and exit status 2:
+a missing one is named before the command starts. Every user mistake ends here as
+``error: ...`` on standard error and exit status 2:
 :class:`~subsume.yamlio.SpecError` (a file position), :class:`~subsume.errors.UserError`,
 a missing optional extra, and I/O errors on the paths a user named. A closed pipe
 (``subsume table ... | head -1``) ends quietly.
@@ -19,33 +20,46 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+from importlib import import_module
 from importlib.metadata import entry_points
 
 from subsume.errors import MissingExtra, UserError, missing_extras, require
 from subsume.yamlio import SpecError, SpecErrors
 
 GROUP = "subsume.commands"
-# the order of ``subsume --help``; commands of other packages follow, by name
-ORDER = ("stack", "sim", "worlds", "evolve", "hdl", "demo")
+# in the order of ``subsume --help``; add-ons' commands follow, by entry-point name
+BUILTIN = (
+    "subsume.cli.stack",
+    "subsume.cli.sim",
+    "subsume.cli.worlds",
+    "subsume.genetics.cli",
+    "subsume.hdl.cli",
+    "subsume.cli.demo",
+)
 EXIT_USER = 2
 
 
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
-        prog="subsume", description="Subsumption stacks of table-driven state machines: declare them in YAML, "
-                                    "simulate them, evolve their layers, synthesize them to an FPGA.",
-        epilog="Each command has its own --help. The main job: subsume demo.")
+        prog="subsume",
+        description="Subsumption stacks of table-driven state machines: declare them in YAML, "
+        "simulate them, evolve their layers, synthesize them to an FPGA.",
+        epilog="Each command has its own --help. The main job: subsume demo.",
+    )
     parser.add_argument("--version", action="version", version="subsume " + _version())
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    eps = sorted(entry_points(group=GROUP), key=lambda e: (ORDER.index(e.name) if e.name in ORDER else len(ORDER),
-                                                           e.name))
-    for ep in eps:
-        ep.load()(sub)
+    for name in BUILTIN:
+        import_module(name).register(sub)
+    for ep in sorted(entry_points(group=GROUP), key=lambda e: e.name):
+        # an add-on is another distribution (an older install of this one still lists the built-ins)
+        if ep.dist is None or ep.dist.name != "subsume-afsm":
+            ep.load()(sub)
     return parser
 
 
 def _version() -> str:
     from subsume import __version__
+
     return __version__
 
 
@@ -73,8 +87,8 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
-        parser.print_help()
-        return 0
+        parser.print_help(sys.stderr)
+        return EXIT_USER
     try:
         # a command names the extras it needs (``set_defaults(extras=...)``): say all of them up front
         missing = missing_extras(getattr(args, "extras", ()))

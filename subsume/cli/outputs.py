@@ -57,8 +57,11 @@ def output_file(path: str | os.PathLike, option: str = "-o") -> Path:
         raise UserError(f"{option} {p}: is a directory; give a file name")
     parent = p.parent
     if not parent.is_dir():
-        raise UserError(f"{option} {p}: the directory {parent} does not exist"
-                        if not parent.exists() else f"{option} {p}: {parent} is not a directory")
+        raise UserError(
+            f"{option} {p}: the directory {parent} does not exist"
+            if not parent.exists()
+            else f"{option} {p}: {parent} is not a directory"
+        )
     return p
 
 
@@ -94,8 +97,11 @@ class OwnedDir:
         out = []
         for root, subdirs, names in os.walk(self.path):
             rel_root = Path(root).relative_to(self.path)
-            subdirs[:] = [d for d in subdirs if not (rel_root / d).as_posix() in dirs
-                          and not (rel_root == Path(".") and d.startswith(_STAGING))]
+            subdirs[:] = [
+                d
+                for d in subdirs
+                if (rel_root / d).as_posix() not in dirs and not (rel_root == Path(".") and d.startswith(_STAGING))
+            ]
             for name in names:
                 rel = (rel_root / name).as_posix()
                 if rel not in files and rel != MANIFEST:
@@ -109,14 +115,16 @@ class OwnedDir:
         others = self.foreign()
         if others and not force:
             shown = ", ".join(others[:3]) + (f" and {len(others) - 3} more" if len(others) > 3 else "")
-            raise UserError(f"{option} {self.path}: the directory holds files {self.command} did not write ({shown}); "
-                            "give an empty or new directory, or pass --force to write beside them")
+            raise UserError(
+                f"{option} {self.path}: the directory holds files {self.command} did not write ({shown}); "
+                "give an empty or new directory, or pass --force to write beside them"
+            )
         try:
             self.path.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
             raise UserError(f"{option} {self.path}: cannot create the directory: {exc.strerror or exc}") from None
         for stale in self.path.glob(_STAGING + "*"):
-            shutil.rmtree(stale, ignore_errors=True)   # left by a killed run: never published
+            shutil.rmtree(stale, ignore_errors=True)  # left by a killed run: never published
 
     @contextmanager
     def staging(self) -> Iterator[Path]:
@@ -146,8 +154,10 @@ class OwnedDir:
             (self.path / rel).unlink(missing_ok=True)
             _prune_empty(self.path / rel, self.path)
         dirs = {d for d in (old_dirs | (keep_dirs or set())) if (self.path / d).is_dir()}
-        atomic_write(self.manifest_path, json.dumps({"command": self.command, "files": new, "dirs": sorted(dirs)},
-                                                    indent=1) + "\n")
+        atomic_write(
+            self.manifest_path,
+            json.dumps({"command": self.command, "files": new, "dirs": sorted(dirs)}, indent=1) + "\n",
+        )
         return out
 
 

@@ -13,33 +13,56 @@ from subsume.cli import args as A
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("run", help="run a stack in a world: metrics table, PNG picture, rerun recording",
-                       description="Run a stack's robots in a world (one episode per trial, starts taken in turn "
-                                   "from the world file), print the metrics, write a PNG and a .rrd recording.")
+    p = sub.add_parser(
+        "run",
+        help="run a stack in a world: metrics table, PNG picture, rerun recording",
+        description="Run a stack's robots in a world (one episode per trial, starts taken in turn "
+        "from the world file), print the metrics, write a PNG and a .rrd recording.",
+    )
     p.add_argument("stack", help="stack file (YAML)")
     p.add_argument("--world", required=True, help="world file (YAML, or a lab .wrl)")
     p.add_argument("--robot", help="robot file or preset (default: the stack's robot:, else paper)")
     p.add_argument("--trials", type=A.trials, help="number of episodes (default: one per start pose)")
     p.add_argument("--seed", type=A.seed, default=1, help="seed of trial 0; trial i uses seed + i (default 1)")
     p.add_argument("--steps", type=A.steps, default=300, help="step limit K (default 300)")
-    p.add_argument("--start", type=A.finite_float, nargs=3, metavar=("X", "Y", "THETA"), action="append",
-                   help="start pose (repeatable); default: the world's starts")
+    p.add_argument(
+        "--start",
+        type=A.finite_float,
+        nargs=3,
+        metavar=("X", "Y", "THETA"),
+        action="append",
+        help="start pose (repeatable); default: the world's starts",
+    )
     p.add_argument("--no-noise", action="store_true", help="switch all noise off")
     p.add_argument("--png", help="picture path (default STACK-WORLD.png)")
     p.add_argument("--rrd", help="rerun recording path (default STACK-WORLD.rrd)")
     p.add_argument("--no-png", action="store_true")
     p.add_argument("--no-rrd", action="store_true")
-    p.add_argument("--rays-at", type=A.nonneg_int, nargs="*", default=None, metavar="T",
-                   help="ticks at which the picture shows robot 0's laser (default: 0 and the first contact)")
+    p.add_argument(
+        "--rays-at",
+        type=A.nonneg_int,
+        nargs="*",
+        default=None,
+        metavar="T",
+        help="ticks at which the picture shows robot 0's laser (default: 0 and the first contact)",
+    )
     p.add_argument("--json", action="store_true", help="print the metrics as JSON")
     p.set_defaults(func=cmd_run, extras=("sim", "viz"))
 
-    p = sub.add_parser("scan", help="the 682 laser readings and input bits at a pose",
-                       description="Cast the robot's laser at one pose and show every reading, the region means "
-                                   "and the input bits.")
+    p = sub.add_parser(
+        "scan",
+        help="the 682 laser readings and input bits at a pose",
+        description="Cast the robot's laser at one pose and show every reading, the region means and the input bits.",
+    )
     p.add_argument("world", help="world file")
-    p.add_argument("--pose", type=A.finite_float, nargs=3, required=True, metavar=("X", "Y", "THETA"),
-                   help="pose, THETA in radians")
+    p.add_argument(
+        "--pose",
+        type=A.finite_float,
+        nargs=3,
+        required=True,
+        metavar=("X", "Y", "THETA"),
+        help="pose, THETA in radians",
+    )
     p.add_argument("--robot", default="paper", help="robot file or preset (default paper)")
     p.add_argument("--noise", action="store_true", help="add the robot's range noise (seeded)")
     p.add_argument("--seed", type=A.seed, default=1, help="noise seed (default 1)")
@@ -48,12 +71,14 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--json", action="store_true", help="print JSON (readings, means, bits)")
     p.set_defaults(func=cmd_scan, extras=("sim", "viz"))
 
-    p = sub.add_parser("plan", help="potential fields, topological map and Dijkstra path of a world",
-                       description="Potential fields from start to goal (paper Fig. 7), the topological map with "
-                                   "its Dijkstra waypoints and potential fields between them (Fig. 8).")
+    p = sub.add_parser(
+        "plan",
+        help="potential fields, topological map and Dijkstra path of a world",
+        description="Potential fields from start to goal (paper Fig. 7), the topological map with "
+        "its Dijkstra waypoints and potential fields between them (Fig. 8).",
+    )
     p.add_argument("world", help="world file")
-    p.add_argument("--start", type=A.finite_float, nargs=2, metavar=("X", "Y"),
-                   help="default: the world's first start")
+    p.add_argument("--start", type=A.finite_float, nargs=2, metavar=("X", "Y"), help="default: the world's first start")
     p.add_argument("--goal", type=A.finite_float, nargs=2, metavar=("X", "Y"), help="default: the world's goal")
     p.add_argument("-o", "--output", help="picture path (default WORLD-plan.png)")
     p.add_argument("--json", action="store_true")
@@ -96,8 +121,11 @@ def _default_trial_starts(world: Any, args: argparse.Namespace, radius: float) -
     if not starts:
         raise SpecError("the world has no start poses: give --start X Y THETA", world.source)
     for i, s in enumerate(starts):
-        what = ("--start" if len(starts) == 1 else f"--start number {i + 1}") if given else \
-            f"start {i} of world {world.name}"
+        what = (
+            ("--start" if len(starts) == 1 else f"--start number {i + 1}")
+            if given
+            else f"start {i} of world {world.name}"
+        )
         _place(world, s, what, radius)
     n = args.trials if args.trials is not None else len(starts)
     A.check_budget(n, args.steps)
@@ -139,8 +167,17 @@ def cmd_run(args: argparse.Namespace) -> int:
 
     # the starts were checked above: an error from here on is not the user's
     with progress_bar() as report:
-        ep = run_episodes(stack, world, robot, starts, seeds, max_steps=args.steps, noise=not args.no_noise,
-                          record=record, progress=lambda t, k: report(f"{len(starts)} episodes, ticks", t, k))
+        ep = run_episodes(
+            stack,
+            world,
+            robot,
+            starts,
+            seeds,
+            max_steps=args.steps,
+            noise=not args.no_noise,
+            record=record,
+            progress=lambda t, k: report(f"{len(starts)} episodes, ticks", t, k),
+        )
     # one reference path per start; the map is built only for a start that does not see the goal
     refs: dict[tuple, Any] = {}
     path_sim = np.empty(ep.batch)
@@ -150,10 +187,16 @@ def cmd_run(args: argparse.Namespace) -> int:
             refs[key] = reference_path(world, starts[b, :2], robot_radius=robot.radius)
         path_sim[b] = path_similarity(ep.trajectory(b), refs[key])
 
-    summary = dict(trials=ep.batch, reached=int(ep.reached.sum()), reached_rate=float(ep.reached.mean()),
-                   mean_dist_dest=float(ep.dist_dest.mean()), mean_n_steps=float(ep.n_steps.mean()),
-                   mean_n_stuck=float(ep.n_stuck.mean()), mean_n_back=float(ep.n_back.mean()),
-                   mean_path=float(path_sim.mean()))
+    summary = dict(
+        trials=ep.batch,
+        reached=int(ep.reached.sum()),
+        reached_rate=float(ep.reached.mean()),
+        mean_dist_dest=float(ep.dist_dest.mean()),
+        mean_n_steps=float(ep.n_steps.mean()),
+        mean_n_stuck=float(ep.n_stuck.mean()),
+        mean_n_back=float(ep.n_back.mean()),
+        mean_path=float(path_sim.mean()),
+    )
     rows = ep.rows()
     for b, row in enumerate(rows):
         row.update(start=[float(v) for v in starts[b]], seed=int(seeds[b]), path=float(path_sim[b]))
@@ -162,8 +205,9 @@ def cmd_run(args: argparse.Namespace) -> int:
     if png or rrd:
         pic = ep
         if not record:  # too many trials to keep every tick: re-run the first ten, recorded (same results)
-            pic = run_episodes(stack, world, robot, starts[:10], seeds[:10], max_steps=args.steps,
-                               noise=not args.no_noise, record=True)
+            pic = run_episodes(
+                stack, world, robot, starts[:10], seeds[:10], max_steps=args.steps, noise=not args.no_noise, record=True
+            )
         if png:
             from subsume.viz.plot import plot_episodes
 
@@ -172,34 +216,69 @@ def cmd_run(args: argparse.Namespace) -> int:
                 hits = np.flatnonzero(pic.ticks["bits"][0, :, :].any(axis=1))
                 rays_at = [0] + ([int(hits[0])] if len(hits) else [])
             shown = list(range(min(pic.batch, 10)))
-            written.append(plot_episodes(png, world, pic, list(refs.values()),
-                                         rays_at=rays_at, robot=robot, robots=shown,
-                                         title=f"{stack.name} in {world.name}: {summary['reached']}/{ep.batch} "
-                                               f"reached"))
+            written.append(
+                plot_episodes(
+                    png,
+                    world,
+                    pic,
+                    list(refs.values()),
+                    rays_at=rays_at,
+                    robot=robot,
+                    robots=shown,
+                    title=f"{stack.name} in {world.name}: {summary['reached']}/{ep.batch} reached",
+                )
+            )
         if rrd:
             from subsume.viz.record import record_episodes
 
-            written.append(record_episodes(rrd, stack, world, robot, pic,
-                                           reference=list(refs.values()), ray_robots=range(min(pic.batch, 3))))
+            written.append(
+                record_episodes(
+                    rrd, stack, world, robot, pic, reference=list(refs.values()), ray_robots=range(min(pic.batch, 3))
+                )
+            )
     if args.json:
-        print(json.dumps(dict(stack=stack.name, world=world.name, robot=robot.name, steps=args.steps,
-                              noise=not args.no_noise, summary=summary, trials=rows,
-                              files=[str(p) for p in written]), indent=2))
+        print(
+            json.dumps(
+                dict(
+                    stack=stack.name,
+                    world=world.name,
+                    robot=robot.name,
+                    steps=args.steps,
+                    noise=not args.no_noise,
+                    summary=summary,
+                    trials=rows,
+                    files=[str(p) for p in written],
+                ),
+                indent=2,
+            )
+        )
         return 0
     con = Console(width=max(Console().width, 100))
-    table = Table(title=f"{stack.name} on robot {robot.name} in world {world.name} "
-                        f"(K = {args.steps}, noise {'off' if args.no_noise else 'on'})")
+    table = Table(
+        title=f"{stack.name} on robot {robot.name} in world {world.name} "
+        f"(K = {args.steps}, noise {'off' if args.no_noise else 'on'})"
+    )
     for col in ("trial", "start x y θ", "seed", "reached", "DistDest", "nSteps", "nStuck", "nBack", "Path"):
         table.add_column(col, justify="right")
     for b, row in enumerate(rows):
         s = row["start"]
-        table.add_row(str(b), f"{s[0]:.2f} {s[1]:.2f} {s[2]:+.2f}", str(row["seed"]),
-                      "yes" if row["reached"] else "no", f"{row['dist_dest']:.3f}", str(row["n_steps"]),
-                      str(row["n_stuck"]), str(row["n_back"]), f"{row['path']:.3f}")
+        table.add_row(
+            str(b),
+            f"{s[0]:.2f} {s[1]:.2f} {s[2]:+.2f}",
+            str(row["seed"]),
+            "yes" if row["reached"] else "no",
+            f"{row['dist_dest']:.3f}",
+            str(row["n_steps"]),
+            str(row["n_stuck"]),
+            str(row["n_back"]),
+            f"{row['path']:.3f}",
+        )
     con.print(table)
-    con.print(f"reached {summary['reached']}/{ep.batch}; mean DistDest {summary['mean_dist_dest']:.3f} m, "
-              f"nSteps {summary['mean_n_steps']:.1f}, nStuck {summary['mean_n_stuck']:.1f}, "
-              f"nBack {summary['mean_n_back']:.1f}, Path {summary['mean_path']:.3f}")
+    con.print(
+        f"reached {summary['reached']}/{ep.batch}; mean DistDest {summary['mean_dist_dest']:.3f} m, "
+        f"nSteps {summary['mean_n_steps']:.1f}, nStuck {summary['mean_n_stuck']:.1f}, "
+        f"nBack {summary['mean_n_back']:.1f}, Path {summary['mean_path']:.3f}"
+    )
     for p in written:
         con.print(f"wrote {p}")
     return 0
@@ -226,21 +305,39 @@ def cmd_scan(args: argparse.Namespace) -> int:
         draw_world(ax, world)
         draw_rays(ax, pose, rays, robot, stride=2)
         draw_robot(ax, pose, robot.radius, "#1f77b4", fill=True)
-        ax.set_title(f"{robot.name} at ({pose[0]:.2f}, {pose[1]:.2f}, {pose[2]:+.2f}): "
-                     + " ".join(f"{n}={v}" for n, v in bitmap.items()), fontsize=9)
+        ax.set_title(
+            f"{robot.name} at ({pose[0]:.2f}, {pose[1]:.2f}, {pose[2]:+.2f}): "
+            + " ".join(f"{n}={v}" for n, v in bitmap.items()),
+            fontsize=9,
+        )
         _save(fig, args.png)
     if args.json:
-        print(json.dumps(dict(world=world.name, robot=robot.name, pose=list(map(float, pose)), noise=args.noise,
-                              seed=args.seed, tick=args.tick, readings=[round(float(r), 6) for r in rays],
-                              angles_deg=[round(math.degrees(a), 6) for a in robot.ray_angles()],
-                              region_means=means, bits=bitmap), indent=1))
+        print(
+            json.dumps(
+                dict(
+                    world=world.name,
+                    robot=robot.name,
+                    pose=list(map(float, pose)),
+                    noise=args.noise,
+                    seed=args.seed,
+                    tick=args.tick,
+                    readings=[round(float(r), 6) for r in rays],
+                    angles_deg=[round(math.degrees(a), 6) for a in robot.ray_angles()],
+                    region_means=means,
+                    bits=bitmap,
+                ),
+                indent=1,
+            )
+        )
         return 0
-    print(f"{robot.name} at x={pose[0]:g} y={pose[1]:g} theta={pose[2]:g} rad in {world.name}; "
-          f"{robot.rays} readings (m), ray 0 = {math.degrees(robot.ray_angles()[0]):+.1f} deg (right), "
-          f"noise {'on (seed %d, tick %d)' % (args.seed, args.tick) if args.noise else 'off'}")
+    print(
+        f"{robot.name} at x={pose[0]:g} y={pose[1]:g} theta={pose[2]:g} rad in {world.name}; "
+        f"{robot.rays} readings (m), ray 0 = {math.degrees(robot.ray_angles()[0]):+.1f} deg (right), "
+        f"noise {f'on (seed {args.seed:d}, tick {args.tick:d})' if args.noise else 'off'}"
+    )
     per = 10
     for i in range(0, robot.rays, per):
-        print(f"{i:4d}: " + " ".join(f"{r:5.3f}" for r in rays[i:i + per]))
+        print(f"{i:4d}: " + " ".join(f"{r:5.3f}" for r in rays[i : i + per]))
     print("inputs:")
     for inp in robot.inputs:
         extra = f"mean {means[inp.name]:.3f} m vs threshold {inp.threshold:g}" if inp.kind == "region" else inp.kind
@@ -282,26 +379,51 @@ def cmd_plan(args: argparse.Namespace) -> int:
     found = len(wps) > 2 or visible(world, start, goal)
     ref = reference_path(world, start, goal, graph=graph)
     length = float(np.sum(np.hypot(*np.diff(ref, axis=0).T)))
-    plot_plan(out, world, graph, wps, pf.path, ref, start, pf_stuck=pf.stuck,
-              title=f"{world.name}: start ({start[0]:g}, {start[1]:g}) -> goal ({goal[0]:g}, {goal[1]:g})")
+    plot_plan(
+        out,
+        world,
+        graph,
+        wps,
+        pf.path,
+        ref,
+        start,
+        pf_stuck=pf.stuck,
+        title=f"{world.name}: start ({start[0]:g}, {start[1]:g}) -> goal ({goal[0]:g}, {goal[1]:g})",
+    )
     src = "from the world file" if world.topo is not None else "built from the obstacles"
     if args.json:
-        print(json.dumps(dict(world=world.name, start=start.tolist(), goal=goal.tolist(),
-                              potential_fields=dict(steps=len(pf.path) - 1, reached=pf.reached, stuck=pf.stuck,
-                                                    end=pf.path[-1].tolist()),
-                              map=dict(source=src, nodes=graph.number_of_nodes(), edges=graph.number_of_edges()),
-                              found=found, waypoints=wps.tolist(), reference=dict(points=len(ref), length=length),
-                              picture=str(out)), indent=2))
+        print(
+            json.dumps(
+                dict(
+                    world=world.name,
+                    start=start.tolist(),
+                    goal=goal.tolist(),
+                    potential_fields=dict(
+                        steps=len(pf.path) - 1, reached=pf.reached, stuck=pf.stuck, end=pf.path[-1].tolist()
+                    ),
+                    map=dict(source=src, nodes=graph.number_of_nodes(), edges=graph.number_of_edges()),
+                    found=found,
+                    waypoints=wps.tolist(),
+                    reference=dict(points=len(ref), length=length),
+                    picture=str(out),
+                ),
+                indent=2,
+            )
+        )
         return 0
     state = "reached the goal" if pf.reached else ("stuck in a local minimum" if pf.stuck else "ran out of steps")
-    print(f"potential fields alone: {state} after {len(pf.path) - 1} steps, at ({pf.path[-1][0]:.3f}, "
-          f"{pf.path[-1][1]:.3f})")
+    print(
+        f"potential fields alone: {state} after {len(pf.path) - 1} steps, at ({pf.path[-1][0]:.3f}, "
+        f"{pf.path[-1][1]:.3f})"
+    )
     print(f"topological map ({src}): {graph.number_of_nodes()} nodes, {graph.number_of_edges()} edges")
     print("Dijkstra waypoints: " + " -> ".join(f"({x:.2f}, {y:.2f})" for x, y in wps))
     if not found:
         print("no way from the start to the goal through the map for the robot: the straight line is shown")
-    print(f"potential fields between waypoints: {len(ref)} points, {length:.3f} m, ends at "
-          f"({ref[-1][0]:.3f}, {ref[-1][1]:.3f})")
+    print(
+        f"potential fields between waypoints: {len(ref)} points, {length:.3f} m, ends at "
+        f"({ref[-1][0]:.3f}, {ref[-1][1]:.3f})"
+    )
     print(f"wrote {out}")
     return 0
 

@@ -6,7 +6,6 @@ import argparse
 import json
 import sys
 from dataclasses import replace
-from pathlib import Path
 
 from subsume.errors import UserError
 from subsume.yamlio import SpecError, atomic_write, load_file
@@ -26,11 +25,19 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("file", help="a layer file, or a stack file with --layer")
     p.add_argument("--layer", help="the layer to print when FILE is a stack")
     p.add_argument("--states", help="comma-separated states to print (default: all)")
-    p.add_argument("--format", choices=["text", "hex", "bin"], default="text",
-                   help="text: Table I layout; hex/bin: one word per address (all addresses)")
-    p.add_argument("--minimise", "--minimize", action="store_true",
-                   help="remove unreachable states, merge equivalent ones; print the effective number of states "
-                        "and the minimal table")
+    p.add_argument(
+        "--format",
+        choices=["text", "hex", "bin"],
+        default="text",
+        help="text: Table I layout; hex/bin: one word per address (all addresses)",
+    )
+    p.add_argument(
+        "--minimise",
+        "--minimize",
+        action="store_true",
+        help="remove unreachable states, merge equivalent ones; print the effective number of states "
+        "and the minimal table",
+    )
     p.add_argument("-o", "--output", help="with --minimise: write the minimal layer (same behaviour) to this file")
     p.set_defaults(func=table)
 
@@ -58,8 +65,10 @@ def check(args: argparse.Namespace) -> int:
     print(stack.describe())
     for w in stack.warnings:
         print(f"warning: {w.render()}", file=sys.stderr)
-    print(f"{args.file}: ok ({len(stack.layers)} layers, {len(stack.nodes)} nodes, {len(stack.wires)} wires"
-          + (f", {len(stack.warnings)} warnings)" if stack.warnings else ")"))
+    print(
+        f"{args.file}: ok ({len(stack.layers)} layers, {len(stack.nodes)} nodes, {len(stack.wires)} wires"
+        + (f", {len(stack.warnings)} warnings)" if stack.warnings else ")")
+    )
     return 0
 
 
@@ -67,20 +76,21 @@ GRAPH_FORMATS = (".dot", ".gv", ".png", ".svg", ".pdf")
 
 
 def graph(args: argparse.Namespace) -> int:
+    from subsume.cli.outputs import output_file
     from subsume.dot import to_dot
     from subsume.stack_spec import load_stack
 
-    from subsume.cli.outputs import output_file
-
     out = output_file(args.output)
     if out.suffix.lower() not in GRAPH_FORMATS:
-        raise UserError(f"{out}: unknown picture format {out.suffix or '(none)'!r}; use one of "
-                        + ", ".join(GRAPH_FORMATS))
+        raise UserError(
+            f"{out}: unknown picture format {out.suffix or '(none)'!r}; use one of " + ", ".join(GRAPH_FORMATS)
+        )
     stack = load_stack(args.stack)
     if out.suffix.lower() in (".dot", ".gv"):
-        atomic_write(out, to_dot(stack))   # DOT is in the core: no [viz] needed
+        atomic_write(out, to_dot(stack))  # DOT is in the core: no [viz] needed
     else:
         from subsume.viz.render import draw_png
+
         draw_png(stack, out)
     print(f"wrote {out}")
     return 0
@@ -107,8 +117,10 @@ def table(args: argparse.Namespace) -> int:
         result = minimise(layer)
         print(result.summary())
         if result.states < result.reachable or result.reachable < layer.n_states:
-            print("new state <- original states: " + ", ".join(
-                f"{k} <- {'+'.join(map(str, g))}" for k, g in enumerate(result.classes)))
+            print(
+                "new state <- original states: "
+                + ", ".join(f"{k} <- {'+'.join(map(str, g))}" for k, g in enumerate(result.classes))
+            )
         layer = result.layer
         if args.output:
             note = f"minimised from {args.file}: {result.original_states} -> {result.states} states, same behaviour"
@@ -120,7 +132,9 @@ def table(args: argparse.Namespace) -> int:
     if args.format != "text":
         digits = -(-layer.word_bits // 4)
         for word in layer.words:
-            print(format(int(word), f"0{digits}x") if args.format == "hex" else format(int(word), f"0{layer.word_bits}b"))
+            print(
+                format(int(word), f"0{digits}x") if args.format == "hex" else format(int(word), f"0{layer.word_bits}b")
+            )
         return 0
     states = None
     if args.states:

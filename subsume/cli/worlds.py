@@ -11,19 +11,31 @@ from subsume.errors import UserError
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("worlds", help="generate world families; draw a contact sheet of worlds",
-                       description="Seeded world families (clutter, baffles, doors, rooms, u-trap, maze), each "
-                                   "world checked solvable for the robot's diameter before it is written.")
+    p = sub.add_parser(
+        "worlds",
+        help="generate world families; draw a contact sheet of worlds",
+        description="Seeded world families (clutter, baffles, doors, rooms, u-trap, maze), each "
+        "world checked solvable for the robot's diameter before it is written.",
+    )
     ws = p.add_subparsers(dest="worlds_command", metavar="{generate,show}")
-    g = ws.add_parser("generate", help="write N seeded worlds of one or more families",
-                      description="Write COUNT worlds to DIR as NNN-FAMILY.yaml; with several families (repeat "
-                                  "--family, or 'all' for clutter, baffles, doors, rooms, u-trap) they take turns.")
+    g = ws.add_parser(
+        "generate",
+        help="write N seeded worlds of one or more families",
+        description="Write COUNT worlds to DIR as NNN-FAMILY.yaml; with several families (repeat "
+        "--family, or 'all' for clutter, baffles, doors, rooms, u-trap) they take turns.",
+    )
     g.add_argument("--family", action="append", help="family name, repeatable, or 'all'")
     g.add_argument("--count", type=types.int_range(1, 100_000), help="how many worlds (default 10)")
-    g.add_argument("--seed", type=types.int_range(0, 2**31 - 1),
-                   help="set seed (default 1): world i uses seed*100003+i")
-    g.add_argument("--param", action="append", default=[], metavar="K=V",
-                   help="family parameter, e.g. density=0.2, size=4,3, gap=0.5 (repeatable); see --list")
+    g.add_argument(
+        "--seed", type=types.int_range(0, 2**31 - 1), help="set seed (default 1): world i uses seed*100003+i"
+    )
+    g.add_argument(
+        "--param",
+        action="append",
+        default=[],
+        metavar="K=V",
+        help="family parameter, e.g. density=0.2, size=4,3, gap=0.5 (repeatable); see --list",
+    )
     g.add_argument("--spec", help="a YAML generator spec {family:, count:, seed:, params: {}} (flags override)")
     g.add_argument("--robot", help="robot file or preset whose diameter every world must admit (default 0.10 m)")
     g.add_argument("--list", action="store_true", help="print each family's parameters and defaults, then exit")
@@ -33,8 +45,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     s.add_argument("worlds", nargs="+", help="folder(s), world files or globs")
     s.add_argument("-o", "--output", default="worlds.png", help="PNG path (default worlds.png)")
     s.add_argument("--columns", type=types.int_range(1, 100), default=6)
-    s.add_argument("--limit", type=types.int_range(1, 10_000), default=60,
-                   help="draw at most this many worlds (default 60)")
+    s.add_argument(
+        "--limit", type=types.int_range(1, 10_000), default=60, help="draw at most this many worlds (default 60)"
+    )
     s.set_defaults(func=cmd_show, extras=("sim", "viz"))
     p.set_defaults(func=lambda a: (p.print_help(), 2)[1])
 
@@ -49,6 +62,7 @@ def cmd_generate(args: argparse.Namespace) -> int:
     spec: dict = {}
     if args.spec:
         from subsume.yamlio import load_file
+
         doc = load_file(args.spec)
         if not isinstance(doc, dict):
             raise UserError(f"{args.spec}: a generator spec is a mapping {{family:, count:, seed:, params:}}")
@@ -63,6 +77,7 @@ def cmd_generate(args: argparse.Namespace) -> int:
         spec["params"] = {**dict(spec.get("params") or {}), **fam.parse_params(args.param)}
     if args.robot:
         from subsume.sim.robot import load_robot
+
         spec["params"] = {**dict(spec.get("params") or {}), "diameter": load_robot(args.robot).diameter}
     if "family" not in spec:
         raise UserError("give --family NAME (repeatable, or all) or --spec FILE; --list shows the families")
@@ -76,8 +91,11 @@ def cmd_generate(args: argparse.Namespace) -> int:
     counts: dict[str, int] = {}
     for w in worlds:
         counts[fam.family_of(w) or "?"] = counts.get(fam.family_of(w) or "?", 0) + 1
-    print(f"wrote {len(worlds)} worlds to {out}/ (" + ", ".join(f"{k} {v}" for k, v in counts.items())
-          + "), each solvable for its robot diameter")
+    print(
+        f"wrote {len(worlds)} worlds to {out}/ ("
+        + ", ".join(f"{k} {v}" for k, v in counts.items())
+        + "), each solvable for its robot diameter"
+    )
     return 0
 
 
@@ -103,7 +121,7 @@ def cmd_show(args: argparse.Namespace) -> int:
     from subsume.viz.sheet import contact_sheet
 
     paths = world_paths(args.worlds)
-    worlds = [load_world(p) for p in paths[:args.limit]]
+    worlds = [load_world(p) for p in paths[: args.limit]]
     out = contact_sheet(worlds, args.output, columns=args.columns, limit=args.limit)
     more = f" (first {args.limit} of {len(paths)})" if len(paths) > args.limit else ""
     print(f"wrote {out}: {len(worlds)} worlds{more}")

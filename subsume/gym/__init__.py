@@ -16,7 +16,7 @@ either with a behaviour stack, so a stack is a baseline beside any learned polic
 from __future__ import annotations
 
 try:
-    import gymnasium  # noqa: F401
+    import gymnasium  # noqa: F401 - imported only to learn whether the extra is there
 except ImportError as e:  # pragma: no cover - the extra is missing
     from subsume.errors import MissingExtra
 
@@ -31,5 +31,6 @@ from subsume.gym.vector import NavigateVectorEnv
 __all__ = ["ENV_ID", "NavigateEnv", "NavigateVectorEnv", "StackPolicy"]
 
 if ENV_ID not in registry:
-    register(id=ENV_ID, entry_point="subsume.gym.env:NavigateEnv",
-             vector_entry_point="subsume.gym.vector:NavigateVectorEnv")
+    register(
+        id=ENV_ID, entry_point="subsume.gym.env:NavigateEnv", vector_entry_point="subsume.gym.vector:NavigateVectorEnv"
+    )

@@ -17,8 +17,9 @@ from __future__ import annotations
 
 import math
 import os
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 
@@ -30,7 +31,7 @@ from subsume.sim.world import World
 
 __all__ = ["PAPER_WEIGHTS", "Batch", "resolve_world"]
 
-PAPER_WEIGHTS = {"K1": 10.0, "K2": 200.0, "K3": 3.0, "K4": 0.5}   # examples/paper/evolve.yaml
+PAPER_WEIGHTS = {"K1": 10.0, "K2": 200.0, "K3": 3.0, "K4": 0.5}  # examples/paper/evolve.yaml
 
 
 def resolve_world(world: World | str | os.PathLike | None) -> World:
@@ -54,8 +55,17 @@ class _Counters:
 class Batch:
     """N robots of one model in one world; rows are reset, observed and moved independently."""
 
-    def __init__(self, n: int, world: World | str | None, robot: Robot | str | None, *, obs: str = "bits",
-                 max_steps: int = 300, noise: bool = True, weights: Mapping[str, float] | None = None):
+    def __init__(
+        self,
+        n: int,
+        world: World | str | None,
+        robot: Robot | str | None,
+        *,
+        obs: str = "bits",
+        max_steps: int = 300,
+        noise: bool = True,
+        weights: Mapping[str, float] | None = None,
+    ):
         if obs not in ("bits", "ranges"):
             raise ValueError(f"obs must be 'bits' or 'ranges', not {obs!r}")
         if int(max_steps) < 1:
@@ -79,8 +89,9 @@ class Batch:
         self.ticks = np.zeros(self.n, np.int64)
         self.rays = np.full((self.n, self.robot.rays), self.robot.max_range)
         self.bits = np.zeros((self.n, len(self.robot.inputs)), np.int64)
-        self.c = _Counters(np.zeros(self.n, np.int64), np.zeros(self.n, np.int64), np.zeros(self.n, np.int64),
-                           np.zeros(self.n, bool))
+        self.c = _Counters(
+            np.zeros(self.n, np.int64), np.zeros(self.n, np.int64), np.zeros(self.n, np.int64), np.zeros(self.n, bool)
+        )
         self.phi = np.zeros(self.n)
         self._goal = np.asarray(self.world.goal, dtype=np.float64)
         self._valid = np.ones(self.n, bool)
@@ -92,8 +103,7 @@ class Batch:
 
     def _phi(self, rows: np.ndarray) -> np.ndarray:
         w, c = self.weights, self.c
-        return (w["K1"] / (self.dist(rows) + 1.0) + w["K3"] / (c.n_stuck[rows] + 1.0)
-                + w["K4"] / (c.n_back[rows] + 1.0))
+        return w["K1"] / (self.dist(rows) + 1.0) + w["K3"] / (c.n_stuck[rows] + 1.0) + w["K4"] / (c.n_back[rows] + 1.0)
 
     def reset(self, rows: np.ndarray, starts: np.ndarray, seeds: np.ndarray) -> None:
         starts = np.array(starts, dtype=np.float64).reshape(-1, 3)
@@ -109,14 +119,16 @@ class Batch:
 
     def observe(self, rows: np.ndarray) -> np.ndarray:
         """Observations of ``rows`` at their current ticks: (len(rows), n_inputs) int8 or (len(rows), rays) float32."""
-        self.laser.sense(self.poses, self.seeds, self.ticks, noise=self.noise, rows=rows, rays_out=self.rays,
-                         bits_out=self.bits)
+        self.laser.sense(
+            self.poses, self.seeds, self.ticks, noise=self.noise, rows=rows, rays_out=self.rays, bits_out=self.bits
+        )
         if self.obs_kind == "bits":
             return self.bits[rows].astype(np.int8)
         return self.rays[rows].astype(np.float32)
 
-    def act(self, rows: np.ndarray, dirs: np.ndarray, mags: np.ndarray
-            ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    def act(
+        self, rows: np.ndarray, dirs: np.ndarray, mags: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """One command for each of ``rows``: (reward, terminated, truncated, hit) per row."""
         d = np.zeros(self.n, np.int64)
         m = np.zeros(self.n, np.int64)
@@ -139,9 +151,15 @@ class Batch:
 
     def info(self, i: int) -> dict[str, Any]:
         c = self.c
-        return {"n_steps": int(c.n_steps[i]), "n_stuck": int(c.n_stuck[i]), "n_back": int(c.n_back[i]),
-                "dist_dest": float(self.dist(np.array([i]))[0]), "reached": bool(c.reached[i]),
-                "tick": int(self.ticks[i]), "pose": tuple(self.poses[i].tolist())}
+        return {
+            "n_steps": int(c.n_steps[i]),
+            "n_stuck": int(c.n_stuck[i]),
+            "n_back": int(c.n_back[i]),
+            "dist_dest": float(self.dist(np.array([i]))[0]),
+            "reached": bool(c.reached[i]),
+            "tick": int(self.ticks[i]),
+            "pose": tuple(self.poses[i].tolist()),
+        }
 
     def fitness(self, i: int) -> float:
         """The paper's fitness of robot i's episode so far (without K5 * Path)."""
@@ -158,5 +176,5 @@ class Batch:
             if not self.world.starts:
                 raise ValueError(f"world {self.world.name} has no starts: pass options={{'start': (x, y, theta)}}")
             start = np.asarray(self.world.starts[int(rng.integers(len(self.world.starts)))], dtype=np.float64)
-        seed = int(options["noise_seed"]) if "noise_seed" in options else int(rng.integers(0, 2 ** 63 - 1))
+        seed = int(options["noise_seed"]) if "noise_seed" in options else int(rng.integers(0, 2**63 - 1))
         return start, seed

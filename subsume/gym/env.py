@@ -13,7 +13,8 @@ seed is drawn unless given. ``render_mode="rgb_array"`` draws the world, the pat
 
 from __future__ import annotations
 
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -61,9 +62,18 @@ class NavigateEnv(gym.Env):
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
 
-    def __init__(self, world: Any = None, robot: Any = "paper", *, obs: str = "bits", action: str = "multidiscrete",
-                 max_steps: int = 300, noise: bool = True, weights: Mapping[str, float] | None = None,
-                 render_mode: str | None = None):
+    def __init__(
+        self,
+        world: Any = None,
+        robot: Any = "paper",
+        *,
+        obs: str = "bits",
+        action: str = "multidiscrete",
+        max_steps: int = 300,
+        noise: bool = True,
+        weights: Mapping[str, float] | None = None,
+        render_mode: str | None = None,
+    ):
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode must be None or 'rgb_array', not {render_mode!r}")
         self.sim = Batch(1, world, robot, obs=obs, max_steps=max_steps, noise=noise, weights=weights)
@@ -84,8 +94,9 @@ class NavigateEnv(gym.Env):
     def robot(self):
         return self.sim.robot
 
-    def reset(self, *, seed: int | None = None, options: Mapping[str, Any] | None = None
-              ) -> tuple[np.ndarray, dict[str, Any]]:
+    def reset(
+        self, *, seed: int | None = None, options: Mapping[str, Any] | None = None
+    ) -> tuple[np.ndarray, dict[str, Any]]:
         super().reset(seed=seed)
         start, noise_seed = self.sim.choose(self.np_random, options)
         self.sim.reset(self._rows, start[None], np.array([noise_seed], np.uint64))

@@ -24,8 +24,14 @@ __all__ = ["StackPolicy"]
 class StackPolicy:
     """``policy(obs) -> action`` for one env (obs (n_inputs,)) or a vector of ``n`` (obs (n, n_inputs))."""
 
-    def __init__(self, stack: Stack | str, robot: Robot | str | None = "paper", n: int = 1,
-                 action: str = "multidiscrete", tables: dict[str, np.ndarray] | None = None):
+    def __init__(
+        self,
+        stack: Stack | str,
+        robot: Robot | str | None = "paper",
+        n: int = 1,
+        action: str = "multidiscrete",
+        tables: dict[str, np.ndarray] | None = None,
+    ):
         if isinstance(stack, str) or hasattr(stack, "__fspath__"):
             from subsume.stack_spec import load_stack
 

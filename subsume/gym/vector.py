@@ -9,7 +9,8 @@ its own ticks for the counter-based noise).
 
 from __future__ import annotations
 
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 import numpy as np
 from gymnasium.utils import seeding
@@ -28,9 +29,19 @@ _INFO = ("n_steps", "n_stuck", "n_back", "reached")
 class NavigateVectorEnv(VectorEnv):
     metadata = {"autoreset_mode": AutoresetMode.NEXT_STEP, "render_modes": ["rgb_array"], "render_fps": 10}
 
-    def __init__(self, num_envs: int = 1, world: Any = None, robot: Any = "paper", *, obs: str = "bits",
-                 action: str = "multidiscrete", max_steps: int = 300, noise: bool = True,
-                 weights: Mapping[str, float] | None = None, render_mode: str | None = None):
+    def __init__(
+        self,
+        num_envs: int = 1,
+        world: Any = None,
+        robot: Any = "paper",
+        *,
+        obs: str = "bits",
+        action: str = "multidiscrete",
+        max_steps: int = 300,
+        noise: bool = True,
+        weights: Mapping[str, float] | None = None,
+        render_mode: str | None = None,
+    ):
         if int(num_envs) < 1:
             raise ValueError(f"num_envs must be >= 1, not {num_envs!r}")
         if render_mode not in (None, "rgb_array"):
@@ -57,8 +68,9 @@ class NavigateVectorEnv(VectorEnv):
             seeds.append(k)
         self.sim.reset(rows, np.array(starts), np.array(seeds, np.uint64))
 
-    def reset(self, *, seed: int | list[int] | None = None, options: Mapping[str, Any] | None = None
-              ) -> tuple[np.ndarray, dict[str, Any]]:
+    def reset(
+        self, *, seed: int | list[int] | None = None, options: Mapping[str, Any] | None = None
+    ) -> tuple[np.ndarray, dict[str, Any]]:
         super().reset(seed=seed)
         if seed is None and self._rngs is not None:
             seeds: list[int | None] = [None] * self.num_envs

@@ -47,7 +47,7 @@ class PotentialFields:
     """The potential-field controller; see the module docstring."""
 
     name = "potential-fields"
-    wants: tuple[str, ...] = ()       # reads no laser bits: the field comes from the world's segments
+    wants: tuple[str, ...] = ()  # reads no laser bits: the field comes from the world's segments
 
     def __init__(self, eps1: float = EPS1, eta: float = ETA, influence: float = INFLUENCE):
         self.eps1, self.eta, self.influence = eps1, eta, influence
@@ -71,7 +71,7 @@ class PotentialFields:
         tgt = self.target(b, q)
         f = force(self.world, q, tgt, eps1=self.eps1, eta=self.eta, influence=self.influence)
         if not np.any(f):
-            return FORWARD, 0          # the field vanished: the robot stands (a local minimum)
+            return FORWARD, 0  # the field vanished: the robot stands (a local minimum)
         err = math.atan2(f[1], f[0]) - pose[2]
         err = (err + math.pi) % (2 * math.pi) - math.pi
         if abs(err) > self.deadband:
@@ -81,8 +81,9 @@ class PotentialFields:
         fits = np.flatnonzero(self.advances[1:] <= dist) + 1
         return FORWARD, int(fits[-1]) if len(fits) else 1
 
-    def act(self, rows: np.ndarray, poses: np.ndarray, bits: np.ndarray, tick: int
-            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def act(
+        self, rows: np.ndarray, poses: np.ndarray, bits: np.ndarray, tick: int
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         for b in rows:
             self.dirs[b], self.mags[b] = self.command(int(b), poses[b])
         return self.dirs, self.mags, self.valid
@@ -107,13 +108,15 @@ class PotentialFieldsMap(PotentialFields):
                 k = j
                 break
         if k < len(path) - 1 and np.hypot(*(path[k] - q)) < 0.1:
-            k += 1                     # close enough: on to the next one
+            k += 1  # close enough: on to the next one
         self.next[b] = k
         return path[k]
 
 
-BASELINES: dict[str, Callable[[], Any]] = {"potential-fields": PotentialFields,
-                                           "potential-fields+map": PotentialFieldsMap}
+BASELINES: dict[str, Callable[[], Any]] = {
+    "potential-fields": PotentialFields,
+    "potential-fields+map": PotentialFieldsMap,
+}
 
 
 def baseline(name: str) -> PotentialFields:
@@ -123,10 +126,20 @@ def baseline(name: str) -> PotentialFields:
     return BASELINES[name]()
 
 
-def run_baseline(name: str, world: World, robot: Robot | str | None, starts: np.ndarray, seeds: np.ndarray, *,
-                 max_steps: int, noise: bool = True, **kw: Any):  # -> Episodes
+def run_baseline(
+    name: str,
+    world: World,
+    robot: Robot | str | None,
+    starts: np.ndarray,
+    seeds: np.ndarray,
+    *,
+    max_steps: int,
+    noise: bool = True,
+    **kw: Any,
+):  # -> Episodes
     """``run_episodes`` with the named baseline in place of a stack."""
     from subsume.sim.episodes import run_episodes
 
-    return run_episodes(None, world, robot, starts, seeds, max_steps=max_steps, noise=noise,
-                        controller=baseline(name), **kw)
+    return run_episodes(
+        None, world, robot, starts, seeds, max_steps=max_steps, noise=noise, controller=baseline(name), **kw
+    )

@@ -52,7 +52,7 @@ _EDGE_ON2 = 1e-20  # sin^2 of the angle under which a segment is seen: below it,
 _RING_SAFETY = 1e-9  # m: a ray is done once its hit is this much nearer than every cell not yet visited
 
 
-_GUARD = 1e-10     # pseudo-angle units (<= rad): a segment end this near a ray's direction takes the atan2 path
+_GUARD = 1e-10  # pseudo-angle units (<= rad): a segment end this near a ray's direction takes the atan2 path
 _BUCKET_PAD = 1e-9  # each bucket of the ray table also claims the rays this near its edges
 
 
@@ -84,7 +84,7 @@ def ray_fan(rc: np.ndarray, rs: np.ndarray) -> tuple[np.ndarray, np.ndarray, flo
     if len(pk) == 0 or width <= 0.0 or nb > 1 << 18 or pk[0] <= -2.0 + 1e-3 or pk[-1] >= 2.0 - 1e-3:
         return np.full(1, np.inf), np.zeros(1, np.int64), 0.0
     lo = -2.0 + np.arange(nb) * width
-    k = np.searchsorted(pk, lo - _BUCKET_PAD, side="left")       # first ray at or above the padded bucket
+    k = np.searchsorted(pk, lo - _BUCKET_PAD, side="left")  # first ray at or above the padded bucket
     inside = (k < len(pk)) & (pk[np.minimum(k, len(pk) - 1)] <= lo + width + _BUCKET_PAD)
     ray = np.where(inside, pk[np.minimum(k, len(pk) - 1)], np.inf)
     below = np.where(inside, k, np.searchsorted(pk, lo, side="left"))
@@ -105,8 +105,9 @@ _SKIP, _PLAIN, _WRAP, _EXACT = 0, 1, 2, 3
 
 
 @njit(inline="always", cache=True)
-def _end(x: float, y: float, ct: float, st: float, px: float, py: float, ray: np.ndarray, below: np.ndarray,
-         scale: float) -> tuple[float, int, bool]:
+def _end(
+    x: float, y: float, ct: float, st: float, px: float, py: float, ray: np.ndarray, below: np.ndarray, scale: float
+) -> tuple[float, int, bool]:
     """(pseudo-angle, rank, near) of the segment end p in the robot's frame (see _rank)."""
     wx, wy = px - x, py - y
     p = _pseudo(wx * ct + wy * st, wy * ct - wx * st)
@@ -115,8 +116,22 @@ def _end(x: float, y: float, ct: float, st: float, px: float, py: float, ray: np
 
 
 @njit(inline="always", cache=True)
-def _window(x: float, y: float, ax: float, ay: float, bx: float, by: float, side: float, pa: float, ra: int,
-            na: bool, pb: float, rb: int, nb: bool, scale: float) -> tuple[int, int, int, float]:
+def _window(
+    x: float,
+    y: float,
+    ax: float,
+    ay: float,
+    bx: float,
+    by: float,
+    side: float,
+    pa: float,
+    ra: int,
+    na: bool,
+    pb: float,
+    rb: int,
+    nb: bool,
+    scale: float,
+) -> tuple[int, int, int, float]:
     """(what, w0, w1, 1/cwe) for the segment a-b, its ends from _end: which rays it can meet (see _SKIP...).
 
     Written without branches (selects): the segments of a ring go through this in one loop,
@@ -132,7 +147,7 @@ def _window(x: float, y: float, ax: float, ay: float, bx: float, by: float, side
     # window comes from the ends' pseudo-angles in the robot's frame: where no ray is within
     # _GUARD of an end, every ray falls clearly in or out, so it is the window the angles
     # give (their 1e-12 margin and rounding are far smaller); otherwise _EXACT
-    ccw = cwe > 0.0   # b lies counter-clockwise of a
+    ccw = cwe > 0.0  # b lies counter-clockwise of a
     plo = pa if ccw else pb
     phi = pb if ccw else pa
     w0 = ra if ccw else rb
@@ -140,14 +155,14 @@ def _window(x: float, y: float, ax: float, ay: float, bx: float, by: float, side
     # a back face (side * cwe > 0, see World.segment_sides) is seen from its polygon's inside:
     # every ray that meets it met a nearer edge of the polygon first; only a ray near one of
     # its ends (a silhouette vertex, where both hits are one point) can tie, and is tested
-    what = _EXACT if (na or nb or scale <= 0.0) else (
-        _SKIP if side * cwe > 0.0 else (_PLAIN if plo <= phi else _WRAP))
+    what = _EXACT if (na or nb or scale <= 0.0) else (_SKIP if side * cwe > 0.0 else (_PLAIN if plo <= phi else _WRAP))
     return (_SKIP if edge else what), w0, w1, 1.0 / (cwe if cwe != 0.0 else 1.0)
 
 
 @njit(inline="always", cache=True)
-def _exact_windows(x: float, y: float, th: float, ax: float, ay: float, bx: float, by: float, a0: float,
-                   step: float) -> tuple[int, int, int, int]:
+def _exact_windows(
+    x: float, y: float, th: float, ax: float, ay: float, bx: float, by: float, a0: float, step: float
+) -> tuple[int, int, int, int]:
     """The segment's rays from its ends' exact angles, with _WEDGE_MARGIN each side: up to two
     windows [w0, w1) (the second when the wedge wraps round onto the first rays, else empty)."""
     ang_a = math.atan2(ay - y, ax - x) - th
@@ -160,15 +175,36 @@ def _exact_windows(x: float, y: float, th: float, ax: float, ay: float, bx: floa
     w0 = int(math.ceil((low - _WEDGE_MARGIN - a0) / step))
     w1 = int(math.floor((low + span + _WEDGE_MARGIN - a0) / step)) + 1
     if low + span + _WEDGE_MARGIN - _TWO_PI < a0:
-        return w0, w1, 0, 0   # the wedge does not wrap onto the first rays
-    return (w0, w1, int(math.ceil((low - _TWO_PI - _WEDGE_MARGIN - a0) / step)),
-            int(math.floor((low - _TWO_PI + span + _WEDGE_MARGIN - a0) / step)) + 1)
+        return w0, w1, 0, 0  # the wedge does not wrap onto the first rays
+    return (
+        w0,
+        w1,
+        int(math.ceil((low - _TWO_PI - _WEDGE_MARGIN - a0) / step)),
+        int(math.floor((low - _TWO_PI + span + _WEDGE_MARGIN - a0) / step)) + 1,
+    )
 
 
 @njit(inline="always", cache=True)
-def _test_chains(x: float, y: float, th: float, ct: float, st: float, segs: np.ndarray, chains, cand: np.ndarray,
-                 nc: int, fan, a0: float, step: float, spans: np.ndarray, buf: np.ndarray, dxs: np.ndarray,
-                 dys: np.ndarray, work: np.ndarray, winv: np.ndarray) -> None:
+def _test_chains(
+    x: float,
+    y: float,
+    th: float,
+    ct: float,
+    st: float,
+    segs: np.ndarray,
+    chains,
+    cand: np.ndarray,
+    nc: int,
+    fan,
+    a0: float,
+    step: float,
+    spans: np.ndarray,
+    buf: np.ndarray,
+    dxs: np.ndarray,
+    dys: np.ndarray,
+    work: np.ndarray,
+    winv: np.ndarray,
+) -> None:
     """buf[k] = max(buf[k], 1/t) over the segments of the chains cand[:nc], for the rays of the spans.
 
     Two passes: every segment's window (_window; a vertex that two segments of a chain
@@ -224,9 +260,9 @@ def _test_chains(x: float, y: float, th: float, ct: float, st: float, segs: np.n
                     bb[k] = v if v > b else b
 
 
-_FULL_RINGS = 2      # rings of cells tested whole; beyond, only the cells the unresolved rays cross
-_INSET = 1e-9       # m: the ends of a ray's path in a ring are taken this far inside it
-_RUN_ANGLE = 0.5     # rad: a run of unresolved rays is walked as one cone at most this wide
+_FULL_RINGS = 2  # rings of cells tested whole; beyond, only the cells the unresolved rays cross
+_INSET = 1e-9  # m: the ends of a ray's path in a ring are taken this far inside it
+_RUN_ANGLE = 0.5  # rad: a run of unresolved rays is walked as one cone at most this wide
 
 
 @njit(inline="always", cache=True)
@@ -252,8 +288,9 @@ def _perimeter(px: float, py: float, ox: float, oy: float, ics: float, cx: int, 
 
 
 @njit(inline="always", cache=True)
-def _exit(x: float, y: float, ux: float, uy: float, iux: float, iuy: float, x0: float, x1: float, y0: float,
-          y1: float) -> float:
+def _exit(
+    x: float, y: float, ux: float, uy: float, iux: float, iuy: float, x0: float, x1: float, y0: float, y1: float
+) -> float:
     """Distance along unit u (1/u: iux, iuy) from (x, y), inside the box, to the box's boundary."""
     tx = (x1 - x) * iux if ux > 0.0 else ((x0 - x) * iux if ux < 0.0 else math.inf)
     ty = (y1 - y) * iuy if uy > 0.0 else ((y0 - y) * iuy if uy < 0.0 else math.inf)
@@ -261,22 +298,38 @@ def _exit(x: float, y: float, ux: float, uy: float, iux: float, iuy: float, x0: 
 
 
 @njit(inline="always", cache=True)
-def _ring_spot(k: int, x: float, y: float, dxs: np.ndarray, dys: np.ndarray, ox: float, oy: float, cs: float,
-               ics: float, cx: int, cy: int, r: int) -> tuple[int, int]:
+def _ring_spot(
+    k: int,
+    x: float,
+    y: float,
+    dxs: np.ndarray,
+    dys: np.ndarray,
+    ox: float,
+    oy: float,
+    cs: float,
+    ics: float,
+    cx: int,
+    cy: int,
+    r: int,
+) -> tuple[int, int]:
     """Perimeter indices of ray k's entry into and exit from ring r."""
     ux, uy = dxs[k], dys[k]
     # reciprocals, not divisions: the ends are taken _INSET inside the ring, far more than
     # the rounding this adds (the ring walk was bound by its divisions)
     iux, iuy = 1.0 / (ux if ux != 0.0 else 1.0), 1.0 / (uy if uy != 0.0 else 1.0)
-    ti = _exit(x, y, ux, uy, iux, iuy, ox + (cx - r + 1) * cs, ox + (cx + r) * cs, oy + (cy - r + 1) * cs,
-               oy + (cy + r) * cs)
-    to = _exit(x, y, ux, uy, iux, iuy, ox + (cx - r) * cs, ox + (cx + r + 1) * cs, oy + (cy - r) * cs,
-               oy + (cy + r + 1) * cs)
+    ti = _exit(
+        x, y, ux, uy, iux, iuy, ox + (cx - r + 1) * cs, ox + (cx + r) * cs, oy + (cy - r + 1) * cs, oy + (cy + r) * cs
+    )
+    to = _exit(
+        x, y, ux, uy, iux, iuy, ox + (cx - r) * cs, ox + (cx + r + 1) * cs, oy + (cy - r) * cs, oy + (cy + r + 1) * cs
+    )
     # just inside the ring at both ends, so rounding cannot put either end in a neighbour ring
     d = min(_INSET, 0.25 * (to - ti))
     ti, to = max(ti + d, 0.0), max(to - d, 0.0)
-    return (_perimeter(x + ti * ux, y + ti * uy, ox, oy, ics, cx, cy, r),
-            _perimeter(x + to * ux, y + to * uy, ox, oy, ics, cx, cy, r))
+    return (
+        _perimeter(x + ti * ux, y + ti * uy, ox, oy, ics, cx, cy, r),
+        _perimeter(x + to * ux, y + to * uy, ox, oy, ics, cx, cy, r),
+    )
 
 
 @njit(inline="always", cache=True)
@@ -303,8 +356,9 @@ _BLOCK = 16  # rays resolved together: one vectorized min per block and ring ins
 
 
 @njit(inline="always", cache=True)
-def _collect(c: int, cstart: np.ndarray, citems: np.ndarray, stamp: np.ndarray, sid: int, cand: np.ndarray,
-             nc: int) -> int:
+def _collect(
+    c: int, cstart: np.ndarray, citems: np.ndarray, stamp: np.ndarray, sid: int, cand: np.ndarray, nc: int
+) -> int:
     """Append cell c's chains not seen yet to cand[nc:]; returns the new count."""
     for q in range(cstart[c], cstart[c + 1]):
         # a chain listed in several cells is tested once (written without a branch: whether
@@ -317,9 +371,25 @@ def _collect(c: int, cstart: np.ndarray, citems: np.ndarray, stamp: np.ndarray, 
 
 
 @njit(cache=True, error_model="numpy")
-def _cast_grid(x: float, y: float, th: float, ct: float, st: float, segs: np.ndarray, grid, fan, a0: float,
-               step: float, spans: np.ndarray, max_range: float, buf: np.ndarray, dxs: np.ndarray, dys: np.ndarray,
-               stamp: np.ndarray, todo: np.ndarray) -> None:
+def _cast_grid(
+    x: float,
+    y: float,
+    th: float,
+    ct: float,
+    st: float,
+    segs: np.ndarray,
+    grid,
+    fan,
+    a0: float,
+    step: float,
+    spans: np.ndarray,
+    max_range: float,
+    buf: np.ndarray,
+    dxs: np.ndarray,
+    dys: np.ndarray,
+    stamp: np.ndarray,
+    todo: np.ndarray,
+) -> None:
     """The flat loop's 1/t maxima, testing only the chains in cells that unresolved rays can reach.
 
     Rings of cells around the robot's cell, nearest first. A ray is resolved once its nearest
@@ -333,8 +403,8 @@ def _cast_grid(x: float, y: float, th: float, ct: float, st: float, segs: np.nda
     ox, oy, cs, nx, ny, cstart, citems, gstart, gclosed = grid
     m_ = segs.shape[0]
     nb = todo.shape[0] - 6 * m_
-    cand = todo[nb:nb + m_]   # one ring's chains, tested together after the ring's cells are listed
-    work, winv = todo[nb + m_:nb + 5 * m_], todo[nb + 5 * m_:].view(np.float64)
+    cand = todo[nb : nb + m_]  # one ring's chains, tested together after the ring's cells are listed
+    work, winv = todo[nb + m_ : nb + 5 * m_], todo[nb + 5 * m_ :].view(np.float64)
     sid = stamp[stamp.shape[0] - 1] + 1
     stamp[stamp.shape[0] - 1] = sid
     cx, cy = int(math.floor((x - ox) / cs)), int(math.floor((y - oy) / cs))
@@ -349,8 +419,13 @@ def _cast_grid(x: float, y: float, th: float, ct: float, st: float, segs: np.nda
     for r in range(rmax + 1):
         if r > 0:
             # anything not tested yet lies outside the square of rings < r
-            dlow = min(min(x - (ox + (cx - r + 1) * cs), ox + (cx + r) * cs - x),
-                       min(y - (oy + (cy - r + 1) * cs), oy + (cy + r) * cs - y)) - _RING_SAFETY
+            dlow = (
+                min(
+                    min(x - (ox + (cx - r + 1) * cs), ox + (cx + r) * cs - x),
+                    min(y - (oy + (cy - r + 1) * cs), oy + (cy + r) * cs - y),
+                )
+                - _RING_SAFETY
+            )
             if dlow >= max_range:
                 break  # readings are clipped at max_range: farther segments change nothing
             n2 = 0
@@ -374,10 +449,12 @@ def _cast_grid(x: float, y: float, th: float, ct: float, st: float, segs: np.nda
                     if 0 <= cx + r < nx:
                         nc = _collect(cj * nx + cx + r, cstart, citems, stamp, sid, cand, nc)
         else:
-            nc = _cones(r, nt, todo, step, x, y, dxs, dys, ox, oy, cs, ics, nx, ny, cx, cy, cstart, citems, stamp, sid,
-                        cand)
-        _test_chains(x, y, th, ct, st, segs, (gstart, gclosed), cand, nc, fan, a0, step, spans, buf, dxs, dys, work,
-                     winv)
+            nc = _cones(
+                r, nt, todo, step, x, y, dxs, dys, ox, oy, cs, ics, nx, ny, cx, cy, cstart, citems, stamp, sid, cand
+            )
+        _test_chains(
+            x, y, th, ct, st, segs, (gstart, gclosed), cand, nc, fan, a0, step, spans, buf, dxs, dys, work, winv
+        )
 
 
 @njit(inline="always", cache=True)
@@ -388,9 +465,29 @@ def _ccw(a: int, b: int, per: int) -> int:
 
 
 @njit(inline="always", cache=True)
-def _cones(r: int, nt: int, todo: np.ndarray, step: float, x: float, y: float, dxs: np.ndarray, dys: np.ndarray,
-           ox: float, oy: float, cs: float, ics: float, nx: int, ny: int, cx: int, cy: int, cstart: np.ndarray,
-           citems: np.ndarray, stamp: np.ndarray, sid: int, cand: np.ndarray) -> int:
+def _cones(
+    r: int,
+    nt: int,
+    todo: np.ndarray,
+    step: float,
+    x: float,
+    y: float,
+    dxs: np.ndarray,
+    dys: np.ndarray,
+    ox: float,
+    oy: float,
+    cs: float,
+    ics: float,
+    nx: int,
+    ny: int,
+    cx: int,
+    cy: int,
+    cstart: np.ndarray,
+    citems: np.ndarray,
+    stamp: np.ndarray,
+    sid: int,
+    cand: np.ndarray,
+) -> int:
     """List the segments of the ring-r cells that the cones of the unresolved blocks cross."""
     nc = 0
     per = 8 * r
@@ -414,7 +511,7 @@ def _cones(r: int, nt: int, todo: np.ndarray, step: float, x: float, y: float, d
             length = per - 1
         p = p0 - 1
         for _ in range(length + 1):
-            p = p + 1 if p + 1 < per else 0   # (p0 + d) % per, without a division per cell
+            p = p + 1 if p + 1 < per else 0  # (p0 + d) % per, without a division per cell
             if p < 2 * r:
                 ci, cj = r, p - r
             elif p < 4 * r:
@@ -439,9 +536,25 @@ def scratch_size(n_rays: int, n_spans: int, n_segments: int) -> int:
 
 
 @njit(cache=True, error_model="numpy")
-def cast_rays(x: float, y: float, th: float, segs: np.ndarray, grid, fan, rc: np.ndarray, rs: np.ndarray,
-              a0: float, step: float, spans: np.ndarray, max_range: float, buf: np.ndarray, dxs: np.ndarray,
-              dys: np.ndarray, stamp: np.ndarray, todo: np.ndarray) -> None:
+def cast_rays(
+    x: float,
+    y: float,
+    th: float,
+    segs: np.ndarray,
+    grid,
+    fan,
+    rc: np.ndarray,
+    rs: np.ndarray,
+    a0: float,
+    step: float,
+    spans: np.ndarray,
+    max_range: float,
+    buf: np.ndarray,
+    dxs: np.ndarray,
+    dys: np.ndarray,
+    stamp: np.ndarray,
+    todo: np.ndarray,
+) -> None:
     """Readings into buf for the rays of each (lo, hi) span (sorted, disjoint)."""
     # buf holds 1/t while segments are tested: the nearest hit is the largest 1/t, which
     # needs a multiply per test instead of a division
@@ -457,15 +570,33 @@ def cast_rays(x: float, y: float, th: float, segs: np.ndarray, grid, fan, rc: np
     if grid[3] * grid[4] == 1:
         m_ = segs.shape[0]
         nb = todo.shape[0] - 6 * m_
-        cand = todo[nb:nb + m_]
+        cand = todo[nb : nb + m_]
         ng = grid[7].shape[0] - 1
         for g in range(ng):
             cand[g] = g
-        _test_chains(x, y, th, ct, st, segs, (grid[7], grid[8]), cand, ng, fan, a0, step, spans, buf, dxs, dys,
-                     todo[nb + m_:nb + 5 * m_], todo[nb + 5 * m_:].view(np.float64))
+        _test_chains(
+            x,
+            y,
+            th,
+            ct,
+            st,
+            segs,
+            (grid[7], grid[8]),
+            cand,
+            ng,
+            fan,
+            a0,
+            step,
+            spans,
+            buf,
+            dxs,
+            dys,
+            todo[nb + m_ : nb + 5 * m_],
+            todo[nb + 5 * m_ :].view(np.float64),
+        )
     else:
         _cast_grid(x, y, th, ct, st, segs, grid, fan, a0, step, spans, max_range, buf, dxs, dys, stamp, todo)
     for m in range(ns):
-        r_ = buf[spans[m, 0]:spans[m, 1]]
+        r_ = buf[spans[m, 0] : spans[m, 1]]
         for k in range(r_.shape[0]):
             r_[k] = min(1.0 / r_[k], max_range)  # 1/0 = inf: no hit

@@ -19,7 +19,7 @@ from numba import njit
 __all__ = ["NO_HIT", "sweep_alpha"]
 
 NO_HIT = math.inf
-_DBL_MIN = 2.2250738585072014e-308   # CPFLOAT_MIN: cpvnormalize adds it so a zero vector stays finite
+_DBL_MIN = 2.2250738585072014e-308  # CPFLOAT_MIN: cpvnormalize adds it so a zero vector stays finite
 
 
 @njit(inline="always", cache=True)
@@ -42,13 +42,14 @@ def _circle_alpha(cx: float, cy: float, x: float, y: float, ex: float, ey: float
 
 
 @njit(cache=True, error_model="numpy")
-def sweep_alpha(ax: float, ay: float, bx: float, by: float, x: float, y: float, ex: float, ey: float,
-                radius: float) -> float:
+def sweep_alpha(
+    ax: float, ay: float, bx: float, by: float, x: float, y: float, ex: float, ey: float, radius: float
+) -> float:
     """Fraction of the move (x, y) -> (ex, ey) at which a circle of ``radius`` first touches a-b (``inf``: never)."""
     # the start's nearest point on the segment (cpSegmentShapePointQuery): touching already = 0
     dx, dy = ax - bx, ay - by
     t = (dx * (x - bx) + dy * (y - by)) / (dx * dx + dy * dy)
-    t = 1.0 if not t < 1.0 else t          # cpfclamp01 = cpfmax(0, cpfmin(t, 1)): NaN -> 1
+    t = 1.0 if not t < 1.0 else t  # cpfclamp01 = cpfmax(0, cpfmin(t, 1)): NaN -> 1
     t = 0.0 if 0.0 > t else t
     px, py = x - (bx + dx * t), y - (by + dy * t)
     if math.sqrt(px * px + py * py) - 0.0 <= radius:
@@ -56,7 +57,7 @@ def sweep_alpha(ax: float, ay: float, bx: float, by: float, x: float, y: float, 
     # cpSegmentShapeSegmentQuery, the segment's own radius 0
     vx, vy = bx - ax, by - ay
     inv = 1.0 / (math.sqrt(vx * vx + vy * vy) + _DBL_MIN)
-    nx, ny = vy * inv, -(vx * inv)          # cpvrperp(cpvnormalize(b - a))
+    nx, ny = vy * inv, -(vx * inv)  # cpvrperp(cpvnormalize(b - a))
     d = (ax - x) * nx + (ay - y) * ny
     r = 0.0 + radius
     fx, fy = (-nx, -ny) if d > 0.0 else (nx, ny)

@@ -23,7 +23,7 @@ from __future__ import annotations
 import platform
 import threading
 import time
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 from llvmlite import ir
@@ -36,8 +36,8 @@ __all__ = ["Crew", "claim", "share", "enter", "leave", "new_ctrl"]
 # the words of a crew's control array: robots claimed, calls announced, helpers' parts done,
 # how long a helper spins for the next call
 _CLAIMS, _CALLS, _DONE, _SPIN = 0, 1, 2, 3
-_SPINS = 8_000    # pause hints a thread waits before it sleeps (~0.2 ms: ~25 ns a hint on AMD Zen 3)
-_POLL = 50e-6     # s: a caller's sleep between looks at helpers that are late
+_SPINS = 8_000  # pause hints a thread waits before it sleeps (~0.2 ms: ~25 ns a hint on AMD Zen 3)
+_POLL = 50e-6  # s: a caller's sleep between looks at helpers that are late
 
 
 def new_ctrl() -> np.ndarray:
@@ -90,8 +90,9 @@ def cpu_relax(typingctx):  # type: ignore[no-untyped-def]
 
     def codegen(context, builder, sig, args):
         if _X86:
-            fn = cgutils.get_or_insert_function(builder.module, ir.FunctionType(ir.VoidType(), []),
-                                                "llvm.x86.sse2.pause")
+            fn = cgutils.get_or_insert_function(
+                builder.module, ir.FunctionType(ir.VoidType(), []), "llvm.x86.sse2.pause"
+            )
             builder.call(fn, [])
         return context.get_dummy_value()
 
@@ -159,8 +160,10 @@ class Crew:
         self._go = [threading.Lock() for _ in range(self.n - 1)]
         for lock in self._go:
             lock.acquire()
-        self._threads = [threading.Thread(target=self._helper, args=(i,), daemon=True, name=f"subsume-crew-{i + 1}")
-                         for i in range(self.n - 1)]
+        self._threads = [
+            threading.Thread(target=self._helper, args=(i,), daemon=True, name=f"subsume-crew-{i + 1}")
+            for i in range(self.n - 1)
+        ]
         for t in self._threads:
             t.start()
 
@@ -205,20 +208,26 @@ class Crew:
         self._job = None
         for go in self._go:
             go.release()
-        _count(self.ctrl, _CALLS)   # ends the helpers' spins at once
+        _count(self.ctrl, _CALLS)  # ends the helpers' spins at once
         for t in self._threads:
             t.join()
-        self._threads, self._go, self.n = [], [], 1   # a later call runs on its caller alone
+        self._threads, self._go, self.n = [], [], 1  # a later call runs on its caller alone
 
-    def __enter__(self) -> "Crew":
+    def __enter__(self) -> Crew:
         return self
 
     def __exit__(self, *exc: object) -> None:
         self.close()
 
 
-def share(crew: Crew | None, kernel: Callable[..., object], n: int, chunk: int,
-          args: Callable[[np.ndarray, int], tuple], own: Callable[[int], tuple]) -> None:
+def share(
+    crew: Crew | None,
+    kernel: Callable[..., object],
+    n: int,
+    chunk: int,
+    args: Callable[[np.ndarray, int], tuple],
+    own: Callable[[int], tuple],
+) -> None:
     """Run a claiming kernel over ``n`` robots: ``kernel(*args(ctrl, chunk), *own(i), i == 0)`` on thread i.
 
     Without a crew (or with one thread, or no more than a chunk of robots) the caller runs it

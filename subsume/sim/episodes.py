@@ -21,8 +21,9 @@ One tick ``t`` of a robot, the same in :func:`run_episodes` and :class:`RobotEnv
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from typing import Any, Callable, Mapping
+from typing import Any
 
 import numba
 import numpy as np
@@ -70,8 +71,11 @@ def check_starts(world: World, robot: Robot, starts: np.ndarray) -> None:
     finite = np.all(np.isfinite(starts[order]), axis=1)
     # only a segment within the radius matters, and the grid lists those near each start
     segs = np.ascontiguousarray(world.segments, dtype=np.float64)
-    clear = np.sqrt(near_d2(np.where(finite[:, None], starts[order], 0.0)[:, :2].copy(), robot.radius, segs,
-                            segment_grid(segs).arrays()))
+    clear = np.sqrt(
+        near_d2(
+            np.where(finite[:, None], starts[order], 0.0)[:, :2].copy(), robot.radius, segs, segment_grid(segs).arrays()
+        )
+    )
     for k, ok, c in zip(order, finite, clear):
         p = starts[k]
         if not ok:
@@ -81,23 +85,25 @@ def check_starts(world: World, robot: Robot, starts: np.ndarray) -> None:
         if name is not None:
             raise ValueError(f"start {k} ({p[0]:g}, {p[1]:g}) is inside obstacle {name}")
         if c < robot.radius - 1e-9:
-            raise ValueError(f"start {k} ({p[0]:g}, {p[1]:g}) overlaps an obstacle: clearance "
-                             f"{c:.3f} m < robot radius {robot.radius:g} m")
+            raise ValueError(
+                f"start {k} ({p[0]:g}, {p[1]:g}) overlaps an obstacle: clearance "
+                f"{c:.3f} m < robot radius {robot.radius:g} m"
+            )
 
 
 @dataclass
 class Episodes:
     """Results of B episodes; row b of every array is robot b."""
 
-    dist_dest: np.ndarray   # (B,) final distance to the goal (m)
-    n_steps: np.ndarray     # (B,) ticks until the goal, or max_steps
-    n_stuck: np.ndarray     # (B,) translations stopped by contact
-    n_back: np.ndarray      # (B,) backward moves commanded (magnitude > 0)
-    reached: np.ndarray     # (B,) bool
-    poses: np.ndarray       # (B, K+1, 3) pose before each tick and after the last; frozen rows repeat
-    lengths: np.ndarray     # (B,) valid rows of poses = n_steps + 1
-    starts: np.ndarray      # (B, 3)
-    seeds: np.ndarray       # (B,) uint64
+    dist_dest: np.ndarray  # (B,) final distance to the goal (m)
+    n_steps: np.ndarray  # (B,) ticks until the goal, or max_steps
+    n_stuck: np.ndarray  # (B,) translations stopped by contact
+    n_back: np.ndarray  # (B,) backward moves commanded (magnitude > 0)
+    reached: np.ndarray  # (B,) bool
+    poses: np.ndarray  # (B, K+1, 3) pose before each tick and after the last; frozen rows repeat
+    lengths: np.ndarray  # (B,) valid rows of poses = n_steps + 1
+    starts: np.ndarray  # (B, 3)
+    seeds: np.ndarray  # (B,) uint64
     max_steps: int
     input_names: list[str] = field(default_factory=list)
     ticks: dict[str, np.ndarray] | None = None  # record=True: per-tick arrays (B, K, ...)
@@ -108,17 +114,36 @@ class Episodes:
 
     def trajectory(self, b: int) -> np.ndarray:
         """Robot b's valid (x, y) rows."""
-        return self.poses[b, :self.lengths[b], :2]
+        return self.poses[b, : self.lengths[b], :2]
 
     def rows(self) -> list[dict[str, Any]]:
-        return [dict(robot=b, reached=bool(self.reached[b]), dist_dest=float(self.dist_dest[b]),
-                     n_steps=int(self.n_steps[b]), n_stuck=int(self.n_stuck[b]), n_back=int(self.n_back[b]))
-                for b in range(self.batch)]
+        return [
+            dict(
+                robot=b,
+                reached=bool(self.reached[b]),
+                dist_dest=float(self.dist_dest[b]),
+                n_steps=int(self.n_steps[b]),
+                n_stuck=int(self.n_stuck[b]),
+                n_back=int(self.n_back[b]),
+            )
+            for b in range(self.batch)
+        ]
 
 
 @njit(cache=True, nogil=True)
-def _tally(rows: np.ndarray, poses: np.ndarray, gx: float, gy: float, tol: float, hit: np.ndarray, back: np.ndarray,
-           n_steps: np.ndarray, n_stuck: np.ndarray, n_back: np.ndarray, reached: np.ndarray) -> int:
+def _tally(
+    rows: np.ndarray,
+    poses: np.ndarray,
+    gx: float,
+    gy: float,
+    tol: float,
+    hit: np.ndarray,
+    back: np.ndarray,
+    n_steps: np.ndarray,
+    n_stuck: np.ndarray,
+    n_back: np.ndarray,
+    reached: np.ndarray,
+) -> int:
     """One tick's counts for the robots in ``rows``, and which of them are now at the goal (how many)."""
     # one compiled pass instead of six numpy calls a tick (a batch of 300 spent ~10% there)
     n = 0
@@ -127,16 +152,28 @@ def _tally(rows: np.ndarray, poses: np.ndarray, gx: float, gy: float, tol: float
         n_steps[b] += 1
         n_stuck[b] += hit[b]
         n_back[b] += back[b]
-        if math.hypot(poses[b, 0] - gx, poses[b, 1] - gy) <= tol:   # np.hypot's value, bit for bit
+        if math.hypot(poses[b, 0] - gx, poses[b, 1] - gy) <= tol:  # np.hypot's value, bit for bit
             reached[b] = True
             n += 1
     return n
 
 
-def run_episodes(stack: Stack | None, world: World, robot: Robot | str | None, starts: np.ndarray,
-                 seeds: np.ndarray, *, max_steps: int, tables: Mapping[str, np.ndarray] | None = None,
-                 noise: bool = True, record: bool = False, parallel: bool = False, cast_all: bool = False,
-                 progress: Callable[[int, int], None] | None = None, controller: Any = None) -> Episodes:
+def run_episodes(
+    stack: Stack | None,
+    world: World,
+    robot: Robot | str | None,
+    starts: np.ndarray,
+    seeds: np.ndarray,
+    *,
+    max_steps: int,
+    tables: Mapping[str, np.ndarray] | None = None,
+    noise: bool = True,
+    record: bool = False,
+    parallel: bool = False,
+    cast_all: bool = False,
+    progress: Callable[[int, int], None] | None = None,
+    controller: Any = None,
+) -> Episodes:
     """Run B = len(starts) episodes of at most ``max_steps`` ticks; see the module docstring.
 
     ``tables`` goes to ``BatchMachine(stack, B, tables)`` (a (B, W) array gives each robot
@@ -170,13 +207,27 @@ def run_episodes(stack: Stack | None, world: World, robot: Robot | str | None, s
         controller.reset(world, robot, starts)
     # no more threads than the laser has chunks of robots to hand out
     with Crew(max(min(numba.get_num_threads(), bsz // SENSE_CHUNK), 1) if parallel else 1) as crew:
-        return _episodes(stack, motor, world, robot, starts, seeds, k, tables, noise, record, cast_all, progress,
-                         controller, crew)
+        return _episodes(
+            stack, motor, world, robot, starts, seeds, k, tables, noise, record, cast_all, progress, controller, crew
+        )
 
 
-def _episodes(stack: Stack | None, motor: str | None, world: World, robot: Robot, starts: np.ndarray,
-              seeds: np.ndarray, k: int, tables: Mapping[str, np.ndarray] | None, noise: bool, record: bool,
-              cast_all: bool, progress: Callable[[int, int], None] | None, controller: Any, crew: Crew) -> Episodes:
+def _episodes(
+    stack: Stack | None,
+    motor: str | None,
+    world: World,
+    robot: Robot,
+    starts: np.ndarray,
+    seeds: np.ndarray,
+    k: int,
+    tables: Mapping[str, np.ndarray] | None,
+    noise: bool,
+    record: bool,
+    cast_all: bool,
+    progress: Callable[[int, int], None] | None,
+    controller: Any,
+    crew: Crew,
+) -> Episodes:
     """The tick loop of :func:`run_episodes` for checked starts and seeds (a reset controller)."""
     bsz = len(starts)
     if controller is None:
@@ -215,10 +266,14 @@ def _episodes(stack: Stack | None, motor: str | None, world: World, robot: Robot
     rays = None
     if record:
         rays = np.full((bsz, robot.rays), robot.max_range)
-        ticks = {"rays": np.zeros((bsz, k, robot.rays), np.float32),
-                 "bits": np.zeros((bsz, k, len(robot.inputs)), np.int8),
-                 "dir": np.zeros((bsz, k), np.int8), "mag": np.zeros((bsz, k), np.int8),
-                 "valid": np.zeros((bsz, k), bool), "hit": np.zeros((bsz, k), bool)}
+        ticks = {
+            "rays": np.zeros((bsz, k, robot.rays), np.float32),
+            "bits": np.zeros((bsz, k, len(robot.inputs)), np.int8),
+            "dir": np.zeros((bsz, k), np.int8),
+            "mag": np.zeros((bsz, k), np.int8),
+            "valid": np.zeros((bsz, k), bool),
+            "hit": np.zeros((bsz, k), bool),
+        }
         for n in stack.layers:
             ticks[f"state/{n}"] = np.zeros((bsz, k), np.int16)
             ticks[f"data/{n}"] = np.zeros((bsz, k), np.int32)
@@ -228,7 +283,7 @@ def _episodes(stack: Stack | None, motor: str | None, world: World, robot: Robot
 
     for t in range(k):
         if active.size == 0:
-            traj[t + 1:] = poses
+            traj[t + 1 :] = poses
             break
         laser.sense(poses, seeds, t, noise=noise, rows=active, rays_out=rays, bits_out=bits, crew=crew)
         if controller is None:
@@ -256,8 +311,20 @@ def _episodes(stack: Stack | None, motor: str | None, world: World, robot: Robot
         if n_now:
             active = active[~reached[active]]
     dist = np.hypot(poses[:, 0] - goal[0], poses[:, 1] - goal[1])
-    return Episodes(dist, n_steps, n_stuck, n_back, reached, np.ascontiguousarray(traj.transpose(1, 0, 2)),
-                    n_steps + 1, starts, seeds, k, robot.input_names, ticks)
+    return Episodes(
+        dist,
+        n_steps,
+        n_stuck,
+        n_back,
+        reached,
+        np.ascontiguousarray(traj.transpose(1, 0, 2)),
+        n_steps + 1,
+        starts,
+        seeds,
+        k,
+        robot.input_names,
+        ticks,
+    )
 
 
 class RobotEnv:
@@ -290,8 +357,9 @@ class RobotEnv:
         # the kernels' arguments built once and called without numba's type dispatch: at
         # B = 1 the dispatch of two kernels was a large share of a step
         self._ctrl = new_ctrl()
-        self._sense_args = self._laser.kernel_args(self._rows, self._ctrl, 1, self._poses, self._seeds, self._ticks,
-                                                   noise, self._rays, self._bits) + (self._laser.scratch(), True)
+        self._sense_args = self._laser.kernel_args(
+            self._rows, self._ctrl, 1, self._poses, self._seeds, self._ticks, noise, self._rays, self._bits
+        ) + (self._laser.scratch(), True)
         self._sense = entry_point(_sense_rows, self._sense_args)
         self._move = self._motion.single(self._poses, self._seeds, self._ticks, *self._cmd, noise)
         self.tick = 0
@@ -333,7 +401,7 @@ class RobotEnv:
         c["n_back"] += back
         x, y, th = self._poses[0].tolist()
         g = self.world.goal
-        c["reached"] = math.hypot(x - g[0], y - g[1]) <= self.world.goal_tolerance   # _at_goal, on the floats
+        c["reached"] = math.hypot(x - g[0], y - g[1]) <= self.world.goal_tolerance  # _at_goal, on the floats
         self.trajectory.append((x, y, th))
 
     @property

@@ -65,12 +65,20 @@ __all__ = [
     "write_set",
 ]
 
-COMMON = {"size": [3.0, 2.0], "starts": 5, "heading": "random", "tolerance": 0.15, "diameter": 0.10, "blocked": 0.9, "flip": True}
+COMMON = {
+    "size": [3.0, 2.0],
+    "starts": 5,
+    "heading": "random",
+    "tolerance": 0.15,
+    "diameter": 0.10,
+    "blocked": 0.9,
+    "flip": True,
+}
 ATTEMPTS = 60
 
 
 FAMILIES = tuple(LAYOUTS)
-TEST_FAMILIES = ("clutter", "baffles", "doors", "rooms", "u-trap")   # the issue's floors; maze is extra
+TEST_FAMILIES = ("clutter", "baffles", "doors", "rooms", "u-trap")  # the issue's floors; maze is extra
 
 
 def defaults(family: str) -> dict[str, Any]:
@@ -121,8 +129,16 @@ def _params(family: str, params: dict[str, Any]) -> dict[str, Any]:
 
 
 def _transform(k: int, w: float, h: float) -> tuple[Callable[[float, float], tuple[float, float]], float, float]:
-    ops = [lambda x, y: (x, y), lambda x, y: (w - x, y), lambda x, y: (x, h - y), lambda x, y: (w - x, h - y),
-           lambda x, y: (y, x), lambda x, y: (h - y, x), lambda x, y: (y, w - x), lambda x, y: (h - y, w - x)]
+    ops = [
+        lambda x, y: (x, y),
+        lambda x, y: (w - x, y),
+        lambda x, y: (x, h - y),
+        lambda x, y: (w - x, h - y),
+        lambda x, y: (y, x),
+        lambda x, y: (h - y, x),
+        lambda x, y: (y, w - x),
+        lambda x, y: (h - y, w - x),
+    ]
     return ops[k], (w if k < 4 else h), (h if k < 4 else w)
 
 
@@ -161,25 +177,35 @@ def _build(family: str, seed: int, p: dict, rng: np.random.Generator, attempt: i
         s = _free_point(world, sb, r + 0.04, rng)
         if s is None:
             return None
-        th = math.atan2(goal[1] - s[1], goal[0] - s[0]) if p["heading"] == "goal" else float(rng.uniform(-math.pi, math.pi))
+        th = (
+            math.atan2(goal[1] - s[1], goal[0] - s[0])
+            if p["heading"] == "goal"
+            else float(rng.uniform(-math.pi, math.pi))
+        )
         starts.append([_r3(s[0]), _r3(s[1]), _r3(th)])
     want_blocked = rng.uniform() < p["blocked"]
     if want_blocked and visible(world, np.array(starts[0][:2]), np.array(goal), r):
         if family != "clutter":
-            return None            # redraw: the family's own layout should block the line
+            return None  # redraw: the family's own layout should block the line
         # clutter: stand a box across the middle of the line
         a, g = np.array(starts[0][:2]), np.array(goal)
         t = float(rng.uniform(0.35, 0.65))
         c = a + t * (g - a)
         sw, sh = rng.uniform(*p["box"], 2)
         sw, sh = max(sw, 0.2), max(sh, 0.2)
-        obstacles.append({"name": "blocker", "rect": [_r3(c[0] - sw / 2), _r3(c[1] - sh / 2),
-                                                      _r3(c[0] + sw / 2), _r3(c[1] + sh / 2)]})
+        obstacles.append(
+            {
+                "name": "blocker",
+                "rect": [_r3(c[0] - sw / 2), _r3(c[1] - sh / 2), _r3(c[0] + sw / 2), _r3(c[1] + sh / 2)],
+            }
+        )
         world = _world(doc)
     doc["starts"] = starts
     doc["goal"] = {"at": [_r3(goal[0]), _r3(goal[1])], "tolerance": _r3(p["tolerance"])}
-    doc["notes"] = "generated: " + " ".join([f"family={family}", f"seed={seed}", f"attempt={attempt}",
-                                             f"symmetry={k}"] + [f"{k_}={_fmt(v)}" for k_, v in p.items()])
+    doc["notes"] = "generated: " + " ".join(
+        [f"family={family}", f"seed={seed}", f"attempt={attempt}", f"symmetry={k}"]
+        + [f"{k_}={_fmt(v)}" for k_, v in p.items()]
+    )
     world = _world(doc)
     if any(world.clearance(s) < r + 0.01 or world.inside_obstacle(s) for s in starts):
         return None
@@ -221,8 +247,10 @@ def generate(family: str, seed: int, **params: Any) -> World:
         world = _build(family, int(seed), p, rng, attempt)
         if world is not None:
             return world
-    raise UserError(f"family {family} with {params or 'default parameters'}: no solvable world in {ATTEMPTS} "
-                    f"draws for seed {seed} (gaps too narrow for a {p['diameter']:g} m robot?)")
+    raise UserError(
+        f"family {family} with {params or 'default parameters'}: no solvable world in {ATTEMPTS} "
+        f"draws for seed {seed} (gaps too narrow for a {p['diameter']:g} m robot?)"
+    )
 
 
 def set_seed(seed: int, index: int) -> int:
@@ -253,8 +281,9 @@ def generate_set(family: str | Sequence[str], count: int, seed: int, **params: A
     return [generate(fams[i % len(fams)], set_seed(seed, i), **own[fams[i % len(fams)]]) for i in range(int(count))]
 
 
-def write_set(family: str | Sequence[str], count: int, seed: int, out_dir: str | os.PathLike,
-              **params: Any) -> list[Path]:
+def write_set(
+    family: str | Sequence[str], count: int, seed: int, out_dir: str | os.PathLike, **params: Any
+) -> list[Path]:
     """Write ``generate_set(...)`` to ``out_dir`` as ``NNN-family.yaml``; returns the paths."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -311,8 +340,10 @@ def from_spec(spec: Any, seed: int | None = None) -> list[World]:
         raise UserError("a world generator spec is {family:, count:, seed:, params: {}}")
     bad = set(spec) - SPEC_KEYS
     if bad:
-        raise UserError(f"unknown key(s) in world generator spec: {', '.join(sorted(map(str, bad)))} "
-                        f"(expected {', '.join(sorted(SPEC_KEYS))})")
+        raise UserError(
+            f"unknown key(s) in world generator spec: {', '.join(sorted(map(str, bad)))} "
+            f"(expected {', '.join(sorted(SPEC_KEYS))})"
+        )
     if "family" not in spec:
         raise UserError("a world generator spec needs family: (a name, a list, or all)")
     count = spec.get("count", 10)

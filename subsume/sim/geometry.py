@@ -13,9 +13,10 @@ from __future__ import annotations
 
 import math
 from collections import OrderedDict
+from collections.abc import Callable
 from dataclasses import dataclass
 from hashlib import blake2b
-from typing import Callable, TypeVar
+from typing import TypeVar
 
 import numpy as np
 from numba import njit
@@ -24,9 +25,9 @@ __all__ = ["SegmentGrid", "chain_grid", "near_d2", "per_segment_set", "pt_seg_d2
 
 T = TypeVar("T")
 
-GRID_MIN_SEGMENTS = 48   # below this a flat loop is as fast as any index
-CHAIN_EDGES = 8          # segments per chain at most (a chain listed in a cell brings all of them)
-_CACHE: OrderedDict[bytes, object] = OrderedDict()   # segment grids and chain grids
+GRID_MIN_SEGMENTS = 48  # below this a flat loop is as fast as any index
+CHAIN_EDGES = 8  # segments per chain at most (a chain listed in a cell brings all of them)
+_CACHE: OrderedDict[bytes, object] = OrderedDict()  # segment grids and chain grids
 _CACHE_SIZE = 16
 
 
@@ -94,8 +95,8 @@ class SegmentGrid:
     cell: float
     nx: int
     ny: int
-    starts: np.ndarray   # (nx*ny + 1,) int64
-    items: np.ndarray    # segment indices, ascending within a cell
+    starts: np.ndarray  # (nx*ny + 1,) int64
+    items: np.ndarray  # segment indices, ascending within a cell
     n_segments: int
 
     @property
@@ -206,5 +207,6 @@ def chain_grid(segments: np.ndarray, cell: float | None = None, max_edges: int =
     lists every chain with a segment listed there. The tuple the kernels take: (ox, oy, cell,
     nx, ny, cell starts, chain ids, chain starts (segment indices), chain closed (0/1))."""
     segs = np.ascontiguousarray(segments, dtype=np.float64).reshape(-1, 4)
-    return per_segment_set(_CACHE, _CACHE_SIZE, segs, f"chains {cell!r} {max_edges}",
-                           lambda: _build_chains(segs, cell, max_edges))
+    return per_segment_set(
+        _CACHE, _CACHE_SIZE, segs, f"chains {cell!r} {max_edges}", lambda: _build_chains(segs, cell, max_edges)
+    )

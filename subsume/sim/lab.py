@@ -35,7 +35,7 @@ def _sexprs(text: str, file: str) -> list[tuple[list[str], Where]]:
 
 
 def _read(path: Path) -> str:
-    return read_text(path, errors="replace")   # bounded: regular files only, size cap
+    return read_text(path, errors="replace")  # bounded: regular files only, size cap
 
 
 def load_wrl(path: Path, top: Path | None = None) -> World:

@@ -37,8 +37,18 @@ from subsume.sim.world import World
 
 
 @njit(cache=True, error_model="numpy")
-def _add_noise(buf: np.ndarray, lo: int, hi: int, key: np.uint64, kind: int, scale: float, max_range: float,
-               knots: np.ndarray, hbuf: np.ndarray, nbuf: np.ndarray) -> None:
+def _add_noise(
+    buf: np.ndarray,
+    lo: int,
+    hi: int,
+    key: np.uint64,
+    kind: int,
+    scale: float,
+    max_range: float,
+    knots: np.ndarray,
+    hbuf: np.ndarray,
+    nbuf: np.ndarray,
+) -> None:
     # three passes: the hashes (64 bits = draws 2p and 2p+1, vectorized), the draws (the
     # Gaussian's table lookups keep that loop scalar), then adding and clipping them
     # (vectorized; in the draws' loop it made that loop a third slower)
@@ -49,7 +59,7 @@ def _add_noise(buf: np.ndarray, lo: int, hi: int, key: np.uint64, kind: int, sca
     for p in range(npairs):
         h_[p] = splitmix64(key ^ (stream | np.uint64(p0 + p)))
     n = hi - lo
-    words = hbuf.view(np.uint32)[lo - 2 * p0:lo - 2 * p0 + n]  # little-endian: draw 2p = low half
+    words = hbuf.view(np.uint32)[lo - 2 * p0 : lo - 2 * p0 + n]  # little-endian: draw 2p = low half
     d_ = nbuf[:n]
     if kind == GAUSSIAN:
         for k in range(n):
@@ -71,7 +81,7 @@ def _add_noise(buf: np.ndarray, lo: int, hi: int, key: np.uint64, kind: int, sca
 def _region_sum(buf: np.ndarray, start: int, count: int) -> float:
     # eight partial sums in a fixed order: deterministic, and not bound by the add latency
     a0 = a1 = a2 = a3 = a4 = a5 = a6 = a7 = 0.0
-    r = buf[start:start + count]
+    r = buf[start : start + count]
     n8 = (count // 8) * 8
     for i in range(0, n8, 8):
         a0 += r[i]
@@ -90,9 +100,15 @@ def _region_sum(buf: np.ndarray, start: int, count: int) -> float:
 @njit(cache=True)
 def new_scratch(n_rays: int, n_spans: int, n_segments: int):
     """The sense kernel's work arrays: readings, ray directions, noise words, segment stamps, cast scratch, draws."""
-    return (np.empty(n_rays), np.empty(n_rays), np.empty(n_rays), np.empty(n_rays // 2 + 2, np.uint64),
-            np.zeros(n_segments + 1, np.int64), np.empty(scratch_size(n_rays, n_spans, n_segments), np.int64),
-            np.empty(n_rays))
+    return (
+        np.empty(n_rays),
+        np.empty(n_rays),
+        np.empty(n_rays),
+        np.empty(n_rays // 2 + 2, np.uint64),
+        np.zeros(n_segments + 1, np.int64),
+        np.empty(scratch_size(n_rays, n_spans, n_segments), np.int64),
+        np.empty(n_rays),
+    )
 
 
 @njit(inline="always", cache=True)
@@ -137,9 +153,39 @@ def visit_order(rows: np.ndarray, poses: np.ndarray, grid) -> np.ndarray:
 
 # nogil: with a Crew, several threads run this at once, each claiming chunks of robots
 @njit(cache=True, nogil=True, error_model="numpy")
-def _sense_rows(order, ctrl, chunk, poses, seeds, ticks, segs, grid, fan, rc, rs, a0, step, spans, max_range,
-                noise_kind, noise_scale, knots, kinds, starts, counts, thresholds, want, goal, ahead, behind, rays_out,
-                store_rays, bits_out, scratch, lead):  # pragma: no cover - compiled
+def _sense_rows(
+    order,
+    ctrl,
+    chunk,
+    poses,
+    seeds,
+    ticks,
+    segs,
+    grid,
+    fan,
+    rc,
+    rs,
+    a0,
+    step,
+    spans,
+    max_range,
+    noise_kind,
+    noise_scale,
+    knots,
+    kinds,
+    starts,
+    counts,
+    thresholds,
+    want,
+    goal,
+    ahead,
+    behind,
+    rays_out,
+    store_rays,
+    bits_out,
+    scratch,
+    lead,
+):  # pragma: no cover - compiled
     """Sense the robots ``order[i]``, ``chunk`` at a time from ``claim(ctrl, chunk)`` until none are left
     (``lead``: the calling thread; see :class:`~subsume.sim.crew.Crew`)."""
     enter(ctrl, lead)
@@ -184,7 +230,7 @@ def _sense_rows(order, ctrl, chunk, poses, seeds, ticks, segs, grid, fan, rc, rs
     leave(ctrl, lead)
 
 
-SENSE_CHUNK = 8   # robots a crew's thread claims at a time: 10-150 us of work, little left over at the end
+SENSE_CHUNK = 8  # robots a crew's thread claims at a time: 10-150 us of work, little left over at the end
 
 
 @dataclass
@@ -193,7 +239,7 @@ class Laser:
 
     world: World
     robot: Robot
-    want: np.ndarray | None = None   # which inputs to compute (default all)
+    want: np.ndarray | None = None  # which inputs to compute (default all)
     # skip back faces (the readings do not change): only for poses a robot of positive radius
     # can take (outside every closed obstacle and off every segment), which check_starts and
     # Motion keep to; scan() senses any pose and does not cull
@@ -221,11 +267,14 @@ class Laser:
         self.want = np.asarray(self.want, bool)
         # min and quantile regions: the kernel casts their rays (and computes a mean that is
         # then overwritten); the statistic itself is taken here, over the stored readings
-        self._post = [(k, i.start, i.count, i.reduce, i.q, i.threshold) for k, i in enumerate(r.inputs)
-                      if i.kind == "region" and i.reduce != "mean"]
+        self._post = [
+            (k, i.start, i.count, i.reduce, i.q, i.threshold)
+            for k, i in enumerate(r.inputs)
+            if i.kind == "region" and i.reduce != "mean"
+        ]
         self._rays: np.ndarray | None = None
         self._scratch: list[tuple[np.ndarray, ...]] = []
-        self._scratch_spans = -1   # the span count it was made for (its size depends on it)
+        self._scratch_spans = -1  # the span count it was made for (its size depends on it)
         self._closer = [k for k, i in enumerate(r.inputs) if i.kind == "goal_closer"]
         self._memory: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self.set_span(None)
@@ -233,8 +282,9 @@ class Laser:
     def set_span(self, span: tuple[int, int] | None) -> None:
         """Cast rays lo..hi-1; None = only the rays of the wanted regions (merged into spans)."""
         if span is None:
-            regs = sorted((i.start, i.start + i.count) for i, w in zip(self.robot.inputs, self.want)
-                          if w and i.kind == "region")
+            regs = sorted(
+                (i.start, i.start + i.count) for i, w in zip(self.robot.inputs, self.want) if w and i.kind == "region"
+            )
             merged: list[list[int]] = []
             for a, b in regs:
                 if merged and a <= merged[-1][1]:
@@ -250,9 +300,18 @@ class Laser:
         """How many rays a sense() casts per robot."""
         return int(np.sum(self.spans[:, 1] - self.spans[:, 0]))
 
-    def sense(self, poses: np.ndarray, seeds: np.ndarray, tick: int | np.ndarray, *, noise: bool = True,
-              rows: np.ndarray | None = None, rays_out: np.ndarray | None = None,
-              bits_out: np.ndarray | None = None, crew: Crew | None = None) -> np.ndarray:
+    def sense(
+        self,
+        poses: np.ndarray,
+        seeds: np.ndarray,
+        tick: int | np.ndarray,
+        *,
+        noise: bool = True,
+        rows: np.ndarray | None = None,
+        rays_out: np.ndarray | None = None,
+        bits_out: np.ndarray | None = None,
+        crew: Crew | None = None,
+    ) -> np.ndarray:
         """Input bits (B, n_inputs) for the robots in ``rows`` (default all); rays into ``rays_out``.
 
         ``tick`` is one tick for all robots or one per robot (B,): noise is keyed by (seed, tick).
@@ -270,9 +329,14 @@ class Laser:
             rays_out = self._rays[:b]
         ticks = as_ticks(tick)
         order = visit_order(np.ascontiguousarray(rows, dtype=np.int64), poses, self.grid)
-        share(crew, _sense_rows, len(order), SENSE_CHUNK,
-              lambda ctrl, chunk: self.kernel_args(order, ctrl, chunk, poses, seeds, ticks, noise, rays_out, bits_out),
-              lambda i: (self.scratch(i),))
+        share(
+            crew,
+            _sense_rows,
+            len(order),
+            SENSE_CHUNK,
+            lambda ctrl, chunk: self.kernel_args(order, ctrl, chunk, poses, seeds, ticks, noise, rays_out, bits_out),
+            lambda i: (self.scratch(i),),
+        )
         self.post(rows, poses, ticks, rays_out, bits_out)
         return bits_out
 
@@ -286,8 +350,18 @@ class Laser:
             self._scratch.append(new_scratch(n, ns, m))
         return self._scratch[thread]
 
-    def kernel_args(self, order: np.ndarray, ctrl: np.ndarray, chunk: int, poses: np.ndarray, seeds: np.ndarray,
-                    ticks: np.ndarray, noise: bool, rays_out: np.ndarray | None, bits_out: np.ndarray) -> tuple:
+    def kernel_args(
+        self,
+        order: np.ndarray,
+        ctrl: np.ndarray,
+        chunk: int,
+        poses: np.ndarray,
+        seeds: np.ndarray,
+        ticks: np.ndarray,
+        noise: bool,
+        rays_out: np.ndarray | None,
+        bits_out: np.ndarray,
+    ) -> tuple:
         """The sense kernel's arguments but the work arrays and ``lead`` (a caller that senses the
         same arrays again can keep them, and must zero ``ctrl[0]``, the claims, before each call)."""
         store = rays_out is not None
@@ -295,17 +369,45 @@ class Laser:
             rays_out = np.empty((0, 0))
         nk = self.robot.range_noise.code if noise else 0
         r = self.robot
-        return (order, ctrl, chunk, poses, seeds, ticks, self.segs, self.grid, self.fan, self.rc, self.rs, self.a0,
-                r.ray_step, self.spans, r.max_range, nk, r.range_noise.scale, GAUSS_KNOTS, self.kinds, self.starts,
-                self.counts, self.thresholds, self.want, self.goal, r.goal_ahead, r.goal_behind, rays_out, store,
-                bits_out)
+        return (
+            order,
+            ctrl,
+            chunk,
+            poses,
+            seeds,
+            ticks,
+            self.segs,
+            self.grid,
+            self.fan,
+            self.rc,
+            self.rs,
+            self.a0,
+            r.ray_step,
+            self.spans,
+            r.max_range,
+            nk,
+            r.range_noise.scale,
+            GAUSS_KNOTS,
+            self.kinds,
+            self.starts,
+            self.counts,
+            self.thresholds,
+            self.want,
+            self.goal,
+            r.goal_ahead,
+            r.goal_behind,
+            rays_out,
+            store,
+            bits_out,
+        )
 
-    def post(self, rows: np.ndarray, poses: np.ndarray, ticks: np.ndarray, rays_out: np.ndarray | None,
-             bits_out: np.ndarray) -> None:
+    def post(
+        self, rows: np.ndarray, poses: np.ndarray, ticks: np.ndarray, rays_out: np.ndarray | None, bits_out: np.ndarray
+    ) -> None:
         """The bits the kernel leaves: min and quantile regions (from the stored readings), goal_closer."""
         for k, start, count, red, q, thr in self._post:
             if self.want[k] and len(rows):
-                seg = rays_out[rows, start:start + count]
+                seg = rays_out[rows, start : start + count]
                 v = seg.min(axis=1) if red == "min" else np.quantile(seg, q, axis=1)
                 bits_out[rows, k] = v < thr
         if self._closer and len(rows) and self.want[self._closer].any():
@@ -345,7 +447,7 @@ def entry_point(fn, args: tuple):
     """
     try:
         sig = tuple(fn.typeof_pyval(a) for a in args)
-        fn.compile(sig)   # or load it from the cache; nothing runs
+        fn.compile(sig)  # or load it from the cache; nothing runs
         return fn.overloads[sig].entry_point
     except (AttributeError, KeyError, TypeError):  # pragma: no cover - another numba
         return fn
@@ -358,8 +460,15 @@ def as_ticks(tick: int | np.ndarray) -> np.ndarray:
     return np.ascontiguousarray(np.asarray(tick, dtype=np.int64).reshape(-1))
 
 
-def scan(world: World, robot: Robot, poses: np.ndarray, *, seeds: np.ndarray | int | None = None, tick: int = 0,
-         noise: bool = False) -> tuple[np.ndarray, np.ndarray]:
+def scan(
+    world: World,
+    robot: Robot,
+    poses: np.ndarray,
+    *,
+    seeds: np.ndarray | int | None = None,
+    tick: int = 0,
+    noise: bool = False,
+) -> tuple[np.ndarray, np.ndarray]:
     """(rays (B, n_rays), bits (B, n_inputs)) for poses (B, 3) or one pose (3,), all rays cast."""
     poses = np.asarray(poses, dtype=np.float64)
     one = poses.ndim == 1
@@ -379,15 +488,23 @@ def region_values(robot: Robot, rays: np.ndarray) -> dict[str, float]:
     out = {}
     for i in robot.inputs:
         if i.kind == "region":
-            seg = rays[..., i.start:i.start + i.count]
-            out[i.name] = float(np.mean(seg, axis=-1) if i.reduce == "mean" else
-                                np.min(seg, axis=-1) if i.reduce == "min" else np.quantile(seg, i.q, axis=-1))
+            seg = rays[..., i.start : i.start + i.count]
+            out[i.name] = float(
+                np.mean(seg, axis=-1)
+                if i.reduce == "mean"
+                else np.min(seg, axis=-1)
+                if i.reduce == "min"
+                else np.quantile(seg, i.q, axis=-1)
+            )
     return out
 
 
 def region_means(robot: Robot, rays: np.ndarray) -> dict[str, float]:
-    return {i.name: float(np.mean(rays[..., i.start:i.start + i.count], axis=-1))
-            for i in robot.inputs if i.kind == "region"}
+    return {
+        i.name: float(np.mean(rays[..., i.start : i.start + i.count], axis=-1))
+        for i in robot.inputs
+        if i.kind == "region"
+    }
 
 
 def pymunk_space(world: World, with_shapes: bool = False):  # -> pymunk.Space (, shapes)
@@ -395,8 +512,10 @@ def pymunk_space(world: World, with_shapes: bool = False):  # -> pymunk.Space (,
     import pymunk
 
     space = pymunk.Space()
-    shapes = [pymunk.Segment(space.static_body, (float(x1), float(y1)), (float(x2), float(y2)), 0.0)
-              for x1, y1, x2, y2 in world.segments]
+    shapes = [
+        pymunk.Segment(space.static_body, (float(x1), float(y1)), (float(x2), float(y2)), 0.0)
+        for x1, y1, x2, y2 in world.segments
+    ]
     space.add(*shapes)
     return (space, shapes) if with_shapes else space
 

@@ -12,7 +12,7 @@ import numpy as np
 
 __all__ = ["LAYOUTS", "Layout", "THICK"]
 
-THICK = 0.05    # m: thickness of generated walls
+THICK = 0.05  # m: thickness of generated walls
 
 
 # -------------------------------------------------------------------------------------
@@ -23,7 +23,7 @@ class Layout:
     def __init__(self, w: float, h: float):
         self.w, self.h = w, h
         self.rects: list[tuple[str, list[float]]] = []
-        self.start_box = [0.2, 0.2, 0.55, h - 0.2]     # x0 y0 x1 y1 where starts are drawn
+        self.start_box = [0.2, 0.2, 0.55, h - 0.2]  # x0 y0 x1 y1 where starts are drawn
         self.goal_box = [w - 0.55, 0.2, w - 0.2, h - 0.2]
 
     def rect(self, name: str, x0: float, y0: float, x1: float, y1: float) -> None:
@@ -74,8 +74,9 @@ def _rooms(L: Layout, rng: np.random.Generator, p: dict) -> None:
     door = float(p["door"])
     cw, ch = L.w / nc, L.h / nr
     # walls between neighbouring rooms: ("v", i, j) is the wall east of room (i, j)
-    walls = [("v", i, j) for i in range(nc - 1) for j in range(nr)] + \
-            [("h", i, j) for i in range(nc) for j in range(nr - 1)]
+    walls = [("v", i, j) for i in range(nc - 1) for j in range(nr)] + [
+        ("h", i, j) for i in range(nc) for j in range(nr - 1)
+    ]
     parent = {(i, j): (i, j) for i in range(nc) for j in range(nr)}
 
     def root(a):
@@ -122,7 +123,7 @@ def _u_trap(L: Layout, rng: np.random.Generator, p: dict) -> None:
     cx = float(rng.uniform(0.42, 0.58) * L.w)
     cy = float(rng.uniform(0.5 * width + 0.35, L.h - 0.5 * width - 0.35))
     back = cx + depth / 2
-    mouth = cx - depth / 2             # the open side faces the start area (west)
+    mouth = cx - depth / 2  # the open side faces the start area (west)
     y0, y1 = cy - width / 2, cy + width / 2
     L.rect("u_back", back, y0 - THICK, back + THICK, y1 + THICK)
     L.rect("u_south", mouth, y0 - THICK, back, y0)
@@ -139,10 +140,13 @@ def _maze(L: Layout, rng: np.random.Generator, p: dict) -> None:
     seen = {(0, 0)}
     open_walls = set()
     stack = [(0, 0)]
-    while stack:   # depth-first carving: a perfect maze (one way between any two cells)
+    while stack:  # depth-first carving: a perfect maze (one way between any two cells)
         i, j = stack[-1]
-        nbrs = [(i + di, j + dj) for di, dj in ((1, 0), (-1, 0), (0, 1), (0, -1))
-                if 0 <= i + di < nc and 0 <= j + dj < nr and (i + di, j + dj) not in seen]
+        nbrs = [
+            (i + di, j + dj)
+            for di, dj in ((1, 0), (-1, 0), (0, 1), (0, -1))
+            if 0 <= i + di < nc and 0 <= j + dj < nr and (i + di, j + dj) not in seen
+        ]
         if not nbrs:
             stack.pop()
             continue

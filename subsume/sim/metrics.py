@@ -43,12 +43,12 @@ def _mean_dist(a: np.ndarray, na: int, b: np.ndarray, nb: int) -> float:
     """Arc-length weighted mean distance from polyline a to polyline b (midpoint rule)."""
     total, wsum = 0.0, 0.0
     for k in range(na - 1):
-        l = np.hypot(a[k + 1, 0] - a[k, 0], a[k + 1, 1] - a[k, 1])
-        if l == 0.0:
+        seg = np.hypot(a[k + 1, 0] - a[k, 0], a[k + 1, 1] - a[k, 1])
+        if seg == 0.0:
             continue
         mx, my = 0.5 * (a[k, 0] + a[k + 1, 0]), 0.5 * (a[k, 1] + a[k + 1, 1])
-        total += l * _pt_poly_d(mx, my, b, nb)
-        wsum += l
+        total += seg * _pt_poly_d(mx, my, b, nb)
+        wsum += seg
     if wsum == 0.0:
         return _pt_poly_d(a[0, 0], a[0, 1], b, nb)
     return total / wsum
@@ -61,12 +61,13 @@ def _similarity(traj: np.ndarray, nt: int, ref: np.ndarray, nr: int, scale: floa
 
 
 @njit(cache=True)
-def _similarity_batch(poses: np.ndarray, lengths: np.ndarray, refs: np.ndarray, offsets: np.ndarray,
-                      which: np.ndarray, scale: float) -> np.ndarray:
+def _similarity_batch(
+    poses: np.ndarray, lengths: np.ndarray, refs: np.ndarray, offsets: np.ndarray, which: np.ndarray, scale: float
+) -> np.ndarray:
     out = np.empty(poses.shape[0])
     for b in range(poses.shape[0]):
         k = which[b]
-        r = refs[offsets[k]:offsets[k + 1]]
+        r = refs[offsets[k] : offsets[k + 1]]
         out[b] = _similarity(poses[b], lengths[b], r, r.shape[0], scale)
     return out
 
@@ -92,9 +93,14 @@ def path_similarity(traj: np.ndarray, ref: np.ndarray, scale: float = SCALE) -> 
     return float(_similarity(t, len(t), r, len(r), float(scale)))
 
 
-def path_similarity_batch(poses: np.ndarray, lengths: np.ndarray, ref: np.ndarray | list[np.ndarray],
-                          scale: float = SCALE, spacing: float | None = 0.05,
-                          ref_index: np.ndarray | None = None) -> np.ndarray:
+def path_similarity_batch(
+    poses: np.ndarray,
+    lengths: np.ndarray,
+    ref: np.ndarray | list[np.ndarray],
+    scale: float = SCALE,
+    spacing: float | None = 0.05,
+    ref_index: np.ndarray | None = None,
+) -> np.ndarray:
     """``path_similarity`` of each row ``poses[b, :lengths[b]]`` (as in Episodes), compiled.
 
     ``ref`` is one reference (m, 2), or a list of them with ``ref_index[b]`` naming robot
@@ -108,5 +114,6 @@ def path_similarity_batch(poses: np.ndarray, lengths: np.ndarray, ref: np.ndarra
     offsets = np.concatenate([[0], np.cumsum([len(r) for r in refs])]).astype(np.int64)
     which = np.zeros(len(poses), np.int64) if ref_index is None else np.asarray(ref_index, np.int64)
     p = np.ascontiguousarray(np.asarray(poses, float)[:, :, :2])
-    return _similarity_batch(p, np.asarray(lengths, np.int64), np.ascontiguousarray(np.vstack(refs)), offsets, which,
-                             float(scale))
+    return _similarity_batch(
+        p, np.asarray(lengths, np.int64), np.ascontiguousarray(np.vstack(refs)), offsets, which, float(scale)
+    )

@@ -13,7 +13,7 @@ turn noise are keyed by (seed, tick), so a robot moves the same alone or in any 
 from __future__ import annotations
 
 import math
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 from numba import njit
@@ -35,9 +35,9 @@ from subsume.sim.world import World
 
 __all__ = ["Motion"]
 
-FREE_MARGIN = 1e-9     # m: a segment this much farther than the radius from the path is skipped
-_CHUNK = 16            # robots a crew's thread claims at a time
-BACKOFF = 1e-9         # m: a stopped robot stays this far short of contact (never starts inside a shape)
+FREE_MARGIN = 1e-9  # m: a segment this much farther than the radius from the path is skipped
+_CHUNK = 16  # robots a crew's thread claims at a time
+BACKOFF = 1e-9  # m: a stopped robot stays this far short of contact (never starts inside a shape)
 
 
 @njit(inline="always", cache=True)
@@ -48,13 +48,27 @@ def _seg_seg_d2(x1: float, y1: float, x2: float, y2: float, ax: float, ay: float
     d4 = (x2 - x1) * (by - y1) - (y2 - y1) * (bx - x1)
     if ((d1 > 0.0 and d2 < 0.0) or (d1 < 0.0 and d2 > 0.0)) and ((d3 > 0.0 and d4 < 0.0) or (d3 < 0.0 and d4 > 0.0)):
         return 0.0
-    return min(min(pt_seg_d2(x1, y1, ax, ay, bx, by), pt_seg_d2(x2, y2, ax, ay, bx, by)),
-               min(pt_seg_d2(ax, ay, x1, y1, x2, y2), pt_seg_d2(bx, by, x1, y1, x2, y2)))
+    return min(
+        min(pt_seg_d2(x1, y1, ax, ay, bx, by), pt_seg_d2(x2, y2, ax, ay, bx, by)),
+        min(pt_seg_d2(ax, ay, x1, y1, x2, y2), pt_seg_d2(bx, by, x1, y1, x2, y2)),
+    )
 
 
 @njit(cache=True, error_model="numpy")
-def _contact(x: float, y: float, ex: float, ey: float, ax: float, ay: float, bx: float, by: float, radius: float,
-             lim: float, touch: float, best: float) -> float:
+def _contact(
+    x: float,
+    y: float,
+    ex: float,
+    ey: float,
+    ax: float,
+    ay: float,
+    bx: float,
+    by: float,
+    radius: float,
+    lim: float,
+    touch: float,
+    best: float,
+) -> float:
     """The earlier of ``best`` and segment a-b's first contact with the move (inf: none)."""
     if _seg_seg_d2(x, y, ex, ey, ax, ay, bx, by) > lim:
         return best
@@ -74,8 +88,9 @@ def _contact(x: float, y: float, ex: float, ey: float, ax: float, ay: float, bx:
 
 
 @njit(cache=True, error_model="numpy")
-def _first_contact(x: float, y: float, ex: float, ey: float, segs: np.ndarray, grid, radius: float,
-                   stamp: np.ndarray) -> float:
+def _first_contact(
+    x: float, y: float, ex: float, ey: float, segs: np.ndarray, grid, radius: float, stamp: np.ndarray
+) -> float:
     """Fraction of the move at which a circle of ``radius`` swept from (x, y) to (ex, ey) first touches a segment.
 
     ``inf`` if it never does. Only the segments the grid lists near the path are asked
@@ -102,15 +117,39 @@ def _first_contact(x: float, y: float, ex: float, ey: float, segs: np.ndarray, g
                 j = citems[q]
                 if stamp[j] != sid:
                     stamp[j] = sid
-                    best = _contact(x, y, ex, ey, segs[j, 0], segs[j, 1], segs[j, 2], segs[j, 3], radius, lim, touch,
-                                    best)
+                    best = _contact(
+                        x, y, ex, ey, segs[j, 0], segs[j, 1], segs[j, 2], segs[j, 3], radius, lim, touch, best
+                    )
     return best
 
 
 # nogil: with a Crew, several threads run this at once, each claiming chunks of robots
 @njit(cache=True, nogil=True, error_model="numpy")
-def _move(rows, ctrl, chunk, poses, seeds, ticks, dirs, mags, valids, adv, turn, adv_kind, adv_scale, turn_kind,
-          turn_scale, knots, segs, grid, radius, hit, back, stamp, lead):  # pragma: no cover - compiled
+def _move(
+    rows,
+    ctrl,
+    chunk,
+    poses,
+    seeds,
+    ticks,
+    dirs,
+    mags,
+    valids,
+    adv,
+    turn,
+    adv_kind,
+    adv_scale,
+    turn_kind,
+    turn_scale,
+    knots,
+    segs,
+    grid,
+    radius,
+    hit,
+    back,
+    stamp,
+    lead,
+):  # pragma: no cover - compiled
     # the loop body is written out here, not in an inlined function: numba's inlining
     # keeps a reference count update per array argument per robot (~80 ns a robot)
     enter(ctrl, lead)
@@ -158,7 +197,7 @@ class Motion:
         self.world, self.robot = world, robot
         self.segs = np.ascontiguousarray(world.segments, dtype=np.float64)
         self.grid = segment_grid(self.segs).arrays()
-        self._stamps: list[np.ndarray] = []   # per thread: which segments a move has tested
+        self._stamps: list[np.ndarray] = []  # per thread: which segments a move has tested
         self.adv = np.asarray(robot.advance, np.float64)
         an, tn = robot.advance_noise, robot.turn_noise
         self._noise = (an.code, an.scale, tn.code, tn.scale)
@@ -166,21 +205,62 @@ class Motion:
         self._hit = np.zeros(0, bool)
         self._back = np.zeros(0, bool)
 
-    def _args(self, rows: np.ndarray, ctrl: np.ndarray, chunk: int, poses: np.ndarray, seeds: np.ndarray,
-              ticks: np.ndarray, dirs: np.ndarray, mags: np.ndarray, valids: np.ndarray, noise: bool, hit: np.ndarray,
-              back: np.ndarray) -> tuple:
+    def _args(
+        self,
+        rows: np.ndarray,
+        ctrl: np.ndarray,
+        chunk: int,
+        poses: np.ndarray,
+        seeds: np.ndarray,
+        ticks: np.ndarray,
+        dirs: np.ndarray,
+        mags: np.ndarray,
+        valids: np.ndarray,
+        noise: bool,
+        hit: np.ndarray,
+        back: np.ndarray,
+    ) -> tuple:
         """The move kernel's arguments but a thread's segment stamps (``self._stamp(i)``) and ``lead``."""
         ak, asc, tk, tsc = self._noise if noise else (0, 0.0, 0, 0.0)
-        return (rows, ctrl, chunk, poses, seeds, ticks, dirs, mags, valids, self.adv, self.turn, ak, asc, tk, tsc,
-                GAUSS_KNOTS, self.segs, self.grid, self.robot.radius, hit, back)
+        return (
+            rows,
+            ctrl,
+            chunk,
+            poses,
+            seeds,
+            ticks,
+            dirs,
+            mags,
+            valids,
+            self.adv,
+            self.turn,
+            ak,
+            asc,
+            tk,
+            tsc,
+            GAUSS_KNOTS,
+            self.segs,
+            self.grid,
+            self.robot.radius,
+            hit,
+            back,
+        )
 
     def _stamp(self, thread: int) -> np.ndarray:
         while len(self._stamps) <= thread:
             self._stamps.append(np.zeros(len(self.segs) + 1, np.int64))
         return self._stamps[thread]
 
-    def single(self, poses: np.ndarray, seeds: np.ndarray, ticks: np.ndarray, dirs: np.ndarray, mags: np.ndarray,
-               valids: np.ndarray, noise: bool = True) -> Callable[[], tuple[bool, bool]]:
+    def single(
+        self,
+        poses: np.ndarray,
+        seeds: np.ndarray,
+        ticks: np.ndarray,
+        dirs: np.ndarray,
+        mags: np.ndarray,
+        valids: np.ndarray,
+        noise: bool = True,
+    ) -> Callable[[], tuple[bool, bool]]:
         """``step() -> (hit, back)``: one robot's move, the same as ``move`` on these (1,) arrays.
 
         The arrays are read at every call (set the command and tick in them first); the
@@ -188,19 +268,31 @@ class Motion:
         which is most of a lone robot's cost.
         """
         hit, back, ctrl = np.zeros(1, bool), np.zeros(1, bool), new_ctrl()
-        args = self._args(np.zeros(1, np.int64), ctrl, 1, poses, seeds, ticks, dirs, mags, valids, noise, hit,
-                          back) + (self._stamp(0), True)
+        args = self._args(np.zeros(1, np.int64), ctrl, 1, poses, seeds, ticks, dirs, mags, valids, noise, hit, back) + (
+            self._stamp(0),
+            True,
+        )
         kernel = entry_point(_move, args)
 
         def step() -> tuple[bool, bool]:
             ctrl[0] = 0
             kernel(*args)
             return bool(hit[0]), bool(back[0])
+
         return step
 
-    def move(self, rows: np.ndarray, poses: np.ndarray, seeds: np.ndarray, tick: int | np.ndarray, dirs: np.ndarray,
-             mags: np.ndarray, valids: np.ndarray, noise: bool = True, crew: Crew | None = None
-             ) -> tuple[np.ndarray, np.ndarray]:
+    def move(
+        self,
+        rows: np.ndarray,
+        poses: np.ndarray,
+        seeds: np.ndarray,
+        tick: int | np.ndarray,
+        dirs: np.ndarray,
+        mags: np.ndarray,
+        valids: np.ndarray,
+        noise: bool = True,
+        crew: Crew | None = None,
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Apply one tick's commands to ``poses`` in place for ``rows``; returns (hit, back) (B,) bools.
 
         ``tick`` is one tick for all robots or one per robot (B,). With a ``crew`` its threads
@@ -214,8 +306,14 @@ class Motion:
         rows = np.ascontiguousarray(rows, dtype=np.int64)
         ticks, dirs = as_ticks(tick), np.asarray(dirs, np.int64)
         mags, valids = np.asarray(mags, np.int64), np.asarray(valids, np.bool_)
-        share(crew, _move, len(rows), _CHUNK,
-              lambda ctrl, chunk: self._args(rows, ctrl, chunk, poses, seeds, ticks, dirs, mags, valids, noise,
-                                             self._hit, self._back),
-              lambda i: (self._stamp(i),))
+        share(
+            crew,
+            _move,
+            len(rows),
+            _CHUNK,
+            lambda ctrl, chunk: self._args(
+                rows, ctrl, chunk, poses, seeds, ticks, dirs, mags, valids, noise, self._hit, self._back
+            ),
+            lambda i: (self._stamp(i),),
+        )
         return self._hit.copy(), self._back.copy()

@@ -46,12 +46,12 @@ def _gauss_knots(cells: int) -> np.ndarray:
     nd = NormalDist()
     k = np.array([nd.inv_cdf(i / cells) for i in range(1, cells)])
     mass = 1.0 / cells
-    tail_mean = -nd.pdf(k[0]) / mass          # E[Z | Z < k_1]
+    tail_mean = -nd.pdf(k[0]) / mass  # E[Z | Z < k_1]
     k0 = 2 * tail_mean - k[0]
     return np.concatenate([[k0], k, [-k0]])
 
 
-GAUSS_KNOTS = _gauss_knots(GAUSS_CELLS)   # (4097,): the draws read knots k and k + 1 (32 KB, one cache line a draw)
+GAUSS_KNOTS = _gauss_knots(GAUSS_CELLS)  # (4097,): the draws read knots k and k + 1 (32 KB, one cache line a draw)
 _CELL_SHIFT = np.uint64(32 - 12)
 _FRAC_MASK = np.uint64((1 << 20) - 1)
 _INV20 = 1.0 / (1 << 20)
@@ -103,8 +103,9 @@ def draw(kind: int, scale: float, v: np.uint64, knots: np.ndarray) -> float:
 
 
 @njit(cache=True)
-def _sample(kind: int, scale: float, seeds: np.ndarray, tick: int, stream: int, n: int,
-            knots: np.ndarray) -> np.ndarray:
+def _sample(
+    kind: int, scale: float, seeds: np.ndarray, tick: int, stream: int, n: int, knots: np.ndarray
+) -> np.ndarray:
     out = np.empty((seeds.shape[0], n))
     for b in range(seeds.shape[0]):
         key = tick_key(seeds[b], np.uint64(tick))

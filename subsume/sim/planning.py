@@ -38,24 +38,37 @@ from subsume.sim.roadmap import SegmentGrid, clear_from, clear_pairs
 from subsume.sim.world import World, closest_points, point_segments_d2
 
 __all__ = [
-    "CLEARANCE", "EPS1", "ETA", "INFLUENCE", "ROBOT_RADIUS", "STEP", "FieldPath", "build_map", "built_map",
-    "check_place", "dijkstra_waypoints", "force", "potential_field_path", "reference_path", "topological_map",
+    "CLEARANCE",
+    "EPS1",
+    "ETA",
+    "INFLUENCE",
+    "ROBOT_RADIUS",
+    "STEP",
+    "FieldPath",
+    "build_map",
+    "built_map",
+    "check_place",
+    "dijkstra_waypoints",
+    "force",
+    "potential_field_path",
+    "reference_path",
+    "topological_map",
     "visible",
 ]
 
-EPS1 = 1.0          # attraction gain
-ETA = 0.0025        # repulsion gain: balances the attraction 1.4 m out at 0.12 m from a face
-INFLUENCE = 0.25    # m, repulsion range
-STEP = 0.02         # m, delta of eq. (3)
-CLEARANCE = 0.25    # m, how far map nodes stand off the obstacles (>= INFLUENCE: no repulsion at a node)
+EPS1 = 1.0  # attraction gain
+ETA = 0.0025  # repulsion gain: balances the attraction 1.4 m out at 0.12 m from a face
+INFLUENCE = 0.25  # m, repulsion range
+STEP = 0.02  # m, delta of eq. (3)
+CLEARANCE = 0.25  # m, how far map nodes stand off the obstacles (>= INFLUENCE: no repulsion at a node)
 ROBOT_RADIUS = 0.05
 
 
 @dataclass
 class FieldPath:
-    path: np.ndarray      # (n, 2) positions, start first
+    path: np.ndarray  # (n, 2) positions, start first
     reached: bool
-    stuck: bool           # stopped in a local minimum (oscillating or zero force)
+    stuck: bool  # stopped in a local minimum (oscillating or zero force)
 
 
 def _owner_slices(world: World) -> list[slice]:
@@ -67,8 +80,16 @@ def _owner_slices(world: World) -> list[slice]:
     return [slice(int(a), int(b)) for a, b in zip(bounds[:-1], bounds[1:])]
 
 
-def force(world: World, q: np.ndarray, target: np.ndarray, *, eps1: float = EPS1, eta: float = ETA,
-          influence: float | None = INFLUENCE, _slices: list[slice] | None = None) -> np.ndarray:
+def force(
+    world: World,
+    q: np.ndarray,
+    target: np.ndarray,
+    *,
+    eps1: float = EPS1,
+    eta: float = ETA,
+    influence: float | None = INFLUENCE,
+    _slices: list[slice] | None = None,
+) -> np.ndarray:
     """F(q) = F_attr + F_rep (paper eq. 1) toward ``target``."""
     q = np.asarray(q, float)
     f = -eps1 * (q - np.asarray(target, float))
@@ -93,7 +114,7 @@ def force(world: World, q: np.ndarray, target: np.ndarray, *, eps1: float = EPS1
             d = math.sqrt(d2[k])
             if d == 0:
                 continue
-            f = f + eta * (q - cps[k]) / d ** 4
+            f = f + eta * (q - cps[k]) / d**4
         return f
     cps = closest_points(q, world.segments)
     d2 = np.einsum("ij,ij->i", q - cps, q - cps)
@@ -102,13 +123,23 @@ def force(world: World, q: np.ndarray, target: np.ndarray, *, eps1: float = EPS1
         d = math.sqrt(d2[k])
         if d == 0 or (influence is not None and d >= influence):
             continue
-        f = f + eta * (q - cps[k]) / d ** 4
+        f = f + eta * (q - cps[k]) / d**4
     return f
 
 
-def potential_field_path(world: World, start: np.ndarray, goal: np.ndarray, *, eps1: float = EPS1, eta: float = ETA,
-                         influence: float | None = INFLUENCE, step: float = STEP, tol: float | None = None,
-                         max_steps: int = 4000, window: int = 60) -> FieldPath:
+def potential_field_path(
+    world: World,
+    start: np.ndarray,
+    goal: np.ndarray,
+    *,
+    eps1: float = EPS1,
+    eta: float = ETA,
+    influence: float | None = INFLUENCE,
+    step: float = STEP,
+    tol: float | None = None,
+    max_steps: int = 4000,
+    window: int = 60,
+) -> FieldPath:
     """Follow unit gradient steps from ``start`` until within ``tol`` of ``goal`` (default one step).
 
     Stops as stuck when the force vanishes or the last ``window`` positions stay within
@@ -178,7 +209,7 @@ def _corner_offsets(world: World) -> list[tuple[np.ndarray, np.ndarray]]:
         if ob.closed:
             n = len(p)
             area = 0.5 * np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1])
-            sign = 1.0 if area > 0 else -1.0     # counter-clockwise polygons have outward normal (dy, -dx)
+            sign = 1.0 if area > 0 else -1.0  # counter-clockwise polygons have outward normal (dy, -dx)
             for i in range(n):
                 prv, cur, nxt = p[i - 1], p[i], p[(i + 1) % n]
                 e1, e2 = cur - prv, nxt - cur
@@ -200,7 +231,7 @@ def _corner_offsets(world: World) -> list[tuple[np.ndarray, np.ndarray]]:
 # one map and segment grids per world, built on first use and dropped with the world; a world
 # is frozen and its segments read-only, so the segments array itself tells a world apart
 _CACHE: dict[int, tuple[np.ndarray, dict[Any, Any]]] = {}
-_LOCK = threading.RLock()    # the map is borrowed for a query (start and goal nodes added, then removed)
+_LOCK = threading.RLock()  # the map is borrowed for a query (start and goal nodes added, then removed)
 
 
 def _cached(world: World, key: Any, make: Any) -> Any:
@@ -214,7 +245,7 @@ def _cached(world: World, key: Any, make: Any) -> Any:
                 if fresh:
                     weakref.finalize(world, _CACHE.pop, id(world), None)
                 _CACHE[id(world)] = entry
-            except TypeError:       # not weak-referenceable: build every time
+            except TypeError:  # not weak-referenceable: build every time
                 return make()
         if key not in entry[1]:
             entry[1][key] = make()
@@ -252,7 +283,7 @@ def _inside_any(edges: tuple[np.ndarray, np.ndarray], p: np.ndarray) -> bool:
     if len(e) == 0:
         return False
     x, y = float(p[0]), float(p[1])
-    k = np.flatnonzero((e[:, 1] > y) != (e[:, 3] > y))      # edges spanning the point's height
+    k = np.flatnonzero((e[:, 1] > y) != (e[:, 3] > y))  # edges spanning the point's height
     if len(k) == 0:
         return False
     x1, y1, x2, y2 = e[k, 0], e[k, 1], e[k, 2], e[k, 3]
@@ -281,13 +312,16 @@ def build_map(world: World, clearance: float = CLEARANCE, robot_radius: float = 
     edges = _closed_edges(world)
     wide = _grid(world, clearance)
     pts: list[tuple[float, float]] = []
-    taken: dict[tuple[int, int], list[int]] = {}   # 1e-6 m buckets: a node is not added twice
+    taken: dict[tuple[int, int], list[int]] = {}  # 1e-6 m buckets: a node is not added twice
     for corner, direction in _corner_offsets(world):
         c_try = clearance
         while c_try >= 1.2 * robot_radius:
             c = corner + c_try * direction
-            if world.in_arena(c, robot_radius) and not _inside_any(edges, c) and \
-                    _clearance(world, wide, c) >= 0.999 * c_try:
+            if (
+                world.in_arena(c, robot_radius)
+                and not _inside_any(edges, c)
+                and _clearance(world, wide, c) >= 0.999 * c_try
+            ):
                 bx, by = int(math.floor(c[0] * 1e6)), int(math.floor(c[1] * 1e6))
                 near = [m for i in (-1, 0, 1) for j in (-1, 0, 1) for m in taken.get((bx + i, by + j), ())]
                 if all(np.hypot(*(c - np.array(pts[m]))) > 1e-6 for m in near):
@@ -329,13 +363,15 @@ def check_place(world: World, p: Any, what: str = "start", robot_radius: float =
     if (name := world.inside_obstacle(q)) is not None:
         raise UserError(f"{what} ({shown}) is inside obstacle {name}")
     if (c := world.clearance(q)) < robot_radius - 1e-9:
-        raise UserError(f"{what} ({shown}) is {c:.3f} m from an obstacle: less than the robot's radius "
-                        f"{robot_radius:g} m")
+        raise UserError(
+            f"{what} ({shown}) is {c:.3f} m from an obstacle: less than the robot's radius {robot_radius:g} m"
+        )
     return q[:2].copy()
 
 
-def dijkstra_waypoints(world: World, start: np.ndarray, goal: np.ndarray, graph: nx.Graph | None = None,
-                       robot_radius: float = ROBOT_RADIUS) -> np.ndarray:
+def dijkstra_waypoints(
+    world: World, start: np.ndarray, goal: np.ndarray, graph: nx.Graph | None = None, robot_radius: float = ROBOT_RADIUS
+) -> np.ndarray:
     """Start, the Dijkstra node sequence, goal: (k, 2).
 
     Start and goal join the map through every node they can see (the nearest node when
@@ -350,7 +386,7 @@ def dijkstra_waypoints(world: World, start: np.ndarray, goal: np.ndarray, graph:
     direct = visible(world, start, goal, robot_radius)
     built = world.topo is None and (graph is None or graph is built_map(world, robot_radius))
     if built and direct:
-        return np.array([start, goal])     # no path through nodes is shorter than the straight line
+        return np.array([start, goal])  # no path through nodes is shorter than the straight line
     base = graph if graph is not None else topological_map(world, robot_radius)
     # a given map is copied (as it always was); the built one is borrowed under the lock and
     # restored: copying a map of 10^5 edges per query would cost more than the query
@@ -378,8 +414,16 @@ def dijkstra_waypoints(world: World, start: np.ndarray, goal: np.ndarray, graph:
                 g.remove_nodes_from(["__start__", "__goal__"])
 
 
-def reference_path(world: World, start: np.ndarray, goal: np.ndarray | None = None, *, graph: nx.Graph | None = None,
-                   step: float = STEP, robot_radius: float = ROBOT_RADIUS, **field) -> np.ndarray:
+def reference_path(
+    world: World,
+    start: np.ndarray,
+    goal: np.ndarray | None = None,
+    *,
+    graph: nx.Graph | None = None,
+    step: float = STEP,
+    robot_radius: float = ROBOT_RADIUS,
+    **field,
+) -> np.ndarray:
     """Potential fields between Dijkstra waypoints, start to goal: (m, 2), ending at the goal.
 
     A leg whose potential field gets stuck or comes closer than a robot radius to an
@@ -393,8 +437,9 @@ def reference_path(world: World, start: np.ndarray, goal: np.ndarray | None = No
     for q, wp in zip(wps[:-1], wps[1:]):
         leg = potential_field_path(world, q, wp, step=step, tol=1.5 * step, **field)
         pts = leg.path[1:]
-        if not leg.reached or (len(pts) and min(_clearance(world, _grid(world, robot_radius), p)
-                                                for p in pts) < robot_radius):
+        if not leg.reached or (
+            len(pts) and min(_clearance(world, _grid(world, robot_radius), p) for p in pts) < robot_radius
+        ):
             n = max(int(np.ceil(np.hypot(*(wp - q)) / step)), 1)
             pts = np.array([q + (wp - q) * k / n for k in range(1, n)]).reshape(-1, 2)
         out.extend(pts)

@@ -44,15 +44,26 @@ def _blocks(ax: float, ay: float, bx: float, by: float, s: np.ndarray, lim: floa
     d3 = ex * (c1y - ay) - ey * (c1x - ax)
     d4 = ex * (c2y - ay) - ey * (c2x - ax)
     if d1 * d2 < 0 and d3 * d4 < 0:
-        return True          # they cross
+        return True  # they cross
     if _pt_seg_d2(ax, ay, c1x, c1y, c2x, c2y) < lim or _pt_seg_d2(bx, by, c1x, c1y, c2x, c2y) < lim:
         return True
     return _pt_seg_d2(c1x, c1y, ax, ay, bx, by) < lim or _pt_seg_d2(c2x, c2y, ax, ay, bx, by) < lim
 
 
 @njit(cache=True)
-def _fill(segs: np.ndarray, x0: float, y0: float, h: float, nx: int, ny: int, margin: float,
-          count_only: bool, starts: np.ndarray, items: np.ndarray, fill: np.ndarray) -> None:
+def _fill(
+    segs: np.ndarray,
+    x0: float,
+    y0: float,
+    h: float,
+    nx: int,
+    ny: int,
+    margin: float,
+    count_only: bool,
+    starts: np.ndarray,
+    items: np.ndarray,
+    fill: np.ndarray,
+) -> None:
     m2 = margin * margin
     for k in range(segs.shape[0]):
         ax, ay, bx, by = segs[k, 0], segs[k, 1], segs[k, 2], segs[k, 3]
@@ -74,9 +85,23 @@ def _fill(segs: np.ndarray, x0: float, y0: float, h: float, nx: int, ny: int, ma
 
 
 @njit(cache=True)
-def _clear(ax: float, ay: float, bx: float, by: float, segs: np.ndarray, x0: float, y0: float, h: float,
-           nx: int, ny: int, starts: np.ndarray, items: np.ndarray, lim: float, stamp: np.ndarray,
-           tag: int) -> bool:
+def _clear(
+    ax: float,
+    ay: float,
+    bx: float,
+    by: float,
+    segs: np.ndarray,
+    x0: float,
+    y0: float,
+    h: float,
+    nx: int,
+    ny: int,
+    starts: np.ndarray,
+    items: np.ndarray,
+    lim: float,
+    stamp: np.ndarray,
+    tag: int,
+) -> bool:
     # the cells a-b passes through, each once, from a's to b's (Amanatides & Woo's walk); near a
     # cell corner rounding may pick the neighbour cell, which the margin's quarter cell covers
     fx, fy = (ax - x0) / h, (ay - y0) / h
@@ -91,7 +116,7 @@ def _clear(ax: float, ay: float, bx: float, by: float, segs: np.ndarray, x0: flo
     tx = ((i + 1 - fx) if dx > 0 else (fx - i)) * tdx if dx != 0 else math.inf
     ty = ((j + 1 - fy) if dy > 0 else (fy - j)) * tdy if dy != 0 else math.inf
     for _ in range(abs(i_end - i) + abs(j_end - j) + 1):
-        if 0 <= i < nx and 0 <= j < ny:   # outside the grid no segment is within reach
+        if 0 <= i < nx and 0 <= j < ny:  # outside the grid no segment is within reach
             c = i * ny + j
             for q in range(starts[c], starts[c + 1]):
                 k = items[q]
@@ -110,8 +135,18 @@ def _clear(ax: float, ay: float, bx: float, by: float, segs: np.ndarray, x0: flo
 
 
 @njit(cache=True)
-def _clear_pairs(pts: np.ndarray, segs: np.ndarray, x0: float, y0: float, h: float, nx: int, ny: int,
-                 starts: np.ndarray, items: np.ndarray, lim: float) -> np.ndarray:
+def _clear_pairs(
+    pts: np.ndarray,
+    segs: np.ndarray,
+    x0: float,
+    y0: float,
+    h: float,
+    nx: int,
+    ny: int,
+    starts: np.ndarray,
+    items: np.ndarray,
+    lim: float,
+) -> np.ndarray:
     n = pts.shape[0]
     stamp = np.full(segs.shape[0], -1, np.int64)
     out = np.empty((max(min(n * (n - 1) // 2, 16 * n), 1), 2), np.int64)
@@ -119,9 +154,10 @@ def _clear_pairs(pts: np.ndarray, segs: np.ndarray, x0: float, y0: float, h: flo
     tag = 0
     for u in range(n):
         for v in range(u + 1, n):
-            if _clear(pts[u, 0], pts[u, 1], pts[v, 0], pts[v, 1], segs, x0, y0, h, nx, ny, starts, items, lim,
-                      stamp, tag):
-                if m == out.shape[0]:     # grow: open worlds see far, cluttered ones do not
+            if _clear(
+                pts[u, 0], pts[u, 1], pts[v, 0], pts[v, 1], segs, x0, y0, h, nx, ny, starts, items, lim, stamp, tag
+            ):
+                if m == out.shape[0]:  # grow: open worlds see far, cluttered ones do not
                     more = np.empty((2 * m, 2), np.int64)
                     more[:m] = out
                     out = more
@@ -133,8 +169,19 @@ def _clear_pairs(pts: np.ndarray, segs: np.ndarray, x0: float, y0: float, h: flo
 
 
 @njit(cache=True)
-def _clear_from(p: np.ndarray, pts: np.ndarray, segs: np.ndarray, x0: float, y0: float, h: float, nx: int,
-                ny: int, starts: np.ndarray, items: np.ndarray, lim: float) -> np.ndarray:
+def _clear_from(
+    p: np.ndarray,
+    pts: np.ndarray,
+    segs: np.ndarray,
+    x0: float,
+    y0: float,
+    h: float,
+    nx: int,
+    ny: int,
+    starts: np.ndarray,
+    items: np.ndarray,
+    lim: float,
+) -> np.ndarray:
     stamp = np.full(segs.shape[0], -1, np.int64)
     out = np.zeros(pts.shape[0], np.bool_)
     for v in range(pts.shape[0]):
@@ -168,8 +215,19 @@ class SegmentGrid:
         _fill(segs, self.x0, self.y0, self.h, self.nx, self.ny, margin, True, starts, empty, empty)
         np.cumsum(starts, out=starts)
         items = np.zeros(int(starts[-1]), np.int64)
-        _fill(segs, self.x0, self.y0, self.h, self.nx, self.ny, margin, False, starts, items,
-              np.zeros(self.nx * self.ny, np.int64))
+        _fill(
+            segs,
+            self.x0,
+            self.y0,
+            self.h,
+            self.nx,
+            self.ny,
+            margin,
+            False,
+            starts,
+            items,
+            np.zeros(self.nx * self.ny, np.int64),
+        )
         self.starts, self.items = starts, items
 
     def near(self, p: np.ndarray) -> np.ndarray:
@@ -179,11 +237,20 @@ class SegmentGrid:
         if not (0 <= i < self.nx and 0 <= j < self.ny):
             return self.items[:0]
         c = i * self.ny + j
-        return self.items[self.starts[c]:self.starts[c + 1]]
+        return self.items[self.starts[c] : self.starts[c + 1]]
 
     def _args(self) -> tuple:
-        return (self.segments, self.x0, self.y0, self.h, self.nx, self.ny, self.starts, self.items,
-                self.radius * self.radius)
+        return (
+            self.segments,
+            self.x0,
+            self.y0,
+            self.h,
+            self.nx,
+            self.ny,
+            self.starts,
+            self.items,
+            self.radius * self.radius,
+        )
 
 
 def clear_pairs(grid: SegmentGrid, points: np.ndarray) -> np.ndarray:

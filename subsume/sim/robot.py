@@ -56,15 +56,15 @@ ROBOT_KEYS = {"robot", "notes", "diameter", "laser", "motion", "noise", "goal_se
 INPUT_KINDS = ("region", "goal_left", "goal_right", "at_goal", "goal_closer")
 REDUCTIONS = ("mean", "min", "quantile")
 REGION, GOAL_LEFT, GOAL_RIGHT, AT_GOAL, GOAL_CLOSER = range(5)
-PRESET_DIR = Path(__file__).resolve().parent / "robots"   # package data: presets ship with the wheel
+PRESET_DIR = Path(__file__).resolve().parent / "robots"  # package data: presets ship with the wheel
 PRESETS = ("paper", "paper2", "paper4", "nav")
 FULL_SCALE = 15
 
 
 @dataclass(frozen=True)
 class NoiseSpec:
-    kind: str = "none"      # none | gaussian | uniform
-    scale: float = 0.0      # sigma, or half-width of the uniform
+    kind: str = "none"  # none | gaussian | uniform
+    scale: float = 0.0  # sigma, or half-width of the uniform
 
     @property
     def code(self) -> int:
@@ -74,12 +74,12 @@ class NoiseSpec:
 @dataclass(frozen=True)
 class Input:
     name: str
-    kind: str                # one of INPUT_KINDS
-    start: int = 0           # region: first ray index
-    count: int = 0           # region: number of rays
-    threshold: float = 0.0   # region: bit = reduced range < threshold (m)
-    reduce: str = "mean"     # region: mean (the paper's S_a), min, or quantile
-    q: float = 0.5           # region: the quantile when reduce == "quantile" (min = quantile 0)
+    kind: str  # one of INPUT_KINDS
+    start: int = 0  # region: first ray index
+    count: int = 0  # region: number of rays
+    threshold: float = 0.0  # region: bit = reduced range < threshold (m)
+    reduce: str = "mean"  # region: mean (the paper's S_a), min, or quantile
+    q: float = 0.5  # region: the quantile when reduce == "quantile" (min = quantile 0)
 
     @property
     def reduction(self) -> str:
@@ -101,7 +101,7 @@ class Robot:
     turn_noise: NoiseSpec = NoiseSpec("uniform", 0.039)
     goal_ahead: float = math.radians(15.0)
     goal_behind: float = math.radians(135.0)
-    goal_closer: float = 0.03   # m: goal_closer is 1 this much nearer than the best distance so far
+    goal_closer: float = 0.03  # m: goal_closer is 1 this much nearer than the best distance so far
     notes: str = field(default="", compare=False)
     source: str | None = field(default=None, compare=False)
 
@@ -136,11 +136,19 @@ class Robot:
         cols, errors = [], []
         for s, width in stack.sensors.items():
             if s not in names:
-                errors.append(SpecError(f"stack sensor {s} is not an input of robot {self.name} "
-                                        f"(it has {', '.join(names)})", stack.source, key=s))
+                errors.append(
+                    SpecError(
+                        f"stack sensor {s} is not an input of robot {self.name} (it has {', '.join(names)})",
+                        stack.source,
+                        key=s,
+                    )
+                )
             elif width != 1:
-                errors.append(SpecError(f"stack sensor {s} is {width} bits; robot {self.name}'s inputs are 1 bit",
-                                        stack.source, key=s))
+                errors.append(
+                    SpecError(
+                        f"stack sensor {s} is {width} bits; robot {self.name}'s inputs are 1 bit", stack.source, key=s
+                    )
+                )
             else:
                 cols.append(names.index(s))
         if errors:
@@ -148,22 +156,28 @@ class Robot:
         return cols
 
     def describe(self) -> str:
-        lines = [f"robot {self.name}: diameter {self.diameter:g} m, laser {self.rays} rays x "
-                 f"{math.degrees(self.ray_step):.7g} deg = {self.span_deg:.1f} deg, max range {self.max_range:g} m"]
+        lines = [
+            f"robot {self.name}: diameter {self.diameter:g} m, laser {self.rays} rays x "
+            f"{math.degrees(self.ray_step):.7g} deg = {self.span_deg:.1f} deg, max range {self.max_range:g} m"
+        ]
         a = self.ray_angles()
         for i in self.inputs:
             if i.kind == "region":
                 lo, hi = math.degrees(a[i.start]), math.degrees(a[i.start + i.count - 1])
-                lines.append(f"  {i.name}: {i.reduction} of rays {i.start}..{i.start + i.count - 1} ({lo:+.1f}..{hi:+.1f} deg)"
-                             f" < {i.threshold:g} m")
+                lines.append(
+                    f"  {i.name}: {i.reduction} of rays {i.start}..{i.start + i.count - 1} ({lo:+.1f}..{hi:+.1f} deg)"
+                    f" < {i.threshold:g} m"
+                )
             elif i.kind == "goal_closer":
                 lines.append(f"  {i.name}: goal_closer (by more than {self.goal_closer:g} m)")
             else:
                 lines.append(f"  {i.name}: {i.kind}")
         lines.append(f"  magnitude 15: advance {self.advance[15]:g} m, turn {math.degrees(self.turn[15]):g} deg")
-        lines.append(f"  noise: range {self.range_noise.kind} {self.range_noise.scale:g}, advance "
-                     f"{self.advance_noise.kind} {self.advance_noise.scale:g}, turn {self.turn_noise.kind} "
-                     f"{self.turn_noise.scale:g}")
+        lines.append(
+            f"  noise: range {self.range_noise.kind} {self.range_noise.scale:g}, advance "
+            f"{self.advance_noise.kind} {self.advance_noise.scale:g}, turn {self.turn_noise.kind} "
+            f"{self.turn_noise.scale:g}"
+        )
         return "\n".join(lines)
 
 
@@ -190,8 +204,7 @@ def load_robot(path_or_preset: str | os.PathLike | Robot | None = None) -> Robot
 RobotRef = str | os.PathLike | Robot
 
 
-def resolve_robot(flag: RobotRef | None = None, config: RobotRef | None = None, stack: Any = None
-                  ) -> tuple[Robot, str]:
+def resolve_robot(flag: RobotRef | None = None, config: RobotRef | None = None, stack: Any = None) -> tuple[Robot, str]:
     """The robot a command uses, and how it was named: the one precedence of every command.
 
     The first of these that is given wins: the command line (``--robot``), the evolve
@@ -209,8 +222,6 @@ def resolve_robot(flag: RobotRef | None = None, config: RobotRef | None = None, 
 def robot_for(stack: Any, override: RobotRef | None = None) -> Robot:
     """The robot a run of ``stack`` uses (:func:`resolve_robot` with the command-line ``override``)."""
     return resolve_robot(flag=override, stack=stack)[0]
-
-
 
 
 def _positive(doc: YMap, key: str, default: float, errors: list[SpecError]) -> float:
@@ -264,8 +275,11 @@ def parse_robot(doc: Any, file: str | None = None) -> Robot:
             turn = _scale_map(motion, "turn_deg", math.pi / 180, errors) or turn
 
     noise = doc.get("noise", YMap())
-    noises = {"range": NoiseSpec("gaussian", 0.01), "advance": NoiseSpec("uniform", 0.004),
-              "turn": NoiseSpec("uniform", 0.039)}
+    noises = {
+        "range": NoiseSpec("gaussian", 0.01),
+        "advance": NoiseSpec("uniform", 0.004),
+        "turn": NoiseSpec("uniform", 0.039),
+    }
     if not isinstance(noise, YMap):
         errors.append(doc.at("noise").error("noise is {range:, advance:, turn:} each {type:, scale:}", "noise"))
     else:
@@ -277,8 +291,7 @@ def parse_robot(doc: Any, file: str | None = None) -> Robot:
     gs = doc.get("goal_sensor", YMap())
     ahead, behind, closer = math.radians(15.0), math.radians(135.0), 0.03
     if not isinstance(gs, YMap):
-        errors.append(doc.at("goal_sensor").error("goal_sensor is {ahead_deg:, behind_deg:, closer_m:}",
-                                                  "goal_sensor"))
+        errors.append(doc.at("goal_sensor").error("goal_sensor is {ahead_deg:, behind_deg:, closer_m:}", "goal_sensor"))
     else:
         check_keys(gs, {"ahead_deg", "behind_deg", "closer_m"}, errors)
         ahead = math.radians(_positive(gs, "ahead_deg", 15.0, errors))
@@ -292,8 +305,24 @@ def parse_robot(doc: Any, file: str | None = None) -> Robot:
         errors.append(top.error("missing key: inputs", "inputs"))
     if errors:
         raise SpecErrors(errors)
-    return Robot(name, diameter, rays, step, max_range, inputs, advance, turn, noises["range"], noises["advance"],
-                 noises["turn"], ahead, behind, closer, str(doc.get("notes", "") or ""), file)
+    return Robot(
+        name,
+        diameter,
+        rays,
+        step,
+        max_range,
+        inputs,
+        advance,
+        turn,
+        noises["range"],
+        noises["advance"],
+        noises["turn"],
+        ahead,
+        behind,
+        closer,
+        str(doc.get("notes", "") or ""),
+        file,
+    )
 
 
 def _scale_map(doc: YMap, key: str, unit: float, errors: list[SpecError]) -> tuple[float, ...] | None:
@@ -332,8 +361,13 @@ def _parse_inputs(spec: Any, where: Where, rays: int, step: float, errors: list[
     if spec is None:
         return ()
     if not isinstance(spec, YMap) or not spec:
-        errors.append(where.error("inputs maps a bit name to a region {region: [start, count], threshold: M}, "
-                                  "or to goal_left, goal_right, at_goal, goal_closer", "inputs"))
+        errors.append(
+            where.error(
+                "inputs maps a bit name to a region {region: [start, count], threshold: M}, "
+                "or to goal_left, goal_right, at_goal, goal_closer",
+                "inputs",
+            )
+        )
         return ()
     out = []
     for name, v in spec.items():
@@ -348,8 +382,9 @@ def _parse_inputs(spec: Any, where: Where, rays: int, step: float, errors: list[
             out.append(Input(name, v))
             continue
         if not isinstance(v, YMap):
-            errors.append(at.error("a region input is {region: [start, count] | degrees: [from, to], threshold: M}",
-                                   name))
+            errors.append(
+                at.error("a region input is {region: [start, count] | degrees: [from, to], threshold: M}", name)
+            )
             continue
         check_keys(v, {"region", "degrees", "threshold", "reduce"}, errors)
         if ("region" in v) == ("degrees" in v):

@@ -23,16 +23,16 @@ from subsume.sim.world import World
 
 __all__ = ["MARGIN", "RES", "Grid", "free_grid", "grid_path_length", "reach", "solvable"]
 
-RES = 0.02       # m per cell
-MARGIN = 0.01    # m of clearance beyond the robot radius
+RES = 0.02  # m per cell
+MARGIN = 0.01  # m of clearance beyond the robot radius
 
 
 @dataclass(frozen=True)
 class Grid:
-    free: np.ndarray      # (ny, nx) bool
+    free: np.ndarray  # (ny, nx) bool
     res: float
-    xs: np.ndarray        # (nx,) cell centre x
-    ys: np.ndarray        # (ny,) cell centre y
+    xs: np.ndarray  # (nx,) cell centre x
+    ys: np.ndarray  # (ny,) cell centre y
 
     def cell(self, p: Any) -> tuple[int, int]:
         """(row, col) of the cell holding point p, clipped into the grid."""
@@ -64,11 +64,11 @@ def _clearance(px: np.ndarray, py: np.ndarray, segs: np.ndarray, chunk: int = 40
     l2 = np.maximum(np.einsum("ij,ij->i", e, e), 1e-300)
     flat_x, flat_y, res = px.ravel(), py.ravel(), out.ravel()
     for s in range(0, len(flat_x), chunk):
-        qx = flat_x[s:s + chunk, None] - a[None, :, 0]
-        qy = flat_y[s:s + chunk, None] - a[None, :, 1]
+        qx = flat_x[s : s + chunk, None] - a[None, :, 0]
+        qy = flat_y[s : s + chunk, None] - a[None, :, 1]
         t = np.clip((qx * e[:, 0] + qy * e[:, 1]) / l2, 0.0, 1.0)
         dx, dy = qx - t * e[:, 0], qy - t * e[:, 1]
-        res[s:s + chunk] = np.sqrt((dx * dx + dy * dy).min(axis=1))
+        res[s : s + chunk] = np.sqrt((dx * dx + dy * dy).min(axis=1))
     return out
 
 
@@ -92,7 +92,7 @@ def reach(grid: Grid, start: Any) -> np.ndarray:
     r, c = grid.cell(start)
     if not grid.free[r, c]:
         # the start may sit a hair inside the margin: take the nearest free cell next to it
-        rr, cc = np.nonzero(grid.free[max(r - 1, 0):r + 2, max(c - 1, 0):c + 2])
+        rr, cc = np.nonzero(grid.free[max(r - 1, 0) : r + 2, max(c - 1, 0) : c + 2])
         if len(rr) == 0:
             return dist
         r, c = max(r - 1, 0) + int(rr[0]), max(c - 1, 0) + int(cc[0])
@@ -108,7 +108,7 @@ def reach(grid: Grid, start: Any) -> np.ndarray:
         grown[:-1, :] |= front[1:, :]
         g2 = grown.copy()
         g2[:, 1:] |= grown[:, :-1]
-        g2[:, :-1] |= grown[:, 1:]     # row then column shifts: the 8 neighbours
+        g2[:, :-1] |= grown[:, 1:]  # row then column shifts: the 8 neighbours
         front = g2 & grid.free & ~seen
         seen |= front
         dist[front] = step
@@ -120,9 +120,17 @@ def _goal_cells(grid: Grid, goal: Any, tol: float) -> np.ndarray:
     return np.hypot(px - goal[0], py - goal[1]) <= tol
 
 
-def grid_path_length(world: World, diameter: float, start: Any, goal: Any | None = None, *,
-                     tol: float | None = None, res: float = RES, margin: float = MARGIN,
-                     grid: Grid | None = None) -> float:
+def grid_path_length(
+    world: World,
+    diameter: float,
+    start: Any,
+    goal: Any | None = None,
+    *,
+    tol: float | None = None,
+    res: float = RES,
+    margin: float = MARGIN,
+    grid: Grid | None = None,
+) -> float:
     """Length (m) of the shortest 8-connected grid path from start to the goal region; inf if none."""
     goal = world.goal if goal is None else goal
     if goal is None:
@@ -134,8 +142,15 @@ def grid_path_length(world: World, diameter: float, start: Any, goal: Any | None
     return float(hit.min() * grid.res) if len(hit) else math.inf
 
 
-def solvable(world: World, diameter: float, starts: Any | None = None, goal: Any | None = None, *,
-             res: float = RES, margin: float = MARGIN) -> bool:
+def solvable(
+    world: World,
+    diameter: float,
+    starts: Any | None = None,
+    goal: Any | None = None,
+    *,
+    res: float = RES,
+    margin: float = MARGIN,
+) -> bool:
     """True when every start (default: the world's) can reach the goal region with the disc."""
     starts = world.starts if starts is None else starts
     if goal is None and world.goal is None:
@@ -153,4 +168,4 @@ def solvable(world: World, diameter: float, starts: Any | None = None, goal: Any
 
 def _reached(grid: Grid, d: np.ndarray, p: Any) -> bool:
     r, c = grid.cell(p)
-    return bool((d[max(r - 1, 0):r + 2, max(c - 1, 0):c + 2] >= 0).any())
+    return bool((d[max(r - 1, 0) : r + 2, max(c - 1, 0) : c + 2] >= 0).any())

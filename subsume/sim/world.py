@@ -38,7 +38,6 @@ from typing import Any
 import networkx as nx
 import numpy as np
 
-
 WORLD_KEYS = {"world", "notes", "arena", "walls", "obstacles", "starts", "goal", "map", "wrl", "top"}
 OBSTACLE_SHAPES = ("rect", "polygon", "segment")
 DEFAULT_TOLERANCE = 0.10
@@ -49,8 +48,8 @@ class Obstacle:
     """One obstacle: a closed polygon, an open polyline segment, or an arena wall."""
 
     name: str
-    kind: str              # "obstacle" for user polygons, "segment", "wall" (arena or lab wall)
-    points: np.ndarray     # (n, 2) vertices
+    kind: str  # "obstacle" for user polygons, "segment", "wall" (arena or lab wall)
+    points: np.ndarray  # (n, 2) vertices
     closed: bool = True
 
     def edges(self) -> np.ndarray:
@@ -149,16 +148,19 @@ class World:
         out = np.empty(len(pts))
         step = max(1, 2_000_000 // len(self.segments))
         for i in range(0, len(pts), step):
-            d = pts[i:i + step, None, :] - a[None]                      # (n, M, 2)
+            d = pts[i : i + step, None, :] - a[None]  # (n, M, 2)
             t = np.clip(np.einsum("nmj,mj->nm", d, e) / l2, 0.0, 1.0)
             r = d - t[..., None] * e[None]
-            out[i:i + step] = np.sqrt(np.einsum("nmj,nmj->nm", r, r).min(axis=1))
+            out[i : i + step] = np.sqrt(np.einsum("nmj,nmj->nm", r, r).min(axis=1))
         return out
 
     def clearance(self, p: Any) -> float:
         """Distance from a point to the nearest segment (walls included)."""
-        return float(np.sqrt(point_segments_d2(np.asarray(p[:2], float), self.segments).min())) \
-            if len(self.segments) else math.inf
+        return (
+            float(np.sqrt(point_segments_d2(np.asarray(p[:2], float), self.segments).min()))
+            if len(self.segments)
+            else math.inf
+        )
 
     def inside_obstacle(self, p: Any) -> str | None:
         """The name of the closed obstacle containing the point, if any."""
@@ -171,8 +173,10 @@ class World:
         n_obs = sum(1 for o in self.obstacles if o.kind != "wall")
         goal = "none" if self.goal is None else f"({self.goal[0]:g}, {self.goal[1]:g}) ± {self.goal_tolerance:g}"
         topo = f"{self.topo.number_of_nodes()} nodes" if self.topo is not None else "none (built from obstacles)"
-        return (f"world {self.name}: arena {self.width:g} x {self.height:g} m, {n_obs} obstacles, "
-                f"{len(self.segments)} segments, {len(self.starts)} starts, goal {goal}, map {topo}")
+        return (
+            f"world {self.name}: arena {self.width:g} x {self.height:g} m, {n_obs} obstacles, "
+            f"{len(self.segments)} segments, {len(self.starts)} starts, goal {goal}, map {topo}"
+        )
 
 
 # -------------------------------------------------------------------------------------
@@ -245,5 +249,6 @@ def self_intersection(poly: np.ndarray) -> tuple[int, int] | None:
 def arena_walls(width: float, height: float) -> list[Obstacle]:
     corners = [(0.0, 0.0), (width, 0.0), (width, height), (0.0, height)]
     names = ("wall_south", "wall_east", "wall_north", "wall_west")
-    return [Obstacle(names[i], "wall", np.array([corners[i], corners[(i + 1) % 4]], float), closed=False)
-            for i in range(4)]
+    return [
+        Obstacle(names[i], "wall", np.array([corners[i], corners[(i + 1) % 4]], float), closed=False) for i in range(4)
+    ]

@@ -15,18 +15,27 @@ from typing import Any
 import networkx as nx
 import numpy as np
 
+from subsume.sim.world import (
+    DEFAULT_TOLERANCE,
+    OBSTACLE_SHAPES,
+    WORLD_KEYS,
+    Obstacle,
+    World,
+    arena_walls,
+    self_intersection,
+)
 from subsume.spec import as_spec, check_keys, finite, numbers
-from subsume.sim.world import (DEFAULT_TOLERANCE, OBSTACLE_SHAPES, WORLD_KEYS, Obstacle, World, arena_walls,
-                               self_intersection)
 from subsume.yamlio import SpecError, SpecErrors, Where, YList, YMap, load_file
 
 __all__ = ["build_world", "check_obstacles", "load_world", "parse_world"]
+
 
 def load_world(path: str | os.PathLike, top: str | os.PathLike | None = None) -> World:
     """Load a YAML world or a lab ``.wrl`` (with ``top`` or a ``.top`` beside it); validates it."""
     path = Path(path)
     if path.suffix.lower() == ".wrl":
         from subsume.sim.lab import load_wrl
+
         return load_wrl(path, Path(top) if top else None)  # checks each polygon where it is read
     return parse_world(load_file(path), str(path))
 
@@ -51,6 +60,7 @@ def parse_world(doc: Any, file: str | None = None, base: str | os.PathLike | Non
         wrl = base / str(doc["wrl"])
         top_file = base / str(doc["top"]) if "top" in doc else None
         from subsume.sim.lab import load_wrl
+
         try:
             lab = load_wrl(wrl, top_file)
         except SpecError as exc:
@@ -178,8 +188,9 @@ def _parse_starts(spec: Any, where: Where, errors: list[SpecError]) -> list[tupl
     for i, v in enumerate(spec):
         pose = _parse_pose(v)
         if pose is None:
-            errors.append(spec.at(i).error("a start is [x, y, theta] (theta in radians) or {x:, y:, theta_deg:}",
-                                           f"starts[{i}]"))
+            errors.append(
+                spec.at(i).error("a start is [x, y, theta] (theta in radians) or {x:, y:, theta_deg:}", f"starts[{i}]")
+            )
             continue
         if not all(math.isfinite(c) for c in pose):
             errors.append(spec.at(i).error("start has a NaN or infinite coordinate", f"starts[{i}]"))
@@ -228,8 +239,7 @@ def _parse_map(spec: Any, where: Where, errors: list[SpecError]) -> nx.Graph | N
         return g
     for i, e in enumerate(edges):
         if not isinstance(e, list) or len(e) not in (2, 3) or e[0] not in g or e[1] not in g:
-            errors.append(edges.at(i).error("an edge is [A, B] or [A, B, COST] between declared nodes",
-                                            f"edges[{i}]"))
+            errors.append(edges.at(i).error("an edge is [A, B] or [A, B, COST] between declared nodes", f"edges[{i}]"))
             continue
         pa, pb = np.array(g.nodes[e[0]]["pos"]), np.array(g.nodes[e[1]]["pos"])
         cost = finite(e[2]) if len(e) == 3 else float(np.hypot(*(pb - pa)))
@@ -267,13 +277,22 @@ def _check_places(world: World, doc: YMap, errors: list[SpecError]) -> None:
     for i, pose in enumerate(world.starts):
         at = starts.at(i) if isinstance(starts, YList) else doc.where
         if not world.in_arena(pose):
-            errors.append(at.error(f"start ({pose[0]:g}, {pose[1]:g}) is outside the arena "
-                                   f"{world.width:g} x {world.height:g}", f"starts[{i}]"))
+            errors.append(
+                at.error(
+                    f"start ({pose[0]:g}, {pose[1]:g}) is outside the arena {world.width:g} x {world.height:g}",
+                    f"starts[{i}]",
+                )
+            )
         elif (inside := world.inside_obstacle(pose)) is not None:
             errors.append(at.error(f"start ({pose[0]:g}, {pose[1]:g}) is inside obstacle {inside}", f"starts[{i}]"))
     if world.goal is not None:
         if not world.in_arena(world.goal):
-            errors.append(doc.at("goal").error(f"goal ({world.goal[0]:g}, {world.goal[1]:g}) is outside the arena "
-                                               f"{world.width:g} x {world.height:g}", "goal"))
+            errors.append(
+                doc.at("goal").error(
+                    f"goal ({world.goal[0]:g}, {world.goal[1]:g}) is outside the arena "
+                    f"{world.width:g} x {world.height:g}",
+                    "goal",
+                )
+            )
         elif (inside := world.inside_obstacle(world.goal)) is not None:
             errors.append(doc.at("goal").error(f"goal is inside obstacle {inside}", "goal"))

@@ -24,7 +24,7 @@ def world_to_dict(world: World) -> dict[str, Any]:
     obs = []
     for ob in world.obstacles:
         if ob.kind == "wall" and world.walls:
-            continue           # the arena walls come back from walls: true
+            continue  # the arena walls come back from walls: true
         pts = np.asarray(ob.points, float)
         if not ob.closed:
             obs.append({"name": ob.name, "segment": [_r3(v) for v in pts.ravel()[:4]]})
@@ -72,9 +72,13 @@ def world_yaml(doc: dict[str, Any]) -> str:
     for key in ("obstacles", "starts"):
         if key in doc:
             items = doc[key]
-            text += f"{key}:" + (" []\n" if not items else "\n" + "".join(
-                "  - " + yaml.dump(it, Dumper=_FlowDumper, width=1000).strip() + "\n" for it in items))
-    if "goal" in doc:   # keep the goal last, after the lists, as hand-written worlds have it
+            text += f"{key}:" + (
+                " []\n"
+                if not items
+                else "\n"
+                + "".join("  - " + yaml.dump(it, Dumper=_FlowDumper, width=1000).strip() + "\n" for it in items)
+            )
+    if "goal" in doc:  # keep the goal last, after the lists, as hand-written worlds have it
         lines = text.split("\n")
         goal = [ln for ln in lines if ln.startswith("goal:")]
         text = "\n".join(ln for ln in lines if not ln.startswith("goal:")).rstrip("\n") + "\n" + goal[0] + "\n"

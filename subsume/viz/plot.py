@@ -7,8 +7,9 @@ robot as a circle, the goal as an X, laser readings as lines from the robot.
 from __future__ import annotations
 
 import os
+from collections.abc import Iterable, Sequence
 from pathlib import Path
-from typing import Any, Iterable, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -37,8 +38,16 @@ def draw_world(ax: Any, world: World) -> None:
     ax.add_patch(Rectangle((0, 0), world.width, world.height, fill=False, lw=0.8, ec="#999999"))
     for ob in world.obstacles:
         if ob.closed:
-            ax.add_patch(Polygon(ob.points, closed=True, fc=OBSTACLE if ob.kind != "wall" else WALL,
-                                 ec="black", lw=0.6, alpha=0.85 if ob.kind != "wall" else 0.6))
+            ax.add_patch(
+                Polygon(
+                    ob.points,
+                    closed=True,
+                    fc=OBSTACLE if ob.kind != "wall" else WALL,
+                    ec="black",
+                    lw=0.6,
+                    alpha=0.85 if ob.kind != "wall" else 0.6,
+                )
+            )
         else:
             ax.plot(ob.points[:, 0], ob.points[:, 1], color=WALL if ob.kind == "wall" else OBSTACLE, lw=2.0)
     if world.goal is not None:
@@ -58,8 +67,9 @@ def draw_path(ax: Any, path: np.ndarray, **kw: Any) -> None:
         ax.plot(path[:, 0], path[:, 1], **kw)
 
 
-def draw_robot(ax: Any, pose: Sequence[float], radius: float, color: Any, alpha: float = 1.0,
-               fill: bool = False) -> None:
+def draw_robot(
+    ax: Any, pose: Sequence[float], radius: float, color: Any, alpha: float = 1.0, fill: bool = False
+) -> None:
     from matplotlib.patches import Circle
 
     x, y, th = pose
@@ -67,8 +77,9 @@ def draw_robot(ax: Any, pose: Sequence[float], radius: float, color: Any, alpha:
     ax.plot([x, x + radius * np.cos(th)], [y, y + radius * np.sin(th)], color=color, lw=1.2, alpha=alpha, zorder=4)
 
 
-def draw_rays(ax: Any, pose: Sequence[float], rays: np.ndarray, robot: Robot, color: str = "#1f77b4",
-              stride: int = 4) -> None:
+def draw_rays(
+    ax: Any, pose: Sequence[float], rays: np.ndarray, robot: Robot, color: str = "#1f77b4", stride: int = 4
+) -> None:
     """Laser readings as lines from the robot centre (every ``stride``-th ray)."""
     from matplotlib.collections import LineCollection
 
@@ -82,9 +93,19 @@ def draw_rays(ax: Any, pose: Sequence[float], rays: np.ndarray, robot: Robot, co
     ax.plot(ends[hit, 0], ends[hit, 1], ".", color=color, ms=1.5, zorder=3)
 
 
-def plot_episodes(path: str | os.PathLike, world: World, episodes: Any, reference: Any = None,
-                  rays_at: Iterable[int] = (), *, robot: Robot | None = None, robots: Iterable[int] | None = None,
-                  ray_robots: Iterable[int] = (0,), title: str | None = None, every: int = 10) -> Path:
+def plot_episodes(
+    path: str | os.PathLike,
+    world: World,
+    episodes: Any,
+    reference: Any = None,
+    rays_at: Iterable[int] = (),
+    *,
+    robot: Robot | None = None,
+    robots: Iterable[int] | None = None,
+    ray_robots: Iterable[int] = (0,),
+    title: str | None = None,
+    every: int = 10,
+) -> Path:
     """Write a PNG of the episodes' trajectories.
 
     ``reference``: an (m, 2) path or a list of them (dashed). ``rays_at``: ticks at which
@@ -106,7 +127,7 @@ def plot_episodes(path: str | os.PathLike, world: World, episodes: Any, referenc
     cmap = plt.get_cmap("tab10")
     for n, b in enumerate(robots):
         col = cmap(n % 10)
-        traj = episodes.poses[b, :episodes.lengths[b]]
+        traj = episodes.poses[b, : episodes.lengths[b]]
         ok = "reached" if episodes.reached[b] else f"{episodes.dist_dest[b]:.2f} m left"
         draw_path(ax, traj, color=col, lw=1.3, label=f"robot {b}: {episodes.n_steps[b]} steps, {ok}", zorder=3)
         for t in range(0, len(traj), max(every, 1)):
@@ -133,9 +154,18 @@ def plot_episodes(path: str | os.PathLike, world: World, episodes: Any, referenc
     return _save(fig, path)
 
 
-def plot_plan(path: str | os.PathLike, world: World, graph: Any, waypoints: np.ndarray, pf_path: np.ndarray,
-              ref_path: np.ndarray, start: Sequence[float], *, title: str | None = None,
-              pf_stuck: bool = False) -> Path:
+def plot_plan(
+    path: str | os.PathLike,
+    world: World,
+    graph: Any,
+    waypoints: np.ndarray,
+    pf_path: np.ndarray,
+    ref_path: np.ndarray,
+    start: Sequence[float],
+    *,
+    title: str | None = None,
+    pf_stuck: bool = False,
+) -> Path:
     """Three panels as in the paper's Figs. 7, 8 and 12: potential fields alone, the
     topological map with the Dijkstra waypoints, and potential fields between the waypoints."""
     fig, axes = _figure(world, panels=3, height=3.6)
@@ -152,10 +182,16 @@ def plot_plan(path: str | os.PathLike, world: World, graph: Any, waypoints: np.n
         from matplotlib.collections import LineCollection
 
         # one artist for all edges: a big world's map has 10^4-10^5 of them
-        dense = graph.number_of_edges() > 2000    # thin and faint, or the map hides the world
-        ax2.add_collection(LineCollection([(pos[u], pos[v]) for u, v in graph.edges()], colors="#7f7f7f",
-                                          linewidths=0.2 if dense else 0.7, alpha=0.4 if dense else 1.0,
-                                          zorder=2))
+        dense = graph.number_of_edges() > 2000  # thin and faint, or the map hides the world
+        ax2.add_collection(
+            LineCollection(
+                [(pos[u], pos[v]) for u, v in graph.edges()],
+                colors="#7f7f7f",
+                linewidths=0.2 if dense else 0.7,
+                alpha=0.4 if dense else 1.0,
+                zorder=2,
+            )
+        )
     if pos:
         xy = np.array(list(pos.values()))
         ax2.plot(xy[:, 0], xy[:, 1], "o", color="#7f7f7f", ms=4, zorder=3)

@@ -43,6 +43,7 @@ def columns(stack: Stack) -> dict[str, int]:
 
 def draw_png(stack: Stack, path: str | os.PathLike) -> Path:
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.patches import FancyBboxPatch
@@ -71,18 +72,42 @@ def draw_png(stack: Stack, path: str | os.PathLike) -> Path:
         (x0, y0), (x1, y1) = pos[u], pos[v]
         dashed = "by" in data["ports"]
         rad = 0.25 if col[v] <= col[u] else 0.0  # feedback wires bend so they stay visible
-        ax.annotate("", xy=(x1 - 0.75, y1), xytext=(x0 + 0.75, y0),
-                    arrowprops=dict(arrowstyle="-|>", color="#555", lw=1.3, linestyle="--" if dashed else "-",
-                                    connectionstyle=f"arc3,rad={rad}", shrinkA=0, shrinkB=0))
-        ax.text(x0 + 0.6 * (x1 - x0), y0 + 0.6 * (y1 - y0) + 0.12, edge_label(stack, u, data["ports"]), fontsize=7,
-                ha="center", color="#333")
+        ax.annotate(
+            "",
+            xy=(x1 - 0.75, y1),
+            xytext=(x0 + 0.75, y0),
+            arrowprops=dict(
+                arrowstyle="-|>",
+                color="#555",
+                lw=1.3,
+                linestyle="--" if dashed else "-",
+                connectionstyle=f"arc3,rad={rad}",
+                shrinkA=0,
+                shrinkB=0,
+            ),
+        )
+        ax.text(
+            x0 + 0.6 * (x1 - x0),
+            y0 + 0.6 * (y1 - y0) + 0.12,
+            edge_label(stack, u, data["ports"]),
+            fontsize=7,
+            ha="center",
+            color="#333",
+        )
     for part, (x, y) in pos.items():
         kind = g.nodes[part]["kind"]
         color = STYLE[kind]["color"]
-        box = FancyBboxPatch((x - 0.75, y - 0.42), 1.5, 0.84,
-                             boxstyle="round,pad=0.02,rounding_size=0.4" if kind in ("suppress", "inhibit", "sensor")
-                             else "round,pad=0.02,rounding_size=0.08",
-                             fc=color + "33", ec=color, lw=1.6)
+        box = FancyBboxPatch(
+            (x - 0.75, y - 0.42),
+            1.5,
+            0.84,
+            boxstyle="round,pad=0.02,rounding_size=0.4"
+            if kind in ("suppress", "inhibit", "sensor")
+            else "round,pad=0.02,rounding_size=0.08",
+            fc=color + "33",
+            ec=color,
+            lw=1.6,
+        )
         ax.add_patch(box)
         ax.text(x, y, label(stack, part), ha="center", va="center", fontsize=8)
     xs = [p[0] for p in pos.values()]

@@ -14,8 +14,9 @@ from subsume.viz.plot import _save, draw_world
 __all__ = ["contact_sheet"]
 
 
-def contact_sheet(worlds: Sequence[World], path: str | os.PathLike, columns: int = 6, panel: float = 2.2,
-                  limit: int = 60) -> Path:
+def contact_sheet(
+    worlds: Sequence[World], path: str | os.PathLike, columns: int = 6, panel: float = 2.2, limit: int = 60
+) -> Path:
     """Draw up to ``limit`` worlds in a grid of ``columns``, ``panel`` inches a side, to a PNG."""
     import matplotlib
 
@@ -32,7 +33,7 @@ def contact_sheet(worlds: Sequence[World], path: str | os.PathLike, columns: int
         ax.set_axis_off()
     for ax, world in zip(axes.ravel(), worlds):
         draw_world(ax, world)
-        for x, y, th in world.starts:   # starts: a dot and a heading tick
+        for x, y, th in world.starts:  # starts: a dot and a heading tick
             ax.plot([x, x + 0.15 * math.cos(th)], [y, y + 0.15 * math.sin(th)], color="#1f77b4", lw=1.0)
             ax.plot([x], [y], marker="o", color="#1f77b4", ms=3)
         ax.set_xlim(-0.05, world.width + 0.05)

@@ -7,8 +7,9 @@ from typing import Any
 import numpy as np
 
 
-async def compare_with_model(ctx: Any, dut: Any, model: Any, sensors: dict[str, int], rng: np.random.Generator,
-                             cycles: int, bad: list) -> list[str]:
+async def compare_with_model(
+    ctx: Any, dut: Any, model: Any, sensors: dict[str, int], rng: np.random.Generator, cycles: int, bad: list
+) -> list[str]:
     """Toggle a random sensor now and then (3 % of cycles), step the design and ``model`` one cycle
     each, and append ``(cycle, want, got)`` to ``bad`` where their ports differ. Returns the port names."""
     ports: list[str] = []

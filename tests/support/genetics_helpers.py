@@ -26,25 +26,26 @@ curriculum:
 """
 
 
-def tiny_config(tmp: Path, population: int = 16, generations: int = 4, max_steps: int = 40, name: str = "tiny.yaml"
-                ) -> Path:
+def tiny_config(
+    tmp: Path, population: int = 16, generations: int = 4, max_steps: int = 40, name: str = "tiny.yaml"
+) -> Path:
     p = tmp / name
-    p.write_text(TINY.format(world=EVOLVE_WORLD, population=population, generations=generations,
-                             max_steps=max_steps))
+    p.write_text(TINY.format(world=EVOLVE_WORLD, population=population, generations=generations, max_steps=max_steps))
     return p
 
 
 def cli(*args: str, check: bool = True, **kw) -> subprocess.CompletedProcess:
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    r = subprocess.run([sys.executable, "-m", "subsume.cli.main", *args], capture_output=True, text=True, cwd=ROOT,
-                       env=env, **kw)
+    r = subprocess.run(
+        [sys.executable, "-m", "subsume.cli.main", *args], capture_output=True, text=True, cwd=ROOT, env=env, **kw
+    )
     if check and r.returncode != 0:
         raise AssertionError(f"subsume {' '.join(args)} failed ({r.returncode}):\n{r.stdout}\n{r.stderr}")
     return r
 
 
 def deterministic_history(run_dir: Path) -> list[tuple]:
-    from genetics.evolve import DETERMINISTIC_FIELDS
+    from subsume.genetics.evolve import DETERMINISTIC_FIELDS
 
     with open(run_dir / "history.csv") as fh:
         return [tuple(row[k] for k in DETERMINISTIC_FIELDS) for row in csv.DictReader(fh)]

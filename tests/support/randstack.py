@@ -11,7 +11,7 @@ import numpy as np
 from subsume.stack import Stack
 from subsume.stack_spec import build_stack
 
-FIELDS = {"a": 2, "b": 1}   # every random layer speaks the same 3-bit message so wires can connect freely
+FIELDS = {"a": 2, "b": 1}  # every random layer speaks the same 3-bit message so wires can connect freely
 MSG_WIDTH = 3
 
 
@@ -32,24 +32,32 @@ def random_layer_doc(rng: np.random.Generator, n_states: int, inputs: list[tuple
     return doc
 
 
-def random_stack_doc(rng: np.random.Generator, n_layers: int = 3, n_sensors: int = 3, n_nodes: int | None = None,
-                     max_hold: int = 3, max_states: int = 6) -> dict:
+def random_stack_doc(
+    rng: np.random.Generator,
+    n_layers: int = 3,
+    n_sensors: int = 3,
+    n_nodes: int | None = None,
+    max_hold: int = 3,
+    max_states: int = 6,
+) -> dict:
     sensors = {f"s{i}": int(rng.integers(1, 3)) for i in range(n_sensors)}
     layer_names = [f"L{i}" for i in range(n_layers)]
-    layer_inputs = {n: [(f"i{j}", int(rng.choice([1, 2, MSG_WIDTH]))) for j in range(int(rng.integers(0, 3)))]
-                    for n in layer_names}
+    layer_inputs = {
+        n: [(f"i{j}", int(rng.choice([1, 2, MSG_WIDTH]))) for j in range(int(rng.integers(0, 3)))] for n in layer_names
+    }
     widths: dict[str, int] = dict(sensors)
     widths.update({n: MSG_WIDTH for n in layer_names})
     nodes: dict[str, dict] = {}
     wires: list[str] = []
     n_nodes = n_layers - 1 + int(rng.integers(0, 2)) if n_nodes is None else n_nodes
-    pool = list(layer_names)   # message sources a node may combine
+    pool = list(layer_names)  # message sources a node may combine
     for k in range(n_nodes):
         name = f"n{k}"
         kind = "suppress" if rng.random() < 0.65 else "inhibit"
         candidates = [p for p in pool if widths[p] == MSG_WIDTH]
-        src_in = str(rng.choice(candidates)) if kind == "suppress" or rng.random() < 0.7 else str(
-            rng.choice(list(sensors)))
+        src_in = (
+            str(rng.choice(candidates)) if kind == "suppress" or rng.random() < 0.7 else str(rng.choice(list(sensors)))
+        )
         others = [p for p in candidates if p != src_in] or candidates
         src_by = str(rng.choice(others)) if kind == "suppress" else str(rng.choice(list(widths)))
         nodes[name] = {"type": kind, "hold": int(rng.integers(0, max_hold + 1))}
@@ -61,14 +69,24 @@ def random_stack_doc(rng: np.random.Generator, n_layers: int = 3, n_sensors: int
             choices = [p for p, pw in widths.items() if pw == w] or list(sensors)
             if not any(widths[c] == w for c in choices):
                 layer_inputs[n] = [(pp, widths[choices[0]] if pp == port else ww) for pp, ww in layer_inputs[n]]
-            wires.append(f"{rng.choice([c for c in choices if widths[c] == dict(layer_inputs[n])[port]])} -> {n}.{port}")
+            wires.append(
+                f"{rng.choice([c for c in choices if widths[c] == dict(layer_inputs[n])[port]])} -> {n}.{port}"
+            )
     msg_sources = [p for p in pool if widths[p] == MSG_WIDTH]
     driver = msg_sources[-1]
     wires.append(f"{driver} -> out")
-    layers = {n: random_layer_doc(rng, int(rng.integers(1, max_states + 1)), layer_inputs[n], bool(rng.random() < 0.5))
-              for n in layer_names}
-    doc = {"stack": "random", "sensors": sensors, "actuators": {"out": dict(FIELDS)}, "layers": layers,
-           "nodes": nodes, "wires": wires}
+    layers = {
+        n: random_layer_doc(rng, int(rng.integers(1, max_states + 1)), layer_inputs[n], bool(rng.random() < 0.5))
+        for n in layer_names
+    }
+    doc = {
+        "stack": "random",
+        "sensors": sensors,
+        "actuators": {"out": dict(FIELDS)},
+        "layers": layers,
+        "nodes": nodes,
+        "wires": wires,
+    }
     return doc
 
 
@@ -76,7 +94,8 @@ def random_stack(rng: np.random.Generator, **kwargs) -> Stack:
     return build_stack(random_stack_doc(rng, **kwargs), file="<random>")
 
 
-def random_sensor_stream(rng: np.random.Generator, stack: Stack, ticks: int, batch: int | None = None
-                         ) -> list[dict[str, np.ndarray]]:
+def random_sensor_stream(
+    rng: np.random.Generator, stack: Stack, ticks: int, batch: int | None = None
+) -> list[dict[str, np.ndarray]]:
     shape = () if batch is None else (batch,)
     return [{n: rng.integers(0, 1 << w, size=shape) for n, w in stack.sensors.items()} for _ in range(ticks)]

@@ -4,7 +4,7 @@ motor command -> motion, beside the same episode driven by the Python tick engin
 Environment: ``SUBSUME_LOOP`` (a JSON file: stack, world, robot, start, seed, max_steps,
 noise) and ``SUBSUME_RESULT`` (where the two trajectories and the comparison go).
 
-After a reset edge, :func:`hdl.verify.benches.episode.side_by_side` runs the episode with
+After a reset edge, :func:`subsume.hdl.verify.benches.episode.side_by_side` runs the episode with
 one rising clock edge per decision.
 """
 
@@ -17,7 +17,7 @@ from pathlib import Path
 import cocotb
 from cocotb.triggers import Timer
 
-from hdl.verify.benches.episode import side_by_side
+from subsume.hdl.verify.benches.episode import side_by_side
 from subsume.stack_spec import load_stack
 
 

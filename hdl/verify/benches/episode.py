@@ -9,7 +9,8 @@ and poses are compared at every step.
 
 from __future__ import annotations
 
-from typing import Any, Awaitable, Callable
+from collections.abc import Awaitable, Callable
+from typing import Any
 
 from subsume.engine import Machine
 from subsume.layer import unpack_fields
@@ -51,8 +52,17 @@ async def side_by_side(dut: Any, stack: Stack, cfg: dict, edge: Callable[[], Awa
         steps += 1
         same = bits == ref_bits and cmd == ref_cmd and valid == bool(msg.valid) and hw_env.pose == ref_env.pose
         if not same and first_diff is None:
-            first_diff = {"step": t, "hw": [bits, cmd, valid, hw_env.pose],
-                          "ref": [ref_bits, ref_cmd, bool(msg.valid), ref_env.pose]}
-    return {"steps": steps, "first_difference": first_diff, "hw_trajectory": hw_env.trajectory,
-            "ref_trajectory": ref_env.trajectory, "hw_counters": hw_env.counters, "ref_counters": ref_env.counters,
-            "commands": commands}
+            first_diff = {
+                "step": t,
+                "hw": [bits, cmd, valid, hw_env.pose],
+                "ref": [ref_bits, ref_cmd, bool(msg.valid), ref_env.pose],
+            }
+    return {
+        "steps": steps,
+        "first_difference": first_diff,
+        "hw_trajectory": hw_env.trajectory,
+        "ref_trajectory": ref_env.trajectory,
+        "hw_counters": hw_env.counters,
+        "ref_counters": ref_env.counters,
+        "commands": commands,
+    }

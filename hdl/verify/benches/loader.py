@@ -6,7 +6,7 @@ noise, divisor, clk_ns, initial — the hardware words the design was built with
 ``SUBSUME_RESULT``.
 
 The clock runs freely (the UART needs it). First, frames go in one at a time, each answer
-byte compared with :class:`hdl.host.protocol.LoaderModel` fed the same bytes: a frame with a
+byte compared with :class:`subsume.hdl.host.protocol.LoaderModel` fed the same bytes: a frame with a
 bad CRC and one for a layer that does not exist (both refused), the geometry questions
 (``check_frames``), halt, every word of the
 stack, release. Then an episode as in the closed-loop bench: a reset edge, and per step
@@ -25,7 +25,7 @@ from cocotb.clock import Clock
 from cocotb.triggers import FallingEdge, First, RisingEdge, Timer
 from cocotbext.uart import UartSink, UartSource
 
-from hdl.host.protocol import (
+from subsume.hdl.host.protocol import (
     LoaderModel,
     check_frames,
     control_frame,
@@ -33,7 +33,7 @@ from hdl.host.protocol import (
     geometry_of,
     stack_frames,
 )
-from hdl.verify.benches.episode import side_by_side
+from subsume.hdl.verify.benches.episode import side_by_side
 from subsume.stack_spec import load_stack
 
 
@@ -69,8 +69,14 @@ async def load_then_episode(dut) -> None:
     model = LoaderModel(geometry, cfg["initial"])
     bad = bytearray(frame(0, 1, 1))
     bad[-1] ^= 0x5A
-    frames = [bytes(bad), frame(len(geometry), 0, 1), *check_frames(stack), control_frame(True),
-              *stack_frames(stack), control_frame(False)]
+    frames = [
+        bytes(bad),
+        frame(len(geometry), 0, 1),
+        *check_frames(stack),
+        control_frame(True),
+        *stack_frames(stack),
+        control_frame(False),
+    ]
     answers, mismatches, halted_while_loading = [], [], True
     for i, f in enumerate(frames):
         await source.write(f)
@@ -94,16 +100,22 @@ async def load_then_episode(dut) -> None:
         await FallingEdge(dut.clk)
 
     episode = await side_by_side(dut, stack, cfg, edge)
-    result = {"frames": len(frames), "answers": answers, "answer_mismatches": mismatches,
-              "model_acks": model.acks, "model_naks": model.naks, "halted_while_loading": halted_while_loading,
-              "memories_equal_stack": model.memories == [list(m) for m in _stack_words(stack)],
-              **episode}
+    result = {
+        "frames": len(frames),
+        "answers": answers,
+        "answer_mismatches": mismatches,
+        "model_acks": model.acks,
+        "model_naks": model.naks,
+        "halted_while_loading": halted_while_loading,
+        "memories_equal_stack": model.memories == [list(m) for m in _stack_words(stack)],
+        **episode,
+    }
     Path(os.environ["SUBSUME_RESULT"]).write_text(json.dumps(result))
     assert not mismatches, f"loader answers differ from the model: {mismatches[:3]}"
     assert episode["first_difference"] is None, f"loaded design and Machine diverge: {episode['first_difference']}"
 
 
 def _stack_words(stack):
-    from hdl.host.protocol import hardware_words
+    from subsume.hdl.host.protocol import hardware_words
 
     return [hardware_words(lay) for lay in stack.layers.values()]

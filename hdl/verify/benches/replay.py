@@ -1,7 +1,7 @@
-"""Replay test vectors (from :mod:`hdl.vectors`) on the emitted Verilog of a stack top.
+"""Replay test vectors (from :mod:`subsume.hdl.vectors`) on the emitted Verilog of a stack top.
 
 Environment: ``SUBSUME_VECTORS`` (vectors JSON), ``SUBSUME_REGMAP`` (register map from
-:func:`hdl.emit.register_map`), ``SUBSUME_RESULT`` (where to write the mismatch list).
+:func:`subsume.hdl.emit.register_map`), ``SUBSUME_RESULT`` (where to write the mismatch list).
 
 The clock is driven by hand, one tick per loop: with clk low, deposit registers (if the
 tick has a deposit), set the sensor inputs and rst; wait 5 ns; raise clk; wait 5 ns so
@@ -32,10 +32,8 @@ async def replay(dut) -> None:
     ins = [dut[n] for n in vec["inputs"]]
     outs = [dut[n] for n in vec["outputs"]]
     sub = {part: dut[name] for part, name in regmap["instances"].items()}
-    reads = [sub[inst][regmap["read"][inst][sig]] if regmap["read"][inst][sig] else None
-             for inst, sig in vec["regs"]]
-    deposit = {inst: {reg: sub[inst][name] for reg, name in regs.items()}
-               for inst, regs in regmap["deposit"].items()}
+    reads = [sub[inst][regmap["read"][inst][sig]] if regmap["read"][inst][sig] else None for inst, sig in vec["regs"]]
+    deposit = {inst: {reg: sub[inst][name] for reg, name in regs.items()} for inst, regs in regmap["deposit"].items()}
     names = vec["outputs"] + [f"{i}.{s}" for i, s in vec["regs"]]
     mismatches: list[dict] = []
     dut.clk.value = 0
