@@ -163,7 +163,7 @@ def main() -> int:
     )
     from subsume.layer_spec import load_layer
     from subsume.sim.families import generate_set
-    from subsume.stack_spec import load_stack
+    from subsume.stack_spec import load_stack, replace_layer
 
     out = Path(args.out) if args.out else Path(tempfile.mkdtemp(prefix="bench-generalise-"))
     out.mkdir(parents=True, exist_ok=True)
@@ -221,7 +221,7 @@ def main() -> int:
     groups.append(
         {
             "names": [f"hand follower over avoid and seek (seed {seeds[0]})"],
-            "stack": first.replace_layer("follow", hand_follow),
+            "stack": replace_layer(first, "follow", hand_follow),
             "robot": robot,
         }
     )
@@ -229,7 +229,7 @@ def main() -> int:
         {
             "names": ["hand avoider over seek"],
             "robot": robot,
-            "stack": silenced(first.replace_layer("avoid", hand_avoid), "follow"),
+            "stack": silenced(replace_layer(first, "avoid", hand_avoid), "follow"),
         }
     )
     groups.append(

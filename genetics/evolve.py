@@ -48,7 +48,7 @@ from subsume.genetics.rundir import (
 from subsume.genetics.schedule import StageSchedule, stage_scenarios, stage_starts, stage_world
 from subsume.layer import TableLayer
 from subsume.stack import Stack
-from subsume.stack_spec import dump_stack, load_stack
+from subsume.stack_spec import dump_stack, load_stack, replace_layer
 from subsume.yamlio import SpecError, SpecErrors
 
 __all__ = [
@@ -190,7 +190,7 @@ def _check_stage_poses(cfg: EvolveConfig, world: Any, robot: Any) -> None:
 
 def wire_layer(stack: Stack, name: str, layer: TableLayer, frozen: bool = False) -> Stack:
     """``stack`` with layer ``name`` replaced by ``layer`` of the evolved geometry, inputs wired from sensors
-    (:meth:`subsume.stack.Stack.replace_layer`), mistakes said in the evolve config's terms."""
+    (:func:`subsume.stack_spec.replace_layer`), mistakes said in the evolve config's terms."""
     old = stack.layers[name]
     if layer.data_bits != old.data_bits:
         raise SpecError(
@@ -203,7 +203,7 @@ def wire_layer(stack: Stack, name: str, layer: TableLayer, frozen: bool = False)
         if have is not None and have != width:
             raise SpecError(f"layer {name}: input {port} is {width} bits but sensor {port} is {have}", stack.source)
     try:
-        return stack.replace_layer(name, layer, frozen=frozen)
+        return replace_layer(stack, name, layer, frozen=frozen)
     except SpecErrors as exc:
         raise SpecError(f"layer {name}: the stack with the evolved layer is not valid: {exc}", stack.source) from None
 

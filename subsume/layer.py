@@ -27,6 +27,7 @@ __all__ = [
     "SpecDumper",
     "TableLayer",
     "VALID_MODES",
+    "bit_string",
     "fields_width",
     "pack_fields",
     "state_bits",
@@ -266,11 +267,14 @@ class TableLayer:
             for inputs in range(1 << ni):
                 nxt, values, valid = self.entry(state, inputs)
                 cols = [values[f.name] for f in self.fields] + ([int(valid)] if self.valid == "stored" else [])
-                addr = f"{_bits(state, nb):<{max(5, 2 * nb)}} {_bits(inputs, ni):<{max(len(in_names), 2 * ni)}}"
-                body = " ".join(
-                    f"{_bits(v, w):<{max(len(h), 2 * w)}}" for v, w, h in zip(cols, self._field_widths(), field_heads)
+                addr = (
+                    f"{bit_string(state, nb):<{max(5, 2 * nb)}} {bit_string(inputs, ni):<{max(len(in_names), 2 * ni)}}"
                 )
-                lines.append(f"{addr} | {_bits(nxt, nb):<{max(4, 2 * nb)}} {body}")
+                body = " ".join(
+                    f"{bit_string(v, w):<{max(len(h), 2 * w)}}"
+                    for v, w, h in zip(cols, self._field_widths(), field_heads)
+                )
+                lines.append(f"{addr} | {bit_string(nxt, nb):<{max(4, 2 * nb)}} {body}")
         return "\n".join(lines)
 
     def _field_widths(self) -> list[int]:
@@ -286,7 +290,7 @@ class TableLayer:
             if all(e == entries[0] for e in entries):
                 table[state] = {"any": entries[0]}
             else:
-                table[state] = {_bits(i, ni, sep=""): e for i, e in enumerate(entries)}
+                table[state] = {bit_string(i, ni, sep=""): e for i, e in enumerate(entries)}
         out: dict = {
             "layer": self.name,
             "states": self.n_states,
@@ -319,7 +323,8 @@ class TableLayer:
         return atomic_write(path, self.to_yaml())
 
 
-def _bits(value: int, width: int, sep: str = " ") -> str:
+def bit_string(value: int, width: int, sep: str = " ") -> str:
+    """``value`` as ``width`` binary digits, most significant first, joined by ``sep`` (``-`` for width 0)."""
     return sep.join(format(value, f"0{width}b")) if width else "-"
 
 

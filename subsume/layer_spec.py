@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from subsume.layer import MOTOR_FIELDS, VALID_MODES, Field, TableLayer, _bits, state_bits
+from subsume.layer import MOTOR_FIELDS, VALID_MODES, Field, TableLayer, bit_string, state_bits
 from subsume.spec import MAX_ADDRESS_BITS, MAX_STATES, WIDTH_MAX, WIDTH_MIN, as_spec, check_keys, is_name
 from subsume.yamlio import SpecError, SpecErrors, Where, YList, YMap, load_file
 
@@ -170,17 +170,17 @@ def _fill_table(layer: TableLayer, table: YMap, errors: list[SpecError]) -> np.n
                 continue
             for i in matches:
                 if i in assigned and assigned[i][0] != word:
+                    other = assigned[i][1].line
                     errors.append(
                         pw.error(
-                            f"conflicts with the entry at line {assigned[i][1].line} for inputs {_bits(i, ni, '')}",
-                            str(pattern),
+                            f"conflicts with the entry at line {other} for inputs {bit_string(i, ni, '')}", str(pattern)
                         )
                     )
                     break
                 assigned[i] = (word, pw)
         missing = [i for i in range(1 << ni) if i not in assigned]
         if missing and not any(e.line == kw.line for e in errors):
-            shown = ", ".join(_bits(i, ni, "") for i in missing[:4]) + (" ..." if len(missing) > 4 else "")
+            shown = ", ".join(bit_string(i, ni, "") for i in missing[:4]) + (" ..." if len(missing) > 4 else "")
             errors.append(kw.error(f"no entry for inputs {shown} (add them or an 'any' row)", str(state_key)))
         for i, (word, _) in assigned.items():
             words[layer.address(state_key, i)] = word

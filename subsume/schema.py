@@ -12,7 +12,8 @@ from subsume import spec
 from subsume.layer import VALID_MODES
 from subsume.layer_spec import LAYER_KEYS
 from subsume.stack import NODE_KINDS
-from subsume.stack_spec import LAYER_ENTRY_KEYS, NODE_KEYS, STACK_KEYS
+from subsume.stack_parts import LAYER_ENTRY_KEYS, NODE_KEYS
+from subsume.stack_spec import STACK_KEYS
 
 IDENT = f"^{spec.IDENT}$"
 WIDTH = {"type": "integer", "minimum": spec.WIDTH_MIN, "maximum": spec.WIDTH_MAX}

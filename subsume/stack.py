@@ -8,7 +8,8 @@ kept in networkx so validation, ordering and drawing all read the same structure
 A :class:`Stack` is a value: frozen, with read-only mappings. It is built from plain data
 by :func:`subsume.stack_spec.build_stack` (YAML loading is parsing plus ``build_stack``),
 turned back into plain data by :meth:`Stack.to_dict`, and changed only by making a new
-one (:meth:`Stack.with_layer`, :meth:`Stack.replace_layer`).
+one (:meth:`Stack.with_layer`, or :func:`subsume.stack_spec.replace_layer` when the new
+stack must be validated anew). This module knows nothing of parsing.
 """
 
 from __future__ import annotations
@@ -133,58 +134,6 @@ class Stack:
         files = dict(self.layer_files)
         files[name] = None
         return replace(self, layers=layers, layer_files=files, graph=None)
-
-    def replace_layer(
-        self,
-        name: str,
-        layer: TableLayer,
-        *,
-        frozen: bool | None = None,
-        file: str | None = None,
-        sensor_widths: Mapping[str, int] | None = None,
-    ) -> Stack:
-        """The stack with layer ``name`` replaced by ``layer`` of any geometry, validated anew.
-
-        Inputs the new layer declares are wired from the robot sensor of the same name (the
-        sensor is declared, with ``sensor_widths`` or the input's width, if the stack lacks
-        it); sensors nothing reads any more are dropped. ``file`` records where the new
-        table is stored (None: inline). Raises :class:`~subsume.yamlio.SpecErrors` if the
-        result is not a valid stack (e.g. its output width no longer fits the wires).
-        """
-        from subsume.stack_spec import build_stack
-
-        if name not in self.layers:
-            raise SpecError(f"the stack has no layer {name!r} (it has {', '.join(self.layers)})", self.source)
-        old = self.layers[name]
-        layer = replace(layer, name=name)
-        doc = self.to_dict()
-        entry: dict[str, Any] = {
-            "layer": layer,
-            "frozen": self.frozen.get(name, True) if frozen is None else frozen,
-            "file": file,
-        }
-        doc["layers"] = {
-            n: (
-                entry
-                if n == name
-                else {"layer": self.layers[n], "frozen": self.frozen.get(n, True), "file": self.layer_files.get(n)}
-            )
-            for n in self.layers
-        }
-        if layer.inputs != old.inputs:
-            sensors = dict(self.sensors)
-            first = next((i for i, w in enumerate(self.wires) if w.sink == name), 0)
-            kept = [str(w) for w in self.wires if w.sink != name]
-            before = sum(1 for w in self.wires[:first] if w.sink != name)
-            new_wires = []
-            for port, width in layer.inputs:
-                sensors.setdefault(port, (sensor_widths or {}).get(port, width))
-                new_wires.append(f"{port} -> {name}.{port}")
-            wires = kept[:before] + new_wires + kept[before:]
-            used = {w.split("->")[0].strip() for w in wires}
-            doc["sensors"] = {s: w for s, w in sensors.items() if s in used}
-            doc["wires"] = wires
-        return build_stack(doc, file=self.source)
 
     # plain data ---------------------------------------------------------------------
     def to_dict(self, layer_refs: Mapping[str, str | None] | None = None, robot: str | None = None) -> dict:

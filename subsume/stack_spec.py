@@ -2,8 +2,9 @@
 
 :func:`build_stack` validates plain data shaped like a stack file; :func:`load_stack` is
 YAML parsing (with positions) plus the same checks, so a stack built in Python and one
-written by hand pass the same validation. :func:`dump_stack`/:func:`write_stack` are the
-way back to a file.
+written by hand pass the same validation. :func:`replace_layer` is a changed stack checked
+the same way. :func:`dump_stack`/:func:`write_stack` are the way back to a file. The parts
+(actuators, layers, nodes, wires) are parsed by :mod:`subsume.stack_parts`.
 
 Validation finds unknown keys and parts, unknown ports, width mismatches, undriven and
 doubly driven inputs and combinational cycles, and reports each at its file position.
@@ -20,15 +21,14 @@ from typing import Any
 import networkx as nx
 import yaml
 
-from subsume.layer import MOTOR_FIELDS, Field, SpecDumper, TableLayer, fields_width
-from subsume.layer_spec import parse_fields, parse_layer, parse_ports
-from subsume.spec import MAX_HOLD, WIRE_RE, as_spec, check_keys, is_name
-from subsume.stack import NODE_KINDS, Node, Stack, Wire
-from subsume.yamlio import SpecError, SpecErrors, Where, YList, YMap, atomic_write, load_file, load_text
+from subsume.layer import SpecDumper, TableLayer, fields_width
+from subsume.layer_spec import parse_ports
+from subsume.spec import as_spec, check_keys, is_name
+from subsume.stack import Stack
+from subsume.stack_parts import parse_actuators, parse_layers, parse_nodes, parse_wires
+from subsume.yamlio import SpecError, SpecErrors, Where, YMap, atomic_write, load_file, load_text
 
 __all__ = [
-    "LAYER_ENTRY_KEYS",
-    "NODE_KEYS",
     "STACK_KEYS",
     "build_stack",
     "dump_stack",
@@ -36,13 +36,12 @@ __all__ = [
     "load_stack",
     "loads_stack",
     "parse_stack",
+    "replace_layer",
     "robot_ref",
     "write_stack",
 ]
 
 STACK_KEYS = {"stack", "notes", "robot", "sensors", "actuators", "layers", "nodes", "wires"}
-LAYER_ENTRY_KEYS = {"file", "frozen"}
-NODE_KEYS = {"type", "hold"}
 
 
 def build_stack(data: Mapping[str, Any], *, file: str | None = None, base: str | os.PathLike | None = None) -> Stack:
@@ -92,9 +91,9 @@ def parse_stack(doc: Any, file: str | None = None, base: str | os.PathLike | Non
     sensors = dict(parse_ports(doc.get("sensors"), doc.at("sensors"), errors, "sensors"))
     if "sensors" not in doc:
         errors.append(top.error("missing key", "sensors"))
-    actuators = _parse_actuators(doc.get("actuators"), doc.at("actuators"), errors)
-    layers, frozen, layer_files = _parse_layers(doc.get("layers"), doc.at("layers"), base, errors)
-    nodes = _parse_nodes(doc.get("nodes"), doc.at("nodes"), errors)
+    actuators = parse_actuators(doc.get("actuators"), doc.at("actuators"), errors)
+    layers, frozen, layer_files = parse_layers(doc.get("layers"), doc.at("layers"), base, errors)
+    nodes = parse_nodes(doc.get("nodes"), doc.at("nodes"), errors)
 
     # names are one namespace, since wires refer to parts by name alone
     seen: dict[str, str] = {}
@@ -104,7 +103,7 @@ def parse_stack(doc: Any, file: str | None = None, base: str | os.PathLike | Non
                 errors.append(doc.where.error(f"name used for both a {seen[n]} and a {kind}", n))
             seen[n] = kind
 
-    wires = _parse_wires(doc.get("wires"), doc.at("wires"), sensors, actuators, layers, nodes, errors)
+    wires = parse_wires(doc.get("wires"), doc.at("wires"), sensors, actuators, layers, nodes, errors)
     robot = doc.get("robot")
     if robot is not None and not isinstance(robot, str):
         errors.append(doc.at("robot").error("robot must be a path to a robot file", "robot"))
@@ -139,202 +138,6 @@ def parse_stack(doc: Any, file: str | None = None, base: str | os.PathLike | Non
         if not any(w.source == lname for w in wires)
     ]
     return replace(stack, warnings=tuple(idle), graph=stack.graph) if idle else stack
-
-
-def _parse_actuators(spec: Any, where: Where, errors: list[SpecError]) -> dict[str, tuple[Field, ...]]:
-    if spec is None:
-        errors.append(where.error("missing key: a stack needs at least one actuator", "actuators"))
-        return {}
-    if not isinstance(spec, YMap):
-        errors.append(where.error("actuators must map a name to 'motor' or to its fields", "actuators"))
-        return {}
-    out = {}
-    for name, fields in spec.items():
-        if not is_name(name):
-            errors.append(
-                spec.key_at(name).error("actuator name must be an identifier (ASCII letters, digits, _)", str(name))
-            )
-            continue
-        out[name] = MOTOR_FIELDS if fields in (None, "motor") else parse_fields(fields, spec.at(name), errors)
-    return out
-
-
-def _parse_layers(
-    spec: Any, where: Where, base: Path, errors: list[SpecError]
-) -> tuple[dict[str, TableLayer], dict[str, bool], dict[str, str | None]]:
-    layers: dict[str, TableLayer] = {}
-    frozen: dict[str, bool] = {}
-    files: dict[str, str | None] = {}
-    if not isinstance(spec, YMap) or not spec:
-        errors.append(where.error("layers must map each layer name to {file: PATH} or an inline layer", "layers"))
-        return layers, frozen, files
-    for name, entry in spec.items():
-        at = spec.at(name)
-        if not is_name(name):
-            errors.append(
-                spec.key_at(name).error("layer name must be an identifier (ASCII letters, digits, _)", str(name))
-            )
-            continue
-        if isinstance(entry, TableLayer) or (isinstance(entry, YMap) and isinstance(entry.get("layer"), TableLayer)):
-            # built in Python: already a validated value
-            given = entry if isinstance(entry, TableLayer) else entry["layer"]
-            is_frozen = entry.get("frozen", True) if isinstance(entry, YMap) else True
-            if not isinstance(is_frozen, bool):
-                errors.append(at.error("frozen must be true or false", "frozen"))
-                continue
-            layers[name] = replace(given, name=name)
-            frozen[name] = is_frozen
-            files[name] = entry.get("file") if isinstance(entry, YMap) else None
-            continue
-        if isinstance(entry, str):
-            entry_file, inline = entry, None
-        elif isinstance(entry, YMap) and "file" in entry:
-            for k in entry:
-                if k not in LAYER_ENTRY_KEYS:
-                    errors.append(entry.key_at(k).error("unknown key (expected file, frozen)", str(k)))
-            entry_file, inline = entry["file"], None
-        elif isinstance(entry, YMap):
-            entry_file, inline = None, entry
-        else:
-            errors.append(at.error("a layer is a path, {file: PATH, frozen: BOOL} or an inline layer", name))
-            continue
-        is_frozen = entry.get("frozen", True) if isinstance(entry, YMap) else True
-        if not isinstance(is_frozen, bool):
-            errors.append(entry.at("frozen").error("frozen must be true or false", "frozen"))
-        try:
-            if inline is not None:
-                inline = _strip(inline, {"frozen"})
-                layer = parse_layer(inline, at.file, name)
-                files[name] = None
-            else:
-                path = (base / str(entry_file)).resolve()
-                layer = parse_layer(load_file(path), str(path), name)
-                files[name] = str(path)
-        except SpecErrors as exc:
-            errors.extend(exc.errors)
-            continue
-        except SpecError as exc:
-            if exc.message == "file not found":
-                exc = at.error(f"layer file not found: {entry_file}", name)
-            errors.append(exc)
-            continue
-        layers[name] = replace(layer, name=name)
-        frozen[name] = bool(is_frozen)
-    return layers, frozen, files
-
-
-def _strip(doc: YMap, keys: set) -> YMap:
-    out = YMap({k: v for k, v in doc.items() if k not in keys})
-    out.where, out.key_where, out.value_where = doc.where, doc.key_where, doc.value_where
-    return out
-
-
-def _parse_nodes(spec: Any, where: Where, errors: list[SpecError]) -> dict[str, Node]:
-    if spec is None:
-        return {}
-    if not isinstance(spec, YMap):
-        errors.append(where.error("nodes must map a node name to {type: suppress|inhibit, hold: T}", "nodes"))
-        return {}
-    nodes = {}
-    for name, entry in spec.items():
-        at = spec.at(name)
-        if not is_name(name):
-            errors.append(
-                spec.key_at(name).error("node name must be an identifier (ASCII letters, digits, _)", str(name))
-            )
-            continue
-        if not isinstance(entry, YMap):
-            errors.append(at.error("a node is {type: suppress|inhibit, hold: T}", name))
-            continue
-        for k in entry:
-            if k not in NODE_KEYS:
-                errors.append(entry.key_at(k).error("unknown key (expected type, hold)", str(k)))
-        kind = entry.get("type")
-        if kind not in NODE_KINDS:
-            errors.append(entry.at("type").error("type must be suppress or inhibit", "type"))
-            continue
-        hold = entry.get("hold", 0)
-        if isinstance(hold, bool) or not isinstance(hold, int) or not 0 <= hold <= MAX_HOLD:
-            errors.append(entry.at("hold").error(f"hold must be an integer number of ticks, 0 to {MAX_HOLD}", "hold"))
-            continue
-        nodes[name] = Node(name, kind, hold)
-    return nodes
-
-
-def _parse_wires(
-    spec: Any, where: Where, sensors: dict, actuators: dict, layers: dict, nodes: dict, errors: list[SpecError]
-) -> list[Wire]:
-    if not isinstance(spec, YList):
-        errors.append(where.error("wires must be a list of 'SOURCE -> SINK' strings", "wires"))
-        return []
-    wires: list[Wire] = []
-    driven: dict[tuple[str, str], Where] = {}
-    for i, text in enumerate(spec):
-        at = spec.at(i)
-        m = WIRE_RE.match(text) if isinstance(text, str) else None
-        if not m:
-            errors.append(at.error(f"a wire is 'SOURCE -> SINK', got {text!r}", "wires"))
-            continue
-        src, dst = m.group(1), m.group(2)
-        source = _resolve_source(src, sensors, layers, nodes, at, errors)
-        sink = _resolve_sink(dst, actuators, layers, nodes, at, errors)
-        if source is None or sink is None:
-            continue
-        if sink in driven:
-            errors.append(at.error(f"input driven twice (also at line {driven[sink].line})", dst))
-            continue
-        driven[sink] = at
-        wires.append(Wire(source, sink[0], sink[1], at))
-    # every sink must be driven exactly once
-    for lname, layer in layers.items():
-        for port, _ in layer.inputs:
-            if (lname, port) not in driven:
-                errors.append(where.error("undriven input", f"{lname}.{port}"))
-    for nname in nodes:
-        for port in ("in", "by"):
-            if (nname, port) not in driven:
-                errors.append(where.error("undriven input", f"{nname}.{port}"))
-    for aname in actuators:
-        if (aname, "") not in driven:
-            errors.append(where.error("undriven actuator", aname))
-    return wires
-
-
-def _resolve_source(
-    text: str, sensors: dict, layers: dict, nodes: dict, at: Where, errors: list[SpecError]
-) -> str | None:
-    part, _, port = text.partition(".")
-    if part in sensors and not port:
-        return part
-    if part in layers or part in nodes:
-        if port in ("", "out"):
-            return part
-        errors.append(at.error(f"unknown port: {part} has one output, '{part}' or '{part}.out'", text))
-        return None
-    kinds = "sensor, layer or node"
-    errors.append(at.error(f"unknown source: no {kinds} named {part!r}", text))
-    return None
-
-
-def _resolve_sink(
-    text: str, actuators: dict, layers: dict, nodes: dict, at: Where, errors: list[SpecError]
-) -> tuple[str, str] | None:
-    part, _, port = text.partition(".")
-    if part in actuators and not port:
-        return part, ""
-    if part in layers:
-        names = [n for n, _ in layers[part].inputs]
-        if port in names:
-            return part, port
-        errors.append(at.error(f"unknown port: layer {part} has inputs {', '.join(names) or '(none)'}", text))
-        return None
-    if part in nodes:
-        if port in ("in", "by"):
-            return part, port
-        errors.append(at.error(f"unknown port: node {part} has inputs {part}.in and {part}.by", text))
-        return None
-    errors.append(at.error(f"unknown sink: no layer input, node input or actuator named {text!r}", text))
-    return None
 
 
 def _check_graph(stack: Stack, doc: YMap, errors: list[SpecError]) -> None:
@@ -395,6 +198,57 @@ def load_stack(path: str | os.PathLike) -> Stack:
 def loads_stack(text: str, file: str | None = None) -> Stack:
     """Parse and validate stack YAML text (``file`` names it in errors and anchors relative paths)."""
     return parse_stack(load_text(text, file), file)
+
+
+def replace_layer(
+    stack: Stack,
+    name: str,
+    layer: TableLayer,
+    *,
+    frozen: bool | None = None,
+    file: str | None = None,
+    sensor_widths: Mapping[str, int] | None = None,
+) -> Stack:
+    """``stack`` with layer ``name`` replaced by ``layer`` of any geometry, validated anew.
+
+    Inputs the new layer declares are wired from the robot sensor of the same name (the
+    sensor is declared, with ``sensor_widths`` or the input's width, if the stack lacks
+    it); sensors nothing reads any more are dropped. ``file`` records where the new
+    table is stored (None: inline). Raises :class:`~subsume.yamlio.SpecErrors` if the
+    result is not a valid stack (e.g. its output width no longer fits the wires).
+    """
+    if name not in stack.layers:
+        raise SpecError(f"the stack has no layer {name!r} (it has {', '.join(stack.layers)})", stack.source)
+    old = stack.layers[name]
+    layer = replace(layer, name=name)
+    doc = stack.to_dict()
+    entry: dict[str, Any] = {
+        "layer": layer,
+        "frozen": stack.frozen.get(name, True) if frozen is None else frozen,
+        "file": file,
+    }
+    doc["layers"] = {
+        n: (
+            entry
+            if n == name
+            else {"layer": stack.layers[n], "frozen": stack.frozen.get(n, True), "file": stack.layer_files.get(n)}
+        )
+        for n in stack.layers
+    }
+    if layer.inputs != old.inputs:
+        sensors = dict(stack.sensors)
+        first = next((i for i, w in enumerate(stack.wires) if w.sink == name), 0)
+        kept = [str(w) for w in stack.wires if w.sink != name]
+        before = sum(1 for w in stack.wires[:first] if w.sink != name)
+        new_wires = []
+        for port, width in layer.inputs:
+            sensors.setdefault(port, (sensor_widths or {}).get(port, width))
+            new_wires.append(f"{port} -> {name}.{port}")
+        wires = kept[:before] + new_wires + kept[before:]
+        used = {w.split("->")[0].strip() for w in wires}
+        doc["sensors"] = {s: w for s, w in sensors.items() if s in used}
+        doc["wires"] = wires
+    return build_stack(doc, file=stack.source)
 
 
 # -------------------------------------------------------------------------------------

@@ -13,7 +13,7 @@ import pytest
 from subsume import BatchMachine, Machine, Registers, build_layer, build_stack, load_stack
 from subsume.engine import Message
 from subsume.layer_spec import load_layer
-from subsume.stack_spec import dump_stack, loads_stack, write_stack
+from subsume.stack_spec import dump_stack, loads_stack, replace_layer, write_stack
 from subsume.yamlio import SpecErrors
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -101,7 +101,7 @@ def test_replace_layer_rewires_a_new_geometry_from_sensors():
             },
         }
     )
-    new = st.replace_layer("avoid", four, frozen=False, file="/tmp/avoid4.yaml")
+    new = replace_layer(st, "avoid", four, frozen=False, file="/tmp/avoid4.yaml")
     assert [str(w) for w in new.wires if w.sink == "avoid"] == [
         "FL -> avoid.FL",
         "FR -> avoid.FR",
@@ -113,7 +113,7 @@ def test_replace_layer_rewires_a_new_geometry_from_sensors():
     assert "avoid:" in dump_stack(new)
     wide = build_layer({"states": 1, "inputs": ["LS"], "outputs": {"x": 3}, "table": {0: {"any": {"next": 0, "x": 1}}}})
     with pytest.raises(SpecErrors, match="width mismatch"):
-        st.replace_layer("avoid", wide)
+        replace_layer(st, "avoid", wide)
 
 
 def test_registers_round_trip_and_network_is_pure():
