@@ -13,6 +13,7 @@ import shutil
 import subprocess
 from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 from subsume.engine import Message
 from subsume.errors import UserError
@@ -46,7 +47,7 @@ def build_native(src: CSources, work: Path) -> Path:
     return lib
 
 
-def _ctype(bits: int) -> type:
+def _ctype(bits: int) -> Any:  # a ctypes integer type (their base class is private)
     return {8: ctypes.c_uint8, 16: ctypes.c_uint16, 32: ctypes.c_uint32, 64: ctypes.c_uint64}[bits]
 
 
