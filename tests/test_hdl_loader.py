@@ -361,6 +361,7 @@ def test_board_logic_loaded_over_the_uart_equals_the_model():
     data = control_frame(True) + b"".join(stack_frames(stack)) + control_frame(False)
     rng = np.random.default_rng(5)
     bad, answers, halted = [], [], []
+    ram: dict[str, list[int]] = {}
 
     async def bench(ctx):
         ctx.set(dut.uart_rx, 1)
@@ -371,6 +372,8 @@ def test_board_logic_loaded_over_the_uart_equals_the_model():
             halted.append(ctx.get(dut.loader_halt))
         await ctx.tick().repeat(12 * div)
         halted.append(ctx.get(dut.loader_halt))
+        for hw in paced.top.layer_hw.values():
+            ram[hw.layer.name] = [ctx.get(hw.rom.data[a]) for a in range(hw.rom.depth)]
         ctx.set(sync.rst, 1)  # the board's reset: the loader's tables stay
         await ctx.tick()
         ctx.set(sync.rst, 0)
@@ -395,5 +398,76 @@ def test_board_logic_loaded_over_the_uart_equals_the_model():
     sim.run()
     assert answers == [ACK] * (len(data) // 6)
     assert halted[10] == 1 and halted[-1] == 0
+    # the block RAMs themselves, read back: the table half holds the stack's hardware words
+    for hw, lay in zip(paced.top.layer_hw.values(), stack.layers.values()):
+        assert ram[hw.layer.name][: lay.n_words] == hardware_words(lay)
     assert not bad, bad[:3]
     assert model.decisions > 100
+
+
+def _run_frame_loader(geo, data: bytes, gap_after: set[int] = frozenset(), gap_cycles: int = 20) -> bytes:
+    """The FrameLoader gateware fed ``data`` a byte every other cycle, with a pause after the bytes in ``gap_after``."""
+    dut = FrameLoader(geo, gap_cycles=gap_cycles)
+    got: list[int] = []
+
+    async def bench(ctx):
+        for i, b in enumerate(data):
+            ctx.set(dut.in_data, b)
+            ctx.set(dut.in_valid, 1)
+            await ctx.tick()
+            ctx.set(dut.in_valid, 0)
+            for _ in range(2 + (gap_cycles + 5 if i in gap_after else 0)):
+                if ctx.get(dut.ack_valid):
+                    got.append(ctx.get(dut.ack_data))
+                await ctx.tick()
+
+    sim = Simulator(dut)
+    sim.add_clock(1e-8)
+    sim.add_testbench(bench)
+    sim.run()
+    return bytes(got)
+
+
+def test_words_the_model_cannot_hold_are_refused_on_both_sides():
+    from subsume.hdl.verify.stacks import chain_stack
+
+    stack = chain_stack(2, seed=3)  # l0 valid: always, l1 valid: stored
+    geo = geometry_of(stack)
+    always, stored = geo
+    assert always.always_valid and not stored.always_valid
+    data_one = 1 << 1  # the lowest data bit, valid bit 0
+    frames = [
+        frame(1, 3, data_one),  # stored layer: invalid but with data -> NAK
+        frame(0, 3, 0),  # always layer: an invalid word -> NAK
+        frame(0, 3, data_one),  # always layer: invalid with data -> NAK
+        frame(1, 4, 0),  # stored layer: the canonical silent word -> ACK
+        frame(1, 5, data_one | 1),  # stored layer: valid with data -> ACK
+        frame(0, 6, 1),  # always layer: valid, zero data -> ACK
+    ]
+    old = [hardware_words(lay) for lay in stack.layers.values()]
+    model = LoaderModel(geo, old)
+    want = bytes([NAK, NAK, NAK, ACK, ACK, ACK])
+    assert model.feed_all(b"".join(frames)) == want
+    assert model.memories[1][3] == old[1][3] and model.memories[0][3] == old[0][3]  # the old words stay
+    assert (model.memories[1][4], model.memories[1][5], model.memories[0][6]) == (0, data_one | 1, 1)
+    assert _run_frame_loader(geo, b"".join(frames)) == want
+    # every word stack_frames sends is one the loader takes
+    assert set(LoaderModel(geo).feed_all(b"".join(stack_frames(stack)))) == {ACK}
+
+
+def test_a_lost_byte_costs_frames_until_a_pause():
+    stack = random_stack(4)
+    geo = geometry_of(stack)
+    frames = stack_frames(stack)[:6]
+    lossy = frames[0][:3] + frames[0][4:] + b"".join(frames[1:])  # one byte of the first frame lost
+    # without a pause the boundary stays shifted: every frame after the loss is refused
+    assert set(LoaderModel(geo).feed_all(lossy)) == {NAK}
+    assert set(_run_frame_loader(geo, lossy)) == {NAK}
+    # the host's rule: after a NAK, a pause of GAP_BITS, then the frame again
+    model = LoaderModel(geo)
+    answers = model.feed_all(lossy[:11])  # the short frame and the first byte of the next: a NAK
+    assert answers == bytes([NAK])
+    model.gap()
+    assert model.feed_all(b"".join(frames[1:])) == bytes([ACK]) * 5
+    gated = lossy[:11] + b"".join(frames[1:])
+    assert _run_frame_loader(geo, gated, gap_after={10}) == bytes([NAK]) + bytes([ACK]) * 5

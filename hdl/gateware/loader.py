@@ -124,10 +124,7 @@ class FrameLoader(wiring.Component):
             with m.Else():
                 good = crc == self.in_data
                 ctrl = (layer == CONTROL) & (address == 0) & (word <= 1)
-                fits = [
-                    (layer == i) & (address < g.n_words) & (word < (1 << g.word_bits))
-                    for i, g in enumerate(self.layers)
-                ]
+                fits = [(layer == i) & (address < g.n_words) & _holds(word, g) for i, g in enumerate(self.layers)]
                 # a geometry question: answered, nothing written
                 asks = (layer == CHECK) & (
                     ((address == COUNT) & (word == len(self.layers)))
@@ -152,6 +149,14 @@ class FrameLoader(wiring.Component):
             with m.Else():
                 m.d.sync += quiet.eq(quiet + 1)
         return m
+
+
+def _holds(word: Value, g: LayerGeometry) -> Value:
+    """:meth:`LayerGeometry.holds` as logic: in range, and valid, or invalid with zero data in a stored layer."""
+    in_range = word < (1 << g.word_bits)
+    if g.always_valid:
+        return in_range & word[0]
+    return in_range & (word[0] | (word[1 : 1 + g.data_bits] == 0))
 
 
 def _any(terms: list[Value]) -> Value:

@@ -6,8 +6,12 @@ A frame is six bytes, sent 8N1 over a UART::
 
 The CRC is CRC-8 with polynomial x^8 + x^2 + x + 1 (0x07), initial value 0, no
 reflection, over the five bytes before it. The design answers every complete frame with
-one byte: ``ACK`` once the word is written, ``NAK`` when the CRC is wrong or the layer,
-address or word does not exist in it (nothing is written then).
+one byte: ``ACK`` once the word is written, ``NAK`` when the CRC is wrong, the layer,
+address or word does not exist in it, or the word is one the model cannot hold (nothing
+is written then, and the old word stays). A word the model can hold is canonical: its
+valid bit is 1, or it is 0 with all-zero data in a ``valid: stored`` layer (an invalid
+message carries zero data, and a ``valid: always`` layer always speaks), exactly the
+words :func:`hardware_words` gives.
 
 Layer ids count the stack's layers in declaration order. Addresses are the table's
 (``state ‖ inputs``); words are the hardware word: ``next state ‖ data ‖ valid``, where
@@ -16,10 +20,14 @@ Layer id ``CONTROL`` (0xFF), address 0 is the run control: word 1 holds the stac
 reset (halt), word 0 lets it run from reset. Layer id ``CHECK`` (0xFE) asks, without
 writing anything, whether the design has the stack's geometry: address ``COUNT``
 (0xFFFF) with word N is acknowledged when the design has N layers, address i with word
-``address bits << 8 | word bits`` when its layer i has that table size and word width.
-A pause longer than ``GAP_BITS`` bit times
-inside a frame drops the bytes received so far, so a host that lost sync waits and sends
-the frame again.
+``address bits << 8 | always << 7 | word bits`` when its layer i has that table size,
+word width and valid mode (``always`` is 1 for a ``valid: always`` layer).
+
+Framing: the receiver counts six bytes to a frame and starts the next frame after it,
+ACK or NAK alike, so a corrupted byte costs one frame. A lost or extra byte shifts the
+boundary, and then frames are NAK'd until a pause longer than ``GAP_BITS`` bit times,
+which drops the bytes of a frame received so far. So the rule for a host: after a NAK
+(or no answer), stay silent for at least ``GAP_BITS`` bit times, then send the frame again.
 """
 
 from __future__ import annotations
@@ -92,6 +100,8 @@ class LayerGeometry:
     name: str
     n_words: int
     word_bits: int
+    data_bits: int  # the data field between the next state (above) and the valid bit (bit 0)
+    always_valid: bool  # a ``valid: always`` layer: its words' valid bit must be 1
 
     @property
     def address_bits(self) -> int:
@@ -99,15 +109,21 @@ class LayerGeometry:
 
     @property
     def check_word(self) -> int:
-        """The word a ``CHECK`` frame carries for this layer: address bits ‖ word bits."""
-        return (self.address_bits << 8) | self.word_bits
+        """The word a ``CHECK`` frame carries for this layer: address bits ‖ always ‖ word bits."""
+        return (self.address_bits << 8) | (int(self.always_valid) << 7) | self.word_bits
+
+    def holds(self, word: int) -> bool:
+        """``word`` fits this layer and is canonical (see the module docstring)."""
+        if not 0 <= word < 1 << self.word_bits:
+            return False
+        return bool(word & 1) or (not self.always_valid and (word >> 1) & ((1 << self.data_bits) - 1) == 0)
 
 
 def geometry_of(stack) -> list[LayerGeometry]:
     """The loader's view of a stack's layers (declaration order = layer id)."""
     out = []
     for name, lay in stack.layers.items():
-        g = LayerGeometry(name, lay.n_words, lay.n_state_bits + lay.data_bits + 1)
+        g = LayerGeometry(name, lay.n_words, lay.n_state_bits + lay.data_bits + 1, lay.data_bits, lay.valid == "always")
         if g.word_bits > MAX_WORD_BITS or lay.n_address_bits > MAX_ADDRESS_BITS:
             raise ValueError(
                 f"layer {name}: {g.word_bits}-bit words at {lay.n_address_bits} address bits do not "
@@ -172,11 +188,7 @@ class LoaderModel:
                 else (address < len(self.layers) and word == self.layers[address].check_word)
             )
         elif ok:
-            ok = (
-                layer < len(self.layers)
-                and address < self.layers[layer].n_words
-                and word < 1 << self.layers[layer].word_bits
-            )
+            ok = layer < len(self.layers) and address < self.layers[layer].n_words and self.layers[layer].holds(word)
             if ok:
                 self.memories[layer][address] = word
         if ok:
