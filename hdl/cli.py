@@ -1,14 +1,33 @@
-"""``subsume hdl`` (emit Verilog/RTLIL/memory images) and ``subsume synth`` (YoWASP synthesis)."""
+"""``subsume hdl`` (Verilog/RTLIL/memory images), ``subsume synth`` (YoWASP synthesis), ``subsume load``.
+
+These functions parse arguments, call a service and print what it returned: the work is
+:func:`subsume.hdl.verify.check.check_hardware`, :func:`subsume.hdl.verify.formal.prove_hardware`,
+:func:`subsume.hdl.build.hardware.write_hardware`, :func:`subsume.hdl.build.report.synth_stack`,
+:func:`subsume.hdl.build.bitstream.build_board` and :func:`subsume.hdl.host.load.load_tables`.
+An option that would do nothing in the combination given is refused (exit 2). ``-o`` names
+the directory a command writes its outputs into, in ``hdl`` and ``synth`` alike; ``synth``'s
+default lies outside ``hdl``'s, so one never refuses the other's directory.
+"""
 
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 from typing import Any
 
 from subsume.cli import args as types
+from subsume.errors import UserError
+
+__all__ = ["BAUD", "CLOCK_HZ", "DECISION_HZ", "FREQ_MHZ", "HDL_OUT", "SEED", "SYNTH_OUT", "register", "refuse_unused"]
+
+HDL_OUT = "build"  # hdl's default output directory
+SYNTH_OUT = "synth"  # synth's default output directories sit in here, beside (not inside) HDL_OUT
+CLOCK_HZ = 12e6  # the iCEBreaker's clock
+BAUD = 115200
+DECISION_HZ = 10.0
+FREQ_MHZ = 100.0
+SEED = 1
 
 
 def register(sub: Any) -> None:
@@ -20,13 +39,12 @@ def register(sub: Any) -> None:
         "layers/<layer>.hex ($readmemh) and .mif (Quartus), <top>.ports.json. "
         "--check simulates it against the Python tick engine first.",
     )
-    p.add_argument("stack")
+    p.add_argument("stack", help="the stack file (YAML)")
     p.add_argument(
         "-o",
         "--out",
-        default="build",
-        help="output directory (default: build); a manifest in it lists "
-        "what hdl wrote, and the next run replaces only those files",
+        default=HDL_OUT,
+        help="output directory; a manifest in it lists what hdl wrote, and the next run replaces only those files",
     )
     p.add_argument(
         "--force",
@@ -52,14 +70,14 @@ def register(sub: Any) -> None:
     p.add_argument(
         "--clock-hz",
         type=types.float_range(1e3, 1e9),
-        default=12e6,
-        help="with --rom ram: the clk frequency, for the UART's bit time (default 12e6, iCEBreaker)",
+        default=None,
+        help=f"with --rom ram: the clk frequency, for the UART's bit time (default {CLOCK_HZ:g}, iCEBreaker)",
     )
     p.add_argument(
         "--baud",
         type=types.int_range(300, 10_000_000),
-        default=115200,
-        help="with --rom ram: the loader's UART rate (default 115200)",
+        default=None,
+        help=f"with --rom ram: the loader's UART rate (default {BAUD})",
     )
     p.add_argument(
         "--check",
@@ -70,14 +88,16 @@ def register(sub: Any) -> None:
         "address and TICKS random ticks",
     )
     p.add_argument(
-        "--cocotb", action="store_true", help="with --check: also replay on the emitted Verilog under cocotb + Icarus"
+        "--cocotb",
+        action="store_true",
+        help="with --check: also replay on the emitted Verilog under cocotb + Icarus (work files in OUT/cocotb)",
     )
     p.add_argument(
         "--prove",
         action="store_true",
         help="before writing, prove by k-induction (sby + yosys-smtbmc + yices) that every layer, every "
-        "S/I node and the whole top equal the reference semantics from every state; a failed proof "
-        "writes its counterexample as a VCD under OUT/proof",
+        "S/I node and the whole top equal the reference semantics from every state; the proofs' "
+        "work files and any counterexample (a VCD) stay under OUT/proof",
     )
     p.set_defaults(func=hdl, extras=("hdl",))
 
@@ -89,7 +109,7 @@ def register(sub: Any) -> None:
         "again), then let the stack run from reset with the new tables. The design "
         "must be built with --rom ram from a stack of the same geometry.",
     )
-    p.add_argument("stack")
+    p.add_argument("stack", help="the stack file (YAML) whose tables to send")
     p.add_argument("--port", required=True, help="serial device (/dev/ttyUSB1) or socket://HOST:PORT")
     p.add_argument("--baud", type=types.int_range(300, 10_000_000), default=115200, help="default 115200")
     p.add_argument(
@@ -113,7 +133,7 @@ def register(sub: Any) -> None:
         "a Markdown report (LUT4s, LCs, FFs, BRAM, IOs, Fmax). With --board: a "
         "bitstream through amaranth-boards, motor driver included unless --no-motor.",
     )
-    p.add_argument("stack")
+    p.add_argument("stack", help="the stack file (YAML)")
     p.add_argument(
         "--target",
         default=None,
@@ -125,8 +145,8 @@ def register(sub: Any) -> None:
     p.add_argument(
         "--decision-hz",
         type=types.float_range(0, 1e6, lo_open=True),
-        default=10.0,
-        help="with --board: decisions per second (default 10)",
+        default=None,
+        help=f"with --board: decisions per second (default {DECISION_HZ:g})",
     )
     p.add_argument(
         "--rom",
@@ -137,80 +157,142 @@ def register(sub: Any) -> None:
     p.add_argument(
         "--bare",
         action="store_true",
-        help="synthesize the top as is (outputs combinational) instead of with registered outputs",
+        help="report only: synthesize the top as is (outputs combinational) instead of with registered outputs",
     )
-    p.add_argument("--no-layers", action="store_true", help="skip the per-layer synthesis runs")
+    p.add_argument("--no-layers", action="store_true", help="report only: skip the per-layer synthesis runs")
     p.add_argument(
         "--pipeline",
         type=types.int_range(0, 8),
-        default=0,
+        default=None,
         metavar="N",
-        help="synthesize the pipelined top (see subsume hdl --pipeline); default 0",
+        help="report only: synthesize the pipelined top (see subsume hdl --pipeline; default 0)",
     )
     p.add_argument(
         "--freq",
         type=types.float_range(0, 2000, lo_open=True),
-        default=100.0,
-        help="nextpnr clock constraint in MHz (default 100)",
+        default=None,
+        help=f"report only: nextpnr clock constraint in MHz (default {FREQ_MHZ:g})",
     )
-    p.add_argument("--seed", type=types.seed, default=1, help="nextpnr placement seed (default 1)")
+    p.add_argument(
+        "--seed", type=types.seed, default=None, help=f"report only: nextpnr placement seed (default {SEED})"
+    )
     p.add_argument(
         "--seeds",
         type=types.int_range(1, 1000),
-        default=1,
-        help="try this many placement seeds from --seed, report the best",
+        default=None,
+        help="report only: try this many placement seeds from --seed, report the best (default 1)",
     )
-    p.add_argument("-o", "--out", default=None, help="work directory (default: build/synth-<target> or build/<board>)")
-    p.add_argument("--json", dest="json_path", help="JSON report path (default: OUT/report.json)")
-    p.add_argument("--md", dest="md_path", help="Markdown report path (default: OUT/report.md)")
+    p.add_argument(
+        "-o",
+        "--out",
+        default=None,
+        help=f"output directory: the reports (or the bitstream and board.json) and the tools' work files "
+        f"(default: {SYNTH_OUT}/<target>, or {SYNTH_OUT}/<board> with --board)",
+    )
+    p.add_argument("--json", dest="json_path", help="report only: JSON report path (default: OUT/report.json)")
+    p.add_argument("--md", dest="md_path", help="report only: Markdown report path (default: OUT/report.md)")
     p.set_defaults(func=synth, extras=("hdl",))
+
+
+def refuse_unused(why: str, **given: object) -> None:
+    """Refuse the options in ``given`` (flag -> its value) that were given: they do nothing ``why``."""
+    used = [flag for flag, value in given.items() if value is not None and value is not False]
+    if len(used) == 1:
+        raise UserError(f"{used[0]} does nothing {why}: leave it out")
+    if used:
+        raise UserError(f"{', '.join(used)} do nothing {why}: leave them out")
 
 
 def hdl(args: argparse.Namespace) -> int:
     from subsume.cli.outputs import OwnedDir
-    from subsume.errors import UserError
-    from subsume.hdl.build.emit import emit, top_name
+    from subsume.hdl.build.hardware import write_hardware
     from subsume.stack_spec import load_stack
 
-    stack = load_stack(args.stack)
-    out = OwnedDir(args.out, "subsume hdl")
-    out.claim(args.force)
+    if args.rom != "ram":
+        refuse_unused("without --rom ram", **{"--clock-hz": args.clock_hz, "--baud": args.baud})
+    if args.check is None:
+        refuse_unused("without --check", **{"--cocotb": args.cocotb})
     if args.pipeline and args.rom == "ram":
         raise UserError("--pipeline with --rom ram is not built: leave one out")
     if args.pipeline and args.cocotb:
         raise UserError("--cocotb replays the 1-edge design: leave out --pipeline (--check alone checks it)")
-    if args.check is not None:
-        # a writable table has the BRAM read path: that is what the check simulates
-        ok = _check(stack, "bram" if args.rom == "ram" else args.rom, args.check, out.path, args.cocotb, args.pipeline)
-        if not ok:
-            return 1
-    if args.prove:
-        from subsume.hdl.verify.formal import prove_report
-
-        if not prove_report(stack, args.rom, out.path / "proof", pipeline=args.pipeline):
-            return 1
+    stack = load_stack(args.stack)
+    out = OwnedDir(args.out, "subsume hdl")
+    out.claim(args.force)
+    if args.check is not None and not _check(stack, args, out.path):
+        return 1
+    if args.prove and not _prove(stack, args, out.path / "proof"):
+        return 1
     # the set is written aside and moved in whole: a failure leaves the last run's files as they were
     with out.staging() as stage:
-        if args.rom == "ram":
-            from subsume.hdl.build.loadable import emit_loadable
-
-            staged = emit_loadable(stack, stage, clk_hz=args.clock_hz, baud=args.baud)
-        else:
-            staged = emit(stack, stage, rom=args.rom, pipeline=args.pipeline)
+        staged = write_hardware(
+            stack,
+            stage,
+            rom=args.rom,
+            pipeline=args.pipeline,
+            clk_hz=args.clock_hz or CLOCK_HZ,
+            baud=args.baud or BAUD,
+        )
         out.publish(stage, keep_dirs={d for d, on in (("cocotb", args.cocotb), ("proof", args.prove)) if on} or None)
-    files = {what: out.path / path.relative_to(stage) for what, path in staged.items()}
-    name = top_name(stack)
+    written = staged.moved(stage, out.path)
     print(
-        f"{stack.name}: {len(stack.layers)} layers, {len(stack.nodes)} S/I nodes -> module {name} "
-        f"(ROM style {args.rom}"
-        + (f", pipeline {args.pipeline}: latency {1 + args.pipeline} edges)" if args.pipeline else ")")
+        f"{stack.name}: {len(stack.layers)} layers, {len(stack.nodes)} S/I nodes -> module {written.module} "
+        f"(ROM style {written.rom}"
+        + (f", pipeline {written.pipeline}: latency {1 + written.pipeline} edges)" if written.pipeline else ")")
     )
-    for what, path in files.items():
+    for what, path in written.files.items():
         if what != "regmap":
             print(f"  {path}")
-    ports = json.loads(files["ports"].read_text())
-    print("ports: " + ", ".join(f"{p['name']}[{p['width']}]" if p["width"] > 1 else p["name"] for p in ports["ports"]))
+    print("ports: " + ", ".join(f"{p.name}[{p.width}]" if p.width > 1 else p.name for p in written.ports))
     return 0
+
+
+def _check(stack: Any, args: argparse.Namespace, out: Path) -> bool:
+    from subsume.hdl.verify.check import check_hardware
+
+    rep = check_hardware(
+        stack,
+        rom=args.rom,
+        ticks=args.check,
+        pipeline=args.pipeline,
+        cocotb_dir=out / "cocotb" if args.cocotb else None,
+    )
+    print(
+        f"amaranth sim vs Machine: {rep.ticks} ticks ({rep.address_ticks} ROM-address ticks"
+        + (f", {rep.unreached} addresses no input wiring reaches" if rep.unreached else "")
+        + "): "
+        + ("equal" if not rep.mismatches else f"{len(rep.mismatches)} differences, first: {rep.mismatches[0]}")
+    )
+    if rep.pipeline and not rep.mismatches:
+        bad = rep.pipeline_mismatches
+        print(
+            f"pipeline {rep.pipeline}: amaranth sim vs Machine, outputs {rep.pipeline} ticks later: "
+            + ("equal" if not bad else f"{len(bad)} differences, first: {bad[0]}")
+        )
+    if rep.cocotb is not None:
+        c = rep.cocotb
+        print(
+            f"cocotb + Icarus vs Machine: {c.ticks} ticks: "
+            + ("equal" if c.passed else f"failed ({c.first_failure or 'see ' + str(c.results_xml)})")
+        )
+    return rep.passed
+
+
+def _prove(stack: Any, args: argparse.Namespace, work: Path) -> bool:
+    from subsume.hdl.gateware.components import read_path
+    from subsume.hdl.verify.formal import SOLVER, prove_hardware
+
+    print(
+        f"formal proof ({read_path(args.rom)} ROMs"
+        + (f", pipeline {args.pipeline}" if args.pipeline else "")
+        + f", k-induction, solver {SOLVER}):",
+        flush=True,
+    )
+    rep = prove_hardware(
+        stack, work, rom=args.rom, pipeline=args.pipeline, progress=lambda r: print("  " + r.summary(), flush=True)
+    )
+    print(f"proof: {'every part and the top equal the reference semantics in every state' if rep.passed else 'FAILED'}")
+    return rep.passed
 
 
 def load(args: argparse.Namespace) -> int:
@@ -226,96 +308,77 @@ def load(args: argparse.Namespace) -> int:
     return 0
 
 
-def _check(stack, rom: str, ticks: int, out: Path, cocotb: bool, pipeline: int = 0) -> bool:
-    from subsume.hdl.gateware.top import StackTop
-    from subsume.hdl.verify.check import run_amaranth
-    from subsume.hdl.verify.vectors import exhaustive_vectors, random_vectors
-
-    vectors = exhaustive_vectors(stack, rom) + random_vectors(stack, ticks, rom)
-    missed = vectors.stats.get("missed", 0)
-    mism = run_amaranth(StackTop(stack, rom=rom), vectors)
-    print(
-        f"amaranth sim vs Machine: {vectors.stats['ticks']} ticks ({vectors.stats['deposits']} ROM-address ticks"
-        + (f", {missed} addresses no input wiring reaches" if missed else "")
-        + "): "
-        + ("equal" if not mism else f"{len(mism)} differences, first: {mism[0]}")
-    )
-    if mism:
-        return False
-    if pipeline:
-        # the pipelined design against the same model, its outputs `pipeline` ticks later
-        mism = run_amaranth(StackTop(stack, rom=rom, pipeline=pipeline), random_vectors(stack, max(ticks, 100), rom))
-        print(
-            f"pipeline {pipeline}: amaranth sim vs Machine, outputs {pipeline} ticks later: "
-            + ("equal" if not mism else f"{len(mism)} differences, first: {mism[0]}")
-        )
-        if mism:
-            return False
-    if cocotb:
-        from subsume.hdl.verify.cosim import replay_verilog
-
-        res = replay_verilog(stack, vectors, out / "cocotb", rom=rom)
-        bad = res.report.get("mismatches", [])
-        print(
-            f"cocotb + Icarus vs Machine: {res.report.get('ticks', 0)} ticks: "
-            + ("equal" if res.passed else f"failed ({bad[0] if bad else 'see ' + str(res.results_xml)})")
-        )
-        return res.passed
-    return True
-
-
 def synth(args: argparse.Namespace) -> int:
     from subsume.cli.outputs import check_outputs
-    from subsume.errors import UserError
-    from subsume.hdl.build.synth import build_board, report_markdown, synth_stack, write_reports
     from subsume.stack_spec import load_stack
 
+    if args.board:
+        refuse_unused(
+            "with --board (a bitstream, not a report)",
+            **{
+                "--bare": args.bare,
+                "--no-layers": args.no_layers,
+                "--pipeline": args.pipeline,
+                "--freq": args.freq,
+                "--seed": args.seed,
+                "--seeds": args.seeds,
+                "--json": args.json_path,
+                "--md": args.md_path,
+            },
+        )
+    else:
+        refuse_unused("without --board", **{"--no-motor": args.no_motor, "--decision-hz": args.decision_hz})
+        if args.rom == "ram":
+            raise UserError("--rom ram needs --board: the loader sits on the board's UART pins")
     check_outputs(json=args.json_path, md=args.md_path)
     if args.out and Path(args.out).exists() and not Path(args.out).is_dir():
-        raise UserError(f"-o {args.out}: is a file; synth writes a work directory there")
+        raise UserError(f"-o {args.out}: is a file; synth writes a directory there")
     stack = load_stack(args.stack)
-    if args.board:
-        out = Path(args.out or f"build/{args.board}")
-        summary = build_board(
-            stack,
-            args.board,
-            out,
-            motor=not args.no_motor,
-            rom=args.rom,
-            decision_hz=args.decision_hz,
-            target=args.target,
-        )
-        print(f"bitstream: {summary['bitstream']}")
-        for k, v in summary.get("utilization", {}).items():
-            print(f"  {k}: {v}")
-        if "fmax_mhz" in summary:
-            print(f"  Fmax {summary['fmax_mhz']:.1f} MHz (board clock 12 MHz)")
-        print("pins: " + ", ".join(f"{k}={v}" for k, v in summary["pins"].items()))
-        from subsume.yamlio import atomic_write
+    return _board(stack, args) if args.board else _report(stack, args)
 
-        atomic_write(out / "board.json", json.dumps(summary, indent=2) + "\n")
-        return 0
-    if args.rom == "ram":
-        raise UserError("--rom ram needs --board: the loader sits on the board's UART pins")
+
+def _board(stack: Any, args: argparse.Namespace) -> int:
+    from subsume.hdl.build.bitstream import build_board
+
+    built = build_board(
+        stack,
+        args.board,
+        Path(args.out or f"{SYNTH_OUT}/{args.board}"),
+        motor=not args.no_motor,
+        rom=args.rom,
+        decision_hz=args.decision_hz or DECISION_HZ,
+        target=args.target,
+    )
+    print(f"bitstream: {built.bitstream}")
+    for k, v in (built.utilization or {}).items():
+        print(f"  {k}: {v}")
+    if built.fmax_mhz is not None:
+        print(f"  Fmax {built.fmax_mhz:.1f} MHz (board clock 12 MHz)")
+    print("pins: " + ", ".join(f"{k}={v}" for k, v in built.pins.items()))
+    return 0
+
+
+def _report(stack: Any, args: argparse.Namespace) -> int:
+    from subsume.hdl.build.report import report_markdown, synth_stack, write_reports
+
     target = args.target or "ice40-up5k"
-    out = Path(args.out or f"build/synth-{target}")
+    out = Path(args.out or f"{SYNTH_OUT}/{target}")
     report = synth_stack(
         stack,
         target,
         out,
         rom=args.rom,
         registered_outputs=not args.bare,
-        pipeline=args.pipeline,
+        pipeline=args.pipeline or 0,
         per_layer=not args.no_layers,
-        freq_mhz=args.freq,
-        seed=args.seed,
-        seeds=args.seeds,
+        freq_mhz=args.freq or FREQ_MHZ,
+        seed=SEED if args.seed is None else args.seed,
+        seeds=args.seeds or 1,
         progress=lambda msg: print(msg, file=sys.stderr, flush=True),
     )
     json_path, md_path = write_reports(report, args.json_path or out / "report.json", args.md_path or out / "report.md")
     print(report_markdown(report))
     print(f"reports: {json_path}  {md_path}")
-    failed = [r for r in [report["total"], *report["layers"].values()] if r.get("error")]
-    for r in failed:
-        print(f"error: {r['name']}: {r['error']}", file=sys.stderr)
-    return 1 if failed else 0
+    for r in report.failed:
+        print(f"error: {r.name}: {r.error}", file=sys.stderr)
+    return 1 if report.failed else 0

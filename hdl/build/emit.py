@@ -19,8 +19,8 @@ import json
 import math
 import os
 import re
+from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Mapping, Sequence
 
 import numpy as np
 from amaranth.back import rtlil, verilog
@@ -31,8 +31,18 @@ from subsume.layer import TableLayer
 from subsume.stack import Stack
 from subsume.yamlio import atomic_write
 
-__all__ = ["emit", "hex_image", "layer_module_name", "mif_image", "port_list", "register_map", "to_rtlil",
-           "to_verilog", "top_name", "verilog_port_names"]
+__all__ = [
+    "emit",
+    "hex_image",
+    "layer_module_name",
+    "mif_image",
+    "port_list",
+    "register_map",
+    "to_rtlil",
+    "to_verilog",
+    "top_name",
+    "verilog_port_names",
+]
 
 
 def top_name(stack: Stack) -> str:
@@ -62,9 +72,12 @@ def hex_image(layer: TableLayer, words: Sequence[int] | np.ndarray | None = None
     bits (the lines ``subsume table --format hex`` prints)."""
     w = layer.words if words is None else words
     digits = max(1, math.ceil(layer.word_bits / 4))
-    head = (f"// {layer.name}: {layer.n_words} words x {layer.word_bits} bits, address = state[{layer.n_state_bits}]"
-            f" || inputs[{layer.n_input_bits}], word = next_state || data"
-            + (f" || valid; {INVALID_NOTE}" if layer.valid == "stored" else "") + "\n")
+    head = (
+        f"// {layer.name}: {layer.n_words} words x {layer.word_bits} bits, address = state[{layer.n_state_bits}]"
+        f" || inputs[{layer.n_input_bits}], word = next_state || data"
+        + (f" || valid; {INVALID_NOTE}" if layer.valid == "stored" else "")
+        + "\n"
+    )
     return head + "".join(f"{int(x):0{digits}x}\n" for x in w)
 
 
@@ -73,10 +86,15 @@ def mif_image(layer: TableLayer, words: Sequence[int] | np.ndarray | None = None
     w = layer.words if words is None else words
     adigits = max(1, math.ceil(layer.n_address_bits / 4))
     ddigits = max(1, math.ceil(layer.word_bits / 4))
-    lines = [f"-- {layer.name}: address = state || inputs, word = next_state || data"
-             + (f" || valid; {INVALID_NOTE}" if layer.valid == "stored" else ""),
-             f"WIDTH={layer.word_bits};", f"DEPTH={layer.n_words};", "ADDRESS_RADIX=HEX;", "DATA_RADIX=HEX;",
-             "CONTENT BEGIN"]
+    lines = [
+        f"-- {layer.name}: address = state || inputs, word = next_state || data"
+        + (f" || valid; {INVALID_NOTE}" if layer.valid == "stored" else ""),
+        f"WIDTH={layer.word_bits};",
+        f"DEPTH={layer.n_words};",
+        "ADDRESS_RADIX=HEX;",
+        "DATA_RADIX=HEX;",
+        "CONTENT BEGIN",
+    ]
     lines += [f"    {a:0{adigits}X} : {int(x):0{ddigits}X};" for a, x in enumerate(w)]
     lines.append("END;")
     return "\n".join(lines) + "\n"
@@ -101,11 +119,13 @@ def port_list(stack: Stack, verilog_text: str | None = None) -> dict:
     spelled = verilog_port_names(verilog_text, module) if verilog_text is not None else {}
     return {
         "module": module,
-        "ports": [{"name": n, "dir": d, "width": w, **({"verilog": spelled[n]} if n in spelled else {})}
-                  for n, (d, w) in top_ports(stack).items()],
+        "ports": [
+            {"name": n, "dir": d, "width": w, **({"verilog": spelled[n]} if n in spelled else {})}
+            for n, (d, w) in top_ports(stack).items()
+        ],
         "clock": "clk, rising edge; one edge = one tick of subsume.engine.Machine",
         "reset": "rst: synchronous, active high; every layer to state 0 with data 0 and valid 0, "
-                 "every hold counter to 0",
+        "every hold counter to 0",
         "contract": "apply sensor inputs, one rising edge of clk, then the outputs equal Machine.step(inputs)",
     }
 
@@ -149,7 +169,7 @@ def register_map(top: StackTop, verilog_text: str, name: str) -> dict:
     # submodule whose name another signal of the top already uses)
     insts = {}
     for m in re.finditer(r"^\s+\\(\S+)\s+\\?(\S+)\s*\(", mods.get(name, ""), re.M):
-        part = re.sub(r"\$\d+$", "", m.group(1)[len(name) + 1:])
+        part = re.sub(r"\$\d+$", "", m.group(1)[len(name) + 1 :])
         insts[part] = (m.group(1), m.group(2))
     deposit: dict[str, dict[str, str]] = {}
     read: dict[str, dict[str, str | None]] = {}
@@ -167,8 +187,14 @@ def register_map(top: StackTop, verilog_text: str, name: str) -> dict:
     return {"instances": instances, "deposit": deposit, "read": read}
 
 
-def emit(stack: Stack, out_dir: str | os.PathLike, *, rom: str = "bram",
-         tables: Mapping[str, Sequence[int] | np.ndarray] | None = None, pipeline: int = 0) -> dict[str, Path]:
+def emit(
+    stack: Stack,
+    out_dir: str | os.PathLike,
+    *,
+    rom: str = "bram",
+    tables: Mapping[str, Sequence[int] | np.ndarray] | None = None,
+    pipeline: int = 0,
+) -> dict[str, Path]:
     """Write the top and every layer; returns {what: path}. ``tables`` overrides tables in hardware only."""
     out = Path(out_dir)
     name = top_name(stack)
@@ -176,21 +202,26 @@ def emit(stack: Stack, out_dir: str | os.PathLike, *, rom: str = "bram",
     top = StackTop(stack, rom=rom, tables=tables, pipeline=pipeline)
     v = to_verilog(top, name)
     files["verilog"] = atomic_write(out / f"{name}.v", v)
-    files["rtlil"] = atomic_write(out / f"{name}.il", to_rtlil(StackTop(stack, rom=rom, tables=tables,
-                                                                        pipeline=pipeline), name))
+    files["rtlil"] = atomic_write(
+        out / f"{name}.il", to_rtlil(StackTop(stack, rom=rom, tables=tables, pipeline=pipeline), name)
+    )
     ports = port_list(stack, v)
     if pipeline:
-        ports["contract"] = (f"apply sensor inputs, one rising edge of clk: {pipeline} edges later the outputs "
-                             f"equal that Machine.step(inputs) (pipeline {pipeline}: latency {1 + pipeline} edges)")
+        ports["contract"] = (
+            f"apply sensor inputs, one rising edge of clk: {pipeline} edges later the outputs "
+            f"equal that Machine.step(inputs) (pipeline {pipeline}: latency {1 + pipeline} edges)"
+        )
     files["ports"] = atomic_write(out / f"{name}.ports.json", json.dumps(ports, indent=2) + "\n")
     files["regmap"] = atomic_write(out / f"{name}.regmap.json", json.dumps(register_map(top, v, name), indent=2) + "\n")
     for lname, layer in stack.layers.items():
         words = (tables or {}).get(lname)
         mname = layer_module_name(lname)
-        files[f"{lname}.v"] = atomic_write(out / "layers" / f"{lname}.v",
-                                           to_verilog(TableLayerHW(layer, rom=rom, words=words), mname))
-        files[f"{lname}.il"] = atomic_write(out / "layers" / f"{lname}.il",
-                                            to_rtlil(TableLayerHW(layer, rom=rom, words=words), mname))
+        files[f"{lname}.v"] = atomic_write(
+            out / "layers" / f"{lname}.v", to_verilog(TableLayerHW(layer, rom=rom, words=words), mname)
+        )
+        files[f"{lname}.il"] = atomic_write(
+            out / "layers" / f"{lname}.il", to_rtlil(TableLayerHW(layer, rom=rom, words=words), mname)
+        )
         files[f"{lname}.hex"] = atomic_write(out / "layers" / f"{lname}.hex", hex_image(layer, words))
         files[f"{lname}.mif"] = atomic_write(out / "layers" / f"{lname}.mif", mif_image(layer, words))
     return files

@@ -35,9 +35,9 @@ from amaranth.lib.memory import Memory
 from amaranth.lib.wiring import In, Out
 
 from subsume.layer import TableLayer
+from subsume.stack import NODE_KINDS
 
 __all__ = [
-    "NODE_KINDS",
     "ROM_STYLES",
     "ROM_WORD_ATTR",
     "NodeHW",
@@ -45,13 +45,24 @@ __all__ = [
     "bram_image",
     "layer_register_values",
     "node_register_values",
+    "read_path",
     "rom_words",
 ]
 
 ROM_STYLES = ("bram", "lut")
+
+
+def read_path(rom: str) -> str:
+    """The ROM style a design built with ``rom`` reads its tables through.
+
+    A writable table (``ram``, behind the UART loader) has the block-RAM read path, so that
+    is what a simulation or a proof of it runs; its contents are the loader's business.
+    """
+    return "bram" if rom == "ram" else rom
+
+
 # attribute on a BRAM layer's read register: its initial value is for simulators only
 ROM_WORD_ATTR = "subsume_rom_word"
-NODE_KINDS = ("suppress", "inhibit")
 
 
 def _bits_for(value: int) -> int:

@@ -3,21 +3,28 @@
 The cycle per tick: deposit registers (if the tick has a deposit), set the sensor
 inputs and ``rst``, one rising clock edge, then read the actuator ports and all
 registers and compare them with what :class:`subsume.engine.Machine` gave.
+
+:func:`check_hardware` is the whole check behind ``subsume hdl --check``: every ROM
+address and random ticks on the simulator, the pipelined top if asked, and the emitted
+Verilog under cocotb + Icarus if asked; it returns a :class:`HardwareReport`.
 """
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 from amaranth import ClockDomain, Elaboratable, Module
 from amaranth.sim import Simulator
 
+from subsume.hdl.gateware.components import read_path
 from subsume.hdl.gateware.top import RegisteredTop, StackTop, actuator_ports
-from subsume.hdl.verify.vectors import Vectors
+from subsume.hdl.verify.vectors import Vectors, exhaustive_vectors, random_vectors
 from subsume.stack import Stack
 
-__all__ = ["Mismatch", "decision_latency", "run_amaranth"]
+__all__ = ["CocotbReplay", "HardwareReport", "Mismatch", "check_hardware", "decision_latency", "run_amaranth"]
 
 
 @dataclass(frozen=True)
@@ -29,6 +36,87 @@ class Mismatch:
 
     def __str__(self) -> str:
         return f"tick {self.tick}: {self.what} = {self.got}, model says {self.expected}"
+
+
+@dataclass(frozen=True)
+class CocotbReplay:
+    """The same vectors replayed on the emitted Verilog under cocotb + Icarus."""
+
+    ticks: int
+    passed: bool
+    first_failure: str | None  # the first mismatch the bench reported, or None
+    results_xml: Path
+
+
+@dataclass(frozen=True)
+class HardwareReport:
+    """What :func:`check_hardware` found; ``passed`` only when every part of it was equal."""
+
+    rom: str  # the read path simulated
+    ticks: int
+    address_ticks: int  # ticks that deposit registers to reach every ROM address
+    unreached: int  # ROM addresses no input wiring reaches (so no tick tests them)
+    mismatches: tuple[Mismatch, ...]
+    pipeline: int
+    pipeline_ticks: int
+    pipeline_mismatches: tuple[Mismatch, ...]  # the pipelined top, outputs ``pipeline`` ticks later
+    cocotb: CocotbReplay | None
+
+    @property
+    def passed(self) -> bool:
+        return not self.mismatches and not self.pipeline_mismatches and (self.cocotb is None or self.cocotb.passed)
+
+
+def check_hardware(
+    stack: Stack,
+    *,
+    rom: str = "bram",
+    ticks: int = 0,
+    pipeline: int = 0,
+    cocotb_dir: str | os.PathLike | None = None,
+) -> HardwareReport:
+    """Simulate ``stack``'s top against :class:`subsume.engine.Machine`: every ROM address, then ``ticks`` random ticks.
+
+    With ``pipeline`` N the pipelined top is replayed too (from reset, at least 100 ticks).
+    With ``cocotb_dir`` the same vectors run on the emitted Verilog under cocotb + Icarus
+    there. A later stage runs only when the earlier ones were equal. ``rom="ram"`` checks
+    the block-RAM read path a loadable design has.
+    """
+    if cocotb_dir is not None and pipeline:
+        raise ValueError("the cocotb replay is of the 1-edge design: check a pipelined top without it")
+    style = read_path(rom)
+    vectors = exhaustive_vectors(stack, style) + random_vectors(stack, ticks, style)
+    mism = tuple(run_amaranth(StackTop(stack, rom=style), vectors))
+    piped: tuple[Mismatch, ...] = ()
+    piped_ticks = 0
+    replay = None
+    if pipeline and not mism:
+        again = random_vectors(stack, max(ticks, 100), style)
+        piped_ticks = again.stats["ticks"]
+        piped = tuple(run_amaranth(StackTop(stack, rom=style, pipeline=pipeline), again))
+    if cocotb_dir is not None and not mism:
+        # cocotb is imported only when asked for: the simulator check needs Amaranth alone
+        from subsume.hdl.verify.cosim import replay_verilog
+
+        res = replay_verilog(stack, vectors, cocotb_dir, rom=style)
+        bad = res.report.get("mismatches", [])
+        replay = CocotbReplay(
+            ticks=int(res.report.get("ticks", 0)),
+            passed=res.passed,
+            first_failure=str(bad[0]) if bad else None,
+            results_xml=res.results_xml,
+        )
+    return HardwareReport(
+        rom=style,
+        ticks=vectors.stats["ticks"],
+        address_ticks=vectors.stats["deposits"],
+        unreached=vectors.stats.get("missed", 0),
+        mismatches=mism,
+        pipeline=pipeline,
+        pipeline_ticks=piped_ticks,
+        pipeline_mismatches=piped,
+        cocotb=replay,
+    )
 
 
 class _Bench(Elaboratable):

@@ -1,6 +1,6 @@
 """Run the emitted Verilog under cocotb 2 on Icarus through cocotb's own runner.
 
-Two Icarus settings matter (see ../shared/DESIGN.md): cocotb's runner passes ``-g2012``,
+Two Icarus settings matter: cocotb's runner passes ``-g2012``,
 with which Amaranth's Verilog leaves combinational outputs X at time 0, so
 ``build_args=["-g2005"]`` is given (the last ``-g`` wins); and an explicit timescale.
 """

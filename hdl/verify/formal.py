@@ -26,13 +26,13 @@ from amaranth.back import rtlil
 from amaranth.lib import wiring
 
 from subsume.hdl.build.synth import executable
-from subsume.hdl.gateware.components import NodeHW, TableLayerHW
+from subsume.hdl.gateware.components import NodeHW, TableLayerHW, read_path
 from subsume.hdl.gateware.spec import LayerCheck, NodeCheck, StackCheck
 from subsume.hdl.gateware.top import StackTop
 from subsume.stack import Stack
 from subsume.yamlio import atomic_write
 
-__all__ = ["ProofResult", "default_depth", "prove", "prove_stack"]
+__all__ = ["ProofReport", "ProofResult", "default_depth", "prove", "prove_hardware", "prove_stack"]
 
 SOLVER = "yices"
 SOLVER_BINARY = "yices-smt2"
@@ -182,23 +182,35 @@ def _fresh_node(hw: NodeHW) -> NodeHW:
     return NodeHW(hw.kind, hw.width, hw.hold)
 
 
-def prove_report(stack: Stack, rom: str, work_dir: str | os.PathLike, *, pipeline: int = 0) -> bool:
-    """``subsume hdl --prove``: prove the stack, one line per proof on stdout; True if all passed.
+@dataclass(frozen=True)
+class ProofReport:
+    """Every proof of ``subsume hdl --prove``: ``passed`` when each part and the top are proved."""
+
+    rom: str  # the read path proved
+    pipeline: int
+    solver: str
+    results: tuple[ProofResult, ...]
+
+    @property
+    def passed(self) -> bool:
+        return all(r.passed for r in self.results)
+
+
+def prove_hardware(
+    stack: Stack,
+    work_dir: str | os.PathLike,
+    *,
+    rom: str = "bram",
+    pipeline: int = 0,
+    progress: Callable[[ProofResult], None] | None = None,
+) -> ProofReport:
+    """Prove every layer, every node and the top of ``stack`` (``progress`` hears each proof as it ends).
 
     With ``pipeline`` N the top proved is the pipelined one, against the spec's messages N
-    edges late (its layers and nodes are the default mode's, proved as parts).
+    edges late (its layers and nodes are the default mode's, proved as parts). A writable
+    table (``rom="ram"``) is proved through its block-RAM read path, holding the stack's table.
     """
-    # a writable table ("ram") has the "bram" read path; its contents are the loader's
-    # business, so the proof is of the read path holding the stack's table
-    style = "bram" if rom == "ram" else rom
+    style = read_path(rom)
     top = StackTop(stack, rom=style, pipeline=pipeline) if pipeline else None
-    print(
-        f"formal proof ({style} ROMs"
-        + (f", pipeline {pipeline}" if pipeline else "")
-        + f", k-induction, solver {SOLVER}):",
-        flush=True,
-    )
-    results = prove_stack(stack, work_dir, rom=style, top=top, progress=lambda r: print("  " + r.summary(), flush=True))
-    ok = all(r.passed for r in results)
-    print(f"proof: {'every part and the top equal the reference semantics in every state' if ok else 'FAILED'}")
-    return ok
+    results = prove_stack(stack, work_dir, rom=style, top=top, progress=progress)
+    return ProofReport(rom=style, pipeline=pipeline, solver=SOLVER, results=tuple(results))

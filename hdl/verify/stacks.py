@@ -118,7 +118,7 @@ def random_stack(seed: int, holds: tuple[int, ...] = (0, 1, 2, 3, 5, 7)) -> Stac
 
 
 # ---------------------------------------------------------------------------------------
-# stress stacks: the shapes where an undefined register would show (issue 9, item 1)
+# stress stacks: the shapes where a register left undefined after reset would show
 
 STRESS_FIELDS = (Field("m", 2),)  # a 2-bit message, so layers can read each other cheaply
 STRESS = ("loop", "chain", "deep16", "tiny")
