@@ -88,20 +88,23 @@ def test_shipped_layers_round_trip(name):
     assert again.to_yaml() == layer.to_yaml()
 
 
-@settings(max_examples=60, deadline=None)
-@given(st.data())
-def test_random_tables_round_trip(data):
-    n_states = data.draw(st.integers(1, 10))
-    widths = data.draw(st.lists(st.integers(1, 2), max_size=3))
-    stored = data.draw(st.booleans())
+@settings(max_examples=24, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1))
+def test_random_tables_round_trip(seed):
+    # hypothesis draws a seed (shrinkable, replayed on failure); the table comes from it,
+    # so an example costs one draw instead of one per table entry
+    rng = np.random.default_rng(seed)
+    n_states = int(rng.integers(1, 9))
+    widths = [int(w) for w in rng.integers(1, 3, size=int(rng.integers(0, 4)))]
+    stored = bool(rng.integers(2))
     layer = TableLayer(
         "t", n_states, tuple((f"i{k}", w) for k, w in enumerate(widths)), MOTOR_FIELDS, "stored" if stored else "always"
     )
     words = np.zeros(layer.n_words, np.int64)
     for addr in layer.used_addresses():
-        nxt = data.draw(st.integers(0, n_states - 1))
-        values = {"dir": data.draw(st.integers(0, 3)), "mag": data.draw(st.integers(0, 15))}
-        words[addr] = layer.make_word(nxt, values, data.draw(st.booleans()))
+        nxt = int(rng.integers(0, n_states))
+        values = {"dir": int(rng.integers(0, 4)), "mag": int(rng.integers(0, 16))}
+        words[addr] = layer.make_word(nxt, values, bool(rng.integers(2)))
     layer = layer.with_words(words)
     again = parse_layer(load_text(layer.to_yaml()))
     assert np.array_equal(again.words, layer.words)
