@@ -33,9 +33,10 @@ sys.path.insert(0, str(ROOT))
 
 from subsume import Machine, load_stack  # noqa: E402 - imported after the line that makes it possible
 from subsume.layer import unpack_fields  # noqa: E402 - imported after the line that makes it possible
-from subsume.sim.episodes import run_episodes  # noqa: E402 - imported after the line that makes it possible
+from subsume.sim.episodes import Recorder, ScanAll, run_episodes  # noqa: E402 - imported after the line that makes it possible
 from subsume.sim.laser import pymunk_space, reference_scan  # noqa: E402 - imported after the line that makes it possible
 from subsume.sim.robot import load_robot  # noqa: E402 - imported after the line that makes it possible
+from subsume.sim.robot_env import RobotEnv  # noqa: E402 - imported after the line that makes it possible
 from subsume.sim.world_spec import load_world  # noqa: E402 - imported after the line that makes it possible
 
 FLOOR_RATE = 100_000  # robot-steps/s at B = 100 (issue 3)
@@ -90,10 +91,8 @@ def env_replay(stack, world, robot, steps: int):
     The commands come from a recorded ``run_episodes`` of the same start and seed, so the
     replay drives the same path (checked) with the avoider's real share of wall contacts.
     """
-    from subsume.sim.episodes import RobotEnv
-
     start, seed = world.starts[0], 1
-    ep = run_episodes(stack, world, robot, [start], [seed], max_steps=steps, record=True)
+    ep = run_episodes(stack, world, robot, [start], [seed], max_steps=steps, observers=[Recorder()])
     n = int(ep.n_steps[0])
     cmds = list(
         zip(ep.ticks["dir"][0, :n].tolist(), ep.ticks["mag"][0, :n].tolist(), ep.ticks["valid"][0, :n].tolist())
@@ -148,7 +147,7 @@ def sweep(
         starts = base[np.arange(batch) % len(base)]
         ref = reference_rate(stack, world, robot, base[np.arange(ref_robots) % len(base)], ref_steps)
         run_episodes(
-            stack, world, robot, starts, np.arange(len(starts)), max_steps=2, cast_all=True, parallel=parallel
+            stack, world, robot, starts, np.arange(len(starts)), max_steps=2, observers=[ScanAll()], parallel=parallel
         )  # compile, and build the world's caches
         runs.append((n, world, starts, ref))
     best = {n: (0.0, 0.0) for n in sizes}
@@ -214,13 +213,13 @@ def fast_rate(
 ) -> tuple[float, int]:
     seeds = np.arange(len(starts))
     if warm:  # compile, and build the world's caches
-        run_episodes(stack, world, robot, starts[:2], seeds[:2], max_steps=2, cast_all=True, parallel=parallel)
+        run_episodes(stack, world, robot, starts[:2], seeds[:2], max_steps=2, observers=[ScanAll()], parallel=parallel)
     best, total = 0.0, 0
     global LAST_CPU_RATE
     LAST_CPU_RATE = 0.0
     for _ in range(repeats):
         t0, c0 = time.perf_counter(), time.process_time()
-        ep = run_episodes(stack, world, robot, starts, seeds, max_steps=steps, cast_all=True, parallel=parallel)
+        ep = run_episodes(stack, world, robot, starts, seeds, max_steps=steps, observers=[ScanAll()], parallel=parallel)
         dt, dc = time.perf_counter() - t0, time.process_time() - c0
         best = max(best, ep.n_steps.sum() / dt)
         LAST_CPU_RATE = max(LAST_CPU_RATE, ep.n_steps.sum() / max(dc, 1e-9))

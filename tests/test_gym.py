@@ -12,6 +12,7 @@ from gymnasium.utils.env_checker import check_env  # noqa: E402 - imported after
 
 from subsume.gym import NavigateEnv, NavigateVectorEnv, StackPolicy  # noqa: E402 - imported after the line that makes it possible
 from subsume.sim.episodes import run_episodes  # noqa: E402 - imported after the line that makes it possible
+from subsume.sim.fitness import Weights, combine  # noqa: E402 - imported after the line that makes it possible
 from subsume.sim.world_spec import load_world  # noqa: E402 - imported after the line that makes it possible
 from subsume.stack_spec import load_stack  # noqa: E402 - imported after the line that makes it possible
 
@@ -99,7 +100,7 @@ def test_stack_policy_reproduces_run_episodes_and_the_return_is_the_fitness():
     env = NavigateEnv(world, "paper", max_steps=k)
     policy = StackPolicy(stack, "paper")
     obs, info = env.reset(seed=0, options={"start": start, "noise_seed": noise_seed})
-    phi0 = env.sim.fitness(0) - env.sim.weights["K2"]  # phi at the start (n_steps counted as 1)
+    phi0 = env.sim.fitness(0) - env.sim.weights.K2  # phi at the start (n_steps counted as 1)
     total, path, done = 0.0, [info["pose"]], False
     while not done:
         obs, r, term, trunc, info = env.step(policy(obs))
@@ -110,11 +111,20 @@ def test_stack_policy_reproduces_run_episodes_and_the_return_is_the_fitness():
     assert info["n_steps"] == n and info["n_stuck"] == int(ep.n_stuck[0]) and info["n_back"] == int(ep.n_back[0])
     assert np.array_equal(np.array(path), ep.poses[0, : n + 1])
     assert total == pytest.approx(info["fitness"] - phi0, rel=1e-12, abs=1e-9)
-    w = env.sim.weights
-    fitness = (
-        w["K1"] / (ep.dist_dest[0] + 1) + w["K2"] / n + w["K3"] / (ep.n_stuck[0] + 1) + w["K4"] / (ep.n_back[0] + 1)
-    )
-    assert info["fitness"] == pytest.approx(fitness, rel=1e-12)
+    # the GA's formula on the episode (without the path term the env cannot compute)
+    terms = dict(dist=ep.dist_dest, steps=ep.n_steps, stuck=ep.n_stuck, back=ep.n_back, reached=ep.reached)
+    terms = {k: np.asarray(v, np.float64) for k, v in terms.items()} | {"path": np.zeros(1)}
+    assert info["fitness"] == combine(env.sim.weights, terms)[0]
+    assert env.sim.weights == Weights()  # the one set of defaults
+
+
+def test_env_weights_are_the_fitness_weights():
+    env = NavigateEnv(PAPER / "world.yaml", "paper", weights={"K2": 50, "K6": 5})
+    assert env.sim.weights == Weights(K2=50.0, K6=5.0)
+    with pytest.raises(ValueError, match="unknown weight 'K9'"):
+        NavigateEnv(PAPER / "world.yaml", "paper", weights={"K9": 1})
+    with pytest.raises(ValueError, match="K5 weighs the path"):
+        NavigateEnv(PAPER / "world.yaml", "paper", weights={"K5": 1})
 
 
 def test_stack_policy_in_the_vector_env_beside_a_random_policy():

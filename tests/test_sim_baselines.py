@@ -8,7 +8,8 @@ import pytest
 from subsume.errors import UserError
 from subsume.sim import families as fam
 from subsume.sim.baselines import baseline, run_baseline
-from subsume.sim.episodes import run_episodes
+from subsume.sim.control import Controller, PolicyController
+from subsume.sim.episodes import Recorder, run_episodes
 from subsume.sim.world_spec import load_world, parse_world
 from subsume.stack_spec import load_stack
 from subsume.yamlio import load_text
@@ -30,17 +31,42 @@ class Replay:
     def act(self, rows, poses, bits, tick):
         return self.ticks["dir"][:, tick], self.ticks["mag"][:, tick], self.ticks["valid"][:, tick]
 
+    def probes(self):
+        return {}
+
 
 def test_a_controller_moves_under_the_same_motion_and_noise_as_the_stack():
     stack = load_stack(ROOT / "examples" / "layered" / "seek_avoid.yaml")
     world = load_world(ROOT / "examples" / "layered" / "world.yaml")
     starts, seeds = np.array(world.starts), np.arange(6, dtype=np.uint64) + 40
-    ref = run_episodes(stack, world, "paper", starts, seeds, max_steps=60, record=True)
-    rep = run_episodes(None, world, "paper", starts, seeds, max_steps=60, controller=Replay(ref.ticks))
+    ref = run_episodes(stack, world, "paper", starts, seeds, max_steps=60, observers=[Recorder()])
+    assert isinstance(Replay(ref.ticks), Controller)
+    rep = run_episodes(Replay(ref.ticks), world, "paper", starts, seeds, max_steps=60)
     assert np.array_equal(ref.poses, rep.poses)
     assert np.array_equal(ref.n_stuck, rep.n_stuck) and np.array_equal(ref.reached, rep.reached)
-    other = run_episodes(None, world, "paper", starts, seeds + 1, max_steps=60, controller=Replay(ref.ticks))
+    other = run_episodes(Replay(ref.ticks), world, "paper", starts, seeds + 1, max_steps=60)
     assert not np.array_equal(ref.poses, other.poses)  # the noise is the seeds'
+
+
+def test_a_python_policy_is_a_controller_of_the_running_robots():
+    world = load_world(ROOT / "examples" / "paper" / "world.yaml")
+    starts, seeds = np.array(world.starts[:3]), np.arange(3) + 2
+    seen = []
+
+    def policy(bits):  # forward at full scale, a left turn when something is near on the left
+        seen.append(bits.shape)
+        return np.where(bits[:, 0] == 1, 1, 0), np.full(len(bits), 15)
+
+    ep = run_episodes(
+        PolicyController(policy, ["LS"]), world, "paper", starts, seeds, max_steps=60, observers=[Recorder()]
+    )
+    t = ep.ticks
+    assert seen[0] == (3, 1) and all(w == 1 for _, w in seen)
+    replay = run_episodes(Replay(t), world, "paper", starts, seeds, max_steps=60)
+    assert np.array_equal(ep.poses, replay.poses) and (t["dir"] == 1).any()
+    ls = ep.input_names.index("LS")
+    n = int(ep.n_steps[0])
+    assert np.array_equal(t["dir"][0, :n], np.where(t["bits"][0, :n, ls] == 1, 1, 0))
 
 
 def test_potential_fields_reach_an_open_goal_and_stick_in_a_u_trap():
@@ -55,7 +81,7 @@ def test_potential_fields_reach_an_open_goal_and_stick_in_a_u_trap():
     pfm = run_baseline("potential-fields+map", trap, "paper", starts, seeds, max_steps=250)
     assert pf.reached.sum() == 0  # the local minimum inside the U (paper Fig. 7)
     assert pfm.reached.sum() >= 4  # waypoints lead around it (Fig. 8)
-    rec = run_baseline("potential-fields", trap, "paper", starts[:2], seeds[:2], max_steps=30, record=True)
+    rec = run_baseline("potential-fields", trap, "paper", starts[:2], seeds[:2], max_steps=30, observers=[Recorder()])
     assert np.array_equal(
         rec.poses, run_baseline("potential-fields", trap, "paper", starts[:2], seeds[:2], max_steps=30).poses
     )

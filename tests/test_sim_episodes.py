@@ -8,8 +8,11 @@ import pytest
 
 from subsume import Machine, load_stack
 from subsume.layer import unpack_fields
-from subsume.sim.episodes import RobotEnv, run_episodes
+from subsume.sim.baselines import baseline
+from subsume.sim.control import StackController
+from subsume.sim.episodes import Recorder, run_episodes
 from subsume.sim.robot import load_robot
+from subsume.sim.robot_env import RobotEnv
 from subsume.sim.world_spec import load_world
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -80,7 +83,7 @@ def test_per_robot_tables_equal_single_robots_with_those_tables(world):
     words = random_tables(layer, b, np.random.default_rng(0))
     starts = np.array(world.starts[:3] * 2)
     seeds = np.arange(b) + 100
-    ep = run_episodes(stack, world, robot, starts, seeds, max_steps=80, tables={"avoider": words})
+    ep = run_episodes(StackController(stack, {"avoider": words}), world, robot, starts, seeds, max_steps=80)
     for k in range(b):
         single = stack.with_layer("avoider", layer.with_words(words[k]))
         assert_same(ep, k, *drive(single, world, robot, starts[k], seeds[k], 80))
@@ -147,7 +150,7 @@ def test_record_keeps_every_tick(world):
     stack = load_stack(ROOT / "examples/three_layers.yaml")
     robot = load_robot("paper")
     starts = np.array(world.starts[:2])
-    ep = run_episodes(stack, world, robot, starts, [4, 5], max_steps=40, record=True)
+    ep = run_episodes(stack, world, robot, starts, [4, 5], max_steps=40, observers=[Recorder()])
     t = ep.ticks
     assert t["rays"].shape == (2, 40, 682) and t["bits"].shape == (2, 40, 9)
     m = Machine(stack)
@@ -190,39 +193,40 @@ def test_parallel_episodes_are_the_serial_ones(world):
     words = random_tables(layer, b, np.random.default_rng(3))
     starts = np.array((world.starts * 7)[:b])
     seeds = np.arange(b) + 7
-    kw = dict(max_steps=60, tables={"avoider": words}, record=True)
-    a = run_episodes(stack, world, "paper", starts, seeds, **kw)
+    a = run_episodes(
+        StackController(stack, {"avoider": words}), world, "paper", starts, seeds, max_steps=60, observers=[Recorder()]
+    )
     ticks = []
-    c = run_episodes(stack, world, "paper", starts, seeds, parallel=True, progress=lambda t, k: ticks.append(t), **kw)
+    c = run_episodes(
+        StackController(stack, {"avoider": words}),
+        world,
+        "paper",
+        starts,
+        seeds,
+        max_steps=60,
+        observers=[Recorder()],
+        parallel=True,
+        progress=lambda t, k: ticks.append(t),
+    )
     for name in ("dist_dest", "n_steps", "n_stuck", "n_back", "reached", "poses", "lengths", "starts", "seeds"):
         assert np.array_equal(getattr(a, name), getattr(c, name)), name
     assert a.ticks.keys() == c.ticks.keys() and all(np.array_equal(a.ticks[k], c.ticks[k]) for k in a.ticks)
     assert ticks == list(range(1, len(ticks) + 1)) and len(ticks) > 10
     assert len({a.poses[k, -1, 0] for k in range(b)}) > 1  # the tables really differed
     with pytest.raises(ValueError, match=r"table shape \(6, 64\)"):
-        run_episodes(stack, world, "paper", starts, seeds, max_steps=5, parallel=True, tables={"avoider": words[:6]})
+        run_episodes(
+            StackController(stack, {"avoider": words[:6]}), world, "paper", starts, seeds, max_steps=5, parallel=True
+        )
 
 
 def test_a_parallel_controller_moves_as_a_serial_one(world):
     # a controller acts on all robots at once; the threads still share its robots' sensing
     # and moving (record: all rays cast)
-    from subsume.sim.baselines import baseline
-
     starts = np.array((world.starts * 5)[:30])
     seeds = np.arange(30) + 11
-    a = run_episodes(
-        None, world, "paper", starts, seeds, max_steps=50, record=True, controller=baseline("potential-fields")
-    )
+    a = run_episodes(baseline("potential-fields"), world, "paper", starts, seeds, max_steps=50, observers=[Recorder()])
     c = run_episodes(
-        None,
-        world,
-        "paper",
-        starts,
-        seeds,
-        max_steps=50,
-        record=True,
-        parallel=True,
-        controller=baseline("potential-fields"),
+        baseline("potential-fields"), world, "paper", starts, seeds, max_steps=50, observers=[Recorder()], parallel=True
     )
     assert np.array_equal(a.poses, c.poses) and np.array_equal(a.ticks["rays"], c.ticks["rays"])
     assert np.array_equal(a.n_stuck, c.n_stuck) and a.n_stuck.sum() > 0

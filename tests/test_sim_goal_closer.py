@@ -5,9 +5,10 @@ import math
 import numpy as np
 import pytest
 
-from subsume.sim.episodes import RobotEnv, run_episodes
+from subsume.sim.episodes import Recorder, run_episodes
 from subsume.sim.laser import Laser
 from subsume.sim.robot import load_robot, parse_robot
+from subsume.sim.robot_env import RobotEnv
 from subsume.sim.world_spec import parse_world
 from subsume.stack_spec import loads_stack
 from subsume.yamlio import SpecErrors, load_text
@@ -79,7 +80,7 @@ def test_batch_equals_definition_and_resets_at_tick_zero():
         "  l:\n    states: 2\n    inputs: [F, P]\n    table:\n" + table + "wires: [F -> l.F, P -> l.P, l -> motors]\n"
     )
     starts = np.array([[0.5, 1.0, 0.0], [0.4, 0.5, 1.0], [2.0, 1.6, -2.0]])
-    eps = run_episodes(stack, world, robot, starts, np.array([1, 2, 3]), max_steps=60, record=True)
+    eps = run_episodes(stack, world, robot, starts, np.array([1, 2, 3]), max_steps=60, observers=[Recorder()])
     col = robot.input_names.index("P")
     seen = []
     for b in range(3):

@@ -16,11 +16,13 @@ import pytest
 from subsume import Machine
 from subsume.layer import unpack_fields
 from subsume.sim.baselines import run_baseline
-from subsume.sim.episodes import RobotEnv, run_episodes
+from subsume.sim.episodes import Recorder, run_episodes
 from subsume.sim.families import generate
+from subsume.sim.fitness import Weights, combine
 from subsume.sim.metrics import path_similarity_batch
 from subsume.sim.planning import reference_path
 from subsume.sim.robot import robot_for
+from subsume.sim.robot_env import RobotEnv
 from subsume.sim.world_spec import load_world
 from subsume.stack_spec import load_stack
 
@@ -62,20 +64,24 @@ def paper_case(stack_file: str, parallel: bool = False):
     stack = load_stack(PAPER / stack_file)
     starts = np.array(world.starts, dtype=np.float64)
     seeds = np.arange(len(starts)) + 11
-    return run_episodes(stack, world, robot_for(stack), starts, seeds, max_steps=120, record=True, parallel=parallel)
+    return run_episodes(
+        stack, world, robot_for(stack), starts, seeds, max_steps=120, observers=[Recorder()], parallel=parallel
+    )
 
 
 def navigate_case():
     world = generate("doors", 5)
     stack = load_stack(NAV / "stack_evolved.yaml")
     starts = np.array(world.starts[:4], dtype=np.float64)
-    return run_episodes(stack, world, robot_for(stack), starts, np.arange(len(starts)) + 3, max_steps=150, record=True)
+    return run_episodes(
+        stack, world, robot_for(stack), starts, np.arange(len(starts)) + 3, max_steps=150, observers=[Recorder()]
+    )
 
 
 def baseline_case(name: str):
     world = load_world(PAPER / "world.yaml")
     starts = np.array(world.starts[:4], dtype=np.float64)
-    return run_baseline(name, world, "paper", starts, np.arange(4) + 5, max_steps=80, record=True)
+    return run_baseline(name, world, "paper", starts, np.arange(4) + 5, max_steps=80, observers=[Recorder()])
 
 
 @pytest.mark.parametrize("parallel", [False, True])
@@ -130,13 +136,9 @@ def test_fitness_of_the_paper_experiment():
             for b, s in enumerate(starts)
         ]
     )
-    fit = (
-        10 / (ep.dist_dest + 1.0)
-        + 200 / np.maximum(ep.n_steps, 1)
-        + 3 / (ep.n_stuck + 1.0)
-        + 0.5 / (ep.n_back + 1.0)
-        + 1 * path
-    )
+    terms = dict(dist=ep.dist_dest, steps=ep.n_steps, stuck=ep.n_stuck, back=ep.n_back, path=path, reached=ep.reached)
+    fit = combine(Weights(K1=10, K2=200, K3=3, K4=0.5, K5=1), {k: np.asarray(v, np.float64) for k, v in terms.items()})
+    assert np.array_equal(fit, combine(Weights(), {k: np.asarray(v, np.float64) for k, v in terms.items()}))
     assert digest(fit) == GOLDEN["fitness"]
 
 

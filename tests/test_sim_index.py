@@ -279,7 +279,7 @@ def test_benchmark_smoke_parses_the_sweep():
 
 
 def test_clearance_near_a_start_through_the_grid_is_the_full_clearance(clutter, robot):
-    from subsume.sim.episodes import check_starts
+    from subsume.sim.batch import check_starts
     from subsume.sim.geometry import near_d2
 
     rng = np.random.default_rng(9)

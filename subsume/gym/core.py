@@ -1,37 +1,32 @@
 """N robots in one world, stepped one command at a time: the engine under both envs.
 
-One robot's tick is the simulator's (``subsume.sim.episodes``): sense at the pose with the
-range noise of (seed, tick) -> the caller's command -> the move with the advance or turn
-noise of (seed, tick). Every robot keeps its own tick, so robots reset at different times
-still draw exactly the noise they would draw alone.
+The robots are a :class:`subsume.sim.batch.BatchState` (the simulator's one batch): sense at
+the pose with the range noise of (seed, tick) -> the caller's command -> the move with the
+advance or turn noise of (seed, tick). Every robot keeps its own tick, so robots reset at
+different times still draw exactly the noise they would draw alone.
 
-Reward (the paper's fitness terms, as a potential so that an episode's return is its
-fitness): with ``phi = K1/(DistDest+1) + K3/(nStuck+1) + K4/(nBack+1)``, a step earns
+Reward (the fitness of :mod:`subsume.sim.fitness`, as a potential so that an episode's return
+is its fitness): with ``phi = K1/(DistDest+1) + K3/(nStuck+1) + K4/(nBack+1)``, a step earns
 ``phi_t - phi_(t-1)``, and the step that ends the episode (goal reached, or ``max_steps``)
-adds ``K2/nSteps``. The return of an episode is then the paper's fitness minus ``phi_0``
-(a constant of the start). ``K5 * Path`` is left out: it needs the planner's reference path
-for every start (``genetics`` computes it); K6 is ours and not in the paper.
+adds ``K2/nSteps`` and ``K6`` if the goal is reached. The return of an episode is then its
+fitness minus ``phi_0`` (a constant of the start). ``K5 * Path`` is left out: it needs the
+planner's reference path for every start, so an env takes no K5.
 """
 
 from __future__ import annotations
 
-import math
 import os
 from collections.abc import Mapping
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from subsume.sim.episodes import check_starts
-from subsume.sim.laser import Laser
-from subsume.sim.motion import Motion
+from subsume.sim.batch import BatchState
+from subsume.sim.fitness import Weights, combine, potential, weights_from
 from subsume.sim.robot import Robot, load_robot
 from subsume.sim.world import World
 
-__all__ = ["PAPER_WEIGHTS", "Batch", "resolve_world"]
-
-PAPER_WEIGHTS = {"K1": 10.0, "K2": 200.0, "K3": 3.0, "K4": 0.5}  # examples/paper/evolve.yaml
+__all__ = ["Batch", "resolve_world"]
 
 
 def resolve_world(world: World | str | os.PathLike | None) -> World:
@@ -44,16 +39,11 @@ def resolve_world(world: World | str | os.PathLike | None) -> World:
     return load_world(example("paper", "world.yaml") if world is None else world)
 
 
-@dataclass
-class _Counters:
-    n_steps: np.ndarray
-    n_stuck: np.ndarray
-    n_back: np.ndarray
-    reached: np.ndarray
-
-
 class Batch:
-    """N robots of one model in one world; rows are reset, observed and moved independently."""
+    """N robots of one model in one world; rows are reset, observed and moved independently.
+
+    ``weights``: :class:`~subsume.sim.fitness.Weights` or a mapping of some of K1, K2, K3,
+    K4, K6 (the rest keep the defaults of :mod:`subsume.sim.fitness`)."""
 
     def __init__(
         self,
@@ -64,108 +54,92 @@ class Batch:
         obs: str = "bits",
         max_steps: int = 300,
         noise: bool = True,
-        weights: Mapping[str, float] | None = None,
+        weights: Weights | Mapping[str, float] | None = None,
     ):
         if obs not in ("bits", "ranges"):
             raise ValueError(f"obs must be 'bits' or 'ranges', not {obs!r}")
         if int(max_steps) < 1:
             raise ValueError(f"max_steps must be >= 1, not {max_steps!r}")
+        if isinstance(weights, Mapping) and "K5" in weights:
+            raise ValueError("K5 weighs the path similarity, which an env does not compute: leave it out")
+        self.weights = weights_from(weights)
         self.world, self.robot = resolve_world(world), load_robot(robot)
-        if self.world.goal is None:
-            raise ValueError(f"world {self.world.name} has no goal")
-        self.n, self.obs_kind, self.max_steps, self.noise = int(n), obs, int(max_steps), bool(noise)
-        w = dict(PAPER_WEIGHTS)
-        for k, v in (weights or {}).items():
-            if k not in PAPER_WEIGHTS:
-                raise ValueError(f"unknown weight {k!r} (one of {', '.join(PAPER_WEIGHTS)})")
-            w[k] = float(v)
-        self.weights = w
-        self.laser = Laser(self.world, self.robot, cull=True)
-        if obs == "ranges":
-            self.laser.set_span((0, self.robot.rays))
-        self.motion = Motion(self.world, self.robot)
-        self.poses = np.zeros((self.n, 3))
-        self.seeds = np.zeros(self.n, np.uint64)
-        self.ticks = np.zeros(self.n, np.int64)
-        self.rays = np.full((self.n, self.robot.rays), self.robot.max_range)
-        self.bits = np.zeros((self.n, len(self.robot.inputs)), np.int64)
-        self.c = _Counters(
-            np.zeros(self.n, np.int64), np.zeros(self.n, np.int64), np.zeros(self.n, np.int64), np.zeros(self.n, bool)
-        )
+        self.n, self.obs_kind, self.max_steps = int(n), obs, int(max_steps)
+        # every bit, and with "ranges" every ray (the bits do not change)
+        self.state = BatchState(self.world, self.robot, self.n, noise=noise, all_rays=obs == "ranges", keep_rays=True)
+        self.noise = self.state.noise
         self.phi = np.zeros(self.n)
-        self._goal = np.asarray(self.world.goal, dtype=np.float64)
         self._valid = np.ones(self.n, bool)
 
-    # -- state -----------------------------------------------------------------------
+    @property
+    def poses(self) -> np.ndarray:
+        return self.state.poses
+
     def dist(self, rows: np.ndarray) -> np.ndarray:
-        p = self.poses[rows]
-        return np.hypot(p[:, 0] - self._goal[0], p[:, 1] - self._goal[1])
+        return self.state.dist(rows)
 
     def _phi(self, rows: np.ndarray) -> np.ndarray:
-        w, c = self.weights, self.c
-        return w["K1"] / (self.dist(rows) + 1.0) + w["K3"] / (c.n_stuck[rows] + 1.0) + w["K4"] / (c.n_back[rows] + 1.0)
+        s = self.state
+        return potential(self.weights, s.dist(rows), s.n_stuck[rows], s.n_back[rows])
 
     def reset(self, rows: np.ndarray, starts: np.ndarray, seeds: np.ndarray) -> None:
-        starts = np.array(starts, dtype=np.float64).reshape(-1, 3)
-        check_starts(self.world, self.robot, starts)
-        starts[:, 2] = (starts[:, 2] + math.pi) % (2 * math.pi) - math.pi
-        self.poses[rows] = starts
-        self.seeds[rows] = np.asarray(seeds, dtype=np.uint64)
-        self.ticks[rows] = 0
-        for a in (self.c.n_steps, self.c.n_stuck, self.c.n_back):
-            a[rows] = 0
-        self.c.reached[rows] = self.dist(rows) <= self.world.goal_tolerance
+        self.state.reset(rows, starts, seeds)
         self.phi[rows] = self._phi(rows)
 
     def observe(self, rows: np.ndarray) -> np.ndarray:
         """Observations of ``rows`` at their current ticks: (len(rows), n_inputs) int8 or (len(rows), rays) float32."""
-        self.laser.sense(
-            self.poses, self.seeds, self.ticks, noise=self.noise, rows=rows, rays_out=self.rays, bits_out=self.bits
-        )
+        s = self.state
+        s.sense(rows)
         if self.obs_kind == "bits":
-            return self.bits[rows].astype(np.int8)
-        return self.rays[rows].astype(np.float32)
+            return s.bits[rows].astype(np.int8)
+        assert s.rays is not None
+        return s.rays[rows].astype(np.float32)
 
     def act(
         self, rows: np.ndarray, dirs: np.ndarray, mags: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """One command for each of ``rows``: (reward, terminated, truncated, hit) per row."""
+        s = self.state
         d = np.zeros(self.n, np.int64)
         m = np.zeros(self.n, np.int64)
         d[rows], m[rows] = dirs, mags
-        hit, back = self.motion.move(rows, self.poses, self.seeds, self.ticks, d, m, self._valid, self.noise)
-        self.ticks[rows] += 1
-        c = self.c
-        c.n_steps[rows] += 1
-        c.n_stuck[rows] += hit[rows]
-        c.n_back[rows] += back[rows]
-        c.reached[rows] = self.dist(rows) <= self.world.goal_tolerance
+        hit, _, _ = s.move(np.ascontiguousarray(rows, dtype=np.int64), d, m, self._valid)
         phi = self._phi(rows)
         reward = phi - self.phi[rows]
         self.phi[rows] = phi
-        terminated = c.reached[rows].copy()
-        truncated = ~terminated & (c.n_steps[rows] >= self.max_steps)
+        terminated = s.reached[rows].copy()
+        truncated = ~terminated & (s.n_steps[rows] >= self.max_steps)
         done = terminated | truncated
-        reward[done] += self.weights["K2"] / c.n_steps[rows][done]
+        w = self.weights
+        reward[done] += w.K2 / s.n_steps[rows][done]
+        if w.K6:
+            reward[terminated] += w.K6
         return reward, terminated, truncated, hit[rows]
 
     def info(self, i: int) -> dict[str, Any]:
-        c = self.c
+        s = self.state
         return {
-            "n_steps": int(c.n_steps[i]),
-            "n_stuck": int(c.n_stuck[i]),
-            "n_back": int(c.n_back[i]),
-            "dist_dest": float(self.dist(np.array([i]))[0]),
-            "reached": bool(c.reached[i]),
-            "tick": int(self.ticks[i]),
-            "pose": tuple(self.poses[i].tolist()),
+            "n_steps": int(s.n_steps[i]),
+            "n_stuck": int(s.n_stuck[i]),
+            "n_back": int(s.n_back[i]),
+            "dist_dest": float(s.dist(np.array([i]))[0]),
+            "reached": bool(s.reached[i]),
+            "tick": int(s.ticks[i]),
+            "pose": tuple(s.poses[i].tolist()),
         }
 
     def fitness(self, i: int) -> float:
-        """The paper's fitness of robot i's episode so far (without K5 * Path)."""
-        c, w = self.c, self.weights
-        rows = np.array([i])
-        return float(self._phi(rows)[0] + w["K2"] / max(int(c.n_steps[i]), 1))
+        """Robot i's fitness of its episode so far (:func:`subsume.sim.fitness.combine`, without K5 * Path)."""
+        s, rows = self.state, np.array([i])
+        terms = {
+            "dist": s.dist(rows),
+            "steps": s.n_steps[rows].astype(np.float64),
+            "stuck": s.n_stuck[rows].astype(np.float64),
+            "back": s.n_back[rows].astype(np.float64),
+            "path": np.zeros(1),
+            "reached": s.reached[rows].astype(np.float64),
+        }
+        return float(combine(self.weights, terms)[0])
 
     def choose(self, rng: np.random.Generator, options: Mapping[str, Any] | None) -> tuple[np.ndarray, int]:
         """(start, noise seed) for one reset: from ``options`` or drawn from ``rng``."""

@@ -14,7 +14,7 @@ import numpy as np
 
 from subsume.engine import BatchMachine
 from subsume.layer import unpack_fields
-from subsume.sim.episodes import require_motor
+from subsume.sim.control import require_motor
 from subsume.sim.robot import Robot, load_robot
 from subsume.stack import Stack
 

@@ -106,8 +106,8 @@ class NavigateVectorEnv(VectorEnv):
         return self.sim.observe(self._all), reward, term, trunc, self._infos()
 
     def _infos(self) -> dict[str, Any]:
-        c = self.sim.c
-        info: dict[str, Any] = {k: getattr(c, k).copy() for k in _INFO}
+        state = self.sim.state
+        info: dict[str, Any] = {k: getattr(state, k).copy() for k in _INFO}
         info["dist_dest"] = self.sim.dist(self._all)
         for k in list(info):
             info["_" + k] = np.ones(self.num_envs, bool)

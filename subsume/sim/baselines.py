@@ -2,7 +2,7 @@
 
 A baseline is not a stack: it reads the true pose and the world's segments (the planner's
 view) and gives each robot a motor command ``(dir, mag)`` per tick. It runs through
-:func:`subsume.sim.episodes.run_episodes` (``controller=``), so it moves under the same
+:func:`subsume.sim.episodes.run_episodes` as a controller (:mod:`subsume.sim.control`), so it moves under the same
 motion model, advance/turn noise, contact handling and hit counting as a stack, on the
 same starts, goals and seeds: the comparison is the controllers', not the dice's.
 
@@ -26,6 +26,7 @@ from typing import Any
 import numpy as np
 
 from subsume.errors import UserError
+from subsume.sim.episodes import Episodes, run_episodes
 from subsume.sim.planning import (
     EPS1,
     ETA,
@@ -88,6 +89,10 @@ class PotentialFields:
             self.dirs[b], self.mags[b] = self.command(int(b), poses[b])
         return self.dirs, self.mags, self.valid
 
+    def probes(self) -> dict[str, np.ndarray]:
+        """None: its state is the pose it reads."""
+        return {}
+
 
 class PotentialFieldsMap(PotentialFields):
     """Potential fields between Dijkstra waypoints over the topological map."""
@@ -136,10 +141,6 @@ def run_baseline(
     max_steps: int,
     noise: bool = True,
     **kw: Any,
-):  # -> Episodes
-    """``run_episodes`` with the named baseline in place of a stack."""
-    from subsume.sim.episodes import run_episodes
-
-    return run_episodes(
-        None, world, robot, starts, seeds, max_steps=max_steps, noise=noise, controller=baseline(name), **kw
-    )
+) -> Episodes:
+    """``run_episodes`` with the named baseline as the controller."""
+    return run_episodes(baseline(name), world, robot, starts, seeds, max_steps=max_steps, noise=noise, **kw)

@@ -153,7 +153,7 @@ def visit_order(rows: np.ndarray, poses: np.ndarray, grid) -> np.ndarray:
 
 # nogil: with a Crew, several threads run this at once, each claiming chunks of robots
 @njit(cache=True, nogil=True, error_model="numpy")
-def _sense_rows(
+def sense_rows(
     order,
     ctrl,
     chunk,
@@ -331,7 +331,7 @@ class Laser:
         order = visit_order(np.ascontiguousarray(rows, dtype=np.int64), poses, self.grid)
         share(
             crew,
-            _sense_rows,
+            sense_rows,
             len(order),
             SENSE_CHUNK,
             lambda ctrl, chunk: self.kernel_args(order, ctrl, chunk, poses, seeds, ticks, noise, rays_out, bits_out),

@@ -16,6 +16,7 @@ Uniform noise of scale ``s`` is uniform on ``[-s, s]``.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from statistics import NormalDist
 
 import numpy as np
@@ -123,6 +124,6 @@ def sample(kind: str, scale: float, seeds: np.ndarray | int, tick: int, stream: 
     return _sample(NOISE_KINDS.index(kind), float(scale), seeds, int(tick), int(stream), int(n), GAUSS_KNOTS)
 
 
-def as_seeds(seeds: np.ndarray | list[int] | int) -> np.ndarray:
+def as_seeds(seeds: np.ndarray | Sequence[int] | int) -> np.ndarray:
     """Seeds as the uint64 array the kernels take (negative ints wrap, as in two's complement)."""
     return np.atleast_1d(np.asarray(seeds, dtype=np.int64)).view(np.uint64).copy()

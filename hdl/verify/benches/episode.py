@@ -14,7 +14,8 @@ from typing import Any
 
 from subsume.engine import Machine
 from subsume.layer import unpack_fields
-from subsume.sim.episodes import RobotEnv, require_motor
+from subsume.sim.control import require_motor
+from subsume.sim.robot_env import RobotEnv
 from subsume.sim.world_spec import load_world
 from subsume.stack import Stack
 
