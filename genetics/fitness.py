@@ -26,9 +26,9 @@ from typing import Any
 
 import numpy as np
 
-from subsume.genetics.config import Weights
+from subsume.sim.fitness import TERMS, Weights, best_possible, combine
 
-TERMS = ("dist", "steps", "stuck", "back", "path", "reached")
+__all__ = ["TERMS", "ScenarioSet", "Weights", "best_possible", "combine", "episode_terms", "make_scenarios"]
 
 
 @dataclass
@@ -81,20 +81,3 @@ def episode_terms(episodes: Any, scenario_index: np.ndarray, scenarios: Scenario
         "path": path,
         "reached": np.asarray(episodes.reached, dtype=np.float64),
     }
-
-
-def combine(weights: Weights, terms: dict[str, np.ndarray]) -> np.ndarray:
-    """The paper's formula on per-episode terms."""
-    return (
-        weights.K1 / (terms["dist"] + 1.0)
-        + weights.K2 / np.maximum(terms["steps"], 1.0)
-        + weights.K3 / (terms["stuck"] + 1.0)
-        + weights.K4 / (terms["back"] + 1.0)
-        + weights.K5 * terms["path"]
-        + weights.K6 * terms["reached"]
-    )
-
-
-def best_possible(weights: Weights) -> float:
-    """An upper bound (DistDest 0, one step, no hits or backs, identical path, reached)."""
-    return weights.K1 + weights.K2 + weights.K3 + weights.K4 + weights.K5 + weights.K6
