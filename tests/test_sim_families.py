@@ -27,7 +27,7 @@ def test_each_family_is_seeded_solvable_and_recorded(family):
 
 
 def test_straight_line_blocked_in_most_worlds():
-    worlds = fam.generate_set("all", 25, seed=3)
+    worlds = fam.generate_set("all", 25, 3)
     blocked = sum(not visible(w, np.array(w.starts[0][:2]), np.array(w.goal), 0.05) for w in worlds)
     assert blocked >= 20
     assert {fam.family_of(w) for w in worlds} == set(fam.TEST_FAMILIES)
@@ -144,3 +144,44 @@ def test_robot_diameter_sets_the_solvability_check(tmp_path):
     )
     w = load_world(next(out.iterdir()))
     assert "diameter=0.42" in w.notes and solvable(w, 0.42)
+
+
+def test_parameters_have_ranges_in_every_front_end():
+    for family, params, what in [
+        ("baffles", {"count": 100_000_000}, "count = 100000000 is out of range"),
+        ("clutter", {"starts": 100_000_000}, "starts = 100000000 is out of range"),
+        ("rooms", {"grid": [1000, 1000]}, "grid = 1000,1000 is out of range"),
+        ("maze", {"cell": 0.001}, "cell = 0.001 is out of range"),
+        ("clutter", {"box": [0.4, 0.1]}, "box is [smallest, largest]"),
+        ("doors", {"walls": 2.5}, "whole numbers"),
+    ]:
+        with pytest.raises(UserError, match=what.replace("[", r"\[").replace("]", r"\]")):
+            fam.generate(family, 1, **params)
+    with pytest.raises(UserError, match="1 to 10000 worlds"):
+        fam.generate_set("clutter", 10**8, 1)
+    with pytest.raises(UserError, match="count must be a whole number"):
+        fam.from_spec({"family": "clutter", "count": 100_000_000})
+    with pytest.raises(UserError, match="count = 50 is out of range"):
+        fam.from_spec({"family": "baffles", "count": 2, "params": {"count": 50}})
+
+
+def test_a_parameter_named_like_an_argument_is_a_parameter():
+    (w,) = fam.generate_set("baffles", 1, 2, count=5)  # the baffles' count, not the set's
+    assert sum(o.name.startswith("baffle") for o in w.obstacles) == 5
+    assert "count=5" in w.notes
+
+
+def test_all_is_the_six_families_and_combines_with_others():
+    assert [f for f, _ in fam.recipes("all")] == list(fam.FAMILIES) and "maze" in fam.FAMILIES
+    assert [f for f, _ in fam.recipes("all,maze")] == [*fam.FAMILIES, "maze"]
+    assert [f for f, _ in fam.recipes(["doors", "all"])][:2] == ["doors", "clutter"]
+
+
+@pytest.mark.parametrize("k", range(len(fam.HARD)))
+def test_the_hard_preset_gives_solvable_worlds_of_its_kind(k):
+    family, params = fam.HARD[k]
+    worlds = fam.generate_set("hard", len(fam.HARD) * 2, 5)
+    for w in worlds[k :: len(fam.HARD)]:
+        assert fam.family_of(w) == family and solvable(w, 0.10)
+        for key, value in params.items():
+            assert f"{key}={fam.format_param(value)}" in w.notes

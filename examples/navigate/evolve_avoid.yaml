@@ -4,11 +4,11 @@
 #       --write examples/navigate/avoid_over_seek.yaml --force
 evolve: navigate-avoid
 train:
-  generate: {family: all, count: 12, seed: 21}
+  generate: {family: [clutter, baffles, doors, rooms, u-trap], count: 12, seed: 21}
   resample: 0                    # one sample: parents keep their scores (half the simulation)
   starts: 2
 validation:
-  generate: {family: all, count: 10, seed: 22}
+  generate: {family: [clutter, baffles, doors, rooms, u-trap], count: 10, seed: 22}
   starts: 2
 layer:
   states: 1                      # 8 words over F, L, R: larger geometries did worse in 20 generations

@@ -4,11 +4,11 @@
 #       --workers 2 --write examples/navigate/stack_evolved.yaml --force
 evolve: navigate-follow
 train:
-  generate: {family: all, count: 20, seed: 31}
+  generate: {family: [clutter, baffles, doors, rooms, u-trap], count: 20, seed: 31}
   resample: 0                    # one sample: parents keep their scores
   starts: 2
 validation:
-  generate: {family: all, count: 30, seed: 32}   # large: 20 scenarios let a lucky table win
+  generate: {family: [clutter, baffles, doors, rooms, u-trap], count: 30, seed: 32}   # large: 20 scenarios let a lucky table win
   starts: 2
 layer:
   states: 5                      # free; following a wall on the right (+ just turned); the same on the left

@@ -1,6 +1,6 @@
 """World families: seeded generators of test and training worlds (issue 8).
 
-``generate(family, seed, **params)`` gives one :class:`~subsume.sim.world.World`; the same
+``generate(family, seed, /, **params)`` gives one :class:`~subsume.sim.world.World`; the same
 family, seed and parameters give the same world on every machine (numpy's PCG64). Each
 family lays out its obstacles with the start area on the left and the goal area on the
 right of a ``size`` arena; then the whole world is turned by one of the arena's
@@ -16,7 +16,12 @@ Families and their parameters (``defaults(family)`` lists them with their values
   different rooms;
 * ``u-trap``: a U of inner ``width`` and ``depth`` that opens toward the start, between
   start and goal: heading straight for the goal drives into it;
-* ``maze``: a perfect maze of ``cell``-metre cells (outside the issue's floors).
+* ``maze``: a perfect maze of ``cell``-metre cells.
+
+``all`` names the six; ``hard`` is a preset of four that today's navigator finds hard, each
+a family with harder parameters (:data:`HARD`): doors of 0.22 m, clutter at density 0.25,
+mazes of 0.35 m cells, and 5 x 5 m rooms in a 3 x 3 grid with 0.3 m doors. Every numeric
+parameter has a range (:data:`RANGES`), in spec files as on the command line.
 
 Common parameters: ``size`` [w, h] (m), ``starts`` (how many start poses), ``heading``
 (``random`` or ``goal``: the starts' headings), ``tolerance`` (goal radius), ``diameter``
@@ -34,13 +39,21 @@ from __future__ import annotations
 
 import math
 import os
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from subsume.errors import UserError
+from subsume.sim.family_params import (
+    RANGES,
+    check_family,
+    defaults,
+    format_param,
+    parse_params,
+    validated,
+)
 from subsume.sim.layouts import LAYOUTS, Layout
 from subsume.sim.planning import visible
 from subsume.sim.solvable import solvable
@@ -50,6 +63,9 @@ from subsume.sim.world_write import save_world, world_to_dict, world_yaml
 
 __all__ = [
     "FAMILIES",
+    "HARD",
+    "MAX_WORLDS",
+    "RANGES",
     "TEST_FAMILIES",
     "defaults",
     "family_of",
@@ -57,6 +73,7 @@ __all__ = [
     "generate",
     "generate_set",
     "parse_params",
+    "recipes",
     "save_world",
     "set_seed",
     "world_from_dict",
@@ -65,64 +82,17 @@ __all__ = [
     "write_set",
 ]
 
-COMMON = {
-    "size": [3.0, 2.0],
-    "starts": 5,
-    "heading": "random",
-    "tolerance": 0.15,
-    "diameter": 0.10,
-    "blocked": 0.9,
-    "flip": True,
-}
 ATTEMPTS = 60
-
-
 FAMILIES = tuple(LAYOUTS)
-TEST_FAMILIES = ("clutter", "baffles", "doors", "rooms", "u-trap")  # the issue's floors; maze is extra
-
-
-def defaults(family: str) -> dict[str, Any]:
-    """Every parameter of a family with its default value."""
-    _check_family(family)
-    return {**COMMON, **LAYOUTS[family][1]}
-
-
-def _check_family(family: str) -> None:
-    if family not in LAYOUTS:
-        raise UserError(f"unknown world family {family!r} (one of {', '.join(FAMILIES)})")
-
-
-def _params(family: str, params: dict[str, Any]) -> dict[str, Any]:
-    p = defaults(family)
-    for k, v in params.items():
-        if k not in p:
-            raise UserError(f"family {family} has no parameter {k!r} (it has {', '.join(sorted(p))})")
-        d = p[k]
-        if isinstance(d, list):
-            if not isinstance(v, (list, tuple)) or len(v) != len(d):
-                raise UserError(f"{family}: {k} is a list of {len(d)} numbers, got {v!r}")
-            v = [type(x)(y) for x, y in zip(d, v)]
-        elif isinstance(d, bool):
-            if not isinstance(v, bool):
-                raise UserError(f"{family}: {k} is true or false, got {v!r}")
-        elif isinstance(d, (int, float)):
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
-                raise UserError(f"{family}: {k} is a non-negative number, got {v!r}")
-            v = type(d)(v) if isinstance(d, float) or float(v).is_integer() else v
-        elif k == "heading" and v not in ("random", "goal"):
-            raise UserError(f"{family}: heading is random or goal, got {v!r}")
-        p[k] = v
-    w, h = p["size"]
-    if w < 1.2 or h < 1.0:
-        raise UserError(f"{family}: size {w:g} x {h:g} m is too small (at least 1.2 x 1.0)")
-    if p["starts"] < 1:
-        raise UserError(f"{family}: starts must be at least 1")
-    if not 0 <= p["blocked"] <= 1:
-        raise UserError(f"{family}: blocked is a share between 0 and 1")
-    if p["tolerance"] <= 0 or p["diameter"] <= 0:
-        raise UserError(f"{family}: tolerance and diameter must be positive")
-    return p
-
+TEST_FAMILIES = FAMILIES  # what ``all`` names
+# families at parameters that break today's navigator; ``hard`` names them, in this order
+HARD: tuple[tuple[str, dict[str, Any]], ...] = (
+    ("doors", {"door": 0.22}),
+    ("clutter", {"density": 0.25}),
+    ("maze", {"cell": 0.35}),
+    ("rooms", {"size": [5.0, 5.0], "grid": [3, 3], "door": 0.30}),
+)
+MAX_WORLDS = 10_000  # in one set
 
 # -------------------------------------------------------------------------------------
 # the arena's symmetries: x' = ..., applied to points and boxes; 90-degree turns swap w and h
@@ -140,12 +110,6 @@ def _transform(k: int, w: float, h: float) -> tuple[Callable[[float, float], tup
         lambda x, y: (h - y, w - x),
     ]
     return ops[k], (w if k < 4 else h), (h if k < 4 else w)
-
-
-def _map_heading(k: int, th: float) -> float:
-    c, s = math.cos(th), math.sin(th)
-    vec = [(c, s), (-c, s), (c, -s), (-c, -s), (s, c), (-s, c), (s, -c), (-s, -c)][k]
-    return math.atan2(vec[1], vec[0])
 
 
 def _r3(v: float) -> float:
@@ -204,7 +168,7 @@ def _build(family: str, seed: int, p: dict, rng: np.random.Generator, attempt: i
     doc["goal"] = {"at": [_r3(goal[0]), _r3(goal[1])], "tolerance": _r3(p["tolerance"])}
     doc["notes"] = "generated: " + " ".join(
         [f"family={family}", f"seed={seed}", f"attempt={attempt}", f"symmetry={k}"]
-        + [f"{k_}={_fmt(v)}" for k_, v in p.items()]
+        + [f"{k_}={format_param(v)}" for k_, v in p.items()]
     )
     world = _world(doc)
     if any(world.clearance(s) < r + 0.01 or world.inside_obstacle(s) for s in starts):
@@ -212,14 +176,6 @@ def _build(family: str, seed: int, p: dict, rng: np.random.Generator, attempt: i
     if not solvable(world, p["diameter"]):
         return None
     return world
-
-
-def _fmt(v: Any) -> str:
-    if isinstance(v, (list, tuple)):
-        return ",".join(_fmt(x) for x in v)
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    return f"{v:g}" if isinstance(v, float) else str(v)
 
 
 def _free_point(world: World, b: Sequence[float], clear: float, rng: np.random.Generator) -> tuple[float, float] | None:
@@ -238,10 +194,10 @@ def world_from_dict(doc: dict, file: str | None = None) -> World:
 _world = world_from_dict
 
 
-def generate(family: str, seed: int, **params: Any) -> World:
+def generate(family: str, seed: int, /, **params: Any) -> World:
     """One world of ``family`` for ``seed`` (deterministic), checked solvable; see the module doc."""
-    _check_family(family)
-    p = _params(family, params)
+    check_family(family)
+    p = validated(family, params)
     for attempt in range(ATTEMPTS):
         rng = np.random.default_rng([int(seed), attempt, FAMILIES.index(family)])
         world = _build(family, int(seed), p, rng, attempt)
@@ -258,31 +214,43 @@ def set_seed(seed: int, index: int) -> int:
     return int(seed) * 100003 + int(index)
 
 
-def _family_list(family: str | Sequence[str]) -> list[str]:
-    if isinstance(family, str):
-        fams = list(TEST_FAMILIES) if family == "all" else [f.strip() for f in family.split(",") if f.strip()]
-    else:
-        fams = list(family)
-    for f in fams:
-        _check_family(f)
-    if not fams:
+def recipes(family: str | Sequence[str]) -> list[tuple[str, dict[str, Any]]]:
+    """The (family, preset parameters) a set takes in turn: names, comma lists, ``all`` and ``hard``."""
+    names = [f.strip() for f in family.split(",")] if isinstance(family, str) else [str(f) for f in family]
+    out: list[tuple[str, dict[str, Any]]] = []
+    for name in (n for n in names if n):
+        if name == "all":
+            out += [(f, {}) for f in TEST_FAMILIES]
+        elif name == "hard":
+            out += [(f, dict(p)) for f, p in HARD]
+        else:
+            check_family(name)
+            out.append((name, {}))
+    if not out:
         raise UserError("no world family given")
-    return fams
+    return out
 
 
-def generate_set(family: str | Sequence[str], count: int, seed: int, **params: Any) -> list[World]:
-    """``count`` worlds, families taken in turn (``"all"`` = the five test families)."""
-    fams = _family_list(family)
+def generate_set(family: str | Sequence[str], count: int, seed: int, /, **params: Any) -> list[World]:
+    """``count`` worlds, the :func:`recipes` of ``family`` taken in turn (``"all"``: the six families)."""
+    if not 1 <= int(count) <= MAX_WORLDS:
+        raise UserError(f"a set holds 1 to {MAX_WORLDS} worlds, not {count}")
+    plan = recipes(family)
+    fams = sorted({f for f, _ in plan})
     # with several families a parameter goes to those that have it (density to clutter only)
     for k in params:
         if not any(k in defaults(f) for f in fams):
             raise UserError(f"no family of {', '.join(fams)} has a parameter {k!r}")
-    own = {f: {k: v for k, v in params.items() if k in defaults(f)} for f in fams}
-    return [generate(fams[i % len(fams)], set_seed(seed, i), **own[fams[i % len(fams)]]) for i in range(int(count))]
+    worlds = []
+    for i in range(int(count)):
+        f, preset = plan[i % len(plan)]
+        own = {**preset, **{k: v for k, v in params.items() if k in defaults(f)}}
+        worlds.append(generate(f, set_seed(seed, i), **own))
+    return worlds
 
 
 def write_set(
-    family: str | Sequence[str], count: int, seed: int, out_dir: str | os.PathLike, **params: Any
+    family: str | Sequence[str], count: int, seed: int, out_dir: str | os.PathLike, /, **params: Any
 ) -> list[Path]:
     """Write ``generate_set(...)`` to ``out_dir`` as ``NNN-family.yaml``; returns the paths."""
     out = Path(out_dir)
@@ -301,31 +269,6 @@ def family_of(world: World) -> str | None:
                 if tok.startswith("family="):
                     return tok.split("=", 1)[1]
     return None
-
-
-def parse_params(items: Iterable[str]) -> dict[str, Any]:
-    """``k=v`` strings (the CLI's ``--param``) to values: numbers, lists ``a,b``, true/false, words."""
-    out: dict[str, Any] = {}
-    for item in items:
-        if "=" not in item:
-            raise UserError(f"--param wants k=v, got {item!r}")
-        k, v = item.split("=", 1)
-        vals = [_value(x) for x in v.split(",")]
-        out[k.strip()] = vals if len(vals) > 1 else vals[0]
-    return out
-
-
-def _value(text: str) -> Any:
-    t = text.strip()
-    if t.lower() in ("true", "false"):
-        return t.lower() == "true"
-    try:
-        return int(t)
-    except ValueError:
-        try:
-            return float(t)
-        except ValueError:
-            return t
 
 
 SPEC_KEYS = {"family", "count", "seed", "params"}
@@ -347,10 +290,12 @@ def from_spec(spec: Any, seed: int | None = None) -> list[World]:
     if "family" not in spec:
         raise UserError("a world generator spec needs family: (a name, a list, or all)")
     count = spec.get("count", 10)
-    if isinstance(count, bool) or not isinstance(count, int) or count < 1:
-        raise UserError(f"count must be a positive integer, got {count!r}")
+    if isinstance(count, bool) or not isinstance(count, int) or not 1 <= count <= MAX_WORLDS:
+        raise UserError(f"count must be a whole number from 1 to {MAX_WORLDS}, got {count!r}")
     params = spec.get("params") or {}
     if not isinstance(params, dict):
         raise UserError("params is a mapping of family parameters")
     s = spec.get("seed", 1) if seed is None else seed
+    if isinstance(s, bool) or not isinstance(s, int) or not 0 <= s < 2**31:
+        raise UserError(f"seed must be a whole number from 0 to 2^31 - 1, got {s!r}")
     return generate_set(spec["family"], count, int(s), **dict(params))
