@@ -50,7 +50,7 @@ EXTRA_OF = {
     "pymunk": "sim",
     "numba": "sim",
     "matplotlib": "viz",
-    "rich": "viz",
+    "rich": "sim",
     "rerun": "viz",
     "amaranth": "hdl",
     "amaranth_boards": "hdl",

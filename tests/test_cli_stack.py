@@ -44,6 +44,15 @@ def test_graph_png_and_dot(tmp_path):
     assert dominant[0].get_style() == "dashed"
 
 
+def test_graph_without_o_prints_dot_and_writes_nothing(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    assert main(["graph", str(ROOT / "examples" / "three_layers.yaml")]) == 0
+    assert capsys.readouterr().out.startswith('digraph "arrive-avoid-seek"')
+    assert list(tmp_path.iterdir()) == []
+    assert main(["graph", str(ROOT / "examples" / "three_layers.yaml"), "-o", "x.jpg"]) == 2
+    assert "unknown picture format '.jpg'" in capsys.readouterr().err and list(tmp_path.iterdir()) == []
+
+
 def test_table_prints_table_i(capsys):
     assert main(["table", str(ROOT / "layers" / "avoider_paper.yaml"), "--states", "2"]) == 0
     lines = capsys.readouterr().out.splitlines()
@@ -56,6 +65,14 @@ def test_table_prints_table_i(capsys):
 def test_table_needs_layer_for_a_stack(capsys):
     assert main(["table", str(ROOT / "examples" / "avoid.yaml")]) == 2
     assert "--layer" in capsys.readouterr().err
+
+
+def test_table_refuses_flags_that_would_do_nothing(capsys):
+    layer = str(ROOT / "layers" / "avoider_paper.yaml")
+    assert main(["table", layer, "--states", "2", "--format", "hex"]) == 2
+    assert "--format hex prints every address" in capsys.readouterr().err
+    assert main(["table", layer, "-o", "x.yaml"]) == 2
+    assert "give --minimise too" in capsys.readouterr().err
 
 
 def test_schema_accepts_every_example_and_rejects_a_bad_key(tmp_path, capsys):

@@ -1,4 +1,4 @@
-"""run / scan / plan refuse bad inputs with a clear message and exit 2 (issue 10 item 6, issue 12).
+"""run / scan / plan refuse bad inputs with a clear message and exit 2, before any work.
 
 Each probe is what a careless user types. It must end as ``error: ...`` (ours) or
 ``COMMAND: error: argument ...`` (argparse) on standard error, exit status 2, no
@@ -14,7 +14,7 @@ from subsume.cli.main import main
 ROOT = Path(__file__).resolve().parent.parent
 PAPER = ROOT / "examples/paper"
 STACK, WORLD = str(PAPER / "stack.yaml"), str(PAPER / "world.yaml")
-RUN = ["run", STACK, "--world", WORLD, "--no-png", "--no-rrd", "--steps", "5"]
+RUN = ["run", STACK, "--world", WORLD, "--steps", "5"]
 
 
 def probe(argv: list[str], capsys) -> tuple[int, str]:
@@ -42,8 +42,11 @@ RUN_PROBES = {
     "trials negative": (["--trials", "-3"], "argument --trials"),
     "trials zero": (["--trials", "0"], "argument --trials"),
     "trials x steps": (["--trials", "1000000", "--steps", "300"], "robot-steps"),
-    "rays-at beyond the steps": (["--rays-at", "50"], "--rays-at 50"),
+    "rays-at beyond the steps": (["--png", "x.png", "--rays-at", "50"], "--rays-at 50"),
     "rays-at negative": (["--rays-at", "-1"], "argument --rays-at"),
+    # a flag that would do nothing in the combination given
+    "rays-at without a picture": (["--rays-at", "3"], "--rays-at draws the laser in the picture"),
+    "seed without noise": (["--seed", "3", "--no-noise"], "--no-noise switches it off"),
 }
 
 
@@ -65,11 +68,11 @@ def test_run_output_paths(tmp_path, monkeypatch, capsys):
     missing = Path("/nonexistent-subsume-probe")
     assert not missing.exists()
     for extra, message in (
-        (["--png", f"{missing}/dir/x.png", "--no-rrd"], "does not exist"),
-        (["--rrd", f"{missing}/x.rrd", "--no-png"], "does not exist"),
-        (["--png", str(tmp_path), "--no-rrd"], "is a directory"),
+        (["--png", f"{missing}/dir/x.png"], "does not exist"),
+        (["--rrd", f"{missing}/x.rrd"], "does not exist"),
+        (["--png", str(tmp_path)], "is a directory"),
         (["--png", "same", "--rrd", "same"], "name one file"),
-        (["--png", "f/x.png", "--no-rrd"], "is not a directory"),
+        (["--png", "f/x.png"], "is not a directory"),
     ):
         if extra[1] == "f/x.png":
             (tmp_path / "f").write_text("a file, not a directory")
@@ -86,6 +89,8 @@ SCAN_PROBES = {
     "pose in a wall": (["--pose", "0.01", "1.0", "0"], "less than the robot's radius"),
     "tick negative": (["--pose", "0.5", "1", "0", "--tick", "-1"], "argument --tick"),
     "seed negative": (["--pose", "0.5", "1", "0", "--seed", "-7"], "argument --seed"),
+    "seed without noise": (["--pose", "0.5", "1", "0", "--seed", "7"], "give --noise too"),
+    "tick without noise": (["--pose", "0.5", "1", "0", "--tick", "7"], "give --noise too"),
     "png in a missing directory": (
         ["--pose", "0.5", "1", "0", "--png", "/nonexistent-subsume-probe/s.png"],
         "does not exist",

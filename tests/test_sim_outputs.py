@@ -1,6 +1,7 @@
 """Pictures, rerun recordings and the run / scan / plan commands, on real files."""
 
 import json
+import os
 import shutil
 import subprocess
 import sys
@@ -12,12 +13,12 @@ import pytest
 
 from subsume import load_stack
 from subsume.cli.main import main
-from subsume.sim.episodes import run_episodes
+from subsume.sim.episodes import Recorder, run_episodes
 from subsume.sim.planning import reference_path
 from subsume.sim.robot import load_robot
 from subsume.sim.world_spec import load_world
 from subsume.viz.plot import plot_episodes
-from subsume.viz.record import record_episodes
+from subsume.viz.record import read_scalars, record_episodes, recording_ids
 
 ROOT = Path(__file__).resolve().parent.parent
 PAPER = ROOT / "examples/paper"
@@ -43,7 +44,7 @@ def rrd_ok(path: Path) -> str:
 def recorded():
     world, robot = load_world(PAPER / "world.yaml"), load_robot("paper")
     stack = load_stack(ROOT / "examples/three_layers.yaml")
-    ep = run_episodes(stack, world, robot, np.array(world.starts[:2]), [1, 2], max_steps=30, record=True)
+    ep = run_episodes(stack, world, robot, np.array(world.starts[:2]), [1, 2], max_steps=30, observers=[Recorder()])
     return stack, world, robot, ep
 
 
@@ -62,7 +63,7 @@ def test_plot_episodes_png(tmp_path, recorded):
     # without recorded rays the laser is recast for the poses
     quiet = run_episodes(stack, world, robot, np.array(world.starts[:1]), [1], max_steps=5)
     png_shape(plot_episodes(tmp_path / "q.png", world, quiet, rays_at=[2], robot=robot))
-    with pytest.raises(ValueError, match="record=True"):
+    with pytest.raises(ValueError, match="observed by a Recorder"):
         plot_episodes(tmp_path / "x.png", world, quiet, rays_at=[2])
 
 
@@ -91,9 +92,28 @@ def test_record_episodes_rrd(tmp_path, recorded):
         "/robots/0/motor/dir",
         "/world/obstacles",
         "/world/reference",
+        "/robots/0/trajectory",
+        "/robots/1/heading",
     ):
         assert entity in listing, entity
-    with pytest.raises(ValueError, match="record=True"):
+    # what the module docstring names is what the file holds
+    import subsume.viz.record as record
+
+    for entity in ("robots/<b>/trajectory", "robots/<b>/pose", "world/arena", "world/goal/tolerance"):
+        assert entity in record.__doc__, entity
+    assert "robots/<b>/path" not in record.__doc__
+    # read back from Python with rerun-sdk alone: the scalars are the recorded ticks
+    scalars = read_scalars(out)
+    n = int(ep.lengths[0]) - 1
+    assert np.array_equal(scalars["robots/0/hit"], ep.ticks["hit"][0, :n].astype(float))
+    assert np.array_equal(scalars["robots/1/layers/avoid/state"], ep.ticks["state/avoid"][1, : int(ep.lengths[1]) - 1])
+    assert np.array_equal(scalars["robots/0/inputs/GL"], ep.ticks["bits"][0, :n, ep.input_names.index("GL")])
+    # every recording has an id of its own, so two of them opened together stay apart
+    again = record_episodes(tmp_path / "again.rrd", stack, world, robot, ep)
+    (first,), (second,) = recording_ids(out), recording_ids(again)
+    assert first != second and len(first) == 36
+    assert recording_ids(record_episodes(tmp_path / "fixed.rrd", stack, world, robot, ep, recording_id="r1")) == ["r1"]
+    with pytest.raises(ValueError, match="observed by a Recorder"):
         record_episodes(
             tmp_path / "x.rrd",
             stack,
@@ -105,52 +125,40 @@ def test_record_episodes_rrd(tmp_path, recorded):
 
 def test_run_command(tmp_path, monkeypatch, capsys):
     monkeypatch.chdir(tmp_path)
-    rc = main(
-        [
-            "run",
-            str(PAPER / "stack.yaml"),
-            "--world",
-            str(PAPER / "world.yaml"),
-            "--trials",
-            "3",
-            "--steps",
-            "40",
-            "--seed",
-            "5",
-            "--json",
-        ]
-    )
+    base = ["run", str(PAPER / "stack.yaml"), "--world", str(PAPER / "world.yaml")]
+    rc = main([*base, "--trials", "3", "--steps", "40", "--seed", "5", "--json", "--png", "p.png", "--rrd", "r.rrd"])
     assert rc == 0
     out = json.loads(capsys.readouterr().out)
     assert out["robot"] == "paper" and out["summary"]["trials"] == 3 and len(out["trials"]) == 3
     row = out["trials"][0]
     assert set(row) >= {"dist_dest", "n_steps", "n_stuck", "n_back", "reached", "path", "seed", "start"}
     assert row["seed"] == 5 and 0 < row["path"] <= 1
-    png, rrd = tmp_path / "paper-avoider-paper.png", tmp_path / "paper-avoider-paper.rrd"
-    assert [str(png.name), str(rrd.name)] == [Path(p).name for p in out["files"]]
-    png_shape(png)
-    rrd_ok(rrd)
+    assert out["files"] == ["p.png", "r.rrd"]
+    png_shape(tmp_path / "p.png")
+    rrd_ok(tmp_path / "r.rrd")
+    # nothing is written unless asked, and the numbers do not depend on the pictures
+    (tmp_path / "p.png").unlink()
+    (tmp_path / "r.rrd").unlink()
+    assert main([*base, "--trials", "3", "--steps", "40", "--seed", "5", "--json"]) == 0
+    quiet = json.loads(capsys.readouterr().out)
+    assert quiet["files"] == [] and quiet["trials"] == out["trials"] and list(tmp_path.iterdir()) == []
     # the table form, other output paths (in a directory that exists: a missing one is refused)
     (tmp_path / "a").mkdir()
-    rc = main(
-        [
-            "run",
-            str(PAPER / "stack.yaml"),
-            "--world",
-            str(PAPER / "world.yaml"),
-            "--trials",
-            "2",
-            "--steps",
-            "20",
-            "--png",
-            "a/b.png",
-            "--no-rrd",
-            "--no-noise",
-        ]
-    )
+    rc = main([*base, "--trials", "2", "--steps", "20", "--png", "a/b.png", "--no-noise"])
     assert rc == 0 and (tmp_path / "a/b.png").exists()
     text = capsys.readouterr().out
     assert "DistDest" in text and "reached 0/2" in text
+
+
+def test_run_tables_keep_whole_lines_in_a_log(tmp_path):
+    """Piped into a file, the table is as wide as its cells, not cut to 80 columns."""
+    env = {**os.environ, "COLUMNS": ""}
+    env.pop("COLUMNS")
+    argv = ["run", str(PAPER / "stack.yaml"), "--world", str(PAPER / "world.yaml"), "--steps", "5"]
+    res = subprocess.run([sys.executable, "-m", "subsume.cli", *argv], capture_output=True, text=True, env=env)
+    assert res.returncode == 0, res.stderr
+    assert "…" not in res.stdout and "start x y θ" in res.stdout
+    assert max(map(len, res.stdout.splitlines())) > 80
 
 
 def test_scan_command(tmp_path, capsys):
@@ -191,8 +199,6 @@ def test_user_errors_exit_2(tmp_path, capsys):
                 str(PAPER / "world.yaml"),
                 "--robot",
                 "paper4",
-                "--no-png",
-                "--no-rrd",
             ]
         )
         == 2

@@ -261,8 +261,6 @@ def test_run_and_plan_answer_on_a_world_of_200_obstacles(tmp_path, capsys):
                 str(path),
                 "--steps",
                 "5",
-                "--no-png",
-                "--no-rrd",
                 "--json",
             ]
         )

@@ -1,4 +1,4 @@
-"""Argument types with ranges, shared by every command.
+"""Argument types with ranges, and the help format, shared by every command.
 
 Each function here is an ``argparse`` ``type=``: it turns the text a user typed into a
 number, or raises :class:`argparse.ArgumentTypeError`, which argparse reports as
@@ -9,6 +9,9 @@ allocating gigabytes or running for hours before anything is said.
 
 The product of two sizes (trials × steps) is checked by :func:`check_budget` once both
 are known, before anything is allocated.
+
+Every parser of ``subsume`` is a :class:`Parser`, whose help shows each option's default
+(:class:`HelpFormatter`), so a command's help never has to repeat it by hand.
 """
 
 from __future__ import annotations
@@ -16,10 +19,12 @@ from __future__ import annotations
 import argparse
 import math
 from collections.abc import Callable
+from typing import Any, Protocol
 
 from subsume.errors import UserError
 
 __all__ = [
+    "HelpFormatter",
     "MAX_BUDGET",
     "MAX_SEED",
     "MAX_STEPS",
@@ -35,6 +40,8 @@ __all__ = [
     "positive_int",
     "seed",
     "steps",
+    "Parser",
+    "Subcommands",
     "ticks",
     "trials",
     "trials_or_zero",
@@ -49,6 +56,63 @@ MAX_TICKS = 10_000_000
 MAX_WORKERS = 256
 # robot-steps one command may simulate: 10^8 robot-steps of poses is ~2.4 GB of float64
 MAX_BUDGET = 20_000_000
+
+
+class HelpFormatter(argparse.HelpFormatter):
+    """argparse's help, with ``(default: X)`` after every option that has a default its text does not name.
+
+    An option whose default is ``None``, ``False`` or empty (not given, a switch) shows none.
+    """
+
+    @staticmethod
+    def help_text(action: argparse.Action) -> str:
+        """The help of ``action`` as shown, before argparse fills in ``%(...)s``."""
+        text = action.help or ""
+        default = action.default
+        if (
+            action.option_strings
+            and default not in (None, False, argparse.SUPPRESS)
+            and default != []
+            and "default" not in text.lower()
+        ):
+            shown = " ".join(map(str, default)) if isinstance(default, (list, tuple)) else "%(default)s"
+            text += f" (default: {shown})"
+        return text
+
+    def _get_help_string(self, action: argparse.Action) -> str | None:
+        # the hook argparse's own ArgumentDefaultsHelpFormatter uses; that one also shows None and False
+        return self.help_text(action)
+
+
+class Subcommands(Protocol):
+    """What a command module's ``register(sub)`` gets: the ``subsume`` parser's subcommands."""
+
+    def add_parser(self, name: str, **kwargs: Any) -> Parser: ...
+
+
+class Parser(argparse.ArgumentParser):
+    """An ``ArgumentParser`` with the :class:`HelpFormatter`, keeping a list of what it was given.
+
+    Its subcommands' parsers are :class:`Parser` too, so a test can walk every command
+    (:attr:`arguments`, :attr:`subcommands`) without argparse's private attributes.
+    """
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        kwargs.setdefault("formatter_class", HelpFormatter)
+        self.arguments: list[argparse.Action] = []  # every add_argument, in order (-h and --version too)
+        self.subcommands: dict[str, Parser] = {}  # name -> parser, of the add_subparsers group
+        super().__init__(*args, **kwargs)
+
+    def add_argument(self, *args: Any, **kwargs: Any) -> argparse.Action:
+        action = super().add_argument(*args, **kwargs)
+        self.arguments.append(action)
+        return action
+
+    def add_subparsers(self, **kwargs: Any) -> Any:
+        kwargs.setdefault("parser_class", type(self))
+        group = super().add_subparsers(**kwargs)
+        self.subcommands = group.choices  # the same dict argparse fills in as parsers are added
+        return group
 
 
 def _parse_int(text: str) -> int:
@@ -108,6 +172,7 @@ def _span(lo: float | None, hi: float | None) -> str:
         return f"{show(lo)}..{show(hi)}"
     if lo is not None:
         return f"the range >= {show(lo)}"
+    assert hi is not None  # a range has at least one bound
     return f"the range <= {show(hi)}"
 
 

@@ -18,6 +18,7 @@ import time
 from pathlib import Path
 
 from subsume.cli import args as types
+from subsume.cli.args import Subcommands
 
 
 def _paper_example() -> Path:
@@ -32,23 +33,37 @@ def _paper_example() -> Path:
     return rel if not str(rel).startswith("../../..") else path
 
 
+# the help's text: argparse shows it as it is, so it is plain (the module docstring is reST)
+DESCRIPTION = (
+    "The main job on the embedded defaults: evolve the paper's avoider layer (8 states, 4 inputs) in "
+    "the paper world, evaluate it beside the hand-designed avoider and a random table on the same noisy "
+    "trials, check the evolved stack's hardware against the model and synthesize it for an iCE40 UP5K. "
+    "Every step is its own subsume command, printed before it runs."
+)
+
 PAPER = _paper_example()
 # the GA experiment's world: the paper world's arena and obstacle, the goal where "get
 # around the obstacle and go on" leads (the evolved layer has no goal sense)
 STACK, WORLD, CONFIG = PAPER / "stack.yaml", PAPER / "world_evolve.yaml", PAPER / "evolve.yaml"
 
 
-def register(sub: argparse._SubParsersAction) -> None:
+def register(sub: Subcommands) -> None:
     p = sub.add_parser(
         "demo",
         help="the main job: evolve the paper's avoider, evaluate it, synthesize the stack",
-        description=__doc__.splitlines()[0],
+        description=DESCRIPTION,
     )
-    p.add_argument("-o", "--out", default="out/demo", help="output folder (default: out/demo)")
-    p.add_argument("--seed", type=types.seed, default=1, help="GA seed (default 1)")
-    p.add_argument("--trials", type=types.trials, default=100, help="noisy evaluation trials (default 100)")
-    p.add_argument("--target", default="ice40-up5k", help="synthesis target (default ice40-up5k)")
-    p.add_argument("--resume", action="store_true", help="continue an interrupted evolution in OUT/evolve")
+    p.add_argument(
+        "-o",
+        "--out",
+        metavar="DIR",
+        required=True,
+        help="the folder for the demo's pictures, recordings and reports (a directory; ./run demo uses out/demo)",
+    )
+    p.add_argument("--seed", type=types.seed, default=1, help="GA seed")
+    p.add_argument("--trials", type=types.trials, default=100, help="noisy evaluation trials")
+    p.add_argument("--target", default="ice40-up5k", help="synthesis target")
+    p.add_argument("--resume", action="store_true", help="continue an interrupted evolution in DIR/evolve")
     p.set_defaults(func=demo, extras=("sim", "viz", "hdl"))
 
 
@@ -105,7 +120,7 @@ class Demo:
                 str(run_dir),
                 "--trials",
                 "0",
-            ] + (["--force"] if checkpoint else [])
+            ] + (["--fresh"] if checkpoint else [])
         self.step("3/5 evolve the avoider layer (paper §VI: 8 states, 4 inputs, N=100, Pc=0.8, Pm=0.01)", evolve)
         evolved = run_dir / "stack.yaml"
         evaluation = out / "evaluation.json"
@@ -150,7 +165,7 @@ class Demo:
             ],
         )
         self.report(
-            json.loads(evaluation.read_text()),
+            json.loads(evaluation.read_text())["rows"],
             json.loads((synth_dir / "report.json").read_text()),
             evaluation.with_suffix(".md"),
             synth_dir / "report.md",

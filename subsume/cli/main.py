@@ -23,6 +23,7 @@ import sys
 from importlib import import_module
 from importlib.metadata import entry_points
 
+from subsume.cli.args import Parser
 from subsume.errors import MissingExtra, UserError, missing_extras, require
 from subsume.yamlio import SpecError, SpecErrors
 
@@ -34,20 +35,21 @@ BUILTIN = (
     "subsume.cli.worlds",
     "subsume.genetics.cli",
     "subsume.hdl.cli",
+    "subsume.cli.firmware",
     "subsume.cli.demo",
 )
 EXIT_USER = 2
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = Parser(
         prog="subsume",
         description="Subsumption stacks of table-driven state machines: declare them in YAML, "
         "simulate them, evolve their layers, synthesize them to an FPGA.",
         epilog="Each command has its own --help. The main job: subsume demo.",
     )
     parser.add_argument("--version", action="version", version="subsume " + _version())
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=Parser)
     for name in BUILTIN:
         import_module(name).register(sub)
     for ep in sorted(entry_points(group=GROUP), key=lambda e: e.name):
@@ -99,10 +101,10 @@ def main(argv: list[str] | None = None) -> int:
         report(exc)
         return EXIT_USER
     except ModuleNotFoundError as exc:
-        missing = require(exc)
-        if missing is None:
+        extra = require(exc)
+        if extra is None:
             raise
-        report(missing)
+        report(extra)
         return EXIT_USER
     except BrokenPipeError:
         # the reader went away (``| head``); say nothing, and keep Python from complaining at exit

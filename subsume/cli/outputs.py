@@ -1,6 +1,7 @@
 """Output paths a command may write, and directories a command owns.
 
-The rules (issue 12, "nothing a user has is overwritten without their say"):
+The rules (nothing a user has is overwritten without their say, and nothing is written
+that was not asked for):
 
 * a command may replace a file it was explicitly told to write;
 * it never writes two outputs to one path (:func:`check_outputs`);
@@ -21,10 +22,10 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
-from subsume.errors import UserError
+from subsume.errors import UserError, missing_extras
 from subsume.yamlio import atomic_write
 
-__all__ = ["MANIFEST", "OwnedDir", "check_outputs", "output_file"]
+__all__ = ["MANIFEST", "OwnedDir", "check_outputs", "output_file", "require_viz"]
 
 MANIFEST = ".subsume-manifest.json"
 _STAGING = ".subsume-staging-"
@@ -44,6 +45,12 @@ def check_outputs(**paths: str | os.PathLike | None) -> None:
         if key in seen:
             raise UserError(f"{flag} and {seen[key]} name one file ({p}): give each output its own path")
         seen[key] = flag
+
+
+def require_viz(option: str) -> None:
+    """Refuse a picture or a recording (named by ``option``) before any work when ``[viz]`` is not installed."""
+    if missing_extras(["viz"]):
+        raise UserError(f"{option} needs the 'viz' extra (matplotlib, rerun-sdk): pip install 'subsume-afsm[viz]'")
 
 
 def output_file(path: str | os.PathLike, option: str = "-o") -> Path:

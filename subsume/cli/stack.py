@@ -7,24 +7,35 @@ import json
 import sys
 from dataclasses import replace
 
+from subsume.cli.args import Subcommands
 from subsume.errors import UserError
 from subsume.yamlio import SpecError, atomic_write, load_file
 
 
-def register(sub: argparse._SubParsersAction) -> None:
+def register(sub: Subcommands) -> None:
     p = sub.add_parser("check", help="validate a stack (or layer) file and print its parts")
     p.add_argument("file", help="a stack file, or a layer file")
     p.set_defaults(func=check)
 
-    p = sub.add_parser("graph", help="draw a stack's wiring graph")
-    p.add_argument("stack")
-    p.add_argument("-o", "--output", default="stack.png", help=".png/.svg/.pdf (matplotlib) or .dot (Graphviz)")
+    p = sub.add_parser(
+        "graph",
+        help="draw a stack's wiring graph",
+        description="Print a stack's wiring graph as Graphviz DOT, or draw it into a file with -o.",
+    )
+    p.add_argument("stack", help="a stack file")
+    p.add_argument(
+        "-o",
+        "--output",
+        metavar="FILE",
+        help="write the graph to a file: .png/.svg/.pdf (drawn with matplotlib, needs [viz]) or .dot/.gv "
+        "(default: DOT on standard output)",
+    )
     p.set_defaults(func=graph)
 
     p = sub.add_parser("table", help="print a layer's memory image (the paper's Table I layout)")
     p.add_argument("file", help="a layer file, or a stack file with --layer")
     p.add_argument("--layer", help="the layer to print when FILE is a stack")
-    p.add_argument("--states", help="comma-separated states to print (default: all)")
+    p.add_argument("--states", help="with --format text: comma-separated states to print (default: all)")
     p.add_argument(
         "--format",
         choices=["text", "hex", "bin"],
@@ -38,12 +49,14 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="remove unreachable states, merge equivalent ones; print the effective number of states "
         "and the minimal table",
     )
-    p.add_argument("-o", "--output", help="with --minimise: write the minimal layer (same behaviour) to this file")
+    p.add_argument(
+        "-o", "--output", metavar="FILE", help="with --minimise: write the minimal layer (same behaviour) to this file"
+    )
     p.set_defaults(func=table)
 
     p = sub.add_parser("schema", help="print the JSON Schema of the stack (or layer) format")
     p.add_argument("--layer", action="store_true", help="the layer file format instead")
-    p.add_argument("-o", "--output", help="write to a file instead of standard output")
+    p.add_argument("-o", "--output", metavar="FILE", help="write to a file (default: standard output)")
     p.set_defaults(func=schema)
 
 
@@ -76,15 +89,20 @@ GRAPH_FORMATS = (".dot", ".gv", ".png", ".svg", ".pdf")
 
 
 def graph(args: argparse.Namespace) -> int:
-    from subsume.cli.outputs import output_file
+    from subsume.cli.outputs import output_file, require_viz
     from subsume.dot import to_dot
     from subsume.stack_spec import load_stack
 
+    if args.output is None:
+        sys.stdout.write(to_dot(load_stack(args.stack)))
+        return 0
     out = output_file(args.output)
     if out.suffix.lower() not in GRAPH_FORMATS:
         raise UserError(
             f"{out}: unknown picture format {out.suffix or '(none)'!r}; use one of " + ", ".join(GRAPH_FORMATS)
         )
+    if out.suffix.lower() not in (".dot", ".gv"):
+        require_viz("-o " + out.suffix.lower())
     stack = load_stack(args.stack)
     if out.suffix.lower() in (".dot", ".gv"):
         atomic_write(out, to_dot(stack))  # DOT is in the core: no [viz] needed
@@ -111,6 +129,8 @@ def table(args: argparse.Namespace) -> int:
         layer = load_layer(args.file)
     if args.output and not args.minimise:
         raise UserError("-o writes the minimal layer: give --minimise too")
+    if args.states and args.format != "text":
+        raise UserError(f"--states picks the states of the text layout; --format {args.format} prints every address")
     if args.minimise:
         from subsume.minimise import minimise
 

@@ -4,13 +4,15 @@ from __future__ import annotations
 
 import argparse
 import glob
+import sys
 from pathlib import Path
 
 from subsume.cli import args as types
+from subsume.cli.args import Subcommands
 from subsume.errors import UserError
 
 
-def register(sub: argparse._SubParsersAction) -> None:
+def register(sub: Subcommands) -> None:
     p = sub.add_parser(
         "worlds",
         help="generate world families; draw a contact sheet of worlds",
@@ -22,12 +24,16 @@ def register(sub: argparse._SubParsersAction) -> None:
         "generate",
         help="write N seeded worlds of one or more families",
         description="Write COUNT worlds to DIR as NNN-FAMILY.yaml; with several families (repeat "
-        "--family, or 'all' for clutter, baffles, doors, rooms, u-trap) they take turns.",
+        "--family; 'all' names the six families, 'hard' four of them at parameters today's navigator finds "
+        "hard: doors of 0.22 m, clutter at density 0.25, mazes of 0.35 m cells, 5 x 5 m rooms with 0.3 m doors) "
+        "they take turns.",
     )
-    g.add_argument("--family", action="append", help="family name, repeatable, or 'all'")
-    g.add_argument("--count", type=types.int_range(1, 100_000), help="how many worlds (default 10)")
     g.add_argument(
-        "--seed", type=types.int_range(0, 2**31 - 1), help="set seed (default 1): world i uses seed*100003+i"
+        "--family", action="append", help="family name, repeatable, or 'all' or 'hard' (needed unless --spec names it)"
+    )
+    g.add_argument("--count", type=types.int_range(1, 10_000), help="how many worlds (default: 10)")
+    g.add_argument(
+        "--seed", type=types.int_range(0, 2**31 - 1), help="set seed: world i uses seed*100003+i (default: 1)"
     )
     g.add_argument(
         "--param",
@@ -38,26 +44,45 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     g.add_argument("--spec", help="a YAML generator spec {family:, count:, seed:, params: {}} (flags override)")
     g.add_argument("--robot", help="robot file or preset whose diameter every world must admit (default 0.10 m)")
-    g.add_argument("--list", action="store_true", help="print each family's parameters and defaults, then exit")
-    g.add_argument("-o", "--output", help="output folder")
+    g.add_argument("--list", action="store_true", help="print each family's parameters and defaults (and nothing else)")
+    g.add_argument("-o", "--output", metavar="DIR", help="the folder to write the worlds to (a directory)")
     g.set_defaults(func=cmd_generate, extras=("sim",))
     s = ws.add_parser("show", help="draw worlds (a folder, files or globs) on one PNG")
     s.add_argument("worlds", nargs="+", help="folder(s), world files or globs")
-    s.add_argument("-o", "--output", default="worlds.png", help="PNG path (default worlds.png)")
-    s.add_argument("--columns", type=types.int_range(1, 100), default=6)
-    s.add_argument(
-        "--limit", type=types.int_range(1, 10_000), default=60, help="draw at most this many worlds (default 60)"
-    )
-    s.set_defaults(func=cmd_show, extras=("sim", "viz"))
-    p.set_defaults(func=lambda a: (p.print_help(), 2)[1])
+    s.add_argument("-o", "--output", metavar="FILE.png", required=True, help="the contact sheet to write (a file)")
+    s.add_argument("--columns", type=types.int_range(1, 100), default=6, help="panels per row")
+    s.add_argument("--limit", type=types.int_range(1, 10_000), default=60, help="draw at most this many worlds")
+    s.set_defaults(func=cmd_show, extras=("sim",))
+    p.set_defaults(func=lambda a: _usage(p))
+
+
+def _usage(parser: argparse.ArgumentParser) -> int:
+    parser.print_help(sys.stderr)  # a bare ``subsume worlds`` is a mistake, as a bare ``subsume`` is
+    return 2
 
 
 def cmd_generate(args: argparse.Namespace) -> int:
     from subsume.sim import families as fam
+    from subsume.sim.family_params import format_param
 
     if args.list:
+        given = [
+            flag
+            for flag, v in (
+                ("--family", args.family),
+                ("--count", args.count),
+                ("--seed", args.seed),
+                ("--param", args.param),
+                ("--spec", args.spec),
+                ("--robot", args.robot),
+                ("-o", args.output),
+            )
+            if v
+        ]
+        if given:
+            raise UserError(f"--list only prints the families: drop {', '.join(given)}")
         for f in fam.FAMILIES:
-            print(f"{f}: " + ", ".join(f"{k}={fam._fmt(v)}" for k, v in fam.defaults(f).items()))
+            print(f"{f}: " + ", ".join(f"{k}={format_param(v)}" for k, v in fam.defaults(f).items()))
         return 0
     spec: dict = {}
     if args.spec:
@@ -117,8 +142,12 @@ def world_paths(items: list[str]) -> list[Path]:
 
 
 def cmd_show(args: argparse.Namespace) -> int:
+    from subsume.cli.outputs import output_file, require_viz
     from subsume.sim.world_spec import load_world
-    from subsume.viz.sheet import contact_sheet
+
+    output_file(args.output)
+    require_viz("worlds show")
+    from subsume.viz.sheet import contact_sheet  # after the check: it needs [viz]
 
     paths = world_paths(args.worlds)
     worlds = [load_world(p) for p in paths[: args.limit]]

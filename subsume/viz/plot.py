@@ -16,11 +16,26 @@ import numpy as np
 from subsume.sim.robot import Robot
 from subsume.sim.world import World
 
+__all__ = [
+    "draw_path",
+    "draw_rays",
+    "draw_robot",
+    "draw_world",
+    "figure",
+    "plot_episodes",
+    "plot_plan",
+    "plot_scan",
+    "save_png",
+]
+
+Point = Sequence[float] | np.ndarray  # a pose (x, y, theta) or a place (x, y)
+
 OBSTACLE = "#d62728"
 WALL = "#555555"
 
 
-def _figure(world: World, panels: int = 1, height: float = 4.5):
+def figure(world: World, panels: int = 1, height: float = 4.5) -> tuple[Any, list[Any]]:
+    """A matplotlib figure of ``panels`` axes side by side, shaped like the world; (figure, axes)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -67,9 +82,7 @@ def draw_path(ax: Any, path: np.ndarray, **kw: Any) -> None:
         ax.plot(path[:, 0], path[:, 1], **kw)
 
 
-def draw_robot(
-    ax: Any, pose: Sequence[float], radius: float, color: Any, alpha: float = 1.0, fill: bool = False
-) -> None:
+def draw_robot(ax: Any, pose: Point, radius: float, color: Any, alpha: float = 1.0, fill: bool = False) -> None:
     from matplotlib.patches import Circle
 
     x, y, th = pose
@@ -77,9 +90,7 @@ def draw_robot(
     ax.plot([x, x + radius * np.cos(th)], [y, y + radius * np.sin(th)], color=color, lw=1.2, alpha=alpha, zorder=4)
 
 
-def draw_rays(
-    ax: Any, pose: Sequence[float], rays: np.ndarray, robot: Robot, color: str = "#1f77b4", stride: int = 4
-) -> None:
+def draw_rays(ax: Any, pose: Point, rays: np.ndarray, robot: Robot, color: str = "#1f77b4", stride: int = 4) -> None:
     """Laser readings as lines from the robot centre (every ``stride``-th ray)."""
     from matplotlib.collections import LineCollection
 
@@ -88,7 +99,7 @@ def draw_rays(
     r = np.asarray(rays)[::stride]
     ends = np.column_stack([x + r * np.cos(a), y + r * np.sin(a)])
     segs = np.stack([np.broadcast_to([x, y], ends.shape), ends], axis=1)
-    ax.add_collection(LineCollection(segs, colors=color, linewidths=0.4, alpha=0.3, zorder=2))
+    ax.add_collection(LineCollection(list(segs), colors=color, linewidths=0.4, alpha=0.3, zorder=2))
     hit = r < robot.max_range
     ax.plot(ends[hit, 0], ends[hit, 1], ".", color=color, ms=1.5, zorder=3)
 
@@ -109,15 +120,15 @@ def plot_episodes(
     """Write a PNG of the episodes' trajectories.
 
     ``reference``: an (m, 2) path or a list of them (dashed). ``rays_at``: ticks at which
-    to draw the laser of the robots in ``ray_robots`` (recorded rays when the episodes
-    were run with ``record=True``, else noiseless rays recomputed for ``robot``).
+    to draw the laser of the robots in ``ray_robots`` (recorded rays when a Recorder
+    observed the episodes, else noiseless rays recomputed for ``robot``).
     ``every``: draw the robot's outline every so many ticks.
     """
     import matplotlib.pyplot as plt
 
     from subsume.sim.laser import scan
 
-    fig, (ax,) = _figure(world)
+    fig, (ax,) = figure(world)
     draw_world(ax, world)
     radius = robot.radius if robot is not None else 0.05
     refs = [] if reference is None else ([reference] if np.asarray(reference[0]).ndim == 1 else list(reference))
@@ -145,13 +156,13 @@ def plot_episodes(
             elif robot is not None:
                 rays, _ = scan(world, robot, pose)
             else:
-                raise ValueError("rays_at needs episodes run with record=True, or robot=")
+                raise ValueError("rays_at needs episodes observed by a Recorder, or robot=")
             draw_rays(ax, pose, rays, robot if robot is not None else Robot("paper"))
             ax.annotate(f"t={t}", (pose[0], pose[1]), xytext=(4, 4), textcoords="offset points", fontsize=7)
     ax.set_title(title or world.name)
     if len(robots) <= 10:
         ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), fontsize=7, ncol=2, frameon=False)
-    return _save(fig, path)
+    return save_png(fig, path)
 
 
 def plot_plan(
@@ -161,14 +172,14 @@ def plot_plan(
     waypoints: np.ndarray,
     pf_path: np.ndarray,
     ref_path: np.ndarray,
-    start: Sequence[float],
+    start: Point,
     *,
     title: str | None = None,
     pf_stuck: bool = False,
 ) -> Path:
     """Three panels as in the paper's Figs. 7, 8 and 12: potential fields alone, the
     topological map with the Dijkstra waypoints, and potential fields between the waypoints."""
-    fig, axes = _figure(world, panels=3, height=3.6)
+    fig, axes = figure(world, panels=3, height=3.6)
     for ax in axes:
         draw_world(ax, world)
         ax.plot([start[0]], [start[1]], "o", color="#1f77b4", ms=6, zorder=5)
@@ -202,10 +213,27 @@ def plot_plan(
     ax3.set_title("potential fields between waypoints", fontsize=9)
     if title:
         fig.suptitle(title, fontsize=10)
-    return _save(fig, path)
+    return save_png(fig, path)
 
 
-def _save(fig: Any, path: str | os.PathLike) -> Path:
+def plot_scan(
+    path: str | os.PathLike, world: World, robot: Robot, pose: Point, rays: np.ndarray, bits: dict[str, int]
+) -> Path:
+    """Write a PNG of one laser scan: the world, every second ray from ``pose``, the robot, the input bits."""
+    fig, (ax,) = figure(world)
+    draw_world(ax, world)
+    draw_rays(ax, pose, rays, robot, stride=2)
+    draw_robot(ax, pose, robot.radius, "#1f77b4", fill=True)
+    ax.set_title(
+        f"{robot.name} at ({pose[0]:.2f}, {pose[1]:.2f}, {pose[2]:+.2f}): "
+        + " ".join(f"{n}={v}" for n, v in bits.items()),
+        fontsize=9,
+    )
+    return save_png(fig, path)
+
+
+def save_png(fig: Any, path: str | os.PathLike) -> Path:
+    """Write a figure to a PNG (atomically: a reader never sees half a file) and close it."""
     import io
 
     import matplotlib.pyplot as plt

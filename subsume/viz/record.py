@@ -1,21 +1,30 @@
 """Rerun recordings (.rrd) of recorded episodes, written to a file (no viewer, no server).
 
-Open one with ``rerun FILE.rrd``. Timeline ``tick``; entities:
+Open one with ``rerun FILE.rrd``. Each call of :func:`record_episodes` is a recording of
+its own: a fresh recording id (a UUID, unless one is given) and the name "STACK in
+WORLD", so two recordings opened together stay apart in the viewer. Timeline ``tick``;
+entities:
 
-* ``world/obstacles``, ``world/walls``, ``world/goal``, ``world/reference`` (static);
-* ``robots/<b>/pose`` (a circle of the robot's size), ``robots/<b>/heading``,
-  ``robots/<b>/path`` (the trail so far) and ``robots/<b>/laser`` (every ray as a line
-  from the robot, for the robots in ``ray_robots``);
+* static: ``world/arena``, ``world/obstacles``, ``world/walls``, ``world/goal``,
+  ``world/goal/tolerance``, ``world/reference`` (the reference paths) and
+  ``robots/<b>/trajectory`` (robot b's whole path);
+* per tick: ``robots/<b>/pose`` (a circle of the robot's size), ``robots/<b>/heading``
+  and ``robots/<b>/laser`` (every ray as a line from the robot, for the robots in
+  ``ray_robots``);
 * scalars per tick: ``robots/<b>/inputs/<bit>``, ``robots/<b>/motor/{dir,mag,valid}``,
   ``robots/<b>/hit``, ``robots/<b>/layers/<layer>/{state,data,valid}`` (each layer's
   state and output message) and ``robots/<b>/nodes/<node>/won`` (2 = the dominant or
   inhibiting wire passed, 1 = the subordinate one, 0 = nothing).
+
+:func:`read_scalars` reads the scalars back with rerun-sdk alone (``rerun.chunk.RrdReader``);
+:func:`recording_ids` lists the recordings in a file.
 """
 
 from __future__ import annotations
 
 import math
 import os
+import uuid
 from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
@@ -42,6 +51,9 @@ _COLOURS = np.array(
 )
 
 
+__all__ = ["read_scalars", "record_episodes", "recording_ids"]
+
+
 def record_episodes(
     path: str | os.PathLike,
     stack: Any,
@@ -54,17 +66,22 @@ def record_episodes(
     ray_robots: Iterable[int] = (0,),
     ray_stride: int = 1,
     application_id: str = "subsume",
+    recording_id: str | None = None,
 ) -> Path:
-    """Write episodes run with ``record=True`` to an .rrd file; returns its path."""
+    """Write episodes observed by a :class:`~subsume.sim.episodes.Recorder` to an .rrd file; returns its path.
+
+    ``recording_id`` defaults to a fresh UUID: every call is a recording of its own.
+    """
     import rerun as rr
 
     if episodes.ticks is None:
-        raise ValueError("record_episodes needs episodes run with record=True")
+        raise ValueError("record_episodes needs episodes observed by a Recorder (every tick kept)")
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    rec = rr.RecordingStream(application_id, recording_id=f"{stack.name}-{world.name}")
+    rec = rr.RecordingStream(application_id, recording_id=recording_id or str(uuid.uuid4()))
     tmp = path.with_name(f".{path.name}.tmp")
     rec.save(str(tmp))
+    rec.send_recording_name(f"{stack.name} in {world.name}")
 
     # the world, static
     obstacles = [
@@ -78,7 +95,7 @@ def record_episodes(
     rec.log(
         "world/arena",
         rr.LineStrips2D(
-            [[[0, 0], [world.width, 0], [world.width, world.height], [0, world.height], [0, 0]]],
+            [np.array([[0, 0], [world.width, 0], [world.width, world.height], [0, world.height], [0, 0]], float)],
             colors=[160, 160, 160],
             radii=0.003,
         ),
@@ -162,3 +179,35 @@ def record_episodes(
     rec.disconnect()
     os.replace(tmp, path)
     return path
+
+
+def recording_ids(path: str | os.PathLike) -> list[str]:
+    """The recording id of each recording in an .rrd file."""
+    import rerun as rr
+
+    return [entry.recording_id for entry in rr.chunk.RrdReader(str(path)).recordings()]
+
+
+def read_scalars(path: str | os.PathLike) -> dict[str, np.ndarray]:
+    """Every scalar entity of an .rrd file (``robots/0/hit``, ...) as an array indexed by tick.
+
+    Reads the file's first recording with rerun-sdk alone (``rerun.chunk.RrdReader``, no
+    server, no ``[catalog]`` extra); ticks an entity has no value at are NaN.
+    """
+    import rerun as rr
+
+    found: dict[str, dict[int, float]] = {}
+    for chunk in rr.chunk.RrdReader(str(path)).stream().to_chunks():
+        batch = chunk.to_record_batch()
+        names = batch.schema.names
+        if "Scalars:scalars" not in names or "tick" not in names:
+            continue
+        values = found.setdefault(chunk.entity_path.lstrip("/"), {})
+        for t, v in zip(batch.column("tick").to_pylist(), batch.column("Scalars:scalars").to_pylist()):
+            values[int(t)] = float(v[0])
+    out = {}
+    for name, values in found.items():
+        arr = np.full(max(values) + 1, np.nan)
+        arr[list(values)] = list(values.values())
+        out[name] = arr
+    return out

@@ -24,7 +24,7 @@ def columns(stack: Stack) -> dict[str, int]:
         if w.source in stack.layers and w.sink in stack.layers and w.source != w.sink:
             layer_graph.add_edge(w.source, w.sink)
     cond = nx.condensation(layer_graph)  # loops through layers are legal: collapse them
-    depth = {}
+    depth: dict[int, int] = {}
     for c in nx.topological_sort(cond):
         preds = [depth[p] for p in cond.predecessors(c)]
         depth[c] = (max(preds) + 1) if preds else 0

@@ -9,7 +9,7 @@ from pathlib import Path
 
 from subsume.sim.families import family_of
 from subsume.sim.world import World
-from subsume.viz.plot import _save, draw_world
+from subsume.viz.plot import draw_world, save_png
 
 __all__ = ["contact_sheet"]
 
@@ -42,4 +42,4 @@ def contact_sheet(
         fam = family_of(world)
         ax.set_title(world.name if fam is None or fam in world.name else f"{world.name} ({fam})", fontsize=7)
     fig.tight_layout()
-    return _save(fig, path)
+    return save_png(fig, path)
