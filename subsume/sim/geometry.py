@@ -21,6 +21,8 @@ from typing import TypeVar
 import numpy as np
 from numba import njit
 
+from subsume.sim.kernel_cache import ensure_current
+
 __all__ = ["SegmentGrid", "chain_grid", "near_d2", "per_segment_set", "pt_seg_d2", "segment_grid"]
 
 T = TypeVar("T")
@@ -162,6 +164,7 @@ def per_segment_set(cache: OrderedDict, size: int, segs: np.ndarray, extra: str,
 
 def segment_grid(segments: np.ndarray, cell: float | None = None) -> SegmentGrid:
     """The grid over ``segments`` (M, 4), built once per distinct segment set and cell size (cached)."""
+    ensure_current()  # the grid is what every kernel reads first
     segs = np.ascontiguousarray(segments, dtype=np.float64).reshape(-1, 4)
     return per_segment_set(_CACHE, _CACHE_SIZE, segs, repr(cell), lambda: _build(segs, cell))
 
@@ -206,6 +209,7 @@ def chain_grid(segments: np.ndarray, cell: float | None = None, max_edges: int =
     instead of once per edge, and lists a box once per cell instead of once per edge. A cell
     lists every chain with a segment listed there. The tuple the kernels take: (ox, oy, cell,
     nx, ny, cell starts, chain ids, chain starts (segment indices), chain closed (0/1))."""
+    ensure_current()
     segs = np.ascontiguousarray(segments, dtype=np.float64).reshape(-1, 4)
     return per_segment_set(
         _CACHE, _CACHE_SIZE, segs, f"chains {cell!r} {max_edges}", lambda: _build_chains(segs, cell, max_edges)

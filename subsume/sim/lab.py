@@ -15,8 +15,7 @@ from pathlib import Path
 import networkx as nx
 import numpy as np
 
-from subsume.sim.world import DEFAULT_TOLERANCE, Obstacle, World
-from subsume.sim.world_spec import check_obstacles
+from subsume.sim.world import DEFAULT_TOLERANCE, Obstacle, World, check_obstacles
 from subsume.yamlio import SpecError, SpecErrors, Where, read_text
 
 __all__ = ["load_top", "load_wrl"]

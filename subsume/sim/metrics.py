@@ -22,6 +22,7 @@ import numpy as np
 from numba import njit
 
 from subsume.sim.geometry import pt_seg_d2
+from subsume.sim.kernel_cache import ensure_current
 
 SCALE = 0.10
 
@@ -86,6 +87,7 @@ def resample(path: np.ndarray, spacing: float) -> np.ndarray:
 
 def path_similarity(traj: np.ndarray, ref: np.ndarray, scale: float = SCALE) -> float:
     """Path similarity in [0, 1] of a trajectory (n, 2+) to a reference polyline (m, 2+)."""
+    ensure_current()
     t = np.ascontiguousarray(np.asarray(traj, float)[:, :2])
     r = np.ascontiguousarray(np.asarray(ref, float)[:, :2])
     if len(t) == 0 or len(r) == 0:
@@ -107,6 +109,7 @@ def path_similarity_batch(
     b's. ``spacing`` resamples the references first (default 5 cm: within 0.02 of the
     exact value, at half the cost); None uses them as given.
     """
+    ensure_current()
     refs = [ref] if ref_index is None else list(ref)
     refs = [np.asarray(r, float)[:, :2] for r in refs]
     if spacing is not None:

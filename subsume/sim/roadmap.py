@@ -19,6 +19,8 @@ import math
 import numpy as np
 from numba import njit
 
+from subsume.sim.kernel_cache import ensure_current
+
 __all__ = ["SegmentGrid", "clear_pairs", "clear_from"]
 
 
@@ -193,6 +195,7 @@ class SegmentGrid:
     """Segments binned into square cells, for disc-of-radius-``radius`` sweeps."""
 
     def __init__(self, segments: np.ndarray, radius: float, cell: float | None = None) -> None:
+        ensure_current()
         segs = np.ascontiguousarray(segments, dtype=np.float64).reshape(-1, 4)
         self.segments, self.radius = segs, float(radius)
         if len(segs) == 0:

@@ -38,6 +38,8 @@ from typing import Any
 import networkx as nx
 import numpy as np
 
+from subsume.yamlio import SpecError, Where
+
 WORLD_KEYS = {"world", "notes", "arena", "walls", "obstacles", "starts", "goal", "map", "wrl", "top"}
 OBSTACLE_SHAPES = ("rect", "polygon", "segment")
 DEFAULT_TOLERANCE = 0.10
@@ -252,3 +254,27 @@ def arena_walls(width: float, height: float) -> list[Obstacle]:
     return [
         Obstacle(names[i], "wall", np.array([corners[i], corners[(i + 1) % 4]], float), closed=False) for i in range(4)
     ]
+
+
+def check_obstacles(world: World, where_of: dict[str, Where], fallback: Where, errors: list[SpecError]) -> None:
+    """Append to ``errors`` each obstacle that is not finite, too short, self-intersecting or repeats a vertex
+    (at its place in ``where_of``, else at ``fallback``)."""
+    for ob in world.obstacles:
+        at = where_of.get(ob.name, fallback)
+        if not np.all(np.isfinite(ob.points)):
+            errors.append(at.error("obstacle has a NaN or infinite coordinate", ob.name))
+            continue
+        if ob.closed and len(ob.points) < 3:
+            errors.append(at.error(f"a polygon needs at least 3 vertices, got {len(ob.points)}", ob.name))
+            continue
+        if not ob.closed and np.allclose(ob.points[0], ob.points[-1]):
+            errors.append(at.error("segment has zero length", ob.name))
+            continue
+        if ob.closed:
+            bad = self_intersection(ob.points)
+            if bad:
+                errors.append(at.error(f"self-intersecting polygon: edge {bad[0]} meets edge {bad[1]}", ob.name))
+                continue
+            e = ob.edges()
+            if np.any(np.hypot(e[:, 2] - e[:, 0], e[:, 3] - e[:, 1]) == 0):
+                errors.append(at.error("polygon repeats a vertex (zero-length edge)", ob.name))

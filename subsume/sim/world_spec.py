@@ -15,6 +15,7 @@ from typing import Any
 import networkx as nx
 import numpy as np
 
+from subsume.sim.lab import load_wrl
 from subsume.sim.world import (
     DEFAULT_TOLERANCE,
     OBSTACLE_SHAPES,
@@ -22,20 +23,18 @@ from subsume.sim.world import (
     Obstacle,
     World,
     arena_walls,
-    self_intersection,
+    check_obstacles,
 )
 from subsume.spec import as_spec, check_keys, finite, numbers
 from subsume.yamlio import SpecError, SpecErrors, Where, YList, YMap, load_file
 
-__all__ = ["build_world", "check_obstacles", "load_world", "parse_world"]
+__all__ = ["build_world", "load_world", "parse_world"]
 
 
 def load_world(path: str | os.PathLike, top: str | os.PathLike | None = None) -> World:
     """Load a YAML world or a lab ``.wrl`` (with ``top`` or a ``.top`` beside it); validates it."""
     path = Path(path)
     if path.suffix.lower() == ".wrl":
-        from subsume.sim.lab import load_wrl
-
         return load_wrl(path, Path(top) if top else None)  # checks each polygon where it is read
     return parse_world(load_file(path), str(path))
 
@@ -59,8 +58,6 @@ def parse_world(doc: Any, file: str | None = None, base: str | os.PathLike | Non
     if "wrl" in doc:
         wrl = base / str(doc["wrl"])
         top_file = base / str(doc["top"]) if "top" in doc else None
-        from subsume.sim.lab import load_wrl
-
         try:
             lab = load_wrl(wrl, top_file)
         except SpecError as exc:
@@ -248,28 +245,6 @@ def _parse_map(spec: Any, where: Where, errors: list[SpecError]) -> nx.Graph | N
             continue
         g.add_edge(e[0], e[1], weight=cost)
     return g
-
-
-def check_obstacles(world: World, where_of: dict[str, Where], fallback: Where, errors: list[SpecError]) -> None:
-    for ob in world.obstacles:
-        at = where_of.get(ob.name, fallback)
-        if not np.all(np.isfinite(ob.points)):
-            errors.append(at.error("obstacle has a NaN or infinite coordinate", ob.name))
-            continue
-        if ob.closed and len(ob.points) < 3:
-            errors.append(at.error(f"a polygon needs at least 3 vertices, got {len(ob.points)}", ob.name))
-            continue
-        if not ob.closed and np.allclose(ob.points[0], ob.points[-1]):
-            errors.append(at.error("segment has zero length", ob.name))
-            continue
-        if ob.closed:
-            bad = self_intersection(ob.points)
-            if bad:
-                errors.append(at.error(f"self-intersecting polygon: edge {bad[0]} meets edge {bad[1]}", ob.name))
-                continue
-            e = ob.edges()
-            if np.any(np.hypot(e[:, 2] - e[:, 0], e[:, 3] - e[:, 1]) == 0):
-                errors.append(at.error("polygon repeats a vertex (zero-length edge)", ob.name))
 
 
 def _check_places(world: World, doc: YMap, errors: list[SpecError]) -> None:

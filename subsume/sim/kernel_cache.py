@@ -6,6 +6,10 @@ laser's kernel (in ``laser.py``) compiles in the ray caster of ``cast.py`` and t
 that changes only ``cast.py``, numba would load the laser kernel with the old caster in it.
 So one stamp covers every source file here: when it changes, this package's cached kernels
 are dropped and compile again (about 25 s, once).
+
+The check runs once per process, when the first kernel is about to be needed
+(:func:`ensure_current`, called where the simulator builds what its kernels read: the
+segment grids, the laser, the motion, the roadmap), not on ``import subsume.sim``.
 """
 
 from __future__ import annotations
@@ -17,23 +21,26 @@ from pathlib import Path
 from subsume.errors import UserError
 from subsume.yamlio import atomic_write
 
-_HERE = Path(__file__).resolve().parent
-_STAMP = "subsume-kernels.stamp"
+__all__ = ["SOURCE_DIR", "STAMP", "cache_dirs", "drop_stale_kernels", "ensure_current", "sources_digest"]
+
+SOURCE_DIR = Path(__file__).resolve().parent
+STAMP = "subsume-kernels.stamp"  # the file, beside the cached kernels, holding the digest they were compiled from
+_checked = False
 
 
-def _cache_dirs() -> list[Path]:
+def cache_dirs() -> list[Path]:
     """Where numba keeps this package's kernels: beside the sources, or under NUMBA_CACHE_DIR."""
-    dirs = [_HERE / "__pycache__"]
+    dirs = [SOURCE_DIR / "__pycache__"]
     user = os.environ.get("NUMBA_CACHE_DIR")
     if user:
-        dirs.append(Path(user) / os.path.splitdrive(str(_HERE))[1].lstrip(os.sep))
+        dirs.append(Path(user) / os.path.splitdrive(str(SOURCE_DIR))[1].lstrip(os.sep))
     return dirs
 
 
 def sources_digest() -> str:
     """One digest of every source file of the package."""
     h = blake2b(digest_size=16)
-    for p in sorted(_HERE.glob("*.py")):
+    for p in sorted(SOURCE_DIR.glob("*.py")):
         h.update(p.name.encode())
         h.update(p.read_bytes())
     return h.hexdigest()
@@ -42,8 +49,8 @@ def sources_digest() -> str:
 def drop_stale_kernels() -> None:
     """Remove the package's cached kernels if any source changed since they were compiled."""
     digest = sources_digest()
-    for d in _cache_dirs():
-        stamp = d / _STAMP
+    for d in cache_dirs():
+        stamp = d / STAMP
         try:
             if stamp.read_text() == digest:
                 continue
@@ -56,3 +63,11 @@ def drop_stale_kernels() -> None:
             atomic_write(stamp, digest)
         except (OSError, UserError):
             pass  # a read-only install: numba then keeps its kernels elsewhere, per file as before
+
+
+def ensure_current() -> None:
+    """:func:`drop_stale_kernels`, the first time it is called in this process."""
+    global _checked
+    if not _checked:
+        _checked = True
+        drop_stale_kernels()
