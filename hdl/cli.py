@@ -233,6 +233,8 @@ def hdl(args: argparse.Namespace) -> int:
             clk_hz=args.clock_hz or CLOCK_HZ,
             baud=args.baud or BAUD,
         )
+        if args.prove and not _prove_shipped(stack, staged, args, out.path / "proof" / "shipped"):
+            return 1
         out.publish(stage, keep_dirs={d for d, on in (("cocotb", args.cocotb), ("proof", args.prove)) if on} or None)
     written = staged.moved(stage, out.path)
     print(
@@ -291,8 +293,20 @@ def _prove(stack: Any, args: argparse.Namespace, work: Path) -> bool:
     rep = prove_hardware(
         stack, work, rom=args.rom, pipeline=args.pipeline, progress=lambda r: print("  " + r.summary(), flush=True)
     )
+    print("  " + rep.specs.summary())
     print(f"proof: {'every part and the top equal the reference semantics in every state' if rep.passed else 'FAILED'}")
     return rep.passed
+
+
+def _prove_shipped(stack: Any, staged: Any, args: argparse.Namespace, work: Path) -> bool:
+    from subsume.hdl.verify.shipped import prove_shipped
+
+    results = prove_shipped(stack, staged, work, clk_hz=args.clock_hz or CLOCK_HZ, baud=args.baud or BAUD)
+    for r in results:
+        print("  " + r.summary(), flush=True)
+    ok = all(r.passed for r in results)
+    print(f"shipped files: {'equal to the proved design (Yosys equivalence)' if ok else 'FAILED: nothing written'}")
+    return ok
 
 
 def load(args: argparse.Namespace) -> int:

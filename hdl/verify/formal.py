@@ -29,6 +29,7 @@ from subsume.hdl.build.synth import executable
 from subsume.hdl.gateware.components import NodeHW, TableLayerHW, read_path
 from subsume.hdl.gateware.spec import LayerCheck, NodeCheck, StackCheck
 from subsume.hdl.gateware.top import StackTop
+from subsume.hdl.verify.spec_engine import SpecEngineReport, check_spec_against_engine
 from subsume.stack import Stack
 from subsume.yamlio import atomic_write
 
@@ -190,10 +191,11 @@ class ProofReport:
     pipeline: int
     solver: str
     results: tuple[ProofResult, ...]
+    specs: SpecEngineReport  # the specs the proofs use, simulated against Machine
 
     @property
     def passed(self) -> bool:
-        return all(r.passed for r in self.results)
+        return all(r.passed for r in self.results) and self.specs.passed
 
 
 def prove_hardware(
@@ -209,8 +211,12 @@ def prove_hardware(
     With ``pipeline`` N the top proved is the pipelined one, against the spec's messages N
     edges late (its layers and nodes are the default mode's, proved as parts). A writable
     table (``rom="ram"``) is proved through its block-RAM read path, holding the stack's table.
+    The specs themselves are first simulated against ``Machine``
+    (:func:`~subsume.hdl.verify.spec_engine.check_spec_against_engine`).
     """
     style = read_path(rom)
+    # first the specs against the engine: a proof against a spec that is not the model proves nothing
+    specs = check_spec_against_engine(stack)
     top = StackTop(stack, rom=style, pipeline=pipeline) if pipeline else None
     results = prove_stack(stack, work_dir, rom=style, top=top, progress=progress)
-    return ProofReport(rom=style, pipeline=pipeline, solver=SOLVER, results=tuple(results))
+    return ProofReport(rom=style, pipeline=pipeline, solver=SOLVER, results=tuple(results), specs=specs)

@@ -21,9 +21,13 @@ from pathlib import Path
 from amaranth.back import rtlil
 from amaranth.hdl import Elaboratable
 
+from subsume.hdl.build.hardware import HardwareFiles
 from subsume.hdl.build.synth import executable
+from subsume.hdl.gateware.loader import LoadableTop, divisor_for
+from subsume.hdl.gateware.top import StackTop
+from subsume.stack import Stack
 
-__all__ = ["FileEquivalence", "prove_files_equal"]
+__all__ = ["FileEquivalence", "prove_files_equal", "prove_shipped"]
 
 SEQ = 4  # time steps equiv_simple and equiv_induct look at
 
@@ -98,3 +102,17 @@ def prove_files_equal(
         (work / f"{ys.stem}.log").write_text(log)
         results.append(FileEquivalence(Path(f), module, proc.returncode == 0, log))
     return tuple(results)
+
+
+def prove_shipped(
+    stack: Stack, written: HardwareFiles, work: Path, *, clk_hz: float = 12e6, baud: float = 115200
+) -> tuple[FileEquivalence, ...]:
+    """The top's ``.v`` and ``.il`` of a :func:`~subsume.hdl.build.hardware.write_hardware` set,
+    proved equal to a fresh elaboration of the design they were written from (for ``--rom ram``
+    the loadable top, whose table read path is the one the proofs cover)."""
+    design: Elaboratable
+    if written.rom == "ram":
+        design = LoadableTop(stack, divisor=divisor_for(clk_hz, baud))
+    else:
+        design = StackTop(stack, rom=written.rom, pipeline=written.pipeline)
+    return prove_files_equal(design, written.module, [written.files["verilog"], written.files["rtlil"]], work)
