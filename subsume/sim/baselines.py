@@ -27,6 +27,7 @@ import numpy as np
 
 from subsume.errors import UserError
 from subsume.sim.episodes import Episodes, run_episodes
+from subsume.sim.geometry import wrap_pi
 from subsume.sim.planning import (
     EPS1,
     ETA,
@@ -74,7 +75,7 @@ class PotentialFields:
         if not np.any(f):
             return FORWARD, 0  # the field vanished: the robot stands (a local minimum)
         err = math.atan2(f[1], f[0]) - pose[2]
-        err = (err + math.pi) % (2 * math.pi) - math.pi
+        err = wrap_pi(err)
         if abs(err) > self.deadband:
             m = int(np.argmin(np.abs(self.turns[1:] - abs(err)))) + 1
             return (LEFT if err > 0 else RIGHT), m

@@ -21,7 +21,7 @@ import numpy as np
 from numba import njit
 
 from subsume.sim.crew import Crew
-from subsume.sim.geometry import near_d2, segment_grid
+from subsume.sim.geometry import near_d2, segment_grid, wrap_pi
 from subsume.sim.laser import Laser
 from subsume.sim.motion import Motion
 from subsume.sim.noise import as_seeds
@@ -33,7 +33,7 @@ __all__ = ["BatchState", "check_starts", "tally", "wrap_headings"]
 
 def wrap_headings(poses: np.ndarray) -> None:
     """Headings (column 2) into [-pi, pi), in place, as numpy wraps them."""
-    poses[:, 2] = (poses[:, 2] + math.pi) % (2 * math.pi) - math.pi
+    poses[:, 2] = wrap_pi(poses[:, 2])
 
 
 def check_starts(world: World, robot: Robot, starts: np.ndarray) -> None:

@@ -16,14 +16,26 @@ from collections import OrderedDict
 from collections.abc import Callable
 from dataclasses import dataclass
 from hashlib import blake2b
-from typing import TypeVar
+from typing import Any, TypeVar
 
 import numpy as np
 from numba import njit
 
 from subsume.sim.kernel_cache import ensure_current
 
-__all__ = ["SegmentGrid", "chain_grid", "near_d2", "per_segment_set", "pt_seg_d2", "segment_grid"]
+__all__ = [
+    "TWO_PI",
+    "closest_on_segments",
+    "points_segments_d2",
+    "SegmentGrid",
+    "chain_grid",
+    "near_d2",
+    "per_segment_set",
+    "pt_seg_d2",
+    "segment_grid",
+    "wrap_angle",
+    "wrap_pi",
+]
 
 T = TypeVar("T")
 
@@ -31,6 +43,39 @@ GRID_MIN_SEGMENTS = 48  # below this a flat loop is as fast as any index
 CHAIN_EDGES = 8  # segments per chain at most (a chain listed in a cell brings all of them)
 _CACHE: OrderedDict[bytes, object] = OrderedDict()  # segment grids and chain grids
 _CACHE_SIZE = 16
+
+
+TWO_PI = 2.0 * math.pi
+
+
+@njit(inline="always", cache=True)
+def wrap_angle(a: float) -> float:
+    """Angle in [-pi, pi): the compiled kernels' wrap (an angle already in range comes back as it is).
+
+    :func:`wrap_pi` is the same rule for numpy arrays and Python floats; the two differ in the
+    last bit for some angles, and each keeps the arithmetic its callers have always used."""
+    return a - TWO_PI * math.floor((a + math.pi) / TWO_PI)
+
+
+def wrap_pi(a: Any) -> Any:
+    """Angle(s) in [-pi, pi), as ``(a + pi) % 2pi - pi``: start headings, a baseline's heading error."""
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def closest_on_segments(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The point of each segment a-b nearest p; p, a, b are (2,) or (N, 2) and broadcast."""
+    e = b - a
+    l2 = np.einsum("...i,...i->...", e, e)
+    t = np.clip(np.einsum("...i,...i->...", p - a, e) / np.where(l2 > 0, l2, 1.0), 0.0, 1.0)
+    return a + t[..., None] * e
+
+
+def points_segments_d2(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Squared distance from p to segment a-b, broadcast as :func:`closest_on_segments` (numpy).
+
+    :func:`pt_seg_d2` is the same arithmetic for one point and one segment, compiled."""
+    d = closest_on_segments(p, a, b) - p
+    return np.einsum("...i,...i->...", d, d)
 
 
 @njit(inline="always", cache=True)

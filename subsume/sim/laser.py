@@ -18,9 +18,10 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from subsume.sim.cast import cast_rays, ray_fan, scratch_size, wrap_angle
+from subsume.sim.cast import cast_rays, scratch_size
+from subsume.sim.chains import ray_fan
 from subsume.sim.crew import Crew, claim, enter, leave, share
-from subsume.sim.geometry import chain_grid
+from subsume.sim.geometry import chain_grid, wrap_angle
 from subsume.sim.noise import (
     GAUSS_KNOTS,
     GAUSSIAN,
@@ -70,7 +71,7 @@ def _add_noise(
     else:
         return
     b_ = buf[lo:hi]
-    # "+ 0.0": see the ray loop of cast._test_chains (a reading is never -0.0 or NaN, so r + 0.0 is r, bit for bit)
+    # "+ 0.0": see the ray loop of chains.hit_chains (a reading is never -0.0 or NaN, so r + 0.0 is r, bit for bit)
     for k in range(n):
         r = b_[k] + 0.0
         v = min(max(r + scale * d_[k], 0.0), max_range)

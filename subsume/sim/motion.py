@@ -20,8 +20,8 @@ from numba import njit
 
 from subsume.sim.contact import NO_HIT, sweep_alpha
 from subsume.sim.crew import Crew, claim, enter, leave, new_ctrl, share
-from subsume.sim.geometry import pt_seg_d2, segment_grid
-from subsume.sim.laser import as_ticks, entry_point, wrap_angle
+from subsume.sim.geometry import pt_seg_d2, segment_grid, wrap_angle
+from subsume.sim.laser import as_ticks, entry_point
 from subsume.sim.noise import (
     GAUSS_KNOTS,
     STREAM_ADVANCE,

@@ -34,8 +34,9 @@ import networkx as nx
 import numpy as np
 
 from subsume.errors import UserError
+from subsume.sim.geometry import closest_on_segments, points_segments_d2
 from subsume.sim.roadmap import SegmentGrid, clear_from, clear_pairs
-from subsume.sim.world import World, closest_points, point_segments_d2
+from subsume.sim.world import World
 
 __all__ = [
     "CLEARANCE",
@@ -102,7 +103,7 @@ def force(
         idx = _grid(world, influence).near(q)
         if len(idx) == 0:
             return f
-        cps = closest_points(q, world.segments[idx])
+        cps = closest_on_segments(q, world.segments[idx, :2], world.segments[idx, 2:])
         d2 = np.einsum("ij,ij->i", q - cps, q - cps)
         near = np.flatnonzero(np.sqrt(d2) < influence)
         if len(near) == 0:
@@ -116,7 +117,7 @@ def force(
                 continue
             f = f + eta * (q - cps[k]) / d**4
         return f
-    cps = closest_points(q, world.segments)
+    cps = closest_on_segments(q, world.segments[:, :2], world.segments[:, 2:])
     d2 = np.einsum("ij,ij->i", q - cps, q - cps)
     for sl in _slices if _slices is not None else _owner_slices(world):
         k = sl.start + int(np.argmin(d2[sl]))
@@ -189,14 +190,11 @@ def visible(world: World, a: np.ndarray, b: np.ndarray, clearance: float = ROBOT
     if np.any((d1 * d2 < 0) & (d3 * d4 < 0)):
         return False
     lim = clearance * clearance
-    if point_segments_d2(a, segs).min() < lim or point_segments_d2(b, segs).min() < lim:
+    if points_segments_d2(a, c1, c2).min() < lim or points_segments_d2(b, c1, c2).min() < lim:
         return False
-    # every segment end's distance to a-b (point_segments_d2's arithmetic, all ends at once)
-    l2 = float(np.einsum("i,i->", e, e))
+    # every segment end's distance to a-b
     for c in (c1, c2):
-        t = np.clip(np.einsum("ij,ij->i", c - a, np.broadcast_to(e, c.shape)) / (l2 if l2 > 0 else 1.0), 0.0, 1.0)
-        d = a + t[:, None] * e - c
-        if np.einsum("ij,ij->i", d, d).min() < lim:
+        if points_segments_d2(c, a, b).min() < lim:
             return False
     return True
 
@@ -296,7 +294,8 @@ def _clearance(world: World, grid: SegmentGrid, p: np.ndarray) -> float:
     idx = grid.near(p)
     if len(idx) == 0:
         return math.inf
-    return float(np.sqrt(point_segments_d2(np.asarray(p, float), world.segments[idx]).min()))
+    segs = world.segments[idx]
+    return float(np.sqrt(points_segments_d2(np.asarray(p, float), segs[:, :2], segs[:, 2:]).min()))
 
 
 def build_map(world: World, clearance: float = CLEARANCE, robot_radius: float = ROBOT_RADIUS) -> nx.Graph:

@@ -19,20 +19,10 @@ import math
 import numpy as np
 from numba import njit
 
+from subsume.sim.geometry import pt_seg_d2
 from subsume.sim.kernel_cache import ensure_current
 
 __all__ = ["SegmentGrid", "clear_pairs", "clear_from"]
-
-
-@njit(cache=True)
-def _pt_seg_d2(px: float, py: float, ax: float, ay: float, bx: float, by: float) -> float:
-    # the arithmetic of subsume.sim.world.point_segments_d2, one segment at a time
-    ex, ey = bx - ax, by - ay
-    l2 = ex * ex + ey * ey
-    t = ((px - ax) * ex + (py - ay) * ey) / (l2 if l2 > 0 else 1.0)
-    t = min(max(t, 0.0), 1.0)
-    dx, dy = ax + t * ex - px, ay + t * ey - py
-    return dx * dx + dy * dy
 
 
 @njit(cache=True)
@@ -47,9 +37,9 @@ def _blocks(ax: float, ay: float, bx: float, by: float, s: np.ndarray, lim: floa
     d4 = ex * (c2y - ay) - ey * (c2x - ax)
     if d1 * d2 < 0 and d3 * d4 < 0:
         return True  # they cross
-    if _pt_seg_d2(ax, ay, c1x, c1y, c2x, c2y) < lim or _pt_seg_d2(bx, by, c1x, c1y, c2x, c2y) < lim:
+    if pt_seg_d2(ax, ay, c1x, c1y, c2x, c2y) < lim or pt_seg_d2(bx, by, c1x, c1y, c2x, c2y) < lim:
         return True
-    return _pt_seg_d2(c1x, c1y, ax, ay, bx, by) < lim or _pt_seg_d2(c2x, c2y, ax, ay, bx, by) < lim
+    return pt_seg_d2(c1x, c1y, ax, ay, bx, by) < lim or pt_seg_d2(c2x, c2y, ax, ay, bx, by) < lim
 
 
 @njit(cache=True)
@@ -77,7 +67,7 @@ def _fill(
             cx = x0 + (i + 0.5) * h
             for j in range(j0, j1 + 1):
                 cy = y0 + (j + 0.5) * h
-                if _pt_seg_d2(cx, cy, ax, ay, bx, by) <= m2:
+                if pt_seg_d2(cx, cy, ax, ay, bx, by) <= m2:
                     c = i * ny + j
                     if count_only:
                         starts[c + 1] += 1

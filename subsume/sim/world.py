@@ -38,6 +38,7 @@ from typing import Any
 import networkx as nx
 import numpy as np
 
+from subsume.sim.geometry import points_segments_d2
 from subsume.yamlio import SpecError, Where
 
 WORLD_KEYS = {"world", "notes", "arena", "walls", "obstacles", "starts", "goal", "map", "wrl", "top"}
@@ -114,7 +115,7 @@ class World:
         +1: the inside lies to the left of x1 y1 -> x2 y2 (a counter-clockwise polygon), -1 to
         the right, 0: not the edge of a closed, simple polygon of non-zero area (nothing to cull).
         A ray from outside a polygon that meets an edge from its inside has entered the polygon
-        through a nearer edge first: the laser need not test it (see ``cast._window``).
+        through a nearer edge first: the laser need not test it (see ``chains._window``).
         """
         side = np.zeros(len(self.obstacles))
         for k, ob in enumerate(self.obstacles):
@@ -159,7 +160,9 @@ class World:
     def clearance(self, p: Any) -> float:
         """Distance from a point to the nearest segment (walls included)."""
         return (
-            float(np.sqrt(point_segments_d2(np.asarray(p[:2], float), self.segments).min()))
+            float(
+                np.sqrt(points_segments_d2(np.asarray(p[:2], float), self.segments[:, :2], self.segments[:, 2:]).min())
+            )
             if len(self.segments)
             else math.inf
         )
@@ -183,25 +186,6 @@ class World:
 
 # -------------------------------------------------------------------------------------
 # geometry helpers (numpy; the hot paths are in laser.py and sim.py)
-
-
-def point_segments_d2(p: np.ndarray, segs: np.ndarray) -> np.ndarray:
-    """Squared distances from point p (2,) to each segment of an (M, 4) array."""
-    a, b = segs[:, :2], segs[:, 2:]
-    e = b - a
-    l2 = np.einsum("ij,ij->i", e, e)
-    t = np.clip(np.einsum("ij,ij->i", p - a, e) / np.where(l2 > 0, l2, 1.0), 0.0, 1.0)
-    d = a + t[:, None] * e - p
-    return np.einsum("ij,ij->i", d, d)
-
-
-def closest_points(p: np.ndarray, segs: np.ndarray) -> np.ndarray:
-    """Closest point on each segment to p: (M, 2)."""
-    a, b = segs[:, :2], segs[:, 2:]
-    e = b - a
-    l2 = np.einsum("ij,ij->i", e, e)
-    t = np.clip(np.einsum("ij,ij->i", p - a, e) / np.where(l2 > 0, l2, 1.0), 0.0, 1.0)
-    return a + t[:, None] * e
 
 
 def point_in_polygon(p: Any, poly: np.ndarray) -> bool:
