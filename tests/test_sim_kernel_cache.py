@@ -10,7 +10,7 @@ def test_a_changed_source_drops_the_cached_kernels(tmp_path, monkeypatch):
     monkeypatch.setattr(kc, "cache_dirs", lambda: [tmp_path / "cache"])
     kc.drop_stale_kernels()  # first check: the stamp is written
     assert (tmp_path / "cache" / kc.STAMP).read_text() == kc.sources_digest()
-    kernel = tmp_path / "cache" / "laser.sense_rows-181.py311.nbi"
+    kernel = tmp_path / "cache" / "sensing.sense_rows-181.py311.nbi"
     kernel.write_bytes(b"compiled")
     (tmp_path / "cache" / "notes.pyc").write_bytes(b"python")
     kc.drop_stale_kernels()  # sources unchanged: the kernel stays

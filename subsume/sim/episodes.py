@@ -33,9 +33,9 @@ import numpy as np
 from subsume.sim.batch import BatchState, check_starts
 from subsume.sim.control import Command, Controller, as_controller
 from subsume.sim.crew import Crew
-from subsume.sim.laser import SENSE_CHUNK
 from subsume.sim.noise import as_seeds
 from subsume.sim.robot import Robot, load_robot
+from subsume.sim.sensing import SENSE_CHUNK
 from subsume.sim.world import World
 from subsume.stack import Stack
 

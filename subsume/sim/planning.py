@@ -25,18 +25,17 @@ world's map and grids are built once, on first use, and kept while the world liv
 from __future__ import annotations
 
 import math
-import threading
-import weakref
-from dataclasses import dataclass
 from typing import Any
 
 import networkx as nx
 import numpy as np
 
 from subsume.errors import UserError
-from subsume.sim.geometry import closest_on_segments, points_segments_d2
+from subsume.sim.fields import EPS1, ETA, INFLUENCE, STEP, FieldPath, force, potential_field_path
+from subsume.sim.geometry import points_segments_d2
 from subsume.sim.roadmap import SegmentGrid, clear_from, clear_pairs
 from subsume.sim.world import World
+from subsume.sim.world_cache import LOCK, cached, disc_grid, lookup
 
 __all__ = [
     "CLEARANCE",
@@ -57,118 +56,8 @@ __all__ = [
     "visible",
 ]
 
-EPS1 = 1.0  # attraction gain
-ETA = 0.0025  # repulsion gain: balances the attraction 1.4 m out at 0.12 m from a face
-INFLUENCE = 0.25  # m, repulsion range
-STEP = 0.02  # m, delta of eq. (3)
 CLEARANCE = 0.25  # m, how far map nodes stand off the obstacles (>= INFLUENCE: no repulsion at a node)
 ROBOT_RADIUS = 0.05
-
-
-@dataclass
-class FieldPath:
-    path: np.ndarray  # (n, 2) positions, start first
-    reached: bool
-    stuck: bool  # stopped in a local minimum (oscillating or zero force)
-
-
-def _owner_slices(world: World) -> list[slice]:
-    own = world.segment_owner
-    if len(own) == 0:
-        return []
-    cuts = np.flatnonzero(np.diff(own)) + 1
-    bounds = np.concatenate([[0], cuts, [len(own)]])
-    return [slice(int(a), int(b)) for a, b in zip(bounds[:-1], bounds[1:])]
-
-
-def force(
-    world: World,
-    q: np.ndarray,
-    target: np.ndarray,
-    *,
-    eps1: float = EPS1,
-    eta: float = ETA,
-    influence: float | None = INFLUENCE,
-    _slices: list[slice] | None = None,
-) -> np.ndarray:
-    """F(q) = F_attr + F_rep (paper eq. 1) toward ``target``."""
-    q = np.asarray(q, float)
-    f = -eps1 * (q - np.asarray(target, float))
-    if len(world.segments) == 0:
-        return f
-    if influence is not None:
-        # only obstacles with a segment within reach push, and the grid lists every segment within
-        # reach of q's cell; each obstacle's nearest segment among those is its nearest of all, and
-        # the obstacles come in order: the sums of the loop below, from a few segments
-        idx = _grid(world, influence).near(q)
-        if len(idx) == 0:
-            return f
-        cps = closest_on_segments(q, world.segments[idx, :2], world.segments[idx, 2:])
-        d2 = np.einsum("ij,ij->i", q - cps, q - cps)
-        near = np.flatnonzero(np.sqrt(d2) < influence)
-        if len(near) == 0:
-            return f
-        own = world.segment_owner[idx[near]]
-        cuts = np.flatnonzero(np.diff(own)) + 1
-        for grp in np.split(near, cuts):
-            k = int(grp[np.argmin(d2[grp])])
-            d = math.sqrt(d2[k])
-            if d == 0:
-                continue
-            f = f + eta * (q - cps[k]) / d**4
-        return f
-    cps = closest_on_segments(q, world.segments[:, :2], world.segments[:, 2:])
-    d2 = np.einsum("ij,ij->i", q - cps, q - cps)
-    for sl in _slices if _slices is not None else _owner_slices(world):
-        k = sl.start + int(np.argmin(d2[sl]))
-        d = math.sqrt(d2[k])
-        if d == 0 or (influence is not None and d >= influence):
-            continue
-        f = f + eta * (q - cps[k]) / d**4
-    return f
-
-
-def potential_field_path(
-    world: World,
-    start: np.ndarray,
-    goal: np.ndarray,
-    *,
-    eps1: float = EPS1,
-    eta: float = ETA,
-    influence: float | None = INFLUENCE,
-    step: float = STEP,
-    tol: float | None = None,
-    max_steps: int = 4000,
-    window: int = 60,
-) -> FieldPath:
-    """Follow unit gradient steps from ``start`` until within ``tol`` of ``goal`` (default one step).
-
-    Stops as stuck when the force vanishes or the last ``window`` positions stay within
-    two steps of their mean (the oscillation of Fig. 7).
-    """
-    q = np.asarray(start, float)[:2].copy()
-    goal = np.asarray(goal, float)[:2]
-    tol = step if tol is None else tol
-    sl = _owner_slices(world)
-    path = [q.copy()]
-    for _ in range(max_steps):
-        if np.hypot(*(q - goal)) <= tol:
-            return FieldPath(np.array(path), True, False)
-        f = force(world, q, goal, eps1=eps1, eta=eta, influence=influence, _slices=sl)
-        n = math.hypot(f[0], f[1])
-        if n == 0:
-            return FieldPath(np.array(path), False, True)
-        q = q + step * f / n
-        path.append(q.copy())
-        if len(path) > window:
-            recent = np.array(path[-window:])
-            if np.max(np.hypot(*(recent - recent.mean(axis=0)).T)) < 2 * step:
-                return FieldPath(np.array(path), False, True)
-    return FieldPath(np.array(path), False, False)
-
-
-# -------------------------------------------------------------------------------------
-# topological maps
 
 
 def visible(world: World, a: np.ndarray, b: np.ndarray, clearance: float = ROBOT_RADIUS) -> bool:
@@ -228,38 +117,6 @@ def _corner_offsets(world: World) -> list[tuple[np.ndarray, np.ndarray]]:
 
 # one map and segment grids per world, built on first use and dropped with the world; a world
 # is frozen and its segments read-only, so the segments array itself tells a world apart
-_CACHE: dict[int, tuple[np.ndarray, dict[Any, Any]]] = {}
-_LOCK = threading.RLock()  # the map is borrowed for a query (start and goal nodes added, then removed)
-
-
-def _cached(world: World, key: Any, make: Any) -> Any:
-    finger = world.segments
-    with _LOCK:
-        entry = _CACHE.get(id(world))
-        if entry is None or entry[0] is not finger:
-            fresh = entry is None
-            entry = (finger, {})
-            try:
-                if fresh:
-                    weakref.finalize(world, _CACHE.pop, id(world), None)
-                _CACHE[id(world)] = entry
-            except TypeError:  # not weak-referenceable: build every time
-                return make()
-        if key not in entry[1]:
-            entry[1][key] = make()
-        return entry[1][key]
-
-
-def built_map(world: World, robot_radius: float = ROBOT_RADIUS) -> nx.Graph | None:
-    """The map :func:`topological_map` built for ``world``, if it has built one (nothing is built here)."""
-    entry = _CACHE.get(id(world))
-    if entry is None or entry[0] is not world.segments:
-        return None
-    return entry[1].get(("map", float(robot_radius)))
-
-
-def _grid(world: World, radius: float) -> SegmentGrid:
-    return _cached(world, ("grid", float(radius)), lambda: SegmentGrid(world.segments, radius))
 
 
 def _closed_edges(world: World) -> tuple[np.ndarray, np.ndarray]:
@@ -309,7 +166,7 @@ def build_map(world: World, clearance: float = CLEARANCE, robot_radius: float = 
     """
     g = nx.Graph()
     edges = _closed_edges(world)
-    wide = _grid(world, clearance)
+    wide = disc_grid(world, clearance)
     pts: list[tuple[float, float]] = []
     taken: dict[tuple[int, int], list[int]] = {}  # 1e-6 m buckets: a node is not added twice
     for corner, direction in _corner_offsets(world):
@@ -331,7 +188,7 @@ def build_map(world: World, clearance: float = CLEARANCE, robot_radius: float = 
             c_try /= 2
     if len(pts) > 1:
         p = np.array(pts)
-        pairs = clear_pairs(_grid(world, robot_radius), p)
+        pairs = clear_pairs(disc_grid(world, robot_radius), p)
         u, v = pairs[:, 0], pairs[:, 1]
         w = np.hypot(p[u, 0] - p[v, 0], p[u, 1] - p[v, 1])
         g.add_weighted_edges_from(zip(u.tolist(), v.tolist(), w.tolist()))
@@ -346,7 +203,7 @@ def topological_map(world: World, robot_radius: float = ROBOT_RADIUS) -> nx.Grap
     """
     if world.topo is not None:
         return world.topo
-    return _cached(world, ("map", float(robot_radius)), lambda: build_map(world, robot_radius=robot_radius))
+    return cached(world, ("map", float(robot_radius)), lambda: build_map(world, robot_radius=robot_radius))
 
 
 def check_place(world: World, p: Any, what: str = "start", robot_radius: float = ROBOT_RADIUS) -> np.ndarray:
@@ -389,14 +246,14 @@ def dijkstra_waypoints(
     base = graph if graph is not None else topological_map(world, robot_radius)
     # a given map is copied (as it always was); the built one is borrowed under the lock and
     # restored: copying a map of 10^5 edges per query would cost more than the query
-    with _LOCK:
+    with LOCK:
         g = base if built else base.copy()
         try:
             for name, p in (("__start__", start), ("__goal__", goal)):
                 names = [n for n in g.nodes if not str(n).startswith("__")]
                 pos = np.array([g.nodes[n]["pos"] for n in names], float).reshape(-1, 2)
                 g.add_node(name, pos=tuple(p))
-                seen = np.flatnonzero(clear_from(_grid(world, robot_radius), p, pos)) if len(pos) else []
+                seen = np.flatnonzero(clear_from(disc_grid(world, robot_radius), p, pos)) if len(pos) else []
                 if not len(seen) and len(pos):
                     seen = [int(np.argmin(np.hypot(pos[:, 0] - p[0], pos[:, 1] - p[1])))]
                 for i in seen:
@@ -437,10 +294,15 @@ def reference_path(
         leg = potential_field_path(world, q, wp, step=step, tol=1.5 * step, **field)
         pts = leg.path[1:]
         if not leg.reached or (
-            len(pts) and min(_clearance(world, _grid(world, robot_radius), p) for p in pts) < robot_radius
+            len(pts) and min(_clearance(world, disc_grid(world, robot_radius), p) for p in pts) < robot_radius
         ):
             n = max(int(np.ceil(np.hypot(*(wp - q)) / step)), 1)
             pts = np.array([q + (wp - q) * k / n for k in range(1, n)]).reshape(-1, 2)
         out.extend(pts)
         out.append(wp)
     return np.array(out)
+
+
+def built_map(world: World, robot_radius: float = ROBOT_RADIUS) -> nx.Graph | None:
+    """The map :func:`topological_map` built for ``world``, if it has built one (nothing is built here)."""
+    return lookup(world, ("map", float(robot_radius)))

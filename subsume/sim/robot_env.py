@@ -15,8 +15,9 @@ import numpy as np
 
 from subsume.sim.batch import BatchState
 from subsume.sim.crew import new_ctrl
-from subsume.sim.laser import entry_point, sense_rows
+from subsume.sim.laser import entry_point
 from subsume.sim.robot import Robot, load_robot
+from subsume.sim.sensing import sense_rows
 from subsume.sim.world import World
 
 __all__ = ["RobotEnv"]
