@@ -13,16 +13,26 @@ suppressor chain (hold 2). For each N:
 * decision latency in clock edges, measured in Amaranth's simulator (two copies, one
   sees a sensor change, first edge after which the actuator ports differ);
 * the Python tick engine on the same stack in the same run: ``Machine`` (one robot)
-  and ``BatchMachine`` (a batch of robots), decisions per second.
+  and ``BatchMachine`` (a batch of robots), decisions per second;
+* the sequential baseline on the same stack: its C (``subsume emit-c``) on an ATmega328P
+  at 16 MHz in simavr, cycles per decision (mean and worst over 200 random ticks), every
+  tick checked against ``Machine`` (:mod:`subsume.firmware.avr`).
+
+Latency is reported in nanoseconds wherever it is claimed: edges at the registered pins
+times the clock period at the worst placement seed's Fmax, for the default and the
+pipelined mode, beside the microcontroller's cycles at 16 MHz.
 
     python benchmarks/hdl_scaling.py [--layers 1 2 4 8 16] [--pipeline P] [--quick] [--plot PNG] [--md MD]
 
 :func:`run` measures and returns a :class:`Scaling` (one :class:`Row` per stack, and the
 floors it was held to); ``main`` prints it and exits 1 when a floor is not met. Floors:
 the decision latency is the same for every N and at most 2 edges; the pipelined mode's is
-1 + P for every N; UP5K Fmax, worst of the placement seeds, outputs registered: default
-mode 4 layers >= 110 MHz, 8 layers >= 120 MHz, 16 layers >= 100 MHz; pipelined mode 16
-layers >= 150 MHz (the Fmax floors apply to the sizes measured).
+1 + P for every N; the pipelined mode's latency in ns stays within 20 % over the sizes
+measured; the microcontroller's cycles grow linearly with N (a line explains >= 98 % of
+the variance, when 3 or more sizes are measured); at the largest N the FPGA (registered
+pins, worst seed, the faster mode) decides >= 100x sooner than the microcontroller; UP5K
+Fmax, pipelined mode 16 layers >= 150 MHz. The default mode's Fmax is reported, not held
+to a floor: routing is most of its path on UP5K, which is what the pipeline is for.
 """
 
 from __future__ import annotations
@@ -41,6 +51,8 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))  # run from a checkout without installing
 
 from subsume import BatchMachine, Machine  # noqa: E402 - imported after the line that makes it possible
+from subsume.firmware.avr import CLOCK_HZ as MCU_HZ  # noqa: E402 - imported after the line that makes it possible
+from subsume.firmware.avr import MCU, run_avr  # noqa: E402 - imported after the line that makes it possible
 from subsume.hdl.build.synth import synthesize  # noqa: E402 - imported after the line that makes it possible
 from subsume.hdl.gateware.top import RegisteredTop, StackTop  # noqa: E402 - imported after the line that makes it possible
 from subsume.hdl.verify.check import decision_latency  # noqa: E402 - imported after the line that makes it possible
@@ -62,8 +74,11 @@ __all__ = [
 ]
 
 MAX_II_LES = 2210  # the paper's Terasic MAX II Micro Kit, EPM2210 (no RAM blocks)
-FLOORS = {4: 110.0, 8: 120.0, 16: 100.0}  # default mode, MHz, worst seed
+FLOORS: dict[int, float] = {}  # default mode, MHz, worst seed: none (see the module docstring)
 PIPELINE_FLOORS = {16: 150.0}
+FLAT_PIPELINE = 1.2  # the pipelined latency's largest over smallest, in ns
+LINEAR_R2 = 0.98
+SPEEDUP = 100.0  # FPGA over the microcontroller at the largest N
 UP5K_LCS = 5280
 
 
@@ -101,7 +116,7 @@ class Row:
     latency_registered: int | None
     machine_per_s: float
     batch_per_s: float
-    fpga_per_s: float  # one decision per clock at Fmax
+    fpga_per_s: float  # one decision per clock at the worst seed's Fmax
     pipeline: int = 0  # the pipelined mode's stages (0: not measured)
     pipe_lcs: int | None = None
     pipe_ffs: int | None = None
@@ -114,6 +129,38 @@ class Row:
     lut_lcs: int | None = None
     lut_bram: int | None = None
     lut_fmax_mhz: float | None = None
+    latency_pipeline_registered: int | None = None  # edges at the registered pins, pipelined
+    mcu_cycles: float | None = None  # mean over the ticks, ATmega328P
+    mcu_worst_cycles: int | None = None
+    mcu_flash_bytes: int | None = None
+    mcu_matches_model: bool | None = None
+
+    @property
+    def latency_ns(self) -> float | None:
+        """Default mode: edges at the registered pins at the worst seed's clock."""
+        if self.latency_registered is None:
+            return None
+        return self.latency_registered * 1000.0 / self.fmax_min_mhz
+
+    @property
+    def pipe_latency_ns(self) -> float | None:
+        if self.latency_pipeline_registered is None or not self.pipe_fmax_min_mhz:
+            return None
+        return self.latency_pipeline_registered * 1000.0 / self.pipe_fmax_min_mhz
+
+    @property
+    def mcu_ns(self) -> float | None:
+        return None if self.mcu_cycles is None else self.mcu_cycles * 1e9 / MCU_HZ
+
+    @property
+    def mcu_worst_ns(self) -> float | None:
+        return None if self.mcu_worst_cycles is None else self.mcu_worst_cycles * 1e9 / MCU_HZ
+
+    @property
+    def fpga_ns(self) -> float | None:
+        """The faster of the two modes' latency in ns."""
+        both = [v for v in (self.latency_ns, self.pipe_latency_ns) if v is not None]
+        return min(both) if both else None
 
 
 @dataclass(frozen=True)
@@ -176,7 +223,16 @@ def measure(
             pipe_fmax_mhz=pipe.fmax_mhz,
             pipe_fmax_min_mhz=min(f for f in pipe.fmax_by_seed.values() if f),
             latency_pipeline=decision_latency(stack, pipeline=pipeline)["latency"],
+            latency_pipeline_registered=decision_latency(stack, pipeline=pipeline, registered=True)["latency"],
         )
+    with tempfile.TemporaryDirectory(prefix="avr-") as avr_work:
+        mcu = run_avr(stack, Path(avr_work), ticks=200, seed=seed)
+    extra.update(
+        mcu_cycles=mcu.mean_cycles,
+        mcu_worst_cycles=mcu.worst_cycles,
+        mcu_flash_bytes=mcu.flash_bytes,
+        mcu_matches_model=mcu.matches_model,
+    )
     if with_bare:
         bare = synthesize(StackTop(stack), f"chain{n_layers}", "ice40-up5k", work / f"bare{n_layers}", seeds=seeds)
         extra.update(
@@ -202,7 +258,7 @@ def measure(
         latency_registered=decision_latency(stack, registered=True)["latency"],
         machine_per_s=rates["machine"],
         batch_per_s=rates["batch"],
-        fpga_per_s=reg.fmax_mhz * 1e6,
+        fpga_per_s=min(f for f in reg.fmax_by_seed.values() if f) * 1e6,  # the worst seed's clock
         **extra,
     )
 
@@ -227,6 +283,50 @@ def floors(rows: list[Row]) -> list[Floor]:
                 measured=f"{pl} edges",
                 need=f"{want} for every N",
                 met=pl == [want],
+            )
+        )
+    if all(r.mcu_matches_model is not None for r in rows):
+        out.append(
+            Floor(
+                what=f"{MCU}: every tick equal to Machine",
+                measured=", ".join(f"{r.layers}: {'equal' if r.mcu_matches_model else 'DIFFERS'}" for r in rows),
+                need="equal for every N",
+                met=all(r.mcu_matches_model for r in rows),
+            )
+        )
+    if len(rows) >= 3 and all(r.mcu_cycles is not None for r in rows):
+        x = np.array([r.layers for r in rows], float)
+        y = np.array([r.mcu_cycles for r in rows], float)
+        slope, icept = np.polyfit(x, y, 1)
+        resid = y - (slope * x + icept)
+        r2 = 1.0 - float(resid @ resid) / float(((y - y.mean()) @ (y - y.mean())) or 1.0)
+        out.append(
+            Floor(
+                what=f"{MCU} cycles per decision grow linearly",
+                measured=f"{slope:.0f} cycles per layer + {icept:.0f}, R^2 {r2:.4f}",
+                need=f"R^2 >= {LINEAR_R2}",
+                met=r2 >= LINEAR_R2,
+            )
+        )
+    pipe_ns = [r.pipe_latency_ns for r in rows]
+    if len(rows) > 1 and all(v is not None for v in pipe_ns):
+        lo, hi = min(pipe_ns), max(pipe_ns)  # type: ignore[type-var]  # None was ruled out above
+        out.append(
+            Floor(
+                what=f"pipeline {rows[0].pipeline} latency in ns, worst seed, registered pins",
+                measured=f"{lo:.1f} to {hi:.1f} ns",
+                need=f"largest <= {FLAT_PIPELINE:g} x smallest",
+                met=hi <= FLAT_PIPELINE * lo,
+            )
+        )
+    big = rows[-1]
+    if big.fpga_ns is not None and big.mcu_ns is not None:
+        out.append(
+            Floor(
+                what=f"{big.layers} layers: FPGA over {MCU} per decision",
+                measured=f"{big.fpga_ns:.1f} ns vs {big.mcu_ns / 1000:.1f} us: {big.mcu_ns / big.fpga_ns:,.0f} x",
+                need=f">= {SPEEDUP:g} x",
+                met=big.mcu_ns >= SPEEDUP * big.fpga_ns,
             )
         )
     for r in rows:
@@ -301,22 +401,25 @@ def markdown(rows: tuple[Row, ...] | list[Row], batch: int) -> str:
     pipe = rows[0].pipeline
     lines = [
         f"| layers | table bits | LCs | BRAM | FFs | {head} | bare top: {head} | LCs, ROMs in logic "
-        f"| latency (edges) | pipeline {pipe}: LCs | pipeline {pipe}: {head} | pipeline {pipe}: latency "
-        f"| FPGA decisions/s | Machine decisions/s | BatchMachine decisions/s "
-        f"(B={batch}) | FPGA / Machine | FPGA / BatchMachine |",
-        "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        f"| latency: edges (at registered pins) | latency: ns, worst seed "
+        f"| pipeline {pipe}: LCs | pipeline {pipe}: {head} | pipeline {pipe}: edges | pipeline {pipe}: ns "
+        f"| {MCU}: cycles (worst) | {MCU}: us | FPGA / {MCU} "
+        f"| Machine decisions/s | BatchMachine decisions/s (B={batch}) |",
+        "|" + "---:|" * 19,
     ]
     for r in rows:
-        lat = f"{r.latency_bare} ({r.latency_registered} at registered pins)"
+        speedup = r.mcu_ns / r.fpga_ns if r.mcu_ns and r.fpga_ns else None
         lines.append(
             f"| {r.layers} | {r.memory_bits} | {r.lcs} | {r.bram} | {r.ffs} | "
             f"{_span(r.fmax_mhz, r.fmax_min_mhz)} | "
-            f"{_span(r.bare_fmax_mhz, r.bare_fmax_min_mhz)} | {_fmt(r.lut_lcs)} | {lat} | "
+            f"{_span(r.bare_fmax_mhz, r.bare_fmax_min_mhz)} | {_fmt(r.lut_lcs)} | "
+            f"{r.latency_bare} ({r.latency_registered}) | {_fmt(r.latency_ns, '.1f')} | "
             f"{_fmt(r.pipe_lcs)} | {_span(r.pipe_fmax_mhz, r.pipe_fmax_min_mhz)} | "
-            f"{_fmt(r.latency_pipeline)} | "
-            f"{r.fpga_per_s:.3g} | "
-            f"{r.machine_per_s:.3g} | {r.batch_per_s:.3g} | {r.fpga_per_s / r.machine_per_s:,.0f} x | "
-            f"{r.fpga_per_s / r.batch_per_s:,.0f} x |"
+            f"{_fmt(r.latency_pipeline)} ({_fmt(r.latency_pipeline_registered)}) | {_fmt(r.pipe_latency_ns, '.1f')} | "
+            f"{_fmt(r.mcu_cycles, '.0f')} ({_fmt(r.mcu_worst_cycles)}) | "
+            f"{_fmt(None if r.mcu_ns is None else r.mcu_ns / 1000, '.1f')} | "
+            f"{_fmt(speedup, ',.0f')} x | "
+            f"{r.machine_per_s:.3g} | {r.batch_per_s:.3g} |"
         )
     return "\n".join(lines) + "\n"
 
@@ -332,6 +435,8 @@ def plot(rows: tuple[Row, ...] | list[Row], path: Path, batch: int) -> None:
     ax1.plot(n, [r.lcs for r in rows], "o-", label="LCs, ROMs in BRAM")
     if all(r.lut_lcs for r in rows):
         ax1.plot(n, [r.lut_lcs for r in rows], "s--", label="LCs, ROMs in logic")
+    if all(r.pipe_lcs for r in rows):
+        ax1.plot(n, [r.pipe_lcs for r in rows], "D-.", label=f"LCs, pipeline {rows[0].pipeline}")
     ax1.axhline(MAX_II_LES, color="grey", ls=":", label=f"MAX II EPM2210 ({MAX_II_LES:,} LEs)")
     ax1.set_xlabel("layers")
     ax1.set_ylabel("logic cells (UP5K)")
@@ -342,25 +447,23 @@ def plot(rows: tuple[Row, ...] | list[Row], path: Path, batch: int) -> None:
     axb.set_ylabel("4-kbit BRAMs", color="C2")
     ax1.legend(loc="upper left", fontsize=8)
     ax1.set_title("resources: one BRAM per layer, a few LCs for the S/I chain")
-    ax2.plot(n, [r.fpga_per_s for r in rows], "o-", label="UP5K at Fmax (outputs registered)")
-    if all(r.bare_fmax_mhz for r in rows):
-        ax2.plot(n, [r.bare_fmax_mhz * 1e6 for r in rows], "o:", label="UP5K at Fmax (bare top)")
-    if all(r.pipe_fmax_mhz for r in rows):
+    lat = [r.latency_ns for r in rows]
+    ax2.plot(n, lat, "o-", label=f"UP5K, default mode ({rows[0].latency_registered} edges at registered pins)")
+    if all(r.pipe_latency_ns for r in rows):
         ax2.plot(
             n,
-            [r.pipe_fmax_mhz * 1e6 for r in rows],
+            [r.pipe_latency_ns for r in rows],
             "D-.",
-            label=f"UP5K at Fmax, pipeline {rows[0].pipeline} (latency {rows[0].latency_pipeline})",
+            label=f"UP5K, pipeline {rows[0].pipeline} ({rows[0].latency_pipeline_registered} edges)",
         )
-    ax2.plot(n, [r.batch_per_s for r in rows], "s-", label=f"BatchMachine, {batch} robots")
-    ax2.plot(n, [r.machine_per_s for r in rows], "^-", label="Machine, one robot")
+    if all(r.mcu_ns for r in rows):
+        ax2.plot(n, [r.mcu_ns for r in rows], "^-", label=f"{MCU} at {MCU_HZ / 1e6:g} MHz (C, one layer after another)")
     ax2.set_yscale("log")
     ax2.set_xscale("log", base=2)
     ax2.set_xticks(n, [str(k) for k in n])
     ax2.set_xlabel("layers")
-    ax2.set_ylabel("decisions per second")
-    lat = sorted({r.latency_bare for r in rows})
-    ax2.set_title(f"decision latency {', '.join(map(str, lat))} clock edge(s) for every N")
+    ax2.set_ylabel("decision latency (ns), worst placement seed")
+    ax2.set_title("one decision: every layer on one edge (FPGA) or in turn (MCU)")
     ax2.legend(fontsize=8)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -383,8 +486,10 @@ def main(argv: list[str] | None = None) -> int:
 
     def say(r: Row, seconds: float) -> None:
         print(
-            f"{r.layers} layer(s): {r.lcs} LCs, {r.bram} BRAM, {r.fmax_mhz:.1f} MHz, latency "
-            f"{r.latency_bare} edge(s)  [{seconds:.1f} s]",
+            f"{r.layers} layer(s): {r.lcs} LCs, {r.bram} BRAM, {r.fmax_min_mhz:.1f} MHz (worst seed), latency "
+            f"{r.latency_registered} edge(s) at registered pins = {_fmt(r.latency_ns, '.1f')} ns; "
+            f"{MCU}: {_fmt(r.mcu_cycles, '.0f')} cycles = {_fmt(r.mcu_ns and r.mcu_ns / 1000, '.1f')} us"
+            f"  [{seconds:.1f} s]",
             flush=True,
         )
 

@@ -17,19 +17,30 @@ def test_hdl_scaling_quick(tmp_path: Path) -> None:
         assert r.bram == r.layers  # one BRAM per paper-sized layer
         assert r.latency_bare == 1 and r.latency_registered == 2
         assert r.fmax_mhz > 0 and r.machine_per_s > 0 and r.batch_per_s > 0
-        assert 0 < r.fmax_min_mhz <= r.fmax_mhz and r.fpga_per_s == r.fmax_mhz * 1e6
-        # the pipelined mode: 4 stages, latency 1 + 4 edges whatever the depth
+        assert 0 < r.fmax_min_mhz <= r.fmax_mhz and r.fpga_per_s == r.fmax_min_mhz * 1e6  # the worst seed
+        # the pipelined mode: 4 stages, latency 1 + 4 edges whatever the depth (one more at registered pins)
         assert r.pipeline == 4 and r.latency_pipeline == 5 and 0 < r.pipe_fmax_min_mhz <= r.pipe_fmax_mhz
-    # at these sizes only the latency floors apply, and they hold
-    assert [f.what for f in result.floors] == ["decision latency", "pipeline 4 latency"]
+        assert r.latency_pipeline_registered == 6
+        # latency in ns at the registered pins and the worst seed's clock
+        assert r.latency_ns == 2 * 1000 / r.fmax_min_mhz and r.pipe_latency_ns == 6 * 1000 / r.pipe_fmax_min_mhz
+        # the microcontroller ran the same stack's C and agreed with the model on every tick
+        assert r.mcu_matches_model and r.mcu_cycles > 100 and r.mcu_ns == r.mcu_cycles * 62.5
+    assert result.rows[1].mcu_cycles > result.rows[0].mcu_cycles  # one more layer, more cycles
+    whats = [f.what for f in result.floors]
+    assert whats[:2] == ["decision latency", "pipeline 4 latency"] and any("per decision" in w for w in whats)
     assert result.passed
     # a floor is held to what was measured: a latency that grew with N fails it
     grown = [result.rows[0], replace(result.rows[1], latency_bare=2, latency_pipeline=6)]
-    assert not any(f.met for f in bench.floors(grown))
+    assert [f.met for f in bench.floors(grown)][:2] == [False, False]
     assert not bench.Scaling(rows=tuple(grown), batch=result.batch, floors=tuple(bench.floors(grown))).passed
-    # an Fmax floor applies to its size: 4 layers at 100 MHz worst seed is under 110
-    four = replace(result.rows[0], layers=4, fmax_min_mhz=100.0, fmax_mhz=130.0)
-    assert [f.met for f in bench.floors([four]) if "default mode" in f.what] == [False]
+    # the pipelined latency must stay flat in ns, and the FPGA must be 100x the microcontroller
+    slow = [result.rows[0], replace(result.rows[1], pipe_fmax_min_mhz=result.rows[0].pipe_fmax_min_mhz / 2)]
+    assert [f.met for f in bench.floors(slow) if "in ns" in f.what] == [False]
+    close = [replace(result.rows[1], mcu_cycles=1.0)]
+    assert [f.met for f in bench.floors(close) if "per decision" in f.what] == [False]
+    # an Fmax floor applies to its size: the pipelined 16 layers at 140 MHz worst seed is under 150
+    sixteen = replace(result.rows[0], layers=16, pipe_fmax_min_mhz=140.0, pipe_fmax_mhz=160.0)
+    assert [f.met for f in bench.floors([sixteen]) if "pipeline 4, worst seed" in f.what] == [False]
     table = bench.markdown(result.rows, result.batch)
     assert table.count("\n") == 2 + len(result.rows)
     png = tmp_path / "scaling.png"
