@@ -12,7 +12,7 @@ other, so the reference path needs the map. For each size this run measures
   sample of pairs in this run and scaled to all pairs; ``ratio`` is brute over the grid's
   edge time, and ``agree`` says whether the sampled pairs got the same answers both ways.
 
-The floor (issue 12): 2,000 segments plan in at most 2 s, judged on the process's CPU
+The floor: 2,000 segments plan in at most 2 s, judged on the process's CPU
 seconds (``cpu s``; the planner is single-threaded, so on an idle machine that is the wall
 time, while on the shared 2 cores the wall time ``plan s`` also counts other jobs' turns).
 

@@ -5,7 +5,7 @@ segment query per laser ray (682), the region means in numpy, the stack stepped 
 plain ``Machine``, the move swept by a pymunk query. Both run the paper's world, the
 paper robot with all 682 rays cast, noise on, the hand-designed avoider, in this run.
 
-The segments sweep (issue 11) runs the same at B = 300 in the paper world (8 segments) and
+The segments sweep runs the same at B = 300 in the paper world (8 segments) and
 in clutter worlds of about 100, 500, 2,000 and 10,000 segments (random rotated boxes, built
 here from data at a fixed density, so a bigger world is a bigger floor plan, not a denser
 one), each against the pymunk reference in the same world, with each tick's robots shared
@@ -39,11 +39,11 @@ from subsume.sim.robot import load_robot  # noqa: E402 - imported after the line
 from subsume.sim.robot_env import RobotEnv  # noqa: E402 - imported after the line that makes it possible
 from subsume.sim.world_spec import load_world  # noqa: E402 - imported after the line that makes it possible
 
-FLOOR_RATE = 100_000  # robot-steps/s at B = 100 (issue 3)
+FLOOR_RATE = 100_000  # robot-steps/s at B = 100
 FLOOR_RATIO = 100.0  # x the reference
 SWEEP = (8, 100, 500, 2000, 10_000)
-SWEEP_FLOORS = {8: 400_000, 2000: 100_000, 10_000: 40_000}  # robot-steps/s at B = 300 on 2 cores (issue 11)
-ENV_FLOOR = 50_000  # RobotEnv steps/s at B = 1 (issue 11)
+SWEEP_FLOORS = {8: 400_000, 2000: 100_000, 10_000: 40_000}  # robot-steps/s at B = 300 on 2 cores
+ENV_FLOOR = 50_000  # RobotEnv steps/s at B = 1
 
 
 def clutter_world(n_segments: int, seed: int = 0, side: float = 0.25, per_box: float = 0.64):

@@ -1,4 +1,4 @@
-"""The Gymnasium interface (issue 11 item 4): registration, check_env, the vector env against
+"""The Gymnasium interface: registration, check_env, the vector env against
 single envs, a stack as a policy reproducing run_episodes, rewards that sum to the fitness."""
 
 from pathlib import Path

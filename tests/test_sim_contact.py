@@ -1,5 +1,5 @@
 """The compiled contact query is pymunk's ``Shape.segment_query`` bit for bit, and the motion
-built on it stops where a per-segment pymunk loop stops (issue 11: contacts off the Python path)."""
+built on it stops where a per-segment pymunk loop stops."""
 
 import math
 import platform

@@ -1,5 +1,5 @@
 """Back faces: the laser skips a polygon's edges seen from its inside, and every reading of a
-pose a robot can take stays bit for bit what testing every edge gives (issue 11)."""
+pose a robot can take stays bit for bit what testing every edge gives."""
 
 import math
 from pathlib import Path

@@ -1,5 +1,5 @@
 """The segment grid: the laser and the motion give bit for bit what a loop over every segment
-gives; poses on edge lines; a robot that starts touching a wall can leave it (issue 11)."""
+gives; poses on edge lines; a robot that starts touching a wall can leave it."""
 
 import math
 import re

@@ -97,7 +97,7 @@ def test_built_map_for_a_lab_world_without_one():
 
 
 # -------------------------------------------------------------------------------------
-# the map at scale (issue 12): grid visibility, lazy and once-per-world maps, bad places
+# the map at scale: grid visibility, lazy and once-per-world maps, bad places
 
 
 def clutter(n_boxes: int, seed: int = 0, box: float = 0.12) -> World:

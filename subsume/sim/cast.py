@@ -16,7 +16,7 @@ only over the chains that the world's grid cannot rule out (:func:`_cast_grid`):
 
 A segment seen exactly edge-on (the robot on its line, to rounding) is skipped: a
 zero-thickness segment has nothing to cross end-on, and the formula would divide rounding
-by rounding (issue 11: a reading 0.25 m short). A polygon's edge seen end-on still shows
+by rounding (a reading 0.25 m short). A polygon's edge seen end-on still shows
 through its neighbours' shared vertex. With ``segs[:, 4]`` (``World.segment_sides``) a
 polygon's edges seen from its inside are skipped too, except near their ends: from a pose
 outside every polygon their hits are never the nearest (the laser passes that column only

@@ -1,4 +1,4 @@
-"""World families: seeded generators of test and training worlds (issue 8).
+"""World families: seeded generators of test and training worlds.
 
 ``generate(family, seed, /, **params)`` gives one :class:`~subsume.sim.world.World`; the same
 family, seed and parameters give the same world on every machine (numpy's PCG64). Each

@@ -1,4 +1,4 @@
-# A robot for navigation in unseen worlds (issue 8): min-reduced regions, so a box corner is seen.
+# A robot for navigation in unseen worlds: min-reduced regions, so a box corner is seen.
 # Why min: a region *mean* is blind to corners. A corner fills a few rays of a wide region,
 # the far readings beside it lift the mean above the threshold, and the robot pushes against
 # the corner for hundreds of ticks. The nearest reading (min) sees it; with 682 rays and
