@@ -73,8 +73,13 @@ def test_mutant_table_bit_fails_with_vcd(tmp_path):
 def test_mutant_hold_fails_with_vcd(tmp_path):
     stack = chain_stack(4, seed=1, hold=2, n_states=4)
     node = stack.nodes["s2"]
-    wrong = dataclasses.replace(stack, nodes={**stack.nodes, "s2": dataclasses.replace(node, hold=3)}, graph=None)
-    _failed_with_trace(_only(prove_stack(stack, tmp_path, top=StackTop(wrong), parts=False)))
+    for hold in (3, 1):  # one tick too long and one too short: each caught from reset with a real trace
+        wrong = dataclasses.replace(
+            stack, nodes={**stack.nodes, "s2": dataclasses.replace(node, hold=hold)}, graph=None
+        )
+        res = _only(prove_stack(stack, tmp_path / str(hold), top=StackTop(wrong), parts=False))
+        _failed_with_trace(res)
+        assert res.from_reset
     _failed_with_trace(
         prove(NodeCheck("suppress", 6, 2, NodeHW("suppress", 6, 3)), tmp_path / "n", name="node", depth=6)
     )

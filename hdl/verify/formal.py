@@ -56,6 +56,11 @@ class ProofResult:
         """The induction step passed (the claim holds from every state satisfying it)."""
         return "returned pass for induction" in self.log
 
+    @property
+    def from_reset(self) -> bool:
+        """The failure has a real trace: the base case, which runs from reset, found it."""
+        return "counterexample trace [basecase]" in self.log
+
     def summary(self) -> str:
         text = f"{self.name}: {'proved for all states' if self.passed else self.status}"
         if self.vcd:
@@ -120,7 +125,15 @@ def prove(
     m = re.search(r"DONE \((\w+)", log)
     status = m.group(1) if m else "ERROR"
     vcd = sorted((work / name).glob("engine_*/*.vcd")) if status != "PASS" else []
-    return ProofResult(name, status == "PASS" and proc.returncode == 0, status, depth, work / name, vcd, log)
+    return ProofResult(
+        name=name,
+        passed=status == "PASS" and proc.returncode == 0,
+        status=status,
+        depth=depth,
+        work_dir=work / name,
+        vcd=vcd,
+        log=log,
+    )
 
 
 def default_depth(stack: Stack, pipeline: int = 0) -> int:
