@@ -1,6 +1,6 @@
 """The generated C99, built with the system compiler (every warning an error) and called
 through ctypes, equals Machine tick for tick on random stacks (loops between layers, hold
-times, layers without inputs) and the example stacks; a wrong table word is seen."""
+times, layers without inputs), a 16-layer chain and the example stacks; a wrong table word is seen."""
 
 from __future__ import annotations
 
@@ -13,6 +13,7 @@ from support.randstack import random_sensor_stream, random_stack
 from subsume.engine import Machine
 from subsume.firmware import c_name, c_sources
 from subsume.firmware.native import NativeStack
+from subsume.hdl.verify.stacks import chain_stack
 from subsume.stack import Stack
 from subsume.stack_spec import load_stack
 
@@ -37,6 +38,10 @@ def test_random_stacks_equal_machine(seed: int, tmp_path: Path) -> None:
     rng = np.random.default_rng(1000 + seed)
     stack = random_stack(rng, n_layers=int(rng.integers(1, 6)), n_sensors=int(rng.integers(1, 4)))
     assert same_run(stack, tmp_path, 400, seed) == 400
+
+
+def test_a_16_layer_chain_equals_machine(tmp_path: Path) -> None:
+    assert same_run(chain_stack(16, seed=5, hold=3), tmp_path, 500, 5) == 500
 
 
 def test_example_stacks_equal_machine(tmp_path: Path) -> None:
