@@ -24,6 +24,7 @@ from __future__ import annotations
 import argparse
 import sys
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -73,7 +74,43 @@ def brute_time(world: World, pts: np.ndarray, sample: int, rng: np.random.Genera
     return dt / k * pairs, agree
 
 
-def measure(segments: int, sample: int, seed: int = 0) -> dict:
+@dataclass(frozen=True, kw_only=True)
+class SizeResult:
+    """One world size's timings (seconds) and checks."""
+
+    segments: int
+    nodes: int
+    edges: int
+    map_s: float
+    path_s: float
+    plan_s: float
+    plan_cpu: float
+    edge_s: float
+    brute_s: float
+    ratio: float  # brute_s / edge_s: the grid's edge tests against testing every segment per pair
+    agree: bool  # the sampled pairs got the same answers both ways
+    reached: bool  # the reference path ends at the goal
+    clearance: float  # the path's least distance to a segment (m)
+
+    @property
+    def ok(self) -> bool:
+        return self.agree and self.reached and self.clearance >= planning.ROBOT_RADIUS - 1e-9
+
+
+@dataclass(frozen=True, kw_only=True)
+class Result:
+    """What :func:`run` measured: a row per size, and the floor's verdict (None: no size near it)."""
+
+    rows: tuple[SizeResult, ...]
+    floor_met: bool | None
+
+    @property
+    def ok(self) -> bool:
+        return all(r.ok for r in self.rows) and self.floor_met is not False
+
+
+def measure(segments: int, sample: int, seed: int = 0) -> SizeResult:
+    """Plan once in a fresh clutter world of about ``segments`` segments."""
     world = clutter(segments, seed)
     start = np.array([0.15, 0.15])
     c0, t0 = time.process_time(), time.perf_counter()
@@ -87,8 +124,7 @@ def measure(segments: int, sample: int, seed: int = 0) -> dict:
     clear_pairs(SegmentGrid(world.segments, planning.ROBOT_RADIUS), pts)
     edge_s = time.perf_counter() - t3
     brute, agree = brute_time(world, pts, sample, np.random.default_rng(seed)) if len(pts) > 1 else (0.0, True)
-    clear = min(world.clearance(p) for p in ref)
-    return dict(
+    return SizeResult(
         segments=len(world.segments),
         nodes=g.number_of_nodes(),
         edges=g.number_of_edges(),
@@ -101,41 +137,44 @@ def measure(segments: int, sample: int, seed: int = 0) -> dict:
         ratio=brute / edge_s if edge_s > 0 else float("inf"),
         agree=agree,
         reached=bool(np.allclose(ref[-1], world.goal)),
-        clearance=clear,
+        clearance=min(world.clearance(p) for p in ref),
     )
+
+
+def run(sizes: tuple[int, ...] = SIZES, sample: int = 400) -> Result:
+    """Each size measured once, after a warm-up that compiles (or loads) the grid's kernels."""
+    measure(100, 10)
+    rows = tuple(measure(n, sample) for n in sizes)
+    near = [r for r in rows if FLOOR_SEGMENTS <= r.segments <= 1.1 * FLOOR_SEGMENTS]
+    return Result(rows=rows, floor_met=all(r.plan_cpu <= FLOOR_SECONDS for r in near) if near else None)
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help=f"sizes {QUICK} (the smoke test)")
     ap.add_argument("--sizes", type=int, nargs="+", help=f"segment counts (default {SIZES})")
-    ap.add_argument("--sample", type=int, default=400, help="pairs timed with the all-segments test")
+    ap.add_argument("--sample", type=int, default=400, help="pairs timed with the all-segments test (default 400)")
     a = ap.parse_args(argv)
-    sizes = a.sizes or (QUICK if a.quick else SIZES)
-    measure(100, 10)  # compile (or load) the grid's kernels outside the timings
+    res = run(tuple(a.sizes or (QUICK if a.quick else SIZES)), a.sample)
     print("planning: automatic map + reference path in generated clutter; reference = all-segments test per pair")
     print(
         f"{'segments':>8} {'nodes':>6} {'edges':>7} {'map s':>7} {'path s':>7} {'plan s':>7} {'cpu s':>7} "
         f"{'edges s':>8} {'brute s':>8} {'ratio':>7} agree reached clearance"
     )
-    ok = True
-    for n in sizes:
-        r = measure(n, a.sample)
+    for r in res.rows:
         print(
-            f"{r['segments']:8d} {r['nodes']:6d} {r['edges']:7d} {r['map_s']:7.3f} {r['path_s']:7.3f} "
-            f"{r['plan_s']:7.3f} {r['plan_cpu']:7.3f} {r['edge_s']:8.3f} {r['brute_s']:8.2f} {r['ratio']:7.1f} "
-            f"{'yes' if r['agree'] else 'NO':>5} {'yes' if r['reached'] else 'NO':>7} {r['clearance']:9.3f}"
+            f"{r.segments:8d} {r.nodes:6d} {r.edges:7d} {r.map_s:7.3f} {r.path_s:7.3f} "
+            f"{r.plan_s:7.3f} {r.plan_cpu:7.3f} {r.edge_s:8.3f} {r.brute_s:8.2f} {r.ratio:7.1f} "
+            f"{'yes' if r.agree else 'NO':>5} {'yes' if r.reached else 'NO':>7} {r.clearance:9.3f}"
         )
-        ok &= r["agree"] and r["reached"] and r["clearance"] >= planning.ROBOT_RADIUS - 1e-9
-        if r["segments"] >= FLOOR_SEGMENTS and r["segments"] <= 1.1 * FLOOR_SEGMENTS:
-            met = r["plan_cpu"] <= FLOOR_SECONDS
+        if FLOOR_SEGMENTS <= r.segments <= 1.1 * FLOOR_SEGMENTS:
+            met = r.plan_cpu <= FLOOR_SECONDS
             print(
-                f"floor: {r['segments']} segments plan in {r['plan_cpu']:.3f} s of CPU ({r['plan_s']:.3f} s wall) "
+                f"floor: {r.segments} segments plan in {r.plan_cpu:.3f} s of CPU ({r.plan_s:.3f} s wall) "
                 f"(<= {FLOOR_SECONDS:g} s): {'PASS' if met else 'FAIL'}"
             )
-            ok &= met
-    print("result: " + ("PASS" if ok else "FAIL"))
-    return 0 if ok else 1
+    print("result: " + ("PASS" if res.ok else "FAIL"))
+    return 0 if res.ok else 1
 
 
 if __name__ == "__main__":

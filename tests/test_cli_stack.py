@@ -1,7 +1,6 @@
 """The stack commands from a user's side: check, graph, table, schema, and the tick benchmark."""
 
 import json
-import re
 import subprocess
 import sys
 from pathlib import Path
@@ -100,15 +99,8 @@ def test_console_script_is_installed():
 
 
 def test_tick_benchmark_smoke():
-    proc = subprocess.run(
-        [sys.executable, str(ROOT / "benchmarks" / "tick.py"), "--quick"], capture_output=True, text=True
-    )
-    assert proc.returncode == 0, proc.stderr
-    figures = {
-        m.group(1): float(m.group(2).replace(",", ""))
-        for m in re.finditer(r"^\s+(batched engine|per-robot loop|ratio)\s+:\s+([\d,.]+)", proc.stdout, re.M)
-    }
-    assert set(figures) == {"batched engine", "per-robot loop", "ratio"}, proc.stdout
-    assert figures["batched engine"] > 0 and figures["per-robot loop"] > 0
-    assert figures["ratio"] == pytest.approx(figures["batched engine"] / figures["per-robot loop"], rel=0.01)
-    assert figures["ratio"] >= 30 and "FAIL" not in proc.stdout, proc.stdout  # the floor holds at B = 1000
+    from support.benchmarks import load_benchmark
+
+    r = load_benchmark("tick").run(1000, 20, 5)  # big enough a batch for the floor to hold
+    assert r.batch == 1000 and r.ticks == 20 and r.batched > 0 and r.loop > 0
+    assert r.ratio == pytest.approx(r.batched / r.loop) and r.floor_met

@@ -6,6 +6,7 @@ from pathlib import Path
 import networkx as nx
 import numpy as np
 import pytest
+from support.benchmarks import load_benchmark
 
 from subsume.errors import UserError
 from subsume.sim.planning import (
@@ -173,26 +174,15 @@ def test_check_place_refuses(world, place, message):
 
 
 def test_planning_benchmark_smoke():
-    import subprocess
-    import sys
-
-    res = subprocess.run(
-        [sys.executable, str(ROOT / "benchmarks/planning.py"), "--quick"], capture_output=True, text=True, timeout=300
-    )
-    assert res.returncode == 0, res.stdout + res.stderr
-    rows = {}
-    for line in res.stdout.splitlines():
-        cells = line.split()
-        if cells and cells[0].isdigit():
-            rows[int(cells[0])] = cells
-    assert sorted(rows) == [8, 100, 500]
-    for segs, c in rows.items():
-        nodes, edges, plan_s, ratio, clearance = int(c[1]), int(c[2]), float(c[5]), float(c[9]), float(c[12])
-        assert c[10:12] == ["yes", "yes"]  # the grid agrees with the reference; goal reached
-        assert nodes > 0 and edges >= nodes - 1 and plan_s > 0 and clearance >= ROBOT_RADIUS
-        if segs >= 100:
-            assert ratio >= 10, c  # the grid beats testing every segment per pair
-    assert res.stdout.rstrip().endswith("result: PASS")
+    bench = load_benchmark("planning")
+    res = bench.run(bench.QUICK, sample=50)
+    assert [r.segments for r in res.rows] == [8, 100, 500] and res.floor_met is None and res.ok
+    for r in res.rows:
+        assert r.agree and r.reached  # the grid agrees with the reference; the goal is reached
+        assert r.nodes > 0 and r.edges >= r.nodes - 1 and r.plan_s > 0 and r.clearance >= ROBOT_RADIUS
+        assert r.plan_s == pytest.approx(r.map_s + r.path_s)
+        if r.segments >= 100:
+            assert r.ratio >= 10, r  # the grid beats testing every segment per pair
 
 
 # (start, points, length, sum of y) of each reference path, from the planner before the grid map:
