@@ -24,6 +24,7 @@ import argparse
 import math
 import sys
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -113,6 +114,25 @@ def env_replay(stack, world, robot, steps: int):
     return replay
 
 
+@dataclass(frozen=True, kw_only=True)
+class SweepRow:
+    """One world of the segments sweep: the best batched rate against the reference, and its floor."""
+
+    segments: int
+    rate: float  # robot-steps/s, batched
+    reference: float  # robot-steps/s of the per-ray pymunk simulator in the same world
+    cpu_rate: float  # robot-steps per CPU-second of this process (all threads)
+    floor: int | None  # robot-steps/s it must reach, when checked
+
+    @property
+    def ratio(self) -> float:
+        return self.rate / self.reference
+
+    @property
+    def floor_met(self) -> bool:
+        return self.floor is None or self.rate >= self.floor
+
+
 def sweep(
     stack,
     robot,
@@ -126,7 +146,7 @@ def sweep(
     check: bool,
     parallel: bool,
     each_round=None,
-) -> bool:
+) -> list[SweepRow]:
     """Each size's best of ``rounds``, the sizes timed in turn in every round.
 
     This machine is shared: its speed changes by up to 2x from one minute to the next, and
@@ -134,12 +154,6 @@ def sweep(
     each size's timings over the whole sweep, so a slow spell does not sink one size, and
     the best of them is the rate of the code on these cores (interference only ever slows
     a run down). ``each_round()``, if given, runs at the end of every round."""
-    ok = True
-    print(
-        f"segments sweep: B = {batch}, {robot.rays} rays cast, noise on, K = {steps}, "
-        f"{'robots shared by all numba threads' if parallel else 'one thread'}, best of {rounds} rounds taken in "
-        f"turn; the CPU-second rate counts every thread"
-    )
     runs = []
     for n in sizes:
         world = paper_world if n == 8 else clutter_world(n)
@@ -153,22 +167,20 @@ def sweep(
     best = {n: (0.0, 0.0) for n in sizes}
     for _ in range(rounds):
         for n, world, starts, _ref in runs:
-            rate, _ = fast_rate(stack, world, robot, starts, steps, 1, parallel=parallel, warm=False)
-            best[n] = (max(best[n][0], rate), max(best[n][1], LAST_CPU_RATE))
+            rate, _, cpu = fast_rate(stack, world, robot, starts, steps, 1, parallel=parallel, warm=False)
+            best[n] = (max(best[n][0], rate), max(best[n][1], cpu))
         if each_round is not None:
             each_round()
-    for n, world, _starts, ref in runs:
-        rate, cpu = best[n]
-        line = (
-            f"segments {len(world.segments):6d}: batched {rate:12,.0f} robot-steps/s  reference {ref:10,.0f}  "
-            f"ratio {rate / ref:8.1f}x  ({cpu:,.0f} per CPU-second)"
+    return [
+        SweepRow(
+            segments=len(world.segments),
+            rate=best[n][0],
+            reference=ref,
+            cpu_rate=best[n][1],
+            floor=SWEEP_FLOORS.get(n) if check else None,
         )
-        if check and n in SWEEP_FLOORS:
-            good = rate >= SWEEP_FLOORS[n]
-            ok &= good
-            line += f"   floor >= {SWEEP_FLOORS[n]:,}/s: {'PASS' if good else 'FAIL'}"
-        print(line)
-    return ok
+        for n, world, _starts, ref in runs
+    ]
 
 
 def reference_rate(stack, world, robot, starts: np.ndarray, steps: int, seed: int = 0) -> float:
@@ -210,24 +222,93 @@ def reference_rate(stack, world, robot, starts: np.ndarray, steps: int, seed: in
 
 def fast_rate(
     stack, world, robot, starts: np.ndarray, steps: int, repeats: int, parallel: bool = False, warm: bool = True
-) -> tuple[float, int]:
+) -> tuple[float, int, float]:
+    """(best robot-steps/s, robot-steps of a run, best robot-steps per CPU-second) of ``repeats`` runs."""
     seeds = np.arange(len(starts))
     if warm:  # compile, and build the world's caches
         run_episodes(stack, world, robot, starts[:2], seeds[:2], max_steps=2, observers=[ScanAll()], parallel=parallel)
-    best, total = 0.0, 0
-    global LAST_CPU_RATE
-    LAST_CPU_RATE = 0.0
+    best, total, cpu = 0.0, 0, 0.0
     for _ in range(repeats):
         t0, c0 = time.perf_counter(), time.process_time()
         ep = run_episodes(stack, world, robot, starts, seeds, max_steps=steps, observers=[ScanAll()], parallel=parallel)
         dt, dc = time.perf_counter() - t0, time.process_time() - c0
         best = max(best, ep.n_steps.sum() / dt)
-        LAST_CPU_RATE = max(LAST_CPU_RATE, ep.n_steps.sum() / max(dc, 1e-9))
+        cpu = max(cpu, ep.n_steps.sum() / max(dc, 1e-9))
         total = int(ep.n_steps.sum())
-    return best, total
+    return best, total, cpu
 
 
-LAST_CPU_RATE = 0.0  # robot-steps per CPU-second of this process in the last fast_rate (all threads)
+@dataclass(frozen=True, kw_only=True)
+class BatchRow:
+    """One batch size in the paper world."""
+
+    batch: int
+    parallel: bool
+    rate: float  # best robot-steps/s
+    steps: int  # robot-steps of a run
+    floor_met: bool | None  # the B = 100 floors (rate and ratio), when checked
+
+
+@dataclass(frozen=True, kw_only=True)
+class Result:
+    """Everything :func:`run` measured."""
+
+    segments: int  # of the paper world
+    reference: float  # robot-steps/s of the per-ray pymunk simulator in the paper world
+    batches: tuple[BatchRow, ...]
+    sweep: tuple[SweepRow, ...]
+    env_rate: float  # RobotEnv steps/s at B = 1, best round
+    env_rounds: int
+    env_steps: int
+    env_floor_met: bool | None
+
+    @property
+    def ok(self) -> bool:
+        return (
+            all(b.floor_met is not False for b in self.batches)
+            and all(r.floor_met for r in self.sweep)
+            and self.env_floor_met is not False
+        )
+
+
+def run(quick: bool = False, parallel: bool = False, one_thread: bool = False) -> Result:
+    """The whole benchmark (``quick``: tiny sizes, no floors checked)."""
+    world = load_world(ROOT / "examples/paper/world.yaml")
+    robot = load_robot("paper")
+    stack = load_stack(ROOT / "examples/paper/stack.yaml")
+    base = np.array(world.starts)
+    steps, repeats, ref_robots, ref_steps = (20, 1, 2, 3) if quick else (300, 3, 10, 20)
+    ref = reference_rate(stack, world, robot, base[np.arange(ref_robots) % len(base)], ref_steps)
+    batches = []
+    for b in (10,) if quick else (100, 2000):
+        starts = base[np.arange(b) % len(base)]
+        for par in [False, True] if parallel else [False]:
+            rate, n, _ = fast_rate(stack, world, robot, starts, steps, repeats, par)
+            check = b == 100 and not par and not quick
+            good = rate >= FLOOR_RATE and rate / ref >= FLOOR_RATIO if check else None
+            batches.append(BatchRow(batch=b, parallel=par, rate=rate, steps=n, floor_met=good))
+    # RobotEnv runs on one thread, so on whichever core it lands: one replay a round, in turn
+    # with the sweep's sizes, like them
+    env_steps = 300 if quick else 20_000
+    replay, env = env_replay(stack, world, robot, env_steps), []
+
+    def each_round() -> None:
+        env.append(replay())
+
+    if quick:
+        rows = sweep(stack, robot, world, 30, 10, 2, 1, 2, (8, 100, 500), False, not one_thread, each_round)
+    else:
+        rows = sweep(stack, robot, world, 300, 100, 5, 4, 10, SWEEP, True, not one_thread, each_round)
+    return Result(
+        segments=len(world.segments),
+        reference=ref,
+        batches=tuple(batches),
+        sweep=tuple(rows),
+        env_rate=max(env),
+        env_rounds=len(env),
+        env_steps=env_steps,
+        env_floor_met=None if quick else max(env) >= ENV_FLOOR,
+    )
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -245,60 +326,34 @@ def main(argv: list[str] | None = None) -> int:
         "its robots are split over every numba thread: the floors are for 2 cores)",
     )
     args = ap.parse_args(argv)
-    world = load_world(ROOT / "examples/paper/world.yaml")
-    robot = load_robot("paper")
-    stack = load_stack(ROOT / "examples/paper/stack.yaml")
-    base = np.array(world.starts)
-    steps, repeats, ref_robots, ref_steps = (20, 1, 2, 3) if args.quick else (300, 3, 10, 20)
-    sizes = (10,) if args.quick else (100, 2000)
-    print(
-        f"world {world.name}: {len(world.segments)} segments; robot {robot.name}: {robot.rays} rays cast, "
-        f"noise on; stack {stack.name}; K = {steps}"
-    )
-    ref = reference_rate(stack, world, robot, base[np.arange(ref_robots) % len(base)], ref_steps)
-    print(
-        f"reference (per robot, per ray pymunk segment queries): {ref:12,.0f} robot-steps/s "
-        f"({ref_robots} robots x {ref_steps} steps)"
-    )
-    ok = True
-    for b in sizes:
-        starts = base[np.arange(b) % len(base)]
-        modes = [False, True] if args.parallel else [False]
-        for par in modes:
-            rate, n = fast_rate(stack, world, robot, starts, steps, repeats, par)
-            tag = f"B = {b:4d}{' parallel' if par else ''}"
-            line = (
-                f"batched {tag}: {rate:12,.0f} robot-steps/s  ({n:,} steps, best of {repeats})  "
-                f"ratio {rate / ref:7.1f}x"
-            )
-            if b == 100 and not par and not args.quick:
-                good = rate >= FLOOR_RATE and rate / ref >= FLOOR_RATIO
-                ok &= good
-                line += f"   floors >= {FLOOR_RATE:,}/s and >= {FLOOR_RATIO:.0f}x: {'PASS' if good else 'FAIL'}"
-            print(line)
-    # RobotEnv runs on one thread, so on whichever core it lands: one replay a round, in turn
-    # with the sweep's sizes, like them
-    env_steps = 300 if args.quick else 20_000
-    replay, env = env_replay(stack, world, robot, env_steps), []
-
-    def each_round() -> None:
-        env.append(replay())
-
-    if args.quick:
-        ok &= sweep(stack, robot, world, 30, 10, 2, 1, 2, (8, 100, 500), False, not args.one_thread, each_round)
-    else:
-        ok &= sweep(stack, robot, world, 300, 100, 5, 4, 10, SWEEP, True, not args.one_thread, each_round)
-    er = max(env)
+    r = run(args.quick, args.parallel, args.one_thread)
+    print(f"paper world: {r.segments} segments; robot paper: 682 rays cast, noise on; the paper avoider")
+    print(f"reference (per robot, per ray pymunk segment queries): {r.reference:12,.0f} robot-steps/s")
+    for b in r.batches:
+        line = (
+            f"batched B = {b.batch:4d}{' parallel' if b.parallel else ''}: {b.rate:12,.0f} robot-steps/s  "
+            f"({b.steps:,} steps)  ratio {b.rate / r.reference:7.1f}x"
+        )
+        if b.floor_met is not None:
+            line += f"   floors >= {FLOOR_RATE:,}/s and >= {FLOOR_RATIO:.0f}x: {'PASS' if b.floor_met else 'FAIL'}"
+        print(line)
+    print("segments sweep (each size's best round; the CPU-second rate counts every thread)")
+    for w in r.sweep:
+        line = (
+            f"segments {w.segments:6d}: batched {w.rate:12,.0f} robot-steps/s  reference {w.reference:10,.0f}  "
+            f"ratio {w.ratio:8.1f}x  ({w.cpu_rate:,.0f} per CPU-second)"
+        )
+        if w.floor is not None:
+            line += f"   floor >= {w.floor:,}/s: {'PASS' if w.floor_met else 'FAIL'}"
+        print(line)
     line = (
-        f"RobotEnv B = 1: {er:12,.0f} steps/s  (up to {env_steps:,} steps of sense + act, the avoider's commands, "
-        f"best of {len(env)} rounds)"
+        f"RobotEnv B = 1: {r.env_rate:12,.0f} steps/s  (up to {r.env_steps:,} steps of sense + act, the avoider's "
+        f"commands, best of {r.env_rounds} rounds)"
     )
-    if not args.quick:
-        good = er >= ENV_FLOOR
-        ok &= good
-        line += f"   floor >= {ENV_FLOOR:,}/s: {'PASS' if good else 'FAIL'}"
+    if r.env_floor_met is not None:
+        line += f"   floor >= {ENV_FLOOR:,}/s: {'PASS' if r.env_floor_met else 'FAIL'}"
     print(line)
-    return 0 if ok else 1
+    return 0 if r.ok else 1
 
 
 if __name__ == "__main__":

@@ -2,9 +2,6 @@
 gives; poses on edge lines; a robot that starts touching a wall can leave it."""
 
 import math
-import re
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -262,20 +259,15 @@ def test_a_robot_touching_a_wall_can_leave_it(robot):
         assert p[0, 0] >= r - 1e-12  # never into the wall
 
 
-def test_benchmark_smoke_parses_the_sweep():
-    res = subprocess.run(
-        [sys.executable, str(ROOT / "benchmarks/sim.py"), "--quick"], capture_output=True, text=True, timeout=300
-    )
-    assert res.returncode == 0, res.stderr
-    rows = re.findall(
-        r"segments\s+(\d+): batched\s+([\d,]+) robot-steps/s\s+reference\s+([\d,]+)\s+ratio\s+([\d.]+)x", res.stdout
-    )
-    assert [int(n) for n, *_ in rows][0] == 8 and len(rows) == 3, res.stdout
-    for _n, rate, ref, ratio in rows:
-        rate, ref, ratio = (float(v.replace(",", "")) for v in (rate, ref, ratio))
-        assert rate > 0 and ref > 0 and ratio == pytest.approx(rate / ref, rel=0.05, abs=0.1)
-    env = re.search(r"RobotEnv B = 1:\s+([\d,]+) steps/s", res.stdout)
-    assert env and float(env.group(1).replace(",", "")) > 0
+def test_benchmark_smoke_measures_the_sweep():
+    from support.benchmarks import load_benchmark
+
+    r = load_benchmark("sim").run(quick=True)
+    assert r.segments == 8 and r.reference > 0 and r.ok
+    assert [b.batch for b in r.batches] == [10] and r.batches[0].rate > 0 and r.batches[0].steps > 0
+    assert [w.segments for w in r.sweep][0] == 8 and len(r.sweep) == 3
+    assert all(w.rate > 0 and w.reference > 0 and w.cpu_rate > 0 and w.floor is None for w in r.sweep)
+    assert r.env_rate > 0 and r.env_rounds == 2 and r.env_floor_met is None
 
 
 def test_clearance_near_a_start_through_the_grid_is_the_full_clearance(clutter, robot):
