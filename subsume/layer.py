@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 import os
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -114,7 +114,7 @@ class TableLayer:
     inputs: tuple[tuple[str, int], ...]
     fields: tuple[Field, ...] = MOTOR_FIELDS
     valid: str = "always"
-    words: np.ndarray = field(default=None)  # type: ignore[assignment]
+    words: np.ndarray = field(default=None)  # type: ignore[arg-type]  # None: all zero, made an array in __post_init__
     notes: str = ""
     source: str | None = None
 
@@ -229,7 +229,7 @@ class TableLayer:
         data = np.where(valid, w & ((1 << self.data_bits) - 1), 0)
         return w >> self.data_bits, data, valid
 
-    def with_words(self, words: np.ndarray) -> TableLayer:
+    def with_words(self, words: np.ndarray | Sequence[int]) -> TableLayer:
         """The same layer with another table of the same geometry."""
         return replace(self, words=np.array(words, dtype=np.int64))
 

@@ -92,7 +92,7 @@ def minimise(layer: TableLayer) -> Minimised:
     for s in order:
         members[number[cls[s]]].append(s)
     k = len(members)
-    small = replace(layer, n_states=k, words=None)  # the geometry for k states
+    small = replace(layer, n_states=k, words=None)  # type: ignore[arg-type]  # None: zero words, the geometry for k states
     words = np.zeros(small.n_words, np.int64)
     low = (1 << layer.out_bits) - 1
     for c, group in enumerate(members):

@@ -131,9 +131,9 @@ def number(
         return None
     x = finite(v)
     ok = x is not None and (not integer or isinstance(v, int))
-    if ok and lo is not None and (x < lo or (lo_open and x == lo)):
+    if x is not None and ok and lo is not None and (x < lo or (lo_open and x == lo)):
         ok = False
-    if ok and hi is not None and x > hi:
+    if x is not None and ok and hi is not None and x > hi:
         ok = False
     if not ok:
         errors.append(doc.at(key).error(f"{key} must be {_range_text(integer, lo, hi, lo_open)}", key))

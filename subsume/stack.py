@@ -88,7 +88,7 @@ class Stack:
     notes: str = ""
     source: str | None = field(default=None, compare=False)
     warnings: tuple[SpecError, ...] = field(default=(), compare=False)
-    graph: nx.DiGraph = field(default=None, repr=False, compare=False)  # type: ignore[assignment]
+    graph: nx.DiGraph = field(default=None, repr=False, compare=False)  # None: built in __post_init__
 
     def __post_init__(self) -> None:
         for name in ("sensors", "actuators", "layers", "nodes", "frozen", "layer_files"):
@@ -221,8 +221,8 @@ def motor_actuator(stack: Stack) -> str | None:
 
 def build_graph(stack: Stack) -> nx.DiGraph:
     g = nx.DiGraph(name=stack.name)
-    for n, w in stack.sensors.items():
-        g.add_node(n, kind="sensor", width=w)
+    for n, width in stack.sensors.items():
+        g.add_node(n, kind="sensor", width=width)
     for n, layer in stack.layers.items():
         g.add_node(n, kind="layer", width=layer.data_bits, registered=True)
     for n, node in stack.nodes.items():

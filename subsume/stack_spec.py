@@ -117,17 +117,17 @@ def parse_stack(doc: Any, file: str | None = None, base: str | os.PathLike | Non
         raise SpecErrors(errors)
 
     stack = Stack(
-        str(name),
-        sensors,
-        actuators,
-        layers,
-        nodes,
-        wires,
-        frozen,
-        layer_files,
-        robot_path,
-        str(doc.get("notes", "") or ""),
-        file,
+        name=str(name),
+        sensors=sensors,
+        actuators=actuators,
+        layers=layers,
+        nodes=nodes,
+        wires=tuple(wires),
+        frozen=frozen,
+        layer_files=layer_files,
+        robot=robot_path,
+        notes=str(doc.get("notes", "") or ""),
+        source=file,
     )
     _check_graph(stack, doc, errors)
     if errors:

@@ -322,14 +322,14 @@ def _check_target(path: Path, make_parents: bool) -> None:
 
 
 def _write_temp(path: Path, data: str | bytes) -> str:
-    mode = "wb" if isinstance(data, bytes) else "w"
     try:
         fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=_temp_prefix(path), suffix=".tmp")
     except OSError as exc:
         raise UserError(f"{path}: cannot write here: {exc.strerror or exc}") from None
     try:
-        with os.fdopen(fd, mode, **({} if mode == "wb" else {"encoding": "utf-8"})) as fh:
-            fh.write(data)
+        # text is written as its UTF-8 bytes: the same file as text mode on POSIX, one code path
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data.encode("utf-8") if isinstance(data, str) else data)
             fh.flush()
             os.fsync(fh.fileno())
         # mkstemp makes 0600 files; a written result should have the mode any new file gets

@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 from amaranth.back import rtlil, verilog
 
-from subsume.hdl.gateware.components import TableLayerHW
+from subsume.hdl.gateware.components import NodeHW, TableLayerHW
 from subsume.hdl.gateware.top import StackTop, module_name, top_ports
 from subsume.layer import TableLayer
 from subsume.stack import Stack
@@ -174,7 +174,8 @@ def register_map(top: StackTop, verilog_text: str, name: str) -> dict:
     deposit: dict[str, dict[str, str]] = {}
     read: dict[str, dict[str, str | None]] = {}
     instances: dict[str, str] = {}
-    for inst, hw in {**top.layer_hw, **top.node_hw}.items():
+    parts: dict[str, TableLayerHW | NodeHW] = {**top.layer_hw, **top.node_hw}
+    for inst, hw in parts.items():
         if inst not in insts:
             raise RuntimeError(f"no instance of {name}.{inst} found in the emitted Verilog")
         module, instances[inst] = insts[inst]

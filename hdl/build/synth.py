@@ -174,7 +174,7 @@ def synthesize(
     work = Path(work_dir)
     work.mkdir(parents=True, exist_ok=True)
     (work / f"{name}.il").write_text(rtlil.convert(design, name=name, emit_src=False))
-    res = SynthResult(name, t.name)
+    res = SynthResult(name=name, target=t.name)
     say = progress or (lambda msg: None)
     say(f"[synth] {name}: yosys ({t.name})")
     dff = " -dff" if abc9_dff else ""
@@ -228,6 +228,7 @@ def synthesize(
         res.fmax_by_seed[sd] = f
         if best is None or (f or 0) > (best[0] or 0):
             best = (f, report, sd)
+    assert best is not None  # the loop ran at least once (seeds >= 1)
     _, report, res.seed = best
     util = report.get("utilization", {})
     res.lcs = util.get(t.lc_key, {}).get("used")

@@ -210,11 +210,12 @@ class PacedStackModel:
 
     def step(self, sensors: dict[str, int]) -> dict[str, int]:
         """One clock edge; returns the ports after it (motor pins, busy, the actuator ports)."""
-        a = self.motor_actuator
         tick = self.gap == 0 and not self.driver.busy and not self.pending
-        # what the driver sees before the edge: the stack's outputs on its current registers
-        before = self.machine.network(sensors)[self.stack.driver(a)] if self.motor else None
         if self.motor:
+            a = self.motor_actuator
+            assert a is not None  # motor_actuator_of refused a stack without one
+            # what the driver sees before the edge: the stack's outputs on its current registers
+            before = self.machine.network(sensors)[self.stack.driver(a)]
             cmd = unpack_fields(self.stack.actuators[a], before.data)
             self.driver.step(cmd["dir"], cmd["mag"], bool(before.valid), self.pending)
         if tick:

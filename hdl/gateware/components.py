@@ -27,6 +27,7 @@ Two ROM styles for a layer, chosen on purpose (see docs/hdl.md):
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 from amaranth import Cat, Const, Module, Mux, ResetSignal, Signal
@@ -261,7 +262,7 @@ class NodeHW(wiring.Component):
         # (the product of ~held along the chain), registered so the flattened chain mux
         # in the top reads one flip-flop per node instead of an AND of all held flags
         if not chained:
-            self.free = None
+            self.free: Any = None  # a port of a chained node only
 
     def elaborate(self, platform) -> Module:
         m = Module()
@@ -279,9 +280,11 @@ class NodeHW(wiring.Component):
             # free' = ~held' & (AND of ~held' of the later chain nodes, from the top): the
             # same next values as held, so free always equals the AND of ~held over the
             # rest of the chain
+            free_r = self.free_r
+            assert free_r is not None  # a chained node has its free register
             own = ~(self.by_valid | (self.count_r > 1)) if self.hold > 0 else Const(1)
-            m.d.comb += [self.own_free_next.eq(own), self.free.eq(self.free_r)]
-            m.d.sync += self.free_r.eq(rst | (own & self.down_free_next))
+            m.d.comb += [self.own_free_next.eq(own), self.free.eq(free_r)]
+            m.d.sync += free_r.eq(rst | (own & self.down_free_next))
         held = self.held if self.hold > 0 else Const(0)
         pass_in = ~self.by_valid & ~held
         # AND-OR form instead of muxes: an invalid message carries zero data (the model's

@@ -129,4 +129,6 @@ def load_tables(
     finally:
         if own:
             port.close()
-    return LoadReport(len(frames) + len(checks) + 2, len(frames), retried, time.monotonic() - t0)
+    return LoadReport(
+        frames=len(frames) + len(checks) + 2, words=len(frames), retries=retried, seconds=time.monotonic() - t0
+    )

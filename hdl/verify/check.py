@@ -19,7 +19,7 @@ import numpy as np
 from amaranth import ClockDomain, Elaboratable, Module
 from amaranth.sim import Simulator
 
-from subsume.hdl.gateware.components import read_path
+from subsume.hdl.gateware.components import NodeHW, TableLayerHW, read_path
 from subsume.hdl.gateware.top import RegisteredTop, StackTop, actuator_ports
 from subsume.hdl.verify.vectors import Vectors, exhaustive_vectors, random_vectors
 from subsume.stack import Stack
@@ -139,7 +139,8 @@ def _observed(top: StackTop, vectors: Vectors) -> tuple[list, list, dict]:
     for inst, sig in vectors.regs:
         hw = top.layer_hw.get(inst) or top.node_hw[inst]
         regs.append(getattr(hw, sig))
-    deposit_targets = {n: hw.register_signals() for n, hw in {**top.layer_hw, **top.node_hw}.items()}
+    parts: dict[str, TableLayerHW | NodeHW] = {**top.layer_hw, **top.node_hw}
+    deposit_targets = {n: hw.register_signals() for n, hw in parts.items()}
     return outs, regs, deposit_targets
 
 

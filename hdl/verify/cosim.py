@@ -86,7 +86,7 @@ def run_test(
     data = {}
     if report is not None and Path(report).exists():
         data = json.loads(Path(report).read_text())
-    return CocotbResult(tests, failed, xml, data)
+    return CocotbResult(tests=tests, failed=failed, results_xml=xml, report=data)
 
 
 def replay_verilog(

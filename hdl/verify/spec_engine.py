@@ -67,7 +67,7 @@ def _layer_cases(spec: LayerSpec, limit: int) -> tuple[int, list[str]]:
     bench = _Clocked(spec)
     diffs: list[str] = []
 
-    async def testbench(ctx) -> None:  # type: ignore[no-untyped-def]  # amaranth's context has no public type
+    async def testbench(ctx) -> None:  # ctx: amaranth's simulator context (no public type)
         for state, vals in cases:
             ctx.set(spec.state, state)
             for (name, _), v in zip(lay.inputs, vals):
@@ -94,7 +94,7 @@ def _stack_ticks(stack: Stack, spec: StackSpec, ticks: int, seed: int, limit: in
     stream = [{s: int(rng.integers(0, 1 << w)) for s, w in stack.sensors.items()} for _ in range(ticks)]
     resets = {int(t) for t in rng.integers(1, max(ticks, 2), size=max(ticks // 150, 1))}
 
-    async def testbench(ctx) -> None:  # type: ignore[no-untyped-def]  # amaranth's context has no public type
+    async def testbench(ctx) -> None:  # ctx: amaranth's simulator context (no public type)
         for t, sensors in enumerate(stream):
             if t in resets:
                 ctx.set(bench.cd.rst, 1)

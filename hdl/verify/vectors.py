@@ -70,7 +70,9 @@ class Vectors:
             for k in set(self.stats) | set(other.stats)
             if isinstance(self.stats.get(k, 0), int) and isinstance(other.stats.get(k, 0), int)
         }
-        return Vectors(self.inputs, self.outputs, self.regs, self.ticks + other.ticks, stats)
+        return Vectors(
+            inputs=self.inputs, outputs=self.outputs, regs=self.regs, ticks=self.ticks + other.ticks, stats=stats
+        )
 
 
 class Recorder:
@@ -89,7 +91,7 @@ class Recorder:
         self.vectors.stats = {"ticks": 0, "resets": 0, "deposits": 0, "held_ticks": 0, "by_ticks": 0}
 
     def _expect_outputs(self, msgs: dict[str, Message]) -> list[int]:
-        out = []
+        out: list[int] = []
         for a, fields in self.stack.actuators.items():
             m = msgs[a]
             out.extend(int(v) for v in unpack_fields(fields, int(m.data)).values())
