@@ -71,7 +71,7 @@ class NavigateVectorEnv(VectorEnv):
     def reset(
         self, *, seed: int | list[int] | None = None, options: Mapping[str, Any] | None = None
     ) -> tuple[np.ndarray, dict[str, Any]]:
-        super().reset(seed=seed)
+        super().reset(seed=seed if isinstance(seed, int) else None)  # a list seeds the envs one by one, below
         if seed is None and self._rngs is not None:
             seeds: list[int | None] = [None] * self.num_envs
         elif seed is None or isinstance(seed, int):
@@ -113,7 +113,7 @@ class NavigateVectorEnv(VectorEnv):
             info["_" + k] = np.ones(self.num_envs, bool)
         return info
 
-    def render(self) -> np.ndarray | None:
+    def render(self) -> np.ndarray | None:  # type: ignore[override]  # one frame, env 0's, as NavigateEnv gives
         """Env 0's frame (the world with every robot would hide which is which)."""
         if self.render_mode != "rgb_array":
             return None

@@ -119,7 +119,7 @@ class BatchState:
         if world.goal is None:
             raise ValueError(f"world {world.name} has no goal")
         self.world, self.robot, self.n, self.noise = world, robot, int(n), bool(noise)
-        self.laser = Laser(world, robot, want, cull=True)
+        self.laser = Laser(world, robot, np.ones(len(robot.inputs), bool) if want is None else want, cull=True)
         if all_rays:
             self.laser.set_span((0, robot.rays))
         self.motion = Motion(world, robot)

@@ -51,12 +51,12 @@ def _item(context, builder, sig, args):
     return cgutils.get_item_pointer(context, builder, sig.args[0], arr, [idx])
 
 
-def _int64_array(a) -> bool:  # type: ignore[no-untyped-def]
+def _int64_array(a) -> bool:
     return isinstance(a, types.Array) and a.dtype == types.int64
 
 
 @intrinsic
-def fetch_add(typingctx, arr, index, n):  # type: ignore[no-untyped-def]
+def fetch_add(typingctx, arr, index, n):
     """``arr[index] += n`` as one atomic operation, in compiled code; returns the old value."""
     if not (_int64_array(arr) and isinstance(index, types.Integer) and isinstance(n, types.Integer)):
         return None
@@ -69,7 +69,7 @@ def fetch_add(typingctx, arr, index, n):  # type: ignore[no-untyped-def]
 
 
 @intrinsic
-def load_acquire(typingctx, arr, index):  # type: ignore[no-untyped-def]
+def load_acquire(typingctx, arr, index):
     """``arr[index]`` read as an atomic load: a loop that waits on it sees other threads' writes."""
     if not (_int64_array(arr) and isinstance(index, types.Integer)):
         return None
@@ -84,7 +84,7 @@ _X86 = platform.machine().lower() in ("x86_64", "amd64", "i386", "i686")
 
 
 @intrinsic
-def cpu_relax(typingctx):  # type: ignore[no-untyped-def]
+def cpu_relax(typingctx):
     """The CPU's spin-wait hint (x86 ``pause``; nothing elsewhere): a spinning thread leaves the
     core's other hardware thread its share."""
 
@@ -102,21 +102,21 @@ def cpu_relax(typingctx):  # type: ignore[no-untyped-def]
 @njit(inline="always", cache=True)
 def claim(ctrl: np.ndarray, n: int) -> int:
     """The first of the next ``n`` robots: ``ctrl``'s claim counter goes up by n, atomically."""
-    return fetch_add(ctrl, _CLAIMS, n)
+    return fetch_add(ctrl, _CLAIMS, n)  # type: ignore[call-arg]  # an intrinsic: numba passes the typing context
 
 
 @njit(inline="always", cache=True)
 def enter(ctrl: np.ndarray, lead: bool) -> None:
     """The start of a claiming kernel: the caller's (``lead``) announces the call to the helpers."""
     if lead:
-        fetch_add(ctrl, _CALLS, 1)
+        fetch_add(ctrl, _CALLS, 1)  # type: ignore[call-arg]  # an intrinsic: numba passes the typing context
 
 
 @njit(inline="always", cache=True)
 def leave(ctrl: np.ndarray, lead: bool) -> None:
     """The end of a claiming kernel: a helper counts its part done, then waits for the next call."""
     if not lead:
-        calls = load_acquire(ctrl, _CALLS)
+        calls: int = load_acquire(ctrl, _CALLS)  # type: ignore[call-arg]  # an intrinsic: numba passes the typing context
         fetch_add(ctrl, _DONE, 1)
         for _ in range(ctrl[_SPIN]):
             if load_acquire(ctrl, _CALLS) != calls:
@@ -128,15 +128,15 @@ def leave(ctrl: np.ndarray, lead: bool) -> None:
 def _done(ctrl: np.ndarray, target: int, spins: int) -> bool:
     """Whether the helpers' parts done reach ``target``, waiting up to ``spins`` pause hints."""
     for _ in range(spins):
-        if load_acquire(ctrl, _DONE) >= target:
+        if load_acquire(ctrl, _DONE) >= target:  # type: ignore[call-arg]  # an intrinsic: numba passes the typing context
             return True
         cpu_relax()
-    return load_acquire(ctrl, _DONE) >= target
+    return load_acquire(ctrl, _DONE) >= target  # type: ignore[call-arg]  # an intrinsic: numba passes the typing context
 
 
 @njit(cache=True, nogil=True)
 def _count(ctrl: np.ndarray, word: int) -> None:
-    fetch_add(ctrl, word, 1)
+    fetch_add(ctrl, word, 1)  # type: ignore[call-arg]  # an intrinsic: numba passes the typing context
 
 
 class Crew:

@@ -130,7 +130,7 @@ def _build(family: str, seed: int, p: dict, rng: np.random.Generator, attempt: i
     obstacles = [{"name": n, "rect": [_r3(v) for v in box(r)]} for n, r in L.rects]
     r = p["diameter"] / 2
     gb = box(L.goal_box)
-    doc = {"world": f"{family}-{seed}", "notes": "", "arena": [_r3(W), _r3(H)], "obstacles": obstacles}
+    doc: dict[str, Any] = {"world": f"{family}-{seed}", "notes": "", "arena": [_r3(W), _r3(H)], "obstacles": obstacles}
     world = _world(doc)
     goal = _free_point(world, gb, r + 0.05, rng)
     if goal is None:
@@ -155,7 +155,8 @@ def _build(family: str, seed: int, p: dict, rng: np.random.Generator, attempt: i
         a, g = np.array(starts[0][:2]), np.array(goal)
         t = float(rng.uniform(0.35, 0.65))
         c = a + t * (g - a)
-        sw, sh = rng.uniform(*p["box"], 2)
+        box_lo, box_hi = p["box"]
+        sw, sh = rng.uniform(box_lo, box_hi, 2)
         sw, sh = max(sw, 0.2), max(sh, 0.2)
         obstacles.append(
             {

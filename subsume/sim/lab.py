@@ -72,7 +72,7 @@ def load_wrl(path: Path, top: Path | None = None) -> World:
                 continue
             ob = Obstacle(oname, "wall" if kind == "wall" else "obstacle", np.array(nums, float).reshape(-1, 2), True)
             sub: list[SpecError] = []
-            check_obstacles(World("x", (1.0, 1.0), [ob], walls=False), {oname: at}, at, sub)
+            check_obstacles(World("x", (1.0, 1.0), (ob,), walls=False), {oname: at}, at, sub)
             errors.extend(sub)
             if not sub:
                 obstacles.append(ob)
@@ -87,7 +87,17 @@ def load_wrl(path: Path, top: Path | None = None) -> World:
     topo = load_top(top) if top is not None else None
     if topo is not None and topo.number_of_nodes() == 0:
         topo = None  # the lab writes empty maps for worlds without one
-    return World(name, size, obstacles, [], None, DEFAULT_TOLERANCE, topo, False, "", file, warnings)
+    assert size is not None  # a missing size is an error above
+    return World(
+        name=name,
+        size=size,
+        obstacles=tuple(obstacles),
+        goal_tolerance=DEFAULT_TOLERANCE,
+        topo=topo,
+        walls=False,
+        source=file,
+        warnings=tuple(warnings),
+    )
 
 
 def load_top(path: str | os.PathLike) -> nx.Graph:

@@ -44,7 +44,8 @@ class Laser:
 
     world: World
     robot: Robot
-    want: np.ndarray | None = None  # which inputs to compute (default all)
+    # which inputs to compute; None: all (__post_init__ sets the array)
+    want: np.ndarray = None  # type: ignore[assignment]  # None is taken as every input
     # skip back faces (the readings do not change): only for poses a robot of positive radius
     # can take (outside every closed obstacle and off every segment), which check_starts and
     # Motion keep to; scan() senses any pose and does not cull
@@ -212,6 +213,7 @@ class Laser:
         """The bits the kernel leaves: min and quantile regions (from the stored readings), goal_closer."""
         for k, start, count, red, q, thr in self._post:
             if self.want[k] and len(rows):
+                assert rays_out is not None, "min and quantile regions need the readings"
                 seg = rays_out[rows, start : start + count]
                 v = seg.min(axis=1) if red == "min" else np.quantile(seg, q, axis=1)
                 bits_out[rows, k] = v < thr

@@ -253,7 +253,9 @@ def dijkstra_waypoints(
                 names = [n for n in g.nodes if not str(n).startswith("__")]
                 pos = np.array([g.nodes[n]["pos"] for n in names], float).reshape(-1, 2)
                 g.add_node(name, pos=tuple(p))
-                seen = np.flatnonzero(clear_from(disc_grid(world, robot_radius), p, pos)) if len(pos) else []
+                seen: list[int] = (
+                    np.flatnonzero(clear_from(disc_grid(world, robot_radius), p, pos)).tolist() if len(pos) else []
+                )
                 if not len(seen) and len(pos):
                     seen = [int(np.argmin(np.hypot(pos[:, 0] - p[0], pos[:, 1] - p[1])))]
                 for i in seen:

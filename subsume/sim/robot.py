@@ -308,12 +308,13 @@ def _parse_inputs(spec: Any, where: Where, rays: int, step: float, errors: list[
         else:
             d = v["degrees"]
             nums = [finite(x) for x in d] if isinstance(d, list) and len(d) == 2 else None
-            if nums is None or None in nums or nums[0] >= nums[1]:  # type: ignore[operator]
+            lo, hi = (nums[0], nums[1]) if nums is not None else (None, None)
+            if lo is None or hi is None or lo >= hi:
                 errors.append(v.at("degrees").error("degrees is [from, to] with from < to", name))
                 continue
             centre = (rays - 1) / 2
-            start = math.ceil(math.radians(nums[0]) / step + centre - 1e-9)
-            stop = math.floor(math.radians(nums[1]) / step + centre + 1e-9)
+            start = math.ceil(math.radians(lo) / step + centre - 1e-9)
+            stop = math.floor(math.radians(hi) / step + centre + 1e-9)
             count = stop - start + 1
         if count < 1 or start < 0 or start + count > rays:
             errors.append(at.error(f"region [{start}, {count}] does not fit rays 0..{rays - 1}", name))

@@ -31,7 +31,7 @@ Two formats load:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 from typing import Any
 
@@ -81,6 +81,9 @@ class World:
     notes: str = ""
     source: str | None = None
     warnings: tuple[str, ...] = ()
+    # derived in __post_init__: every obstacle's edges (M, 4), and which obstacle owns each
+    segments: np.ndarray = field(init=False, repr=False)
+    segment_owner: np.ndarray = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "obstacles", tuple(self.obstacles))

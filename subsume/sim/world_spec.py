@@ -64,26 +64,39 @@ def parse_world(doc: Any, file: str | None = None, base: str | os.PathLike | Non
             if exc.message == "file not found":
                 exc = doc.at("wrl").error(f"world file not found: {doc['wrl']}", "wrl")
             raise SpecErrors([exc]) from None
-        size, obstacles, walls, topo = lab.size, list(lab.obstacles), False, lab.topo
+        arena: tuple[float, float] | None = lab.size
+        obstacles, walls, topo = list(lab.obstacles), False, lab.topo
         for key in ("arena", "obstacles", "walls"):
             if key in doc:
                 errors.append(doc.key_at(key).error(f"'{key}' comes from the .wrl file; leave it out", key))
     else:
-        size = _parse_arena(doc, errors)
+        arena = _parse_arena(doc, errors)
         walls = doc.get("walls", True)
         if not isinstance(walls, bool):
             errors.append(doc.at("walls").error("walls must be true or false", "walls"))
             walls = True
         obstacles = _parse_obstacles(doc.get("obstacles"), doc.at("obstacles"), errors, where_of)
-        if walls and size:
-            obstacles = obstacles + arena_walls(*size)
-    if size is None:
+        if walls and arena:
+            obstacles = obstacles + arena_walls(*arena)
+    if arena is None:
         raise SpecErrors(errors)
+    size = arena
     starts = _parse_starts(doc.get("starts"), doc.at("starts"), errors)
     goal, tol = _parse_goal(doc, errors)
     if "map" in doc:
         topo = _parse_map(doc["map"], doc.at("map"), errors)
-    world = World(name, size, obstacles, starts, goal, tol, topo, bool(walls), str(doc.get("notes", "") or ""), file)
+    world = World(
+        name=name,
+        size=size,
+        obstacles=tuple(obstacles),
+        starts=tuple(starts),
+        goal=goal,
+        goal_tolerance=tol,
+        topo=topo,
+        walls=bool(walls),
+        notes=str(doc.get("notes", "") or ""),
+        source=file,
+    )
     if not errors:
         check_obstacles(world, where_of, doc.at("obstacles"), errors)
         _check_places(world, doc, errors)
@@ -144,11 +157,11 @@ def _parse_obstacles(spec: Any, where: Where, errors: list[SpecError], where_of:
                 continue
             out.append(Obstacle(name, "obstacle", pts, True))
         elif shape == "polygon":
-            pts = [numbers(p, 2, finite_only=False) for p in v] if isinstance(v, list) else None
-            if pts is None or any(p is None for p in pts):
+            verts = [numbers(p, 2, finite_only=False) for p in v] if isinstance(v, list) else None
+            if verts is None or any(p is None for p in verts):
                 errors.append(entry.at(shape).error("polygon is a list of [x, y] vertices", name))
                 continue
-            out.append(Obstacle(name, "obstacle", np.array(pts, float).reshape(-1, 2), True))
+            out.append(Obstacle(name, "obstacle", np.array(verts, float).reshape(-1, 2), True))
         else:
             nums = numbers(v, 4, finite_only=False)
             if nums is None:
