@@ -7,33 +7,36 @@ chromosome to its fitness and mean fitness terms. A new context empties it.
 
 from __future__ import annotations
 
-from typing import Any
+from collections.abc import Hashable
 
 import numpy as np
 
+from subsume.genetics.encoding import Encoding
 from subsume.genetics.fitness import TERMS
-from subsume.genetics.parallel import Backend, EvalContext, Timing
+from subsume.genetics.parallel import Backend
+from subsume.genetics.scoring import Context, Timing
 
 __all__ = ["FitnessCache", "chromosome_key"]
 
 
 def chromosome_key(c: np.ndarray) -> bytes:
+    """A chromosome as bytes (its bits packed): the cache's key."""
     return np.packbits(c).tobytes()
 
 
 class FitnessCache:
     """``evaluate(population) -> fitness`` for the GA, through a backend, with memory."""
 
-    def __init__(self, encoding: Any, backend: Backend, timing: Timing | None = None):
+    def __init__(self, encoding: Encoding, backend: Backend, timing: Timing | None = None):
         self.encoding = encoding
         self.backend = backend
         self.timing = timing if timing is not None else Timing()
-        self.context: EvalContext | None = None
-        self.key: Any = None  # what the current context is (the schedule's key)
-        self._memo: dict[bytes, tuple[float, dict]] = {}
+        self.context: Context | None = None
+        self.key: Hashable = None  # what the current context is (the schedule's key)
+        self._memo: dict[bytes, tuple[float, dict[str, float]]] = {}
         self.new = 0  # tables simulated since the last reset_counter()
 
-    def use(self, key: Any, ctx: EvalContext) -> None:
+    def use(self, key: Hashable, ctx: Context) -> None:
         """Score under ``ctx`` from now on; the memory is kept only if ``key`` is unchanged."""
         if key == self.key and self.context is not None:
             return
@@ -42,10 +45,12 @@ class FitnessCache:
         self._memo = {}
 
     def reset_counter(self) -> int:
+        """Tables simulated since the last call."""
         n, self.new = self.new, 0
         return n
 
     def evaluate(self, population: np.ndarray) -> np.ndarray:
+        """The fitness of every chromosome of ``population``, each new one simulated once."""
         if self.context is None:
             raise RuntimeError("FitnessCache.evaluate before use()")
         keys = [chromosome_key(c) for c in population]
@@ -56,13 +61,14 @@ class FitnessCache:
         if todo:
             idx = np.fromiter(todo.values(), dtype=np.int64)
             res = self.backend.evaluate(self.encoding.decode(population[idx]))
-            self.timing.add(res, len(idx) * self.context.scenarios.size)
+            self.timing.add(res, len(idx) * self.context.size)
             for j, k in enumerate(todo):
                 self._memo[k] = (float(res.fitness[j]), {t: float(res.terms[t][j]) for t in TERMS})
         self.new += len(todo)
         return np.array([self._memo[k][0] for k in keys], dtype=np.float64)
 
-    def terms_of(self, chromosome: np.ndarray) -> dict:
+    def terms_of(self, chromosome: np.ndarray) -> dict[str, float]:
+        """The mean fitness terms of one chromosome (scored now if it was not yet)."""
         k = chromosome_key(chromosome)
         if k not in self._memo:
             self.evaluate(chromosome[None, :])

@@ -25,18 +25,21 @@ curriculum:                      # optional; stages run in order, each seeding t
 
 from __future__ import annotations
 
-import hashlib
 import os
-from dataclasses import asdict, dataclass, replace
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 from subsume.genetics.encoding import Constraints
 from subsume.genetics.ga import CROSSOVERS, MUTATIONS, SELECTIONS, GAParams
-from subsume.layer import MOTOR_FIELDS, Field, TableLayer
+from subsume.genetics.model import EvolveConfig, LayerSpec, Stage, Weights, WorldSetSpec
+from subsume.genetics.sets_config import parse_world_set
+from subsume.layer import MOTOR_FIELDS
 from subsume.layer_spec import parse_fields, parse_ports
 from subsume.spec import check_keys, number
 from subsume.yamlio import SpecError, SpecErrors, Where, YList, YMap, load_file
+
+__all__ = ["load_config", "parse_config"]
 
 TOP_KEYS = {"evolve", "notes", "world", "robot", "layer", "ga", "fitness", "curriculum", "seed", "train", "validation"}
 LAYER_KEYS = {"states", "inputs", "outputs", "valid", "fixed", "allowed", "range", "directions", "magnitude", "init"}
@@ -58,102 +61,8 @@ FITNESS_KEYS = set(WEIGHT_KEYS) | {"max_steps", "noise", "noise_draws", "path_sc
 STAGE_KEYS = {"name", "generations", "starts", "goal", "noise_draws", "max_steps", "fitness", "stop", "notes"}
 
 
-@dataclass(frozen=True)
-class Weights:
-    """The paper's K1..K5, plus K6 (ours, default 0): a bonus for ending inside the goal tolerance.
-
-    fitness = K1/(DistDest+1) + K2/nSteps + K3/(nStuck+1) + K4/(nBack+1) + K5·Path + K6·reached
-    """
-
-    K1: float = 1.0
-    K2: float = 1.0
-    K3: float = 1.0
-    K4: float = 1.0
-    K5: float = 1.0
-    K6: float = 0.0
-
-
-@dataclass(frozen=True)
-class Stage:
-    """One curriculum stage: its own scenario set (starts × noise draws) and generation budget."""
-
-    name: str
-    generations: int
-    starts: tuple[tuple[float, float, float], ...] | None = None  # None: the world's start poses
-    goal: tuple[float, ...] | None = None  # None: the world's goal
-    noise_draws: int = 1
-    max_steps: int = 100
-    weights: Weights = Weights()
-    epsilon: float | None = None
-    patience: int = 5
-
-
-@dataclass(frozen=True)
-class LayerSpec:
-    """The evolved layer's geometry (None: keep the stack's) and its gene constraints."""
-
-    states: int | None = None
-    inputs: tuple[tuple[str, int], ...] | None = None
-    fields: tuple[Field, ...] | None = None
-    valid: str | None = None
-    fixed: tuple[tuple[str, Any], ...] = ()
-    allowed: tuple[tuple[str, tuple[Any, ...]], ...] = ()
-    ranges: tuple[tuple[str, tuple[int, int]], ...] = ()
-    init: str = "random"  # "random" or "stack": start from the stack's own table (same geometry)
-
-    def build(self, current: TableLayer) -> TableLayer:
-        """An empty layer of the declared geometry, defaulting to the stack's layer's."""
-        return TableLayer(
-            current.name,
-            self.states or current.n_states,
-            self.inputs if self.inputs is not None else current.inputs,
-            self.fields or current.fields,
-            self.valid or current.valid,
-        )
-
-    def constraints(self, layer: TableLayer) -> Constraints:
-        return Constraints.build(
-            layer.fields,
-            layer.valid == "stored",
-            dict(self.fixed),
-            {k: list(v) for k, v in self.allowed},
-            {k: list(v) for k, v in self.ranges},
-        )
-
-
-@dataclass(frozen=True)
-class EvolveConfig:
-    name: str
-    world: str  # absolute path
-    robot: str | None
-    layer: LayerSpec
-    ga: GAParams
-    stages: tuple[Stage, ...]
-    chunk: int = 0  # individuals per simulator batch (0: automatic)
-    noise: bool = True  # sensor and motion noise during evolution
-    seed: int | None = None
-    source: str | None = None
-    text: str = ""
-    train: Any = None  # subsume.genetics.worldsets.WorldSetSpec: evolve over many worlds
-    validation: Any = None  # subsume.genetics.worldsets.WorldSetSpec: the set that picks the champion
-
-    @property
-    def total_generations(self) -> int:
-        return sum(s.generations for s in self.stages)
-
-    def digest(self) -> str:
-        return hashlib.sha256(self.text.encode()).hexdigest()[:16]
-
-    def to_dict(self) -> dict:
-        d = asdict(self)
-        d.pop("text")
-        return d
-
-
-# ---------------------------------------------------------------------------------------
-
-
 def load_config(path: str | os.PathLike) -> EvolveConfig:
+    """The evolve config in ``path``, checked (every problem a :class:`SpecError` at its line)."""
     path = Path(path)
     doc = load_file(path)
     cfg = parse_config(doc, str(path))
@@ -161,6 +70,7 @@ def load_config(path: str | os.PathLike) -> EvolveConfig:
 
 
 def parse_config(doc: Any, file: str | None = None) -> EvolveConfig:
+    """An evolve config from its parsed YAML (``file``: where it came from, for messages and paths)."""
     top = Where(file, 1, 1)
     if not isinstance(doc, YMap):
         raise SpecErrors([top.error("an evolve config must be a mapping with keys: " + ", ".join(sorted(TOP_KEYS)))])
@@ -203,29 +113,29 @@ def parse_config(doc: Any, file: str | None = None) -> EvolveConfig:
     if errors:
         raise SpecErrors(errors)
     return EvolveConfig(
-        str(name),
-        world_path,
-        robot,
-        layer,
-        ga,
-        tuple(stages),
-        int(fit_opts.get("chunk", 0)),
-        bool(fit_opts.get("noise", True)),
-        seed,
-        file,
+        name=str(name),
+        world=world_path,
+        robot=robot,
+        layer=layer,
+        ga=ga,
+        stages=tuple(stages),
+        chunk=int(fit_opts.get("chunk", 0)),
+        noise=bool(fit_opts.get("noise", True)),
+        seed=seed,
+        source=file,
         train=sets[0],
         validation=sets[1],
     )
 
 
-def _parse_world_sets(doc: YMap, base: Path, errors: list[SpecError]) -> tuple[Any, Any]:
+def _parse_world_sets(
+    doc: YMap, base: Path, errors: list[SpecError]
+) -> tuple[WorldSetSpec | None, WorldSetSpec | None]:
     """``train:`` and ``validation:`` (see :mod:`subsume.genetics.worldsets`)."""
-    from subsume.genetics.worldsets import parse_world_set
-
-    return tuple(
-        parse_world_set(doc[k], doc.at(k), base, k, errors) if k in doc else None  # type: ignore[return-value]
-        for k in ("train", "validation")
+    train, validation = (
+        parse_world_set(doc[k], doc.at(k), base, k, errors) if k in doc else None for k in ("train", "validation")
     )
+    return train, validation
 
 
 def _parse_layer_spec(spec: Any, where: Where, errors: list[SpecError]) -> LayerSpec:
@@ -279,14 +189,14 @@ def _parse_layer_spec(spec: Any, where: Where, errors: list[SpecError]) -> Layer
         errors.append(spec.at("init").error("init must be random or stack", "init"))
         init = "random"
     out = LayerSpec(
-        states,
-        inputs,
-        fields,
-        valid,
-        tuple(fixed.items()),
-        tuple((k, tuple(v)) for k, v in allowed.items()),
-        tuple((k, (int(v[0]), int(v[1]))) for k, v in ranges.items()),
-        init,
+        states=states,
+        inputs=inputs,
+        fields=fields,
+        valid=valid,
+        fixed=tuple(fixed.items()),
+        allowed=tuple((k, tuple(v)) for k, v in allowed.items()),
+        ranges=tuple((k, (int(v[0]), int(v[1]))) for k, v in ranges.items()),
+        init=init,
     )
     # check the constraints against the declared fields now, so the error points at the config
     try:
@@ -393,7 +303,7 @@ def _parse_curriculum(
     )
     spec = doc.get("curriculum")
     if spec is None:
-        return [Stage("main", ga.generations, **defaults)]
+        return [Stage(name="main", generations=ga.generations, **defaults)]
     if not isinstance(spec, YList) or not spec:
         errors.append(doc.at("curriculum").error("curriculum must be a non-empty list of stages", "curriculum"))
         return []
@@ -436,15 +346,15 @@ def _parse_curriculum(
                 errors.append(s.at("stop").error("stop must be {epsilon: E, patience: G}", "stop"))
         stages.append(
             Stage(
-                str(name),
-                gens,
-                starts,
-                goal,
-                number(s, "noise_draws", errors, defaults["noise_draws"], integer=True, lo=1, hi=10000),
-                number(s, "max_steps", errors, defaults["max_steps"], integer=True, lo=1, hi=1_000_000),
-                w,
-                eps,
-                pat,
+                name=str(name),
+                generations=gens,
+                starts=starts,
+                goal=goal,
+                noise_draws=number(s, "noise_draws", errors, defaults["noise_draws"], integer=True, lo=1, hi=10000),
+                max_steps=number(s, "max_steps", errors, defaults["max_steps"], integer=True, lo=1, hi=1_000_000),
+                weights=w,
+                epsilon=eps,
+                patience=pat,
             )
         )
     return stages

@@ -31,6 +31,8 @@ import numpy as np
 
 from subsume.layer import Field, TableLayer
 
+__all__ = ["RANDOM_STREAM", "Constraints", "Encoding", "Gene", "random_layer"]
+
 
 @dataclass(frozen=True)
 class Gene:
@@ -176,9 +178,11 @@ class Encoding:
         return full
 
     def decode_layer(self, chromosome: np.ndarray, name: str | None = None, notes: str = "") -> TableLayer:
+        """The layer of one chromosome (named ``name`` and with ``notes``, when given)."""
         layer = self.layer.with_words(self.decode(chromosome))
-        changes = {k: v for k, v in (("name", name), ("notes", notes)) if v}
-        return replace(layer, **changes) if changes else layer
+        if name:
+            layer = replace(layer, name=name)
+        return replace(layer, notes=notes) if notes else layer
 
     # encoding --------------------------------------------------------------------------
     def encode(self, words: np.ndarray) -> np.ndarray:
@@ -241,3 +245,13 @@ class Encoding:
     def segment_of(self, address: int) -> slice:
         """The chromosome bits of one memory address (for showing or seeding a word)."""
         return slice(address * self.segment_bits, (address + 1) * self.segment_bits)
+
+
+RANDOM_STREAM = 0x524E
+
+
+def random_layer(layer: TableLayer, seed: int) -> TableLayer:
+    """``layer`` with a table drawn uniformly over its valid tables from ``seed`` (a baseline row)."""
+    enc = Encoding(layer)
+    rng = np.random.default_rng(np.random.SeedSequence([int(seed), RANDOM_STREAM]))
+    return layer.with_words(enc.decode(enc.random(rng, 1))[0])

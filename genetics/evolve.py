@@ -4,8 +4,9 @@ The parts live apart and are tested alone: :mod:`subsume.genetics.cache` (a tabl
 once per scoring context), :mod:`subsume.genetics.rundir` (the run directory: checkpoints,
 history, result, resume checks), :mod:`subsume.genetics.schedule` (which scenarios score which
 generation: curriculum stages, training-set resampling) and :mod:`subsume.genetics.outputs`
-(the evolved layer and stack, pictures, ``--write``). This module prepares a run from
-its inputs and drives the GA: one stop rule, :meth:`subsume.genetics.ga.GA.should_stop`.
+(the evolved layer and stack, pictures, ``--write``); :mod:`subsume.genetics.prepare` builds a
+run from its inputs. This module drives the GA: one stop rule, :meth:`subsume.genetics.ga.GA.should_stop`;
+:mod:`subsume.genetics.service` runs it for ``subsume evolve``.
 
 A stage starts from the previous stage's final population, re-scored under the new
 scenarios; a resampled training set re-scores the population the same way, keeping its
@@ -28,243 +29,51 @@ from typing import Any
 
 import numpy as np
 
-from subsume.genetics.cache import FitnessCache, chromosome_key
-from subsume.genetics.config import EvolveConfig, load_config
-from subsume.genetics.encoding import Encoding
+from subsume.genetics.cache import FitnessCache
+from subsume.genetics.checkpoint import HistoryRow, RunState, bits_to_hex, hex_to_bits
 from subsume.genetics.ga import GA, diversity
-from subsume.genetics.parallel import MAX_BATCH, Backend, InProcess, Timing
-from subsume.genetics.rundir import (
-    DETERMINISTIC_FIELDS,
-    HISTORY_FIELDS,
-    RunDir,
-    RunState,
-    bits_to_hex,
-    hex_to_bits,
-    input_digests,
-    load_checkpoint,
-    save_checkpoint,
-    write_history,
-)
-from subsume.genetics.schedule import StageSchedule, stage_scenarios, stage_starts, stage_world
+from subsume.genetics.outputs import effective_states_of, write_run_outputs
+from subsume.genetics.parallel import Backend, InProcess
+from subsume.genetics.prepare import Prepared
+from subsume.genetics.rundir import RunDir
+from subsume.genetics.schedule import StageSchedule
+from subsume.genetics.scoring import Timing
 from subsume.layer import TableLayer
 from subsume.stack import Stack
-from subsume.stack_spec import dump_stack, load_stack, replace_layer
-from subsume.yamlio import SpecError, SpecErrors
+from subsume.stack_spec import dump_stack
+from subsume.yamlio import SpecError
 
-__all__ = [
-    "DETERMINISTIC_FIELDS",
-    "HISTORY_FIELDS",
-    "Evolution",
-    "EvolveResult",
-    "Prepared",
-    "RunState",
-    "chromosome_key",
-    "digest_text",
-    "load_checkpoint",
-    "prepare",
-    "save_checkpoint",
-    "stage_scenarios",
-    "stage_starts",
-    "stage_world",
-    "wire_layer",
-    "write_history",
-]
+__all__ = ["GA_STREAM", "Evolution", "EvolveResult", "Progress"]
 
 GA_STREAM = 0x4741
-
-
-def digest_text(text: str) -> str:
-    return hashlib.sha256(text.encode()).hexdigest()[:16]
-
-
-@dataclass
-class Prepared:
-    """Everything a run needs, built from the inputs."""
-
-    config: EvolveConfig
-    base: Stack  # the input stack
-    stack: Stack  # the stack with the evolved layer's geometry wired in
-    layer: str
-    geometry: TableLayer
-    encoding: Encoding
-    world: Any
-    robot: Any
-    robot_name: str
-    stack_digest: str
-    env_digest: str = ""  # world file(s) + robot description
-    training: Any = None  # subsume.genetics.worldsets.TrainingPlan, when the config names world sets
-    inputs: dict = field(default_factory=dict)  # {file: digest} of every file read (rundir.input_digests)
-
-
-def prepare(stack_path: str | os.PathLike, layer: str, config: EvolveConfig | str | os.PathLike) -> Prepared:
-    from subsume.sim.world_spec import load_world
-
-    cfg = config if isinstance(config, EvolveConfig) else load_config(config)
-    base = load_stack(stack_path)
-    if layer not in base.layers:
-        raise SpecError(
-            f"the stack has no layer {layer!r} (layers: {', '.join(base.layers)})", str(stack_path), key="--layer"
-        )
-    geometry = cfg.layer.build(base.layers[layer])
-    try:
-        constraints = cfg.layer.constraints(geometry)
-    except ValueError as exc:
-        raise SpecError(f"gene constraints: {exc}", cfg.source, key="layer") from None
-    robot, robot_name = load_robot_for(cfg, base)
-    _check_robot_inputs(robot, geometry, cfg)
-    stack = wire_layer(base, layer, geometry.with_words(np.zeros(geometry.n_words, np.int64)), frozen=False)
-    world = load_world(cfg.world) if cfg.world else None
-    if world is not None:
-        _check_stage_poses(cfg, world, robot)
-    encoding = Encoding(geometry, constraints)
-    text = dump_stack(stack)
-    training = None
-    world_text = Path(cfg.world).read_text(encoding="utf-8") if cfg.world and Path(cfg.world).exists() else ""
-    if getattr(cfg, "train", None) is not None or getattr(cfg, "validation", None) is not None:
-        from subsume.genetics.worldsets import TrainingPlan
-
-        training = TrainingPlan.from_config(cfg, robot)
-        world = world if world is not None else training.any_world()
-        world_text += "\n" + training.digest_text()
-    # what the fitness depends on besides the stack and config: a resume refuses if these changed
-    env = digest_text(world_text + "\n" + repr(robot))
-    return Prepared(
-        cfg,
-        base,
-        stack,
-        layer,
-        geometry,
-        encoding,
-        world,
-        robot,
-        robot_name,
-        digest_text(text),
-        env,
-        training,
-        input_digests(base, cfg, robot, stack_path),
-    )
-
-
-def _check_stage_poses(cfg: EvolveConfig, world: Any, robot: Any) -> None:
-    """Each curriculum stage's starts and goal fit its world: refused before any generation runs."""
-    from subsume.sim.episodes import check_starts
-
-    width, height = world.size
-    for stage in cfg.stages:
-        if stage.goal is not None:
-            x, y = stage.goal[:2]
-            if not (0 <= x <= width and 0 <= y <= height):
-                raise SpecError(
-                    f"curriculum stage {stage.name}: goal ({x:g}, {y:g}) is outside the arena {width:g} x {height:g}",
-                    cfg.source,
-                    key="goal",
-                )
-            if (inside := world.inside_obstacle((x, y))) is not None:
-                raise SpecError(
-                    f"curriculum stage {stage.name}: goal ({x:g}, {y:g}) is inside obstacle {inside}",
-                    cfg.source,
-                    key="goal",
-                )
-        starts = stage_starts(world, stage)
-        if len(starts) * stage.noise_draws > MAX_BATCH:
-            raise SpecError(
-                f"curriculum stage {stage.name}: {len(starts)} starts x {stage.noise_draws} noise draws = "
-                f"{len(starts) * stage.noise_draws:,} episodes per table is more than one batch "
-                f"({MAX_BATCH:,}); use fewer",
-                cfg.source,
-                key="noise_draws",
-            )
-        for k, (x, y, _) in enumerate(starts):
-            if not (0 <= x <= width and 0 <= y <= height):
-                raise SpecError(
-                    f"curriculum stage {stage.name}: start {k} ({x:g}, {y:g}) is outside the arena "
-                    f"{width:g} x {height:g}",
-                    cfg.source,
-                    key="starts",
-                )
-        try:
-            check_starts(stage_world(world, stage), robot, starts)
-        except ValueError as exc:
-            raise SpecError(f"curriculum stage {stage.name}: {exc}", cfg.source, key="starts") from None
-
-
-def wire_layer(stack: Stack, name: str, layer: TableLayer, frozen: bool = False) -> Stack:
-    """``stack`` with layer ``name`` replaced by ``layer`` of the evolved geometry, inputs wired from sensors
-    (:func:`subsume.stack_spec.replace_layer`), mistakes said in the evolve config's terms."""
-    old = stack.layers[name]
-    if layer.data_bits != old.data_bits:
-        raise SpecError(
-            f"layer {name}: the evolved outputs are {layer.data_bits} bits, the stack wires "
-            f"{old.data_bits}-bit messages from it",
-            stack.source,
-        )
-    for port, width in layer.inputs:
-        have = stack.sensors.get(port)
-        if have is not None and have != width:
-            raise SpecError(f"layer {name}: input {port} is {width} bits but sensor {port} is {have}", stack.source)
-    try:
-        return replace_layer(stack, name, layer, frozen=frozen)
-    except SpecErrors as exc:
-        raise SpecError(f"layer {name}: the stack with the evolved layer is not valid: {exc}", stack.source) from None
-
-
-def load_robot_for(config: EvolveConfig, stack: Stack) -> tuple[Any, str]:
-    """The run's robot by the one precedence (:func:`subsume.sim.robot.resolve_robot`): config, then stack."""
-    from subsume.sim.robot import resolve_robot
-
-    return resolve_robot(config=config.robot, stack=stack)
-
-
-def _robot_inputs(robot: Any) -> dict[str, int] | None:
-    for attr in ("inputs", "input_widths", "sensors"):
-        v = getattr(robot, attr, None)
-        if isinstance(v, dict):
-            return {str(k): (int(w) if isinstance(w, int) else 1) for k, w in v.items()}
-        if isinstance(v, (list, tuple)) and all(isinstance(x, str) for x in v):
-            return {x: 1 for x in v}
-    names = getattr(robot, "input_names", None)
-    if callable(names):
-        names = names()
-    if isinstance(names, (list, tuple)):
-        return {str(x): 1 for x in names}
-    return None
-
-
-def _check_robot_inputs(robot: Any, layer: TableLayer, cfg: EvolveConfig) -> None:
-    have = _robot_inputs(robot)
-    if have is None:
-        return
-    missing = [n for n, _ in layer.inputs if n not in have]
-    if missing:
-        raise SpecError(
-            f"the robot has no input(s) {', '.join(missing)} (it has {', '.join(have)})", cfg.source, key="layer.inputs"
-        )
 
 
 # ------------------------------------------------------------------------------------------
 # the run
 
 
-@dataclass
+@dataclass(frozen=True)
 class EvolveResult:
+    """A finished run: its champion, what it scored, how the run went, and where it is written."""
+
     run_dir: Path
     best: np.ndarray  # the champion's chromosome (validation champion, else the last best)
     best_fitness: float  # its training fitness under the last scoring context
     layer: TableLayer
     stack: Stack
-    history: list[dict]
-    stage_bests: list[dict]
+    history: list[HistoryRow]
+    stage_bests: list[dict[str, Any]]
     timing: Timing
     wall_seconds: float
     ga_seconds: float
     generations: int
     stopped_early: bool = False
-    terms: dict = field(default_factory=dict)
-    validation: dict | None = None  # the champion's validation score and terms
+    terms: dict[str, float] = field(default_factory=dict)
+    validation: dict[str, Any] | None = None  # the champion's validation score and terms
     effective_states: int | None = None
 
 
-Progress = Callable[[dict], None]
+Progress = Callable[[HistoryRow], None]
 
 
 class Evolution:
@@ -292,7 +101,13 @@ class Evolution:
         self.timing = Timing()
         self.schedule = StageSchedule(prep, self.seed)
         self.cache = FitnessCache(prep.encoding, self.backend, self.timing)
-        self.validator = prep.training.validator(prep, self.seed) if prep.training is not None else None
+        self.validator = (
+            prep.training.validator(
+                prep.subject, prep.config.stages[-1], prep.encoding, f"{prep.stack_digest}-validation"
+            )
+            if prep.training is not None
+            else None
+        )
         self._since = time.perf_counter()
 
     # scoring ---------------------------------------------------------------------------
@@ -301,7 +116,8 @@ class Evolution:
         if key != self.cache.key:
             self.cache.use(key, self.schedule.context(stage, generation))
 
-    def meta(self) -> dict:
+    def meta(self) -> dict[str, Any]:
+        """What the checkpoint records of the inputs, for a resume to compare."""
         p = self.prep
         return {
             "seed": self.seed,
@@ -321,28 +137,27 @@ class Evolution:
         t0, sim0, fit0 = clock
         g = rs.ga
         terms = self.cache.terms_of(g.population[0])
-        row = {
-            "stage": rs.stage,
-            "stage_name": self.schedule.stage(rs.stage).name,
-            "generation": g.generation,
-            "total_generation": self.schedule.total_generation(rs.stage, g.generation),
-            "best": float(g.fitness[0]),
-            "mean": float(g.fitness.mean()),
-            "worst": float(g.fitness[-1]),
-            "diversity": round(diversity(g.population), 6),
-            "best_reached": terms["reached"],
-            "best_path": terms["path"],
-        }
-        if self.validator is not None:
-            self._validate(rs, row)
+        total = self.schedule.total_generation(rs.stage, g.generation)
+        validation = self._validate(rs, total) if self.validator is not None else None
         now = time.perf_counter()
-        row.update(
-            {
-                "new_evaluations": self.cache.reset_counter(),
-                "sim_s": round(self.timing.sim_seconds - sim0, 4),
-                "fitness_s": round(self.timing.fitness_seconds - fit0, 4),
-                "wall_s": round(now - t0, 4),
-            }
+        row = HistoryRow(
+            stage=rs.stage,
+            stage_name=self.schedule.stage(rs.stage).name,
+            generation=g.generation,
+            total_generation=total,
+            best=float(g.fitness[0]),
+            mean=float(g.fitness.mean()),
+            worst=float(g.fitness[-1]),
+            diversity=round(diversity(g.population), 6),
+            best_reached=terms["reached"],
+            best_path=terms["path"],
+            validation=validation[0] if validation else None,
+            validation_reached=validation[1] if validation else None,
+            champion_validation=rs.champion["score"] if validation and rs.champion else None,
+            new_evaluations=self.cache.reset_counter(),
+            sim_s=round(self.timing.sim_seconds - sim0, 4),
+            fitness_s=round(self.timing.fitness_seconds - fit0, 4),
+            wall_s=round(now - t0, 4),
         )
         rs.history.append(row)
         rs.elapsed += now - self._since
@@ -351,11 +166,11 @@ class Evolution:
         if self.progress:
             self.progress(row)
 
-    def _validate(self, rs: RunState, row: dict) -> None:
+    def _validate(self, rs: RunState, total_generation: int) -> tuple[float, float]:
         """Score this generation's best on the validation set; keep the champion (ties: the earlier)."""
+        assert self.validator is not None
         best = rs.ga.population[0]
         score, terms = self.validator.score(best)
-        row["validation"], row["validation_reached"] = score, terms["reached"]
         if rs.champion is None or score > rs.champion["score"]:
             rs.champion = {
                 "bits": bits_to_hex(best),
@@ -363,9 +178,9 @@ class Evolution:
                 "terms": terms,
                 "stage": rs.stage,
                 "generation": rs.ga.generation,
-                "total_generation": row["total_generation"],
+                "total_generation": total_generation,
             }
-        row["champion_validation"] = rs.champion["score"]
+        return score, terms["reached"]
 
     def write_inputs(self) -> None:
         p = self.prep
@@ -470,31 +285,29 @@ class Evolution:
         return rs.ga.population[0]
 
     def _finish(self, rs: RunState) -> EvolveResult:
-        from subsume.genetics.outputs import effective_states_of, write_run_outputs
-
         self._use(rs.stage, rs.ga.generation)
         best = self.champion(rs)
         terms = self.cache.terms_of(best)
         fitness = float(self.cache.evaluate(best[None, :])[0])
-        layer, stack = write_run_outputs(self, rs, best, fitness, terms)
+        layer, stack = write_run_outputs(self.prep, self.dir, self.seed, rs.champion, best, fitness, terms)
         wall = rs.elapsed
         ga_s = max(0.0, wall - self.timing.sim_seconds - self.timing.fitness_seconds)
         result = EvolveResult(
-            self.run_dir,
-            best,
-            fitness,
-            layer,
-            stack,
-            rs.history,
-            rs.stage_bests,
-            self.timing,
-            wall,
-            ga_s,
-            sum(1 for r in rs.history if r["generation"] > 0),
-            any(s.get("stopped_early") for s in rs.stage_bests),
-            terms,
-            rs.champion,
-            effective_states_of(layer),
+            run_dir=self.run_dir,
+            best=best,
+            best_fitness=fitness,
+            layer=layer,
+            stack=stack,
+            history=rs.history,
+            stage_bests=rs.stage_bests,
+            timing=self.timing,
+            wall_seconds=wall,
+            ga_seconds=ga_s,
+            generations=sum(1 for r in rs.history if r.generation > 0),
+            stopped_early=any(s.get("stopped_early") for s in rs.stage_bests),
+            terms=terms,
+            validation=rs.champion,
+            effective_states=effective_states_of(layer),
         )
         self.dir.write_result(
             {

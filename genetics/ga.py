@@ -119,7 +119,7 @@ class GA:
             raise ValueError(f"initial population {pop.shape}, expected ({self.params.population}, {self.length})")
         fit = np.asarray(evaluate(pop), dtype=np.float64)
         pop, fit = rank(pop, fit)
-        return GAState(0, pop, fit, rng.bit_generator.state, [float(fit[0])], len(pop))
+        return GAState(0, pop, fit, dict(rng.bit_generator.state), [float(fit[0])], len(pop))
 
     def restart(self, state: GAState, evaluate: Evaluate) -> GAState:
         """The same population scored by a new fitness (the next curriculum stage)."""
@@ -194,6 +194,7 @@ class GA:
         """
         p = self.params
         eps = p.epsilon if epsilon is ... else epsilon
+        assert eps is None or isinstance(eps, (int, float)), "epsilon is a number or None"
         pat = p.patience if patience is None else patience
         if state.generation >= (p.generations if generations is None else generations):
             return True
@@ -221,29 +222,31 @@ class GA:
         pairs, _, length = parents.shape
         a = parents[:, 0].copy()
         b = parents[:, 1].copy()
-        cross = rng.random(pairs) < p.crossover
+        cross = np.asarray(rng.random(pairs)) < p.crossover
+        mask: np.ndarray
         if p.crossover_kind == "one_point":
-            cut = rng.integers(1, length, size=pairs)
+            cut = np.asarray(rng.integers(1, length, size=pairs))
             mask = np.arange(length)[None, :] >= cut[:, None]
         elif p.crossover_kind == "segment":
             words = max(length // self.segment, 1)
-            cut = rng.integers(1, max(words, 2), size=pairs) * self.segment
+            cut = np.asarray(rng.integers(1, max(words, 2), size=pairs)) * self.segment
             mask = np.arange(length)[None, :] >= cut[:, None]
         elif p.crossover_kind == "two_point":
-            cuts = np.sort(rng.integers(0, length + 1, size=(pairs, 2)), axis=1)
+            cuts = np.sort(np.asarray(rng.integers(0, length + 1, size=(pairs, 2))), axis=1)
             pos = np.arange(length)[None, :]
             mask = (pos >= cuts[:, :1]) & (pos < cuts[:, 1:])
         else:
-            mask = rng.random((pairs, length)) < 0.5
+            mask = np.asarray(rng.random((pairs, length))) < 0.5
         mask &= cross[:, None]
         a[mask], b[mask] = parents[:, 1][mask], parents[:, 0][mask]
         children = np.empty((2 * pairs, length), dtype=np.uint8)
         children[0::2], children[1::2] = a, b
+        flips: np.ndarray
         if p.mutation_mode == "bit":
-            flips = rng.random(children.shape) < p.mutation
+            flips = np.asarray(rng.random(children.shape)) < p.mutation
         else:
             flips = np.zeros(children.shape, dtype=bool)
-            hit = np.nonzero(rng.random(len(children)) < p.mutation)[0]
+            hit = np.nonzero(np.asarray(rng.random(len(children))) < p.mutation)[0]
             flips[hit, rng.integers(0, length, size=len(hit))] = True
         children ^= flips.astype(np.uint8)
         return self.canonical(children)

@@ -1,33 +1,34 @@
-"""What a finished run leaves: the evolved layer and stack, pictures, recordings, ``--write``."""
+"""What a finished run leaves: the evolved layer and stack in the run directory, and ``--write``'s copies."""
 
 from __future__ import annotations
 
-import io
 import os
+from dataclasses import dataclass, replace
 from dataclasses import fields as dc_fields
-from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from subsume.genetics.schedule import stage_starts, stage_world
+from subsume.errors import UserError
+from subsume.genetics.prepare import Prepared
+from subsume.genetics.rundir import RunDir
 from subsume.layer import TableLayer
 from subsume.stack import Stack
 from subsume.stack_spec import dump_stack, layer_refs_from, robot_ref
-from subsume.yamlio import atomic_write, atomic_write_many
+from subsume.yamlio import atomic_write_many
 
 __all__ = [
+    "EVOLVE_MARK",
+    "WriteTargets",
+    "check_write_targets",
     "effective_states_of",
     "evolved_stack",
-    "plot_fitness",
-    "show_best",
     "write_into_stack",
     "write_run_outputs",
     "write_targets",
+    "written_by_evolve",
 ]
-
-SHOW_STREAM = 0x5348
 
 
 def effective_states_of(layer: TableLayer) -> int | None:
@@ -46,7 +47,7 @@ def _restack(stack: Stack, **changes: Any) -> Stack:
     return replace(stack, **changes)
 
 
-def evolved_stack(prep: Any, layer: TableLayer, notes: str) -> Stack:
+def evolved_stack(prep: Prepared, layer: TableLayer, notes: str) -> Stack:
     """The run's stack with the evolved layer in it, frozen for whatever is evolved next."""
     layers = dict(prep.stack.layers)
     layers[prep.layer] = replace(layer, name=prep.stack.layers[prep.layer].name)
@@ -60,33 +61,41 @@ def evolved_stack(prep: Any, layer: TableLayer, notes: str) -> Stack:
     )
 
 
-def write_run_outputs(evo: Any, rs: Any, best: np.ndarray, fitness: float, terms: dict) -> tuple[TableLayer, Stack]:
+def write_run_outputs(
+    prep: Prepared,
+    run: RunDir,
+    seed: int,
+    champion: dict[str, Any] | None,
+    best: np.ndarray,
+    fitness: float,
+    terms: dict[str, float],
+) -> tuple[TableLayer, Stack]:
     """layers/LAYER.yaml and stack.yaml of a run; the notes describe the evolved layer, not the input's."""
-    prep, cfg = evo.prep, evo.prep.config
+    cfg = prep.config
     chosen = (
-        f"the validation champion (generation {rs.champion['total_generation']}, validation score "
-        f"{rs.champion['score']:.4f}, reached {rs.champion['terms']['reached']:.0%} of the validation "
+        f"the validation champion (generation {champion['total_generation']}, validation score "
+        f"{champion['score']:.4f}, reached {champion['terms']['reached']:.0%} of the validation "
         f"scenarios)"
-        if rs.champion
+        if champion
         else "the last generation's best"
     )
     notes = (
-        f"Evolved by `subsume evolve` (seed {evo.seed}, config {cfg.name}): "
+        f"Evolved by `subsume evolve` (seed {seed}, config {cfg.name}): "
         f"{cfg.ga.selection} GA, population {cfg.ga.population}, "
         f"stages {', '.join(f'{s.name} x{s.generations}' for s in cfg.stages)}. "
         f"This table is {chosen}. Training fitness {fitness:.6f}; reached the goal in "
         f"{terms['reached']:.0%} of its last training scenarios."
     )
     layer = prep.encoding.decode_layer(best, prep.layer, notes)
-    layer_path = evo.dir.layer_path(prep.layer)
+    layer_path = run.layer_path(prep.layer)
     stack_notes = (
         f"{prep.base.name} with layer {prep.layer} evolved by `subsume evolve` "
-        f"(run {evo.run_dir.name}, seed {evo.seed}): {layer.describe()}. {notes}"
+        f"(run {run.path.name}, seed {seed}): {layer.describe()}. {notes}"
     )
     stack = evolved_stack(prep, layer, stack_notes)
-    refs = layer_refs_from(prep.stack, evo.run_dir, {prep.layer: f"layers/{prep.layer}.yaml"})
-    stack_path = evo.run_dir / "stack.yaml"
-    header = f"{prep.base.name} with layer {prep.layer} evolved (run {evo.run_dir.name})"
+    refs = layer_refs_from(prep.stack, run.path, {prep.layer: f"layers/{prep.layer}.yaml"})
+    stack_path = run.path / "stack.yaml"
+    header = f"{prep.base.name} with layer {prep.layer} evolved (run {run.path.name})"
     atomic_write_many(
         {
             layer_path: layer.to_yaml(),  # the pair together: never a stack.yaml of another layer
@@ -97,168 +106,90 @@ def write_run_outputs(evo: Any, rs: Any, best: np.ndarray, fitness: float, terms
     return layer, stack
 
 
-# ------------------------------------------------------------------------------------------
-# pictures and recordings of a finished run
+# what every file that `subsume evolve` writes says of itself (a stack's header, a layer's notes)
+EVOLVE_MARK = "by `subsume evolve`"
 
 
-def plot_fitness(path: str | os.PathLike, history: list[dict], title: str = "") -> Path:
-    """Best (-) and population mean (+) fitness per generation, stage boundaries marked (paper Fig. 11);
-    with a validation set, the best individual's validation score (--) beside its training score."""
-    import matplotlib
+@dataclass(frozen=True)
+class WriteTargets:
+    """The files ``--write`` writes: the evolved layer and the stack pointed at it."""
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=110)
-    stages = sorted({r["stage"] for r in history})
-    for k in stages:
-        # each stage scores on its own scenarios: its curve is not joined to the previous stage's
-        rows = [r for r in history if r["stage"] == k]
-        x = [r["total_generation"] for r in rows]
-        ax.plot(x, [r["best"] for r in rows], "-", color="#1f4e9c", label="best" if k == stages[0] else None)
-        ax.plot(
-            x,
-            [r["mean"] for r in rows],
-            "+",
-            color="#c0392b",
-            markersize=7,
-            label="population average" if k == stages[0] else None,
-        )
-        val = [(xi, float(r["validation"])) for xi, r in zip(x, rows) if r.get("validation") not in (None, "")]
-        if val:
-            # the validation set is scored by the same formula on worlds the GA never trains on
-            ax.plot(
-                [v[0] for v in val],
-                [v[1] for v in val],
-                "--",
-                color="#27ae60",
-                label="best, on the validation set" if k == stages[0] else None,
-            )
-        if k != stages[0]:
-            ax.axvline(x[0], color="0.6", lw=0.8, ls=":")
-        ax.annotate(
-            f"stage {rows[0]['stage_name']}",
-            (x[0], 0.0),
-            xycoords=("data", "axes fraction"),
-            xytext=(3, 5),
-            textcoords="offset points",
-            fontsize=8,
-            color="0.35",
-        )
-    ax.set_xlabel("generation")
-    ax.set_ylabel("fitness")
-    ax.set_title(title or "fitness of the best individual and the population average")
-    ax.legend(loc="best")
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png")
-    plt.close(fig)
-    return atomic_write(path, buf.getvalue())
-
-
-def show_best(
-    prep: Any,
-    result: Any,
-    seed: int,
-    stage_index: int | None = None,
-    png: str | os.PathLike | None = None,
-    rrd: str | os.PathLike | None = None,
-) -> Any:
-    """Run the best table once from every start of a stage (noise on), then picture and record it."""
-    from subsume.sim.episodes import run_episodes
-
-    stage_index = len(prep.config.stages) - 1 if stage_index is None else stage_index
-    stage = prep.config.stages[stage_index]
-    world = stage_world(prep.world, stage)
-    starts = stage_starts(world, stage)
-    seeds = np.random.SeedSequence([seed, SHOW_STREAM]).generate_state(len(starts)).astype(np.int64)
-    eps = run_episodes(
-        result.stack, world, prep.robot, starts, seeds, max_steps=stage.max_steps, noise=prep.config.noise, record=True
-    )
-    if png:
-        from subsume.sim.planning import reference_path
-        from subsume.viz.plot import plot_episodes
-
-        refs = [np.asarray(reference_path(world, s[:2], np.asarray(world.goal)[:2])) for s in starts]
-        plot_episodes(
-            png,
-            world,
-            eps,
-            reference=refs,
-            robot=prep.robot,
-            title=f"best {prep.layer} of {prep.config.name} (seed {seed}), stage {stage.name}",
-        )
-    if rrd:
-        from subsume.sim.planning import reference_path
-        from subsume.viz.record import record_episodes
-
-        refs = [np.asarray(reference_path(world, s[:2], np.asarray(world.goal)[:2])) for s in starts]
-        record_episodes(rrd, result.stack, world, prep.robot, eps, reference=refs)
-    return eps
+    layer: Path
+    stack: Path
 
 
 def write_targets(
-    prep: Any,
+    prep: Prepared,
     stack_path: str | os.PathLike,
     layers_dir: str | os.PathLike | None = None,
     out: str | os.PathLike | None = None,
-) -> tuple[Path, Path]:
-    """The files ``--write`` would write: (the layer file, the stack file)."""
+) -> WriteTargets:
+    """Where ``--write`` writes: the stack to ``out``, else ``<stack>_evolved.yaml`` beside the input
+    stack; the layer to ``LAYERS_DIR/<layer>_evolved.yaml`` (default: the folder of the layer's
+    current file, else ``layers/`` beside the stack)."""
     source = Path(stack_path)
-    stack_path = Path(out) if out else source
+    target = Path(out) if out else source.with_name(f"{source.stem}_evolved{source.suffix or '.yaml'}")
     current = prep.base.layer_files.get(prep.layer)
-    folder = Path(layers_dir) if layers_dir else (Path(current).parent if current else stack_path.parent / "layers")
-    return folder / f"{prep.layer}_evolved.yaml", stack_path
+    folder = Path(layers_dir) if layers_dir else (Path(current).parent if current else target.parent / "layers")
+    return WriteTargets(layer=folder / f"{prep.layer}_evolved.yaml", stack=target)
 
 
-def write_into_stack(
-    prep: Any,
-    result: Any,
-    stack_path: str | os.PathLike,
-    layers_dir: str | os.PathLike | None = None,
-    out: str | os.PathLike | None = None,
-) -> tuple[Path, Path]:
-    """``--write``: the evolved layer into the layer library, the stack file pointed at it.
+def written_by_evolve(path: Path) -> bool:
+    """Whether an existing file says that ``subsume evolve`` wrote it (a hand-made one never does)."""
+    try:
+        return EVOLVE_MARK in path.read_text(encoding="utf-8", errors="replace")
+    except OSError:
+        return False
 
-    The layer goes to ``LAYERS_DIR/<layer>_evolved.yaml`` (default: the folder of the layer's current
-    file, else ``layers/`` next to the stack); the stack file is rewritten in place (or written to
-    ``out``) with the new geometry's sensors and wires. Its leading comment block is kept, other
-    comments are not.
+
+def check_write_targets(targets: WriteTargets, source: str | os.PathLike, force: bool) -> None:
+    """Refuse, before any generation runs, a ``--write`` that would replace what it must not.
+
+    Never the stack being evolved, never a file that ``subsume evolve`` did not write; a file it
+    did write (another stack may use it) only with ``force``.
     """
-    source = Path(stack_path)
-    layer_path, stack_path = write_targets(prep, source, layers_dir, out)
-    stack = result.stack
-    refs = layer_refs_from(prep.base, stack_path.parent, {prep.layer: os.path.relpath(layer_path, stack_path.parent)})
+    if targets.stack.resolve() == Path(source).resolve():
+        raise UserError(
+            f"--write {targets.stack}: that is the stack being evolved; the evolved stack goes beside it "
+            f"(the default, {Path(source).stem}_evolved.yaml) or to another file you name"
+        )
+    for path in (targets.layer, targets.stack):
+        if path.is_dir():
+            raise UserError(f"--write: {path} is a directory")
+        if not path.exists():
+            continue
+        if not written_by_evolve(path):
+            raise UserError(
+                f"--write would replace {path}, which subsume evolve did not write: a hand-made file is "
+                "never replaced; name another file (--write STACK_OUT, --layers-dir DIR)"
+            )
+        if not force:
+            raise UserError(
+                f"--write would replace {path}, which exists (another stack may use it): pass --force "
+                "to replace it, or --write STACK_OUT / --layers-dir DIR to write elsewhere"
+            )
+
+
+def write_into_stack(prep: Prepared, layer: TableLayer, stack: Stack, run_name: str, targets: WriteTargets) -> None:
+    """``--write``: the evolved layer into the layer library, a new stack file pointed at it.
+
+    The stack gets the new geometry's sensors and wires; its header and notes say it was evolved
+    from the input stack (whose comments describe the stack before evolution, and are not copied).
+    """
+    layer_path, stack_path = targets.layer, targets.stack
+    rel = os.path.relpath(layer_path, stack_path.parent)
+    refs = layer_refs_from(prep.base, stack_path.parent, {prep.layer: rel})
     refs = {n: refs.get(n) for n in stack.layers}
-    header_lines = []
-    if out:
-        # a new file: the source's comments and notes describe the stack before evolution
-        header_lines.append(
-            f"{source.name} with layer {prep.layer} evolved by `subsume evolve` (run {result.run_dir.name})."
-        )
-        stack = _restack(stack, notes=f"{prep.base.name} with layer {prep.layer} evolved: {result.layer.notes}")
-    else:
-        # rewritten in place: the user's notes stay, with one line saying which layer is evolved now
-        mark = f"Layer {prep.layer} is evolved:"
-        kept = [ln for ln in (prep.base.notes or "").splitlines() if not ln.startswith(mark)]
-        said = (
-            f"{mark} {os.path.relpath(layer_path, stack_path.parent)} ({result.layer.describe()}), "
-            f"run {result.run_dir.name}."
-        )
-        stack = _restack(stack, notes="\n".join(kept).rstrip() + ("\n" if kept else "") + said)
-        for line in source.read_text(encoding="utf-8").splitlines():
-            if not line.startswith("#"):
-                break
-            header_lines.append(line[2:] if line.startswith("# ") else line[1:])
-    note = f"layer {prep.layer}: evolved, see {os.path.relpath(layer_path, stack_path.parent)}"
-    if note not in header_lines:  # writing again does not pile up notes
-        header_lines.append(note)
+    source = Path(prep.base.source or stack_path).name
+    header = [
+        f"{source} with layer {prep.layer} evolved {EVOLVE_MARK} (run {run_name}).",
+        f"layer {prep.layer}: evolved, see {rel}",
+    ]
+    stack = _restack(stack, notes=f"{prep.base.name} with layer {prep.layer} evolved: {layer.notes}")
     # both or neither: a stack pointing at a layer file that was not written, or the reverse, is never left
     atomic_write_many(
         {
-            layer_path: result.layer.to_yaml(),
-            stack_path: dump_stack(stack, refs, robot_ref(stack, stack_path.parent), "\n".join(header_lines)),
+            layer_path: layer.to_yaml(),
+            stack_path: dump_stack(stack, refs, robot_ref(stack, stack_path.parent), "\n".join(header)),
         }
     )
-    return layer_path, stack_path

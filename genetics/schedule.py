@@ -10,37 +10,18 @@ so a resumed run sees the very same scenarios.
 
 from __future__ import annotations
 
-from dataclasses import replace
-from typing import Any
-
-import numpy as np
-
-from subsume.genetics.config import Stage
 from subsume.genetics.fitness import ScenarioSet, make_scenarios
-from subsume.genetics.parallel import EvalContext
+from subsume.genetics.model import Stage
+from subsume.genetics.prepare import Prepared, stage_starts, stage_world
+from subsume.genetics.scoring import Context, EvalContext
+from subsume.sim.world import World
 
-__all__ = ["SCENARIO_STREAM", "StageSchedule", "stage_scenarios", "stage_starts", "stage_world"]
+__all__ = ["SCENARIO_STREAM", "StageSchedule", "stage_scenarios"]
 
 SCENARIO_STREAM = 0x5343
 
 
-def stage_world(world: Any, stage: Stage) -> Any:
-    """The world with the stage's goal, if it sets one."""
-    if stage.goal is None:
-        return world
-    changes: dict[str, Any] = {"goal": tuple(stage.goal[:2])}
-    if len(stage.goal) == 3:
-        changes["goal_tolerance"] = stage.goal[2]
-    return replace(world, **changes)
-
-
-def stage_starts(world: Any, stage: Stage) -> np.ndarray:
-    if stage.starts is not None:
-        return np.asarray(stage.starts, dtype=np.float64)
-    return np.asarray(world.starts, dtype=np.float64).reshape(-1, 3)
-
-
-def stage_scenarios(prep: Any, stage_index: int, seed: int) -> tuple[Any, ScenarioSet]:
+def stage_scenarios(prep: Prepared, stage_index: int, seed: int) -> tuple[World, ScenarioSet]:
     """A single-world stage's world and scenarios (the paper's way)."""
     stage = prep.config.stages[stage_index]
     world = stage_world(prep.world, stage)
@@ -56,13 +37,13 @@ def stage_scenarios(prep: Any, stage_index: int, seed: int) -> tuple[Any, Scenar
 
 
 class StageSchedule:
-    """Scoring contexts of one run (``prep`` from :func:`subsume.genetics.evolve.prepare`, run ``seed``)."""
+    """Scoring contexts of one run (``prep`` from :func:`subsume.genetics.prepare.prepare`, run ``seed``)."""
 
-    def __init__(self, prep: Any, seed: int):
+    def __init__(self, prep: Prepared, seed: int):
         self.prep = prep
         self.seed = int(seed)
         self.stages = prep.config.stages
-        self._contexts: dict[tuple, EvalContext] = {}
+        self._contexts: dict[tuple[int, int], Context] = {}
 
     def __len__(self) -> int:
         return len(self.stages)
@@ -71,17 +52,21 @@ class StageSchedule:
         return self.stages[index]
 
     def total_generation(self, stage: int, generation: int) -> int:
+        """Generations since the run began (over every stage)."""
         return sum(s.generations for s in self.stages[:stage]) + generation
 
     def epoch(self, stage: int, generation: int) -> int:
         """Which resampling of the stage's training set scores generation ``generation``."""
-        every = self._resample_every(stage)
+        train = self.prep.training
+        every = train.resample_every if train is not None else 0
         return generation // every if every else 0
 
     def key(self, stage: int, generation: int) -> tuple[int, int]:
+        """The scoring context of a generation, by name: ``(stage, epoch)``."""
         return stage, self.epoch(stage, generation)
 
-    def context(self, stage: int, generation: int = 0) -> EvalContext:
+    def context(self, stage: int, generation: int = 0) -> Context:
+        """The scoring context of a generation (built once, kept while it is current)."""
         key = self.key(stage, generation)
         ctx = self._contexts.get(key)
         if ctx is None:
@@ -90,17 +75,19 @@ class StageSchedule:
             self._contexts[key] = ctx
         return ctx
 
-    # building ---------------------------------------------------------------------------
-    def _resample_every(self, stage: int) -> int:
-        train = getattr(self.prep, "training", None)
-        return train.resample_every(stage) if train is not None else 0
-
-    def _build(self, stage_index: int, epoch: int) -> EvalContext:
+    def _build(self, stage_index: int, epoch: int) -> Context:
         prep = self.prep
         stage = self.stages[stage_index]
         token = f"{prep.stack_digest}-{self.seed}-{stage_index}-{epoch}"
-        train = getattr(prep, "training", None)
-        if train is not None and train.applies(stage_index):
-            return train.context(prep, stage, stage_index, epoch, self.seed, token)
+        if prep.training is not None and prep.training.train is not None:
+            return prep.training.context(prep.subject, stage, stage_index, epoch, self.seed, token)
         world, sc = stage_scenarios(prep, stage_index, self.seed)
-        return EvalContext(prep.stack, prep.layer, world, prep.robot, sc, stage.weights, token)
+        return EvalContext(
+            stack=prep.stack,
+            layer=prep.layer,
+            world=world,
+            robot=prep.robot,
+            scenarios=sc,
+            weights=stage.weights,
+            token=token,
+        )

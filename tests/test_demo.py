@@ -21,7 +21,7 @@ def test_demo_evolves_evaluates_and_synthesizes(tmp_path):
         timeout=600,
     )
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-    hand, evolved, random_table = json.loads((out / "evaluation.json").read_text())
+    hand, evolved, random_table = json.loads((out / "evaluation.json").read_text())["rows"]
     assert evolved["trials"] == 100 and evolved["successes"] >= 95  # the paper's 95 of 100
     assert hand["trials"] == evolved["trials"] == random_table["trials"]
     assert random_table["successes"] < evolved["successes"]

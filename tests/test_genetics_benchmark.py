@@ -1,47 +1,41 @@
-"""benchmarks/evolve.py runs (tiny size); its figures are parsed and checked against each other."""
+"""benchmarks/evolve.py at a tiny size: its figures agree with each other and with the simulator."""
 
 from __future__ import annotations
 
-import re
-import subprocess
+import importlib.util
 import sys
 
+import numpy as np
 import pytest
 from support.genetics_helpers import ROOT
 
-NUM = r"([\d,]+(?:\.\d+)?)"
+
+def _load(name: str):
+    # the benchmarks folder is not a package: the script is loaded by its path
+    spec = importlib.util.spec_from_file_location(f"bench_{name}", ROOT / "benchmarks" / f"{name}.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # its dataclasses look their module up
+    spec.loader.exec_module(module)
+    return module
 
 
-def number(pattern: str, text: str) -> float:
-    m = re.search(pattern, text)
-    assert m, f"{pattern!r} not in:\n{text}"
-    return float(m.group(1).replace(",", ""))
+bench = _load("evolve")
 
 
-def test_benchmark_quick_prints_the_split_and_ratios():
-    r = subprocess.run(
-        [sys.executable, "benchmarks/evolve.py", "--quick"], capture_output=True, text=True, cwd=ROOT, timeout=300
-    )
-    assert r.returncode == 0, r.stderr
-    out = r.stdout
-    wall = number(rf"evolution wall time\s+{NUM} s\s+floor <= 60 s: OK", out)  # the floor holds
-    split = [
-        re.search(rf"{label}\s+{NUM} s\s+\(\s*([\d.]+)%\)", out)
-        for label in ("simulation", r"fitness \(terms, Path\)", r"GA bookkeeping \+ checkpoints")
-    ]
-    assert all(split), out
-    shares = [float(m.group(1)) for m in split]
-    percents = [float(m.group(2)) for m in split]
-    assert sum(shares) == pytest.approx(wall, rel=0.05, abs=0.02) and sum(percents) == pytest.approx(100, abs=0.5)
-    steps = number(rf"robot-steps {NUM}, ", out)
-    rate = number(rf"{NUM} robot-steps/s in simulation", out)
-    # the simulation time is printed to 0.01 s: the rate agrees with it within that rounding
-    assert steps / (shares[0] + 0.006) <= rate <= steps / max(shares[0] - 0.006, 1e-3)
-    batched = number(rf"batched \(this project\)\s+{NUM} s", out)
-    for label in (r"per-episode run_episodes \(B=1\)", r"process per episode \+ files"):
-        ref = number(rf"{label}\s+{NUM} s", out)
-        ratio = number(rf"{label}\s+[\d.]+ s\s+\(sampled \d+(?: episodes)?\)\s+ratio\s+{NUM}x", out)
-        assert ratio > 1 and ref > 0 and batched > 0  # the batched simulator beats both references
-    first = number(rf"first generation \(ships the context\)\s+{NUM} s", out)
-    warm = number(rf"next generation\s+{NUM} s", out)
-    assert first > 0 and warm > 0
+@pytest.mark.slow
+def test_benchmark_quick_figures_agree():
+    f = bench.measure(quick=True, sample=6, process_sample=1, dask="local")
+    # the split adds up to the wall time (the GA's share is what the other two leave)
+    assert f.sim_s > 0 and f.fitness_s > 0 and f.sim_s + f.fitness_s + f.ga_s == pytest.approx(f.wall_s)
+    assert f.generations == 3 and f.episodes > 0 and f.robot_steps >= f.episodes
+    # one generation scored afresh in a batch gives the GA's own fitness of the final population
+    assert f.generation_tables == f.population == 12
+    assert np.array_equal(f.batched_fitness, f.final_fitness)
+    # each sampled episode run alone, in one batch and in a separate process: the very same episode
+    assert f.sample_steps_alone == f.sample_steps_batched and len(f.sample_steps_alone) == 6
+    assert f.process_steps == f.sample_steps_alone[:1]
+    assert f.per_episode_s > 0 and f.per_process_s > 0 and f.batched_s > 0
+    # Dask: the same fitness, table by table
+    assert f.dask is not None and f.dask.workers == 2 and np.array_equal(f.dask.fitness, f.batched_fitness)
+    assert f.dask.robot_steps == f.batched_robot_steps

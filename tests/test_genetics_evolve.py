@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import shutil
 import signal
 import subprocess
@@ -20,8 +21,10 @@ from support.genetics_helpers import (
     tiny_config,
 )
 
-from subsume.genetics.evolve import Evolution, load_checkpoint, prepare
+from subsume.genetics.checkpoint import load_checkpoint
+from subsume.genetics.evolve import Evolution
 from subsume.genetics.parallel import DaskBackend, InProcess
+from subsume.genetics.prepare import prepare
 from subsume.stack_spec import load_stack
 from subsume.yamlio import SpecError
 
@@ -45,7 +48,7 @@ def _evolve_args(cfg: Path, out: Path, *extra: str) -> list[str]:
     ]
 
 
-@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM], ids=["SIGKILL", "SIGTERM"])
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM, signal.SIGINT], ids=["SIGKILL", "SIGTERM", "SIGINT"])
 def test_killed_run_resumes_to_the_uninterrupted_result(tmp_path, sig):
     cfg = tiny_config(tmp_path, population=24, generations=30, max_steps=60)
     full, cut = tmp_path / "full", tmp_path / "cut"
@@ -68,8 +71,10 @@ def test_killed_run_resumes_to_the_uninterrupted_result(tmp_path, sig):
         time.sleep(0.005)
     assert proc.poll() is None, "the run ended before it could be interrupted"
     proc.send_signal(sig)
-    proc.wait(timeout=60)
+    _, err = proc.communicate(timeout=60)
     assert proc.returncode != 0
+    if sig == signal.SIGINT:  # Ctrl-C: the exact command that continues the run
+        assert proc.returncode == 130 and f"subsume evolve --resume {cut} --trials 0 --no-pictures" in err.decode()
     assert not (cut / "result.json").exists(), "the signal landed after the run finished"
     state, _ = load_checkpoint(cut / "checkpoint.npz")
     done = len(state.history)
@@ -105,7 +110,7 @@ def test_dask_local_cluster_equals_in_process(tmp_path):
     prep = prepare(PAPER_STACK, "avoider", tiny_config(tmp_path, generations=3))
     ref = Evolution(prep, 5, tmp_path / "inproc", InProcess(chunk=3)).run()
     again = Evolution(prep, 5, tmp_path / "again", InProcess()).run()
-    assert np.array_equal(ref.best, again.best) and ref.history[-1]["best"] == again.history[-1]["best"]
+    assert np.array_equal(ref.best, again.best) and ref.history[-1].best == again.history[-1].best
 
     with (
         LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None) as cluster,
@@ -115,10 +120,10 @@ def test_dask_local_cluster_equals_in_process(tmp_path):
         res = Evolution(prep, 5, tmp_path / "dask", backend).run()
         assert len(client.scheduler_info()["workers"]) == 2
     assert np.array_equal(res.best, ref.best)
-    assert [r["best"] for r in res.history] == [r["best"] for r in ref.history]
-    assert [r["mean"] for r in res.history] == [r["mean"] for r in ref.history]
+    assert [r.best for r in res.history] == [r.best for r in ref.history]
+    assert [r.mean for r in res.history] == [r.mean for r in ref.history]
     other = Evolution(prep, 6, tmp_path / "other", InProcess()).run()
-    assert [r["mean"] for r in other.history] != [r["mean"] for r in ref.history]
+    assert [r.mean for r in other.history] != [r.mean for r in ref.history]
 
 
 def test_workers_flag_equals_in_process(tmp_path):
@@ -130,12 +135,13 @@ def test_workers_flag_equals_in_process(tmp_path):
 
 
 def test_run_directory_pictures_and_write(tmp_path):
-    # a private copy of the paper stack, so --write can rewrite it
+    # a private copy of the paper stack: --write writes beside it
     work = tmp_path / "proj"
     (work / "layers").mkdir(parents=True)
     shutil.copy(ROOT / "layers/avoider_lab.yaml", work / "layers/avoider_lab.yaml")
     text = PAPER_STACK.read_text().replace("../../layers/", "layers/")
     (work / "stack.yaml").write_text(text)
+    hand_made = (work / "stack.yaml").read_bytes()
     cfg = tiny_config(tmp_path, generations=2)
     run = tmp_path / "run"
     out = cli(
@@ -177,13 +183,15 @@ def test_run_directory_pictures_and_write(tmp_path):
     hand = load_stack(PAPER_STACK).notes.strip().splitlines()[0]
     assert "evolved by `subsume evolve`" in evolved.notes and hand not in evolved.notes
     assert hand not in (run / "layers/avoider.yaml").read_text()
-    # --write: the layer in the library form, and the stack pointed at it with the new wiring
+    # --write: the layer in the library form, and a stack beside the input pointed at it with the new wiring
     written = work / "layers/avoider_evolved.yaml"
     assert written.exists()
-    stack = load_stack(work / "stack.yaml")
+    stack = load_stack(work / "stack_evolved.yaml")
     assert stack.layer_files["avoider"] == str(written.resolve())
     assert np.array_equal(stack.layers["avoider"].words, evolved.layers["avoider"].words)
-    assert (work / "stack.yaml").read_text().startswith("# The paper's hand-designed")
+    assert (work / "stack.yaml").read_bytes() == hand_made  # the hand-designed stack is never rewritten
+    assert "evolved by `subsume evolve`" in (work / "stack_evolved.yaml").read_text().splitlines()[0]
+    assert json.loads((run / "evaluation.json").read_text())["rows"][0]["trials"] == 20
 
 
 def test_unknown_layer_and_robot_inputs_are_spec_errors(tmp_path):
@@ -193,3 +201,36 @@ def test_unknown_layer_and_robot_inputs_are_spec_errors(tmp_path):
     cfg.write_text(cfg.read_text().replace("inputs: [FL, FR, L, R]", "inputs: [FL, XX]"))
     with pytest.raises(SpecError, match="no input"):
         prepare(PAPER_STACK, "avoider", cfg)
+
+
+def test_write_never_replaces_a_hand_made_file(tmp_path):
+    work = tmp_path / "proj"
+    (work / "layers").mkdir(parents=True)
+    shutil.copy(ROOT / "layers/avoider_lab.yaml", work / "layers/avoider_lab.yaml")
+    (work / "stack.yaml").write_text(PAPER_STACK.read_text().replace("../../layers/", "layers/"))
+    (work / "mine.yaml").write_text("# my own notes\n")
+    cfg = tiny_config(tmp_path, generations=1)
+    before = {p: p.read_bytes() for p in work.rglob("*.yaml")}
+
+    def evolve(out: str, *extra: str) -> subprocess.CompletedProcess:
+        args = ["evolve", str(work / "stack.yaml"), "--layer", "avoider", "--config", str(cfg)]
+        return cli(
+            *args, "--out", str(tmp_path / out), "--trials", "0", "--no-pictures", "--quiet", *extra, check=False
+        )
+
+    for extra, said in (
+        (("--write", str(work / "stack.yaml"), "--force"), "the stack being evolved"),
+        (("--write", str(work / "mine.yaml"), "--force"), "did not write"),
+        (("--force",), "only applies with --write"),
+        (("--layers-dir", str(work)), "only applies with --write"),
+    ):
+        r = evolve("refused", *extra)
+        assert r.returncode == 2 and said in r.stderr and "Traceback" not in r.stderr, (extra, r.stderr)
+        assert not (tmp_path / "refused" / "history.csv").exists()  # refused before any generation
+    assert {p: p.read_bytes() for p in work.rglob("*.yaml")} == before
+    assert evolve("a", "--write").returncode == 0
+    # a second --write meets the files the first one wrote: replaced only with --force
+    r = evolve("b", "--write")
+    assert r.returncode == 2 and "--force" in r.stderr and "avoider_evolved.yaml" in r.stderr
+    assert evolve("b", "--write", "--force").returncode == 0
+    assert (work / "stack.yaml").read_bytes() == before[work / "stack.yaml"]

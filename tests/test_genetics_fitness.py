@@ -1,4 +1,4 @@
-"""The paper's fitness on real episodes, and evaluation statistics (Wilson interval)."""
+"""The paper's fitness on real episodes, and the evaluate command."""
 
 from __future__ import annotations
 
@@ -9,13 +9,13 @@ import numpy as np
 import pytest
 from support.genetics_helpers import EVOLVE_WORLD, PAPER_STACK, cli
 
-from subsume.genetics.config import Weights
 from subsume.genetics.encoding import Encoding
-from subsume.genetics.evaluate import evaluate_stacks, trial_set, wilson
-from subsume.genetics.evolve import wire_layer
 from subsume.genetics.fitness import combine, make_scenarios
-from subsume.genetics.parallel import EvalContext, evaluate_words
+from subsume.genetics.model import Weights
+from subsume.genetics.prepare import wire_layer
+from subsume.genetics.scoring import EvalContext, evaluate_words
 from subsume.layer import TableLayer
+from subsume.sim.evaluation import wilson
 from subsume.sim.robot import load_robot
 from subsume.sim.world_spec import load_world
 from subsume.stack_spec import load_stack
@@ -72,43 +72,6 @@ def test_scenarios_are_starts_times_noise_draws():
         assert np.allclose(ref[0], start[:2]) and np.allclose(ref[-1], world.goal, atol=0.05)
 
 
-# ---- evaluation statistics -------------------------------------------------------------------
-
-
-def test_wilson_interval_solves_its_defining_equation():
-    z = 1.959963984540054
-    for k, n in [(95, 100), (50, 100), (3, 20), (1, 7)]:
-        lo, hi = wilson(k, n)
-        p = k / n
-        for bound in (lo, hi):  # the score interval's ends satisfy (p - b)^2 = z^2 b (1 - b) / n
-            assert (p - bound) ** 2 == pytest.approx(z * z * bound * (1 - bound) / n, rel=1e-9)
-        assert lo < p < hi
-    assert wilson(95, 100) == pytest.approx((0.8882, 0.9785), abs=1e-4)
-    assert wilson(0, 50)[0] == 0.0 and wilson(50, 50)[1] == 1.0
-    assert wilson(0, 0) == (0.0, 1.0)
-
-
-def test_wilson_interval_covers_95_percent():
-    rng = np.random.default_rng(0)
-    n, reps = 100, 4000
-    for p in (0.5, 0.9, 0.97):
-        ks = rng.binomial(n, p, size=reps)
-        cover = np.mean([lo <= p <= hi for lo, hi in (wilson(int(k), n) for k in ks)])
-        assert 0.93 < cover < 0.975, (p, cover)
-
-
-def test_every_stack_gets_the_same_trials():
-    world = load_world(EVOLVE_WORLD)
-    a = trial_set(world.starts, 12, seed=3)
-    b = trial_set(world.starts, 12, seed=3)
-    assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
-    assert np.array_equal(a[0][: len(world.starts)], np.array(world.starts))
-    stack = load_stack(PAPER_STACK)
-    robot = load_robot("paper")
-    r1, r2 = evaluate_stacks([("a", stack, robot), ("b", stack, robot)], world, trials=10, seed=3, max_steps=60)
-    assert r1.as_dict() | {"name": "b"} == r2.as_dict()
-
-
 def test_evaluate_command_prints_rates_with_intervals():
     out = cli(
         "evaluate",
@@ -123,7 +86,7 @@ def test_evaluate_command_prints_rates_with_intervals():
         "60",
         "--json",
     ).stdout
-    rows = json.loads(out)
+    rows = json.loads(out)["rows"]
     assert len(rows) == 2 and rows[1]["name"] == "random avoider table"
     for r in rows:
         assert r["trials"] == 10 and 0 <= r["ci95"][0] <= r["rate"] <= r["ci95"][1] <= 1

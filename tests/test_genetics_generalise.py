@@ -1,38 +1,40 @@
-"""benchmarks/generalise.py at smoke size: it evolves, evaluates every row, and its verdicts match its figures."""
+"""benchmarks/generalise.py at smoke size: it evolves, evaluates every row, and its figures agree
+with each other and with the simulator run one row at a time."""
 
 from __future__ import annotations
 
+import importlib.util
 import json
-import re
-import subprocess
 import sys
 
+import numpy as np
+import pytest
 from support.genetics_helpers import ROOT
 
+from subsume.sim.episodes import run_episodes
+from subsume.sim.evaluation import trial_seeds
+from subsume.sim.robot import resolve_robot
+from subsume.stack_spec import load_stack
 
-def test_generalise_quick_figures_and_verdicts(tmp_path):
-    r = subprocess.run(
-        [sys.executable, "benchmarks/generalise.py", "--quick", "--out", str(tmp_path)],
-        check=False,
-        capture_output=True,
-        text=True,
-        cwd=ROOT,
-        timeout=600,
-    )
-    assert r.returncode == 0, r.stderr
-    out = r.stdout
-    verdicts = re.findall(
-        r"^(navigator reached|navigator hits/trial|worst seed reached|worst perturbation)\s+"
-        r"([0-9.]+)\s+floor (>=|<=) ([0-9.]+): (OK|MISSED)",
-        out,
-        re.MULTILINE,
-    )
-    assert len(verdicts) == 4
-    for _, value, op, floor, verdict in verdicts:
-        met = float(value) >= float(floor) if op == ">=" else float(value) <= float(floor)
-        assert verdict == ("OK" if met else "MISSED")
-    doc = json.loads((tmp_path / "results.json").read_text())
-    names = [row["name"] for row in doc["rows"]]
+
+def _load(name: str):
+    # the benchmarks folder is not a package: the script is loaded by its path
+    spec = importlib.util.spec_from_file_location(f"bench_{name}", ROOT / "benchmarks" / f"{name}.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # its dataclasses look their module up
+    spec.loader.exec_module(module)
+    return module
+
+
+bench = _load("generalise")
+
+
+@pytest.mark.slow
+def test_generalise_quick_figures_agree(tmp_path):
+    f = bench.measure([1, 2], worlds=5, trials=1, max_steps=200, out=tmp_path, quick=True)
+    assert f is not None
+    names = [r.name for r in f.table.rows]
     for needle in (
         "navigator (2 seeds)",
         "navigator seed 2",
@@ -47,12 +49,26 @@ def test_generalise_quick_figures_and_verdicts(tmp_path):
         "random follow table",
     ):
         assert any(needle in n for n in names), needle
-    assert len(doc["perturbed"]) == 5
-    for row in doc["rows"] + doc["perturbed"]:
-        # pooled rows hold every seed's trials
-        n = 5 * (2 if row["name"].startswith("navigator (") or row["name"].startswith("navigator, ") else 1)
-        assert row["trials"] == n and doc["worlds"] * doc["trials"] == 5
-        assert sum(f["trials"] for f in row["families"].values()) == n and len(row["families"]) == 5
-        assert 0.0 <= row["rate"] <= 1.0 and row["hits_per_trial"] >= 0
-    nav = doc["rows"][0]
-    assert f"navigator reached      {nav['rate']:.3f}" in out
+    assert len(f.perturbed.rows) == 5 and len(f.table.cases) == 5
+    by_name = {r.name: r for r in f.table.rows}
+    pooled = by_name["navigator (2 seeds)"].summary()
+    seeds = [by_name[f"navigator seed {s}"].summary() for s in (1, 2)]
+    # the pooled row holds every seed's trials, and its rate is theirs together
+    assert pooled.trials == 10 and pooled.successes == sum(s.successes for s in seeds)
+    assert f.per_seed == {1: seeds[0].rate, 2: seeds[1].rate}
+    assert [v.value for v in f.verdicts[:1]] == [pooled.rate] and f.verdicts[2].value == min(f.per_seed.values())
+    for table in (f.table, f.perturbed):
+        for r in table.rows:
+            d = table.row_dict(r)
+            assert sum(fam["trials"] for fam in d["families"].values()) == d["trials"] and len(d["families"]) == 5
+    # the seeds' navigators ran in one batch: seed 2's trial in world 0 is the one it runs alone
+    stack = load_stack(tmp_path / "seed2" / "stack_evolved.yaml")
+    case = f.table.cases[0]
+    eps = run_episodes(
+        stack, case.world, resolve_robot(stack=stack)[0], case.starts[:1], trial_seeds(0, 1, 0), max_steps=200
+    )
+    row = by_name["navigator seed 2"]
+    assert bool(row.reached[0][0]) == bool(eps.reached[0]) and row.steps[0][0] == float(eps.n_steps[0])
+    doc = json.loads((tmp_path / "results.json").read_text())
+    assert [r["name"] for r in doc["rows"]] == names and doc["per_seed"] == {"1": seeds[0].rate, "2": seeds[1].rate}
+    assert np.isclose(doc["rows"][0]["rate"], pooled.rate)

@@ -2,16 +2,20 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 from support.genetics_helpers import PAPER_STACK, tiny_config
 
 from subsume.genetics.cache import FitnessCache
-from subsume.genetics.evolve import prepare
+from subsume.genetics.checkpoint import HISTORY_FIELDS, HistoryRow, RunState, bits_to_hex, hex_to_bits
 from subsume.genetics.ga import GA, GAParams, GAState
-from subsume.genetics.parallel import InProcess, Timing
-from subsume.genetics.rundir import HISTORY_FIELDS, RunDir, RunState, bits_to_hex, hex_to_bits
+from subsume.genetics.parallel import InProcess
+from subsume.genetics.prepare import prepare
+from subsume.genetics.rundir import RunDir
 from subsume.genetics.schedule import StageSchedule
+from subsume.genetics.scoring import Timing
 from subsume.yamlio import SpecError
 
 
@@ -61,12 +65,31 @@ def test_run_directory_round_trip_and_resume_check(tmp_path):
     rng = np.random.default_rng(2)
     ga = GAState(3, pop, np.linspace(1, 0, 5), rng.bit_generator.state, [0.1, 0.5, 0.9], 40)
     champ = {"bits": bits_to_hex(pop[2]), "score": 0.7, "stage": 0, "generation": 2}
-    rs = RunState(1, ga, [{"stage": 1, "best": 1.0}], [{"stage": "a"}], False, 12.5, champ)
+    row = HistoryRow(
+        stage=1,
+        stage_name="a",
+        generation=3,
+        total_generation=5,
+        best=1.0,
+        mean=0.5,
+        worst=0.0,
+        diversity=0.25,
+        best_reached=1.0,
+        best_path=0.5,
+        validation=0.7,
+        validation_reached=0.5,
+        champion_validation=0.7,
+    )
+    plain = replace(row, validation=None, validation_reached=None, champion_validation=None)
+    rs = RunState(stage=1, ga=ga, history=[plain, row], stage_bests=[{"stage": "a"}], elapsed=12.5, champion=champ)
     meta = {"seed": 1, "layer": "x", "stack_digest": "s", "config_digest": "c", "env_digest": "e", "length": 37}
     d.save_generation(rs, meta)
     header = (d / "history.csv").read_text().splitlines()[0].split(",")
     assert tuple(header) == HISTORY_FIELDS
+    lines = (d / "history.csv").read_text().splitlines()
+    assert lines[1].split(",")[10:13] == ["", "", ""] and lines[2].split(",")[10:13] == ["0.7", "0.5", "0.7"]
     back = d.resume(meta)
+    assert back.history == [plain, row]  # typed rows, validation columns absent where there is no set
     assert np.array_equal(back.ga.population, pop) and np.array_equal(back.ga.fitness, ga.fitness)
     assert back.ga.rng_state == ga.rng_state and back.elapsed == 12.5 and back.stage == 1
     assert np.array_equal(hex_to_bits(back.champion["bits"], 37), pop[2])

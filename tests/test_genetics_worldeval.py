@@ -8,7 +8,7 @@ import pytest
 from support.genetics_helpers import PAPER_STACK, ROOT, cli
 
 from subsume.errors import UserError
-from subsume.genetics.worldeval import parse_perturb, perturb_robot
+from subsume.sim.evaluation import parse_perturb, perturb_robot
 from subsume.sim.robot import load_robot
 
 

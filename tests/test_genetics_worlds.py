@@ -8,9 +8,10 @@ import numpy as np
 import pytest
 from support.genetics_helpers import PAPER_STACK
 
+from subsume.genetics.checkpoint import DETERMINISTIC_FIELDS
 from subsume.genetics.config import load_config
-from subsume.genetics.evolve import Evolution, prepare
-from subsume.genetics.rundir import DETERMINISTIC_FIELDS
+from subsume.genetics.evolve import Evolution
+from subsume.genetics.prepare import prepare
 from subsume.yamlio import SpecError, SpecErrors
 
 MANY = """evolve: many
@@ -43,7 +44,7 @@ def test_resampled_training_set_resumes_exactly_and_validation_picks_the_champio
     full = Evolution(prep, 4, tmp_path / "full").run()
 
     def interrupt(row):
-        if row["generation"] == 2:
+        if row.generation == 2:
             raise Stop  # as a kill right after generation 2's checkpoint
 
     with pytest.raises(Stop):
@@ -54,16 +55,16 @@ def test_resampled_training_set_resumes_exactly_and_validation_picks_the_champio
 
     rows = full.history
     # a new sample every generation: the parents were re-scored, so 'new' counts them too
-    assert all(r["new_evaluations"] >= 8 for r in rows[1:])
-    assert all(r["validation"] != "" for r in rows)
-    best_val = max(r["validation"] for r in rows)
-    assert full.validation["score"] == best_val == rows[-1]["champion_validation"]
+    assert all(r.new_evaluations >= 8 for r in rows[1:])
+    assert all(r.validation is not None for r in rows)
+    best_val = max(r.validation for r in rows if r.validation is not None)
+    assert full.validation is not None and full.validation["score"] == best_val == rows[-1].champion_validation
     # the champion is the first generation that reached the best validation score
-    first = next(r for r in rows if r["validation"] == best_val)
-    assert full.validation["total_generation"] == first["total_generation"]
+    first = next(r for r in rows if r.validation == best_val)
+    assert full.validation["total_generation"] == first.total_generation
     # other GA seeds train on other worlds: the first generation's training scores differ
     other = Evolution(prep, 5, tmp_path / "other").run()
-    assert other.history[0]["best"] != rows[0]["best"]
+    assert other.history[0].best != rows[0].best
 
 
 def test_world_set_config_errors(tmp_path):
@@ -93,6 +94,7 @@ def test_training_folder_sampled_and_validation_kept_apart(tmp_path):
         )
     )
     prep = prepare(PAPER_STACK, "avoider", cfg)
+    assert prep.training is not None
     a = prep.training.train_worlds(0, 0, 1)
     b = prep.training.train_worlds(0, 1, 1)
     assert len(a) == 2 and {w.source for w in a} <= {str(f.resolve()) for f in files}

@@ -20,7 +20,7 @@ import pytest
 from support.genetics_helpers import PAPER_STACK, ROOT, cli
 
 from subsume.cli.main import main
-from subsume.genetics.rundir import RunLock
+from subsume.genetics.runlock import RunLock
 
 CONFIG = """evolve: tiny
 world: {world}
@@ -101,19 +101,19 @@ def test_a_locked_run_directory_is_refused(run_copy, capsys):
                 str(run_copy / "config.yaml"),
                 "--out",
                 str(run_copy),
-                "--force",
+                "--fresh",
                 "--trials",
                 "0",
                 "--quiet",
             ]
         )
         assert rc == 2 and "in use" in capsys.readouterr().err
-    assert (run_copy / "checkpoint.npz").exists(), err  # the refused --force deleted nothing
+    assert (run_copy / "checkpoint.npz").exists(), err  # the refused --fresh deleted nothing
 
 
 def test_a_killed_runs_lock_is_taken_over(tmp_path):
     code = (
-        "import time\nfrom subsume.genetics.rundir import RunLock\n"
+        "import time\nfrom subsume.genetics.runlock import RunLock\n"
         f"RunLock({str(tmp_path)!r}).acquire()\nprint('locked', flush=True)\ntime.sleep(60)"
     )
     holder = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True, cwd=ROOT)
@@ -166,7 +166,7 @@ def test_a_deleted_checkpoint_is_not_a_silent_restart(run_copy, capsys):
     assert (run_copy / "history.csv").read_text().count("\n") > 1
 
 
-def test_a_fresh_run_into_a_used_directory_needs_force(run_copy, capsys):
+def test_a_fresh_run_into_a_used_directory_needs_fresh(run_copy, capsys):
     (run_copy / "checkpoint.npz").unlink()  # history alone is still a run
     rc = main(
         [
@@ -183,7 +183,27 @@ def test_a_fresh_run_into_a_used_directory_needs_force(run_copy, capsys):
             "--quiet",
         ]
     )
-    assert rc == 2 and "--force" in capsys.readouterr().err
+    assert rc == 2 and "--fresh" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    "bad",
+    [("--layer", "avoid"), ("--config", "missing.yaml"), ("--write", "{run}/config.yaml")],
+    ids=["layer", "config", "write"],
+)
+def test_a_fresh_run_with_a_bad_input_leaves_the_old_run_as_it_was(run_copy, capsys, bad):
+    before = {p: p.read_bytes() for p in run_copy.rglob("*") if p.is_file() and p.name != ".lock"}
+    args = {"--layer": "avoider", "--config": str(run_copy / "config.yaml")}
+    flag, value = bad[0], bad[1].format(run=run_copy)
+    extra = [flag, value] if flag == "--write" else []
+    if flag != "--write":
+        args[flag] = value
+    argv = ["evolve", str(PAPER_STACK), "--layer", args["--layer"], "--config", args["--config"]]
+    rc = main([*argv, "--out", str(run_copy), "--fresh", "--trials", "0", "--quiet", *extra])
+    err = capsys.readouterr().err
+    assert rc == 2 and "error:" in err, err
+    after = {p: p.read_bytes() for p in run_copy.rglob("*") if p.is_file() and p.name != ".lock"}
+    assert after == before
 
 
 ORPHAN = """
@@ -232,11 +252,11 @@ def _alive(pid: int) -> bool:
 def test_a_big_population_is_scored_in_bounded_batches_with_the_same_fitness():
     from support.genetics_helpers import EVOLVE_WORLD
 
-    from subsume.genetics.config import Weights
     from subsume.genetics.encoding import Encoding
-    from subsume.genetics.evolve import wire_layer
     from subsume.genetics.fitness import make_scenarios
-    from subsume.genetics.parallel import EvalContext, evaluate_words
+    from subsume.genetics.model import Weights
+    from subsume.genetics.prepare import wire_layer
+    from subsume.genetics.scoring import EvalContext, evaluate_words
     from subsume.layer import TableLayer
     from subsume.sim.robot import load_robot
     from subsume.sim.world_spec import load_world
@@ -263,7 +283,7 @@ def test_a_big_population_is_scored_in_bounded_batches_with_the_same_fitness():
 
 def test_resume_takes_over_the_lock_of_a_killed_run(run_copy, capsys):
     code = (
-        f"from subsume.genetics.rundir import RunLock\nRunLock({str(run_copy)!r}).acquire()\n"
+        f"from subsume.genetics.runlock import RunLock\nRunLock({str(run_copy)!r}).acquire()\n"
         "import os, signal\nos.kill(os.getpid(), signal.SIGKILL)\n"
     )
     killed = subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=False)

@@ -45,7 +45,7 @@ def cli(*args: str, check: bool = True, **kw) -> subprocess.CompletedProcess:
 
 
 def deterministic_history(run_dir: Path) -> list[tuple]:
-    from subsume.genetics.evolve import DETERMINISTIC_FIELDS
+    from subsume.genetics.checkpoint import DETERMINISTIC_FIELDS
 
     with open(run_dir / "history.csv") as fh:
         return [tuple(row[k] for k in DETERMINISTIC_FIELDS) for row in csv.DictReader(fh)]

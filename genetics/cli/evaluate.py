@@ -1,4 +1,5 @@
-"""``subsume evaluate``: stacks on the same noisy trials, in one world or across many."""
+"""``subsume evaluate``: stacks and baselines on the same noisy trials, in one world or across many
+(:func:`subsume.sim.evaluation.evaluate`), printed as a table or JSON."""
 
 from __future__ import annotations
 
@@ -6,21 +7,27 @@ import argparse
 import json
 import os
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from subsume.cli import args as types
+from subsume.cli.args import Subcommands
+from subsume.errors import UserError
 
-__all__ = ["cmd_evaluate", "register_evaluate"]
+if TYPE_CHECKING:
+    from subsume.sim.evaluation import Entry, Table
+
+__all__ = ["MD_MARK", "cmd_evaluate", "register_evaluate", "rich_table"]
 
 
-def register_evaluate(sub: Any) -> None:
+def register_evaluate(sub: Subcommands) -> None:
+    """Add ``evaluate`` to the ``subsume`` parser."""
     e = sub.add_parser(
         "evaluate",
         help="success rate (95%% CI), steps, hits, backward moves of stacks",
         description="Run each stack on the same noisy trials and print success rate with a "
         "95% Wilson interval, mean steps, hits and backward moves.",
     )
-    e.add_argument("stacks", nargs="*", help="stack files")
+    e.add_argument("stacks", nargs="*", help="stack files (each a row; none with --baseline alone)")
     e.add_argument("--world", help="world file")
     e.add_argument(
         "--worlds",
@@ -46,10 +53,10 @@ def register_evaluate(sub: Any) -> None:
         help="run every row on a perturbed robot: noise, advance, turn (Nx or ±P%%), max_range, "
         "threshold (a number, Nx or ±P%%)",
     )
-    e.add_argument("--trials", type=types.trials, default=100)
-    e.add_argument("--seed", type=types.seed, default=0)
+    e.add_argument("--trials", type=types.trials, default=100, help="noisy trials per world (default 100)")
+    e.add_argument("--seed", type=types.seed, default=0, help="the trials' seed (default 0)")
     e.add_argument("--noise", choices=("on", "off"), default="on", help="sensor and motion noise (default on)")
-    e.add_argument("--max-steps", type=types.steps, default=200)
+    e.add_argument("--max-steps", type=types.steps, default=200, help="ticks per trial at most (default 200)")
     e.add_argument("--robot", help="robot preset or file for every stack (default: each stack's robot:, else paper)")
     e.add_argument(
         "--random",
@@ -62,13 +69,7 @@ def register_evaluate(sub: Any) -> None:
     e.add_argument("--json", action="store_true", help="print JSON instead of a table")
     e.add_argument("--save", metavar="FILE.json", help="also write the results as JSON (and FILE.md as a table)")
     e.add_argument("--force", action="store_true", help="with --save: replace a FILE.md that evaluate did not write")
-    e.set_defaults(func=cmd_evaluate, extras=("sim", "viz"))
-
-
-def _console() -> Any:
-    from subsume.genetics.cli import _console as console
-
-    return console()
+    e.set_defaults(func=cmd_evaluate, extras=("sim",))
 
 
 def _parse_starts(text: str) -> Any:
@@ -86,167 +87,111 @@ def _parse_starts(text: str) -> Any:
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
-    from subsume.errors import UserError
-    from subsume.genetics.evaluate import evaluate_stacks, format_reports
-    from subsume.sim.world_spec import load_world
+    from subsume.cli.console import console, progress_bar
+    from subsume.genetics.sets_config import world_files
+    from subsume.sim.evaluation import evaluate, load_cases, markdown
+    from subsume.yamlio import atomic_write_many
 
     if not args.stacks and not args.baseline:
         raise UserError("evaluate needs stack files (or --baseline NAME)")
     if bool(args.world) == bool(args.worlds):
         raise UserError("evaluate needs --world FILE or --worlds DIR|GLOB (one of them)")
-    if args.worlds or args.baseline or args.perturb or args.goal:
-        return _evaluate_worlds(args)
-    types.check_budget(
-        args.trials * (len(args.stacks) + len(args.random)), args.max_steps, "--trials x --max-steps over every stack"
-    )
-    save = _save_targets(args.save, args.force) if args.save else None
-    world = load_world(args.world)
-    entries = [(name, stack, robot) for name, stack, robot, _ in _stack_entries(args)]
-    starts = _parse_starts(args.starts) if args.starts else None
-    from subsume.genetics.worldeval import load_cases
+    if args.force and not args.save:
+        raise UserError("--force only applies with --save")
+    if args.perturb:
+        from subsume.sim.evaluation import parse_perturb
 
-    load_cases([args.world], None, starts)  # a goal, and starts outside every obstacle: said plainly
-    from subsume.viz.progress import progress_bar
-
-    with progress_bar() as report:
-        reports = evaluate_stacks(
-            entries,
-            world,
-            args.trials,
-            args.seed,
-            args.noise == "on",
-            args.max_steps,
-            starts,
-            progress=lambda name, t, k: report(f"{name}: {args.trials} trials, ticks", t, k),
-        )
-    if save:
-        from subsume.genetics.evaluate import markdown_table
-        from subsume.yamlio import atomic_write_many
-
-        json_path, md_path = save
-        # both or neither: a failed write leaves the old pair, never a new JSON beside an old table
-        atomic_write_many(
-            {
-                json_path: json.dumps([r.as_dict() for r in reports], indent=2) + "\n",
-                md_path: f"{MD_MARK}{json_path.name} -->\n" + markdown_table(reports) + "\n",
-            },
-            make_parents=False,
-        )
-    if args.json:
-        print(json.dumps([r.as_dict() for r in reports], indent=2))
-    else:
-        console = _console()
-        console.print(
-            f"{args.trials} trials in {args.world} (noise {args.noise}, seed {args.seed}, "
-            f"at most {args.max_steps} steps); rate = reached the goal tolerance; 95% Wilson interval"
-        )
-        console.print(format_reports(reports))
-    return 0
-
-
-def _evaluate_worlds(args: argparse.Namespace) -> int:
-    """``evaluate --worlds``: every row on the same trials of every world, per family."""
-    from subsume.errors import UserError
-    from subsume.genetics.worldeval import (
-        evaluate_rows,
-        format_rows,
-        load_cases,
-        markdown_rows,
-        parse_perturb,
-    )
-    from subsume.genetics.worldsets import world_files
-    from subsume.sim.baselines import BASELINES
-    from subsume.sim.robot import resolve_robot
-
-    perturb = parse_perturb(args.perturb) if args.perturb else None
-    names = [b.strip() for item in args.baseline for b in item.split(",") if b.strip()]
-    for b in names:
-        if b not in BASELINES:
-            raise UserError(f"--baseline {b}: one of {', '.join(BASELINES)}")
+        parse_perturb(args.perturb)  # said before anything is loaded
     paths = world_files(args.worlds, Path.cwd()) if args.worlds else [str(Path(args.world).resolve())]
     if not paths:
         raise UserError(f"--worlds {' '.join(args.worlds)}: no world files found")
     save = _save_targets(args.save, args.force) if args.save else None
-    entries = _stack_entries(args)
-    robot = entries[0][2] if entries else resolve_robot(flag=args.robot)[0]
-    entries += [(b, None, robot, b) for b in names]
+    entries = _entries(args)
     types.check_budget(
         args.trials * len(paths) * len(entries), args.max_steps, "--trials x worlds x --max-steps over every row"
     )
     starts = _parse_starts(args.starts) if args.starts else None
-    cases = load_cases(paths, args.goal, starts, robot.diameter)
-    from subsume.viz.progress import progress_bar
-
+    cases = load_cases(paths, args.goal, starts, entries[0].robot.diameter)
     with progress_bar() as report:
-        rows = evaluate_rows(
-            entries,
+        table = evaluate(
             cases,
+            entries,
             args.trials,
-            args.seed,
-            args.noise == "on",
-            args.max_steps,
-            perturb,
-            progress=lambda name, t, k: report(f"{len(entries)} rows x {args.trials} trials, {name}", t, k),
+            seed=args.seed,
+            noise=args.noise == "on",
+            max_steps=args.max_steps,
+            perturb=args.perturb,
+            progress=lambda what, t, k: report(f"{what}: {args.trials} trials, ticks", t, k),
         )
-    doc = {
-        "worlds": len(cases),
-        "trials_per_world": args.trials,
-        "seed": args.seed,
-        "noise": args.noise,
-        "max_steps": args.max_steps,
-        "perturb": args.perturb or None,
-        "families": {f: sum(c.family == f for c in cases) for f in sorted({c.family for c in cases})},
-        "rows": [r.as_dict(cases) for r in rows],
-    }
+    doc = table.as_dict()
     if save:
-        from subsume.yamlio import atomic_write_many
-
         json_path, md_path = save
+        # both or neither: a failed write leaves the old pair, never a new JSON beside an old table
         atomic_write_many(
             {
                 json_path: json.dumps(doc, indent=2) + "\n",
-                md_path: f"{MD_MARK}{json_path.name} -->\n" + markdown_rows(rows, cases) + "\n",
+                md_path: f"{MD_MARK}{json_path.name} -->\n" + markdown(table) + "\n",
             },
             make_parents=False,
         )
     if args.json:
         print(json.dumps(doc, indent=2))
-    else:
-        console = _console()
-        console.print(
-            f"{len(cases)} worlds x {args.trials} trials (noise {args.noise}, seed {args.seed}, at most "
-            f"{args.max_steps} steps{', perturbed ' + args.perturb if args.perturb else ''}); rate = "
-            f"reached the goal tolerance, 95% Wilson interval; last columns: rate per family"
-        )
-        console.print(format_rows(rows, cases))
+        return 0
+    con = console()
+    where = args.world if len(cases) == 1 else f"{len(cases)} worlds"
+    con.print(
+        f"{args.trials} trials {'in' if len(cases) == 1 else 'per world in'} {where} (noise {args.noise}, seed "
+        f"{args.seed}, at most {args.max_steps} steps{', perturbed ' + args.perturb if args.perturb else ''}); "
+        "rate = reached the goal tolerance, 95% Wilson interval"
+        + ("; last columns: rate per family" if len(table.families) > 1 else "")
+    )
+    con.print(rich_table(table))
     return 0
 
 
-def _stack_entries(args: argparse.Namespace) -> list:
-    """(name, stack, robot, None) for each stack file, plus --random tables of the last one."""
-    import numpy as np
+def rich_table(table: Table) -> Any:
+    """The evaluation as a rich Table (one row per entry)."""
+    from rich.table import Table as RichTable
 
-    from subsume.genetics.encoding import Encoding
+    from subsume.sim.evaluation import cells
+
+    head, rows = cells(table)
+    t = RichTable(show_header=True, header_style="bold")
+    for i, col in enumerate(head):
+        t.add_column(col, justify="left" if i == 0 else "right")
+    for r in rows:
+        t.add_row(*r)
+    return t
+
+
+def _entries(args: argparse.Namespace) -> list[Entry]:
+    """One entry per stack file, per --random table of the last one, and per --baseline."""
+    from subsume.genetics.encoding import random_layer
+    from subsume.sim.baselines import BASELINES
+    from subsume.sim.evaluation import Entry
     from subsume.sim.robot import resolve_robot
     from subsume.stack_spec import load_stack
     from subsume.yamlio import SpecError
 
-    entries: list = []
+    names = [b.strip() for item in args.baseline for b in item.split(",") if b.strip()]
+    for b in names:
+        if b not in BASELINES:
+            raise UserError(f"--baseline {b}: one of {', '.join(BASELINES)}")
+    entries: list[Entry] = []
     for path, name in zip(args.stacks, _short_names(args.stacks) if args.stacks else []):
         stack = load_stack(path)
-        entries.append((name, stack, resolve_robot(flag=args.robot, stack=stack)[0], None))
+        entries.append(Entry(name=name, robot=resolve_robot(flag=args.robot, stack=stack)[0], stack=stack))
     for layer in args.random:
         if not entries:
             raise SpecError("--random needs a stack", key="--random")
-        _, stack, robot, _ = entries[-1]
-        if layer not in stack.layers:
+        last = entries[-1]
+        assert last.stack is not None
+        if layer not in last.stack.layers:
             raise SpecError(f"--random: the stack has no layer {layer!r}", args.stacks[-1], key="--random")
-        enc = Encoding(stack.layers[layer])
-        rng = np.random.default_rng(np.random.SeedSequence([args.seed, 0x524E]))
-        words = enc.decode(enc.random(rng, 1))[0]
-        entries.append(
-            (f"random {layer} table", stack.with_layer(layer, stack.layers[layer].with_words(words)), robot, None)
-        )
+        table = random_layer(last.stack.layers[layer], args.seed)
+        entries.append(Entry(name=f"random {layer} table", robot=last.robot, stack=last.stack.with_layer(layer, table)))
+    robot = entries[0].robot if entries else resolve_robot(flag=args.robot)[0]
+    entries += [Entry(name=b, robot=robot, baseline=b) for b in names]
     return entries
 
 
