@@ -14,8 +14,11 @@ from mkdocs.structure.files import File, Files
 ROOT = Path(__file__).resolve().parents[2]
 # page -> (title, packages whose modules it lists, modules it leaves to another page)
 PAGES = {
-    "api/core.md": ("The core", ["subsume"], ["subsume.sim", "subsume.gym", "subsume.viz", "subsume.cli",
-                                              "subsume.genetics", "subsume.hdl", "subsume.data"]),
+    "api/core.md": (
+        "The core",
+        ["subsume"],
+        ["subsume.sim", "subsume.gym", "subsume.viz", "subsume.cli", "subsume.genetics", "subsume.hdl", "subsume.data"],
+    ),
     "api/sim.md": ("The simulator", ["subsume.sim"], []),
     "api/genetics.md": ("Evolution", ["subsume.genetics"], []),
     "api/hdl.md": ("Hardware", ["subsume.hdl"], []),
