@@ -33,7 +33,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from subsume.sim import planning  # noqa: E402 - imported after the line that makes it possible
-from subsume.sim.roadmap import SegmentGrid, clear_pairs  # noqa: E402 - imported after the line that makes it possible
+from subsume.sim.roadmap import clear_pairs  # noqa: E402 - imported after the line that makes it possible
 from subsume.sim.world import Obstacle, World, arena_walls  # noqa: E402 - imported after the line that makes it possible
 
 FLOOR_SEGMENTS = 2000
@@ -68,8 +68,7 @@ def brute_time(world: World, pts: np.ndarray, sample: int, rng: np.random.Genera
     t0 = time.perf_counter()
     ref = [planning.visible(world, pts[a], pts[b], planning.ROBOT_RADIUS) for a, b in zip(u, v)]
     dt = time.perf_counter() - t0
-    grid = SegmentGrid(world.segments, planning.ROBOT_RADIUS)
-    edges = {tuple(e) for e in clear_pairs(grid, pts).tolist()}
+    edges = {tuple(e) for e in clear_pairs(world.segments, planning.ROBOT_RADIUS, pts).tolist()}
     agree = all(r == ((min(a, b), max(a, b)) in edges) for r, a, b in zip(ref, u.tolist(), v.tolist()))
     return dt / k * pairs, agree
 
@@ -119,9 +118,9 @@ def measure(segments: int, sample: int, seed: int = 0) -> SizeResult:
     ref = planning.reference_path(world, start)
     c2, t2 = time.process_time(), time.perf_counter()
     pts = np.array([g.nodes[n]["pos"] for n in g.nodes], float).reshape(-1, 2)
-    # the grid's share of the map: the edge tests alone, on a fresh grid
+    # the grid's share of the map: the edge tests alone (on the grid the map built)
     t3 = time.perf_counter()
-    clear_pairs(SegmentGrid(world.segments, planning.ROBOT_RADIUS), pts)
+    clear_pairs(world.segments, planning.ROBOT_RADIUS, pts)
     edge_s = time.perf_counter() - t3
     brute, agree = brute_time(world, pts, sample, np.random.default_rng(seed)) if len(pts) > 1 else (0.0, True)
     return SizeResult(

@@ -9,6 +9,7 @@ import pytest
 from support.benchmarks import load_benchmark
 
 from subsume.errors import UserError
+from subsume.sim.geometry import segment_grid
 from subsume.sim.planning import (
     ROBOT_RADIUS,
     build_map,
@@ -21,7 +22,7 @@ from subsume.sim.planning import (
     topological_map,
     visible,
 )
-from subsume.sim.roadmap import SegmentGrid, clear_from, clear_pairs
+from subsume.sim.roadmap import clear_from, clear_pairs
 from subsume.sim.world import Obstacle, World, arena_walls
 from subsume.sim.world_spec import load_world
 
@@ -123,11 +124,23 @@ def test_grid_visibility_answers_as_the_all_segments_test():
     on = w.segments[k, :2] + t * (w.segments[k, 2:] - w.segments[k, :2])
     pts = np.vstack([pts, on + rng.normal(0, 0.06, on.shape)])
     for radius in (0.05, 0.2):
-        grid = SegmentGrid(w.segments, radius)
-        got = {tuple(e) for e in clear_pairs(grid, pts).tolist()}
+        got = {tuple(e) for e in clear_pairs(w.segments, radius, pts).tolist()}
         want = {(u, v) for u in range(len(pts)) for v in range(u + 1, len(pts)) if visible(w, pts[u], pts[v], radius)}
         assert got == want and 0 < len(want) < len(pts) * (len(pts) - 1) // 2
-        assert clear_from(grid, pts[0], pts).tolist() == [visible(w, pts[0], q, radius) for q in pts]
+        assert clear_from(w.segments, radius, pts[0], pts).tolist() == [visible(w, pts[0], q, radius) for q in pts]
+        grid = segment_grid(w.segments, reach=radius)  # the one grid, listing every segment within reach
+        for p in pts:
+            near = set(grid.near(p).tolist())
+            within = {k for k, s in enumerate(w.segments) if _pt_seg(p, s) <= radius}
+            assert within <= near
+
+
+def _pt_seg(p: np.ndarray, s: np.ndarray) -> float:
+    """Distance from p to segment s (x1 y1 x2 y2), written out plainly."""
+    a, b = s[:2], s[2:]
+    e = b - a
+    t = min(max(float(np.dot(p - a, e) / np.dot(e, e)), 0.0), 1.0)
+    return float(np.hypot(*(a + t * e - p)))
 
 
 def test_a_cluttered_world_plans_around_every_obstacle():

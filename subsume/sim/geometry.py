@@ -145,6 +145,17 @@ class SegmentGrid:
     starts: np.ndarray  # (nx*ny + 1,) int64
     items: np.ndarray  # segment indices, ascending within a cell
     n_segments: int
+    reach: float = 0.0  # 0: a cell lists the segments that touch it; > 0: also every one within reach of it
+
+    def near(self, p: np.ndarray) -> np.ndarray:
+        """The segments listed in ``p``'s cell (none outside the grid): with ``reach``, every
+        segment within ``reach`` of ``p`` (and some farther)."""
+        i = int(math.floor((p[0] - self.origin[0]) / self.cell))
+        j = int(math.floor((p[1] - self.origin[1]) / self.cell))
+        if not (0 <= i < self.nx and 0 <= j < self.ny):
+            return self.items[:0]
+        c = j * self.nx + i
+        return self.items[self.starts[c] : self.starts[c + 1]]
 
     @property
     def flat(self) -> bool:
@@ -207,10 +218,67 @@ def per_segment_set(cache: OrderedDict, size: int, segs: np.ndarray, extra: str,
     return hit
 
 
-def segment_grid(segments: np.ndarray, cell: float | None = None) -> SegmentGrid:
-    """The grid over ``segments`` (M, 4), built once per distinct segment set and cell size (cached)."""
+@njit(cache=True)
+def _fill_reach(segs, x0, y0, h, nx, ny, margin, count_only, starts, items, fill):  # pragma: no cover - compiled
+    # two passes with one body: count_only counts per cell (into starts[c + 1]), else writes the items
+    m2 = margin * margin
+    for k in range(segs.shape[0]):
+        ax, ay, bx, by = segs[k, 0], segs[k, 1], segs[k, 2], segs[k, 3]
+        i0 = max(int(math.floor((min(ax, bx) - margin - x0) / h)), 0)
+        i1 = min(int(math.floor((max(ax, bx) + margin - x0) / h)), nx - 1)
+        j0 = max(int(math.floor((min(ay, by) - margin - y0) / h)), 0)
+        j1 = min(int(math.floor((max(ay, by) + margin - y0) / h)), ny - 1)
+        for i in range(i0, i1 + 1):
+            cx = x0 + (i + 0.5) * h
+            for j in range(j0, j1 + 1):
+                cy = y0 + (j + 0.5) * h
+                if pt_seg_d2(cx, cy, ax, ay, bx, by) <= m2:
+                    c = j * nx + i
+                    if count_only:
+                        starts[c + 1] += 1
+                    else:
+                        items[starts[c] + fill[c]] = k
+                        fill[c] += 1
+
+
+def _build_reach(segs: np.ndarray, reach: float, cell: float | None) -> SegmentGrid:
+    """A grid padded by ``reach`` and a cell, each cell listing every segment whose distance to
+    its centre is at most ``reach`` + half a cell diagonal + a quarter cell (for rounding where a
+    walk along a segment passes a cell corner): a segment within ``reach`` of any point of a cell
+    is listed there."""
+    if len(segs) == 0:
+        lo, hi = np.zeros(2), np.ones(2)
+    else:
+        pts = segs.reshape(-1, 2)
+        lo, hi = pts.min(axis=0), pts.max(axis=0)
+    extent = float(max(hi[0] - lo[0], hi[1] - lo[1], 1e-9))
+    # about one segment per cell: the area over the count, bounded so the grid stays small
+    h = float(cell if cell is not None else max(extent / math.sqrt(max(len(segs), 1)), 2 * reach, extent / 512))
+    pad = reach + h
+    x0, y0 = float(lo[0] - pad), float(lo[1] - pad)
+    nx = int(math.ceil((hi[0] - lo[0] + 2 * pad) / h)) + 1
+    ny = int(math.ceil((hi[1] - lo[1] + 2 * pad) / h)) + 1
+    margin = reach + h * (math.sqrt(0.5) + 0.25) + 1e-9
+    starts = np.zeros(nx * ny + 1, np.int64)
+    empty = np.zeros(0, np.int64)
+    _fill_reach(segs, x0, y0, h, nx, ny, margin, True, starts, empty, empty)
+    np.cumsum(starts, out=starts)
+    items = np.zeros(int(starts[-1]), np.int64)
+    _fill_reach(segs, x0, y0, h, nx, ny, margin, False, starts, items, np.zeros(nx * ny, np.int64))
+    return SegmentGrid((x0, y0), h, nx, ny, starts, items, len(segs), float(reach))
+
+
+def segment_grid(segments: np.ndarray, cell: float | None = None, reach: float = 0.0) -> SegmentGrid:
+    """The grid over ``segments`` (M, 4), built once per distinct segment set, cell size and reach (cached).
+
+    ``reach`` 0 (the laser's and the motion's): each cell lists the segments that touch it.
+    ``reach`` r > 0 (the roadmap's, for a disc of radius r): each cell also lists every segment
+    within r of it, and the grid extends r and a cell beyond the segments."""
     ensure_current()  # the grid is what every kernel reads first
     segs = np.ascontiguousarray(segments, dtype=np.float64).reshape(-1, 4)
+    if reach > 0.0:
+        r = float(reach)
+        return per_segment_set(_CACHE, _CACHE_SIZE, segs, f"reach {cell!r} {r!r}", lambda: _build_reach(segs, r, cell))
     return per_segment_set(_CACHE, _CACHE_SIZE, segs, repr(cell), lambda: _build(segs, cell))
 
 

@@ -32,8 +32,8 @@ import numpy as np
 
 from subsume.errors import UserError
 from subsume.sim.fields import EPS1, ETA, INFLUENCE, STEP, FieldPath, force, potential_field_path
-from subsume.sim.geometry import points_segments_d2
-from subsume.sim.roadmap import SegmentGrid, clear_from, clear_pairs
+from subsume.sim.geometry import SegmentGrid, points_segments_d2
+from subsume.sim.roadmap import clear_from, clear_pairs
 from subsume.sim.world import World
 from subsume.sim.world_cache import LOCK, cached, disc_grid, lookup
 
@@ -188,7 +188,7 @@ def build_map(world: World, clearance: float = CLEARANCE, robot_radius: float = 
             c_try /= 2
     if len(pts) > 1:
         p = np.array(pts)
-        pairs = clear_pairs(disc_grid(world, robot_radius), p)
+        pairs = clear_pairs(world.segments, robot_radius, p)
         u, v = pairs[:, 0], pairs[:, 1]
         w = np.hypot(p[u, 0] - p[v, 0], p[u, 1] - p[v, 1])
         g.add_weighted_edges_from(zip(u.tolist(), v.tolist(), w.tolist()))
@@ -254,7 +254,7 @@ def dijkstra_waypoints(
                 pos = np.array([g.nodes[n]["pos"] for n in names], float).reshape(-1, 2)
                 g.add_node(name, pos=tuple(p))
                 seen: list[int] = (
-                    np.flatnonzero(clear_from(disc_grid(world, robot_radius), p, pos)).tolist() if len(pos) else []
+                    np.flatnonzero(clear_from(world.segments, robot_radius, p, pos)).tolist() if len(pos) else []
                 )
                 if not len(seen) and len(pos):
                     seen = [int(np.argmin(np.hypot(pos[:, 0] - p[0], pos[:, 1] - p[1])))]

@@ -3,7 +3,8 @@ compiled visibility tests, so a map of a world with thousands of segments builds
 
 A disc of radius ``r`` slides from ``a`` to ``b`` when no world segment comes closer than
 ``r`` to the segment ``a-b`` (the test :func:`subsume.sim.planning.visible` states with
-numpy over every segment). Here each segment is listed in every grid cell whose centre lies
+numpy over every segment). Here the world's segment grid with reach ``r``
+(:func:`subsume.sim.geometry.segment_grid`) lists each segment in every cell whose centre lies
 within ``r + (half a cell diagonal) + (a quarter cell)`` of it; a query walks the cells
 ``a-b`` passes through and tests only the segments listed there, each once. A segment within
 ``r`` of a point of ``a-b`` is within ``r`` plus half a diagonal of the centre of the cell
@@ -19,10 +20,9 @@ import math
 import numpy as np
 from numba import njit
 
-from subsume.sim.geometry import pt_seg_d2
-from subsume.sim.kernel_cache import ensure_current
+from subsume.sim.geometry import pt_seg_d2, segment_grid
 
-__all__ = ["SegmentGrid", "clear_pairs", "clear_from"]
+__all__ = ["clear_from", "clear_pairs"]
 
 
 @njit(cache=True)
@@ -40,40 +40,6 @@ def _blocks(ax: float, ay: float, bx: float, by: float, s: np.ndarray, lim: floa
     if pt_seg_d2(ax, ay, c1x, c1y, c2x, c2y) < lim or pt_seg_d2(bx, by, c1x, c1y, c2x, c2y) < lim:
         return True
     return pt_seg_d2(c1x, c1y, ax, ay, bx, by) < lim or pt_seg_d2(c2x, c2y, ax, ay, bx, by) < lim
-
-
-@njit(cache=True)
-def _fill(
-    segs: np.ndarray,
-    x0: float,
-    y0: float,
-    h: float,
-    nx: int,
-    ny: int,
-    margin: float,
-    count_only: bool,
-    starts: np.ndarray,
-    items: np.ndarray,
-    fill: np.ndarray,
-) -> None:
-    m2 = margin * margin
-    for k in range(segs.shape[0]):
-        ax, ay, bx, by = segs[k, 0], segs[k, 1], segs[k, 2], segs[k, 3]
-        i0 = max(int(math.floor((min(ax, bx) - margin - x0) / h)), 0)
-        i1 = min(int(math.floor((max(ax, bx) + margin - x0) / h)), nx - 1)
-        j0 = max(int(math.floor((min(ay, by) - margin - y0) / h)), 0)
-        j1 = min(int(math.floor((max(ay, by) + margin - y0) / h)), ny - 1)
-        for i in range(i0, i1 + 1):
-            cx = x0 + (i + 0.5) * h
-            for j in range(j0, j1 + 1):
-                cy = y0 + (j + 0.5) * h
-                if pt_seg_d2(cx, cy, ax, ay, bx, by) <= m2:
-                    c = i * ny + j
-                    if count_only:
-                        starts[c + 1] += 1
-                    else:
-                        items[starts[c] + fill[c]] = k
-                        fill[c] += 1
 
 
 @njit(cache=True)
@@ -109,7 +75,7 @@ def _clear(
     ty = ((j + 1 - fy) if dy > 0 else (fy - j)) * tdy if dy != 0 else math.inf
     for _ in range(abs(i_end - i) + abs(j_end - j) + 1):
         if 0 <= i < nx and 0 <= j < ny:  # outside the grid no segment is within reach
-            c = i * ny + j
+            c = j * nx + i
             for q in range(starts[c], starts[c + 1]):
                 k = items[q]
                 if stamp[k] == tag:
@@ -181,80 +147,21 @@ def _clear_from(
     return out
 
 
-class SegmentGrid:
-    """Segments binned into square cells, for disc-of-radius-``radius`` sweeps."""
-
-    def __init__(self, segments: np.ndarray, radius: float, cell: float | None = None) -> None:
-        ensure_current()
-        segs = np.ascontiguousarray(segments, dtype=np.float64).reshape(-1, 4)
-        self.segments, self.radius = segs, float(radius)
-        if len(segs) == 0:
-            lo, hi = np.zeros(2), np.ones(2)
-        else:
-            pts = segs.reshape(-1, 2)
-            lo, hi = pts.min(axis=0), pts.max(axis=0)
-        extent = float(max(hi[0] - lo[0], hi[1] - lo[1], 1e-9))
-        # about one segment per cell: the area over the count, bounded so the grid stays small
-        h = cell if cell is not None else max(extent / math.sqrt(max(len(segs), 1)), 2 * self.radius, extent / 512)
-        self.h = float(h)
-        margin_out = self.radius + self.h
-        self.x0, self.y0 = float(lo[0] - margin_out), float(lo[1] - margin_out)
-        self.nx = int(math.ceil((hi[0] - lo[0] + 2 * margin_out) / self.h)) + 1
-        self.ny = int(math.ceil((hi[1] - lo[1] + 2 * margin_out) / self.h)) + 1
-        # margin: the radius and half a cell diagonal, a quarter cell to spare for rounding
-        margin = self.radius + self.h * (math.sqrt(0.5) + 0.25) + 1e-9
-        starts = np.zeros(self.nx * self.ny + 1, np.int64)
-        empty = np.zeros(0, np.int64)
-        _fill(segs, self.x0, self.y0, self.h, self.nx, self.ny, margin, True, starts, empty, empty)
-        np.cumsum(starts, out=starts)
-        items = np.zeros(int(starts[-1]), np.int64)
-        _fill(
-            segs,
-            self.x0,
-            self.y0,
-            self.h,
-            self.nx,
-            self.ny,
-            margin,
-            False,
-            starts,
-            items,
-            np.zeros(self.nx * self.ny, np.int64),
-        )
-        self.starts, self.items = starts, items
-
-    def near(self, p: np.ndarray) -> np.ndarray:
-        """Indices of the segments listed in ``p``'s cell: every segment within ``radius`` of ``p``
-        (and some farther)."""
-        i, j = int(math.floor((p[0] - self.x0) / self.h)), int(math.floor((p[1] - self.y0) / self.h))
-        if not (0 <= i < self.nx and 0 <= j < self.ny):
-            return self.items[:0]
-        c = i * self.ny + j
-        return self.items[self.starts[c] : self.starts[c + 1]]
-
-    def _args(self) -> tuple:
-        return (
-            self.segments,
-            self.x0,
-            self.y0,
-            self.h,
-            self.nx,
-            self.ny,
-            self.starts,
-            self.items,
-            self.radius * self.radius,
-        )
+def _args(segments: np.ndarray, radius: float) -> tuple:
+    segs = np.ascontiguousarray(segments, dtype=np.float64).reshape(-1, 4)
+    g = segment_grid(segs, reach=radius)
+    return (segs, g.origin[0], g.origin[1], g.cell, g.nx, g.ny, g.starts, g.items, radius * radius)
 
 
-def clear_pairs(grid: SegmentGrid, points: np.ndarray) -> np.ndarray:
-    """(k, 2) index pairs ``u < v``, in order, of the points a disc of the grid's radius slides between."""
+def clear_pairs(segments: np.ndarray, radius: float, points: np.ndarray) -> np.ndarray:
+    """(k, 2) index pairs ``u < v``, in order, of the points a disc of ``radius`` slides between."""
     pts = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
     if len(pts) < 2:
         return np.zeros((0, 2), np.int64)
-    return _clear_pairs(pts, *grid._args())
+    return _clear_pairs(pts, *_args(segments, radius))
 
 
-def clear_from(grid: SegmentGrid, p: np.ndarray, points: np.ndarray) -> np.ndarray:
-    """Which of ``points`` a disc of the grid's radius slides to from ``p``: (n,) bool."""
+def clear_from(segments: np.ndarray, radius: float, p: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Which of ``points`` a disc of ``radius`` slides to from ``p``: (n,) bool."""
     pts = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
-    return _clear_from(np.asarray(p, np.float64)[:2].copy(), pts, *grid._args())
+    return _clear_from(np.asarray(p, np.float64)[:2].copy(), pts, *_args(segments, radius))

@@ -12,7 +12,7 @@ from typing import Any
 
 import numpy as np
 
-from subsume.sim.roadmap import SegmentGrid
+from subsume.sim.geometry import SegmentGrid, segment_grid
 from subsume.sim.world import World
 
 __all__ = ["LOCK", "cached", "disc_grid", "lookup"]
@@ -50,4 +50,4 @@ def lookup(world: World, key: Any) -> Any:
 
 def disc_grid(world: World, radius: float) -> SegmentGrid:
     """The roadmap's grid of the world's segments for a disc of ``radius`` (kept)."""
-    return cached(world, ("grid", float(radius)), lambda: SegmentGrid(world.segments, radius))
+    return cached(world, ("grid", float(radius)), lambda: segment_grid(world.segments, reach=radius))
