@@ -236,14 +236,15 @@ def parse_robot(doc: Any, file: str | None = None) -> Robot:
 def _scale_map(doc: YMap, key: str, unit: float, errors: list[SpecError]) -> tuple[float, ...] | None:
     v = doc[key]
     if isinstance(v, list):
-        vals = [finite(x) for x in v]
-        if len(vals) != 16 or any(x is None or not math.isfinite(x) or x < 0 for x in vals):
+        given = [finite(x) for x in v]
+        vals = [x for x in given if x is not None and math.isfinite(x) and x >= 0]
+        if len(given) != 16 or len(vals) != 16:
             errors.append(doc.at(key).error("a calibration is 16 non-negative numbers, magnitude 0 to 15", key))
             return None
         if vals[0] != 0:
             errors.append(doc.at(key).error("magnitude 0 means no movement: the first entry must be 0", key))
             return None
-        return tuple(x * unit for x in vals)  # type: ignore[operator]
+        return tuple(x * unit for x in vals)
     x = finite(v)
     if x is None or not math.isfinite(x) or x <= 0:
         errors.append(doc.at(key).error("give the full-scale (magnitude 15) value or a list of 16", key))
