@@ -12,9 +12,7 @@ from typing import Any
 
 import numpy as np
 
-from subsume.engine import BatchMachine
-from subsume.layer import unpack_fields
-from subsume.sim.control import require_motor
+from subsume.sim.control import StackController
 from subsume.sim.robot import Robot, load_robot
 from subsume.stack import Stack
 
@@ -22,7 +20,9 @@ __all__ = ["StackPolicy"]
 
 
 class StackPolicy:
-    """``policy(obs) -> action`` for one env (obs (n_inputs,)) or a vector of ``n`` (obs (n, n_inputs))."""
+    """``policy(obs) -> action`` for one env (obs (n_inputs,)) or a vector of ``n`` (obs (n, n_inputs)).
+
+    The stack steps as the simulator's :class:`~subsume.sim.control.StackController` (it is one)."""
 
     def __init__(
         self,
@@ -38,24 +38,23 @@ class StackPolicy:
             stack = load_stack(stack)
         if action not in ("multidiscrete", "discrete"):
             raise ValueError(f"action must be 'multidiscrete' or 'discrete', not {action!r}")
+        assert isinstance(stack, Stack)
         self.stack, self.robot, self.n, self.action = stack, load_robot(robot), int(n), action
-        self.cols = self.robot.input_columns(stack)
-        self.motor = require_motor(stack)
-        self.fields = stack.actuators[self.motor]
-        self.machine = BatchMachine(stack, self.n, tables)
-        self.sensors = list(stack.sensors)
+        self.controller = StackController(stack, tables)
+        self.controller.bind(self.robot, self.n)
+        self._rows = np.arange(self.n)
 
     def reset(self, mask: Any = None) -> None:
         """Every stack back to its reset state, or only those where ``mask`` is true."""
-        self.machine.reset(None if mask is None else np.asarray(mask, bool).reshape(self.n))
+        assert self.controller.machine is not None
+        self.controller.machine.reset(None if mask is None else np.asarray(mask, bool).reshape(self.n))
 
     def __call__(self, obs: Any) -> np.ndarray:
         bits = np.asarray(obs, dtype=np.int64)
         single = bits.ndim == 1
         bits = bits.reshape(self.n, -1)
-        out = self.machine.step({s: bits[:, c] for s, c in zip(self.sensors, self.cols)})[self.motor]
-        f = unpack_fields(self.fields, out.data)
-        d = np.asarray(f["dir"], np.int64)
-        m = np.where(out.valid, np.asarray(f["mag"], np.int64), 0)
+        dirs, mags, valid = self.controller.act(self._rows, np.zeros((self.n, 3)), bits, 0)
+        d = np.asarray(dirs, np.int64)
+        m = np.where(valid, np.asarray(mags, np.int64), 0)
         a = d * 16 + m if self.action == "discrete" else np.stack([d, m], axis=1)
         return a[0] if single else a

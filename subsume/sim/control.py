@@ -83,8 +83,12 @@ class StackController:
         return self.sensors
 
     def reset(self, world: World, robot: Robot, starts: np.ndarray) -> None:
+        self.bind(robot, len(starts))
+
+    def bind(self, robot: Robot, n: int) -> None:
+        """Fresh stack states for ``n`` robots of ``robot`` (its input columns checked)."""
         self.columns = robot.input_columns(self.stack)
-        self.machine = BatchMachine(self.stack, len(starts), self.tables)
+        self.machine = BatchMachine(self.stack, n, self.tables)
 
     def act(self, rows: np.ndarray, poses: np.ndarray, bits: np.ndarray, tick: int) -> Command:
         assert self.machine is not None, "reset() first"
