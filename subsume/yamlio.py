@@ -21,6 +21,7 @@ from subsume.errors import UserError
 
 __all__ = [
     "MAX_ALIAS_NODES",
+    "MAX_NODES",
     "MAX_DEPTH",
     "MAX_FILE_BYTES",
     "SpecError",
@@ -41,8 +42,9 @@ __all__ = [
 # (/dev/zero, a 1.5 KB alias bomb, 20,000 nested brackets) from eating memory or the stack.
 MAX_FILE_BYTES = 16 * 1024 * 1024
 MAX_DEPTH = 64
-# nodes a document may hold once its aliases are expanded (a no-alias file is bounded by its size)
-MAX_ALIAS_NODES = 200_000
+# values a document may hold, written out (bounds the parse time) or once its aliases are expanded
+MAX_NODES = 200_000  # values in one document, written out or through aliases
+MAX_ALIAS_NODES = MAX_NODES
 
 
 class SpecError(UserError):
@@ -154,8 +156,44 @@ def _expanded_size(root: yaml.Node, file: str | None, limit: int) -> int:
     return size[id(root)]
 
 
-def _make_loader(file: str | None) -> type:
-    class Loader(yaml.SafeLoader):
+# libyaml's parser where PyYAML has it: the pure-Python scanner takes minutes on a file
+# near the size cap (a long comment, a long scalar, 200,000 keys); libyaml takes a second
+_C_LOADER: type | None = getattr(yaml, "CSafeLoader", None)
+
+
+def _prescan(text: str, file: str | None) -> int:
+    """Depth and size bounded before the C composer (which recurses) builds anything; the aliases counted.
+
+    Composing and constructing cost about 50 us a value: the value count is what bounds the
+    time a file near the size cap takes (the largest shipped file has 26,000)."""
+    depth = aliases = values = 0
+    for event in yaml.parse(text, Loader=_C_LOADER):
+        if isinstance(event, (yaml.ScalarEvent, yaml.MappingStartEvent, yaml.SequenceStartEvent)):
+            values += 1
+            if values > MAX_NODES:
+                mark = event.start_mark
+                raise SpecError(
+                    f"more than {MAX_NODES:,} values: too big for a stack, layer, world or config file",
+                    file,
+                    mark.line + 1,
+                    mark.column + 1,
+                )
+        if isinstance(event, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
+            depth += 1
+            if depth > MAX_DEPTH:
+                mark = event.start_mark
+                raise SpecError(f"nested more than {MAX_DEPTH} levels deep", file, mark.line + 1, mark.column + 1)
+        elif isinstance(event, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
+            depth -= 1
+        elif isinstance(event, yaml.AliasEvent):
+            aliases += 1
+    return aliases
+
+
+def _make_loader(file: str | None, aliases: int | None = None) -> type:
+    """A loader that builds YMap/YList with positions: libyaml's when ``aliases`` (from :func:`_prescan`) is given."""
+
+    class PyLoader(yaml.SafeLoader):
         _depth = 0
         _aliases = 0
 
@@ -177,6 +215,18 @@ def _make_loader(file: str | None) -> type:
             if node is not None and self._aliases:
                 _expanded_size(node, file, MAX_ALIAS_NODES)
             return node
+
+    Loader: type = PyLoader
+    if aliases is not None and _C_LOADER is not None:
+
+        class CLoader(_C_LOADER):  # type: ignore[valid-type,misc]  # a class PyYAML builds at import
+            def get_single_node(self) -> Any:
+                node = super().get_single_node()
+                if node is not None and aliases:
+                    _expanded_size(node, file, MAX_ALIAS_NODES)
+                return node
+
+        Loader = CLoader
 
     def construct_mapping(loader: yaml.SafeLoader, node: yaml.MappingNode) -> YMap:
         loader.flatten_mapping(node)
@@ -202,15 +252,20 @@ def _make_loader(file: str | None) -> type:
         out.item_where = [_where(file, child) for child in node.value]
         return out
 
-    Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, construct_mapping)
-    Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, construct_sequence)
+    Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, construct_mapping)  # type: ignore[attr-defined]  # PyYAML's loaders have it
+    Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, construct_sequence)  # type: ignore[attr-defined]  # PyYAML's loaders have it
     return Loader
 
 
 def load_text(text: str, file: str | None = None) -> Any:
-    """Parse YAML text into YMap/YList containers; syntax errors become SpecError."""
+    """Parse YAML text into YMap/YList containers; syntax errors become SpecError.
+
+    With libyaml (PyYAML's C extension, in every wheel) the parse takes about a second at
+    the size cap; without it, the pure-Python parser is used.
+    """
     try:
-        return yaml.load(text, Loader=_make_loader(file))
+        loader = _make_loader(file, _prescan(text, file)) if _C_LOADER is not None else _make_loader(file)
+        return yaml.load(text, Loader=loader)
     except SpecError:
         raise
     except yaml.MarkedYAMLError as exc:
@@ -309,6 +364,15 @@ def _alive(pid: int) -> bool:
 def _check_target(path: Path, make_parents: bool) -> None:
     if path.is_dir():
         raise UserError(f"{path}: is a directory; give a file name")
+    try:
+        mode = os.stat(path).st_mode
+    except FileNotFoundError:
+        mode = None  # a new file (or a link to one not made yet)
+    except OSError as exc:
+        raise UserError(f"{path}: cannot write: {exc.strerror or exc}") from None
+    if mode is not None and not stat.S_ISREG(mode):
+        # renaming over a device, a FIFO or a socket would replace it with a plain file
+        raise UserError(f"{path}: is not a regular file (a device, FIFO or socket); give a file name")
     parent = path.parent
     if not parent.exists():
         if not make_parents:
@@ -368,9 +432,13 @@ def atomic_write_many(files: Mapping[str | os.PathLike, str | bytes], *, make_pa
 
     Every file is written to a temporary beside it first; only when all are written are
     they renamed into place (renames in one directory do not fail for lack of space).
-    Two entries naming one file are refused.
+    Two entries naming one file are refused. Only a regular file, or a path where nothing
+    is yet, is replaced: a device, FIFO, socket or directory is refused, and a symbolic
+    link is written through (the file it points to is replaced; the link stays).
     """
-    paths = [Path(p) for p in files]
+    given = [Path(p) for p in files]
+    # the rename goes to the link's target, so the link is kept and what it names is written
+    paths = [Path(os.path.realpath(p)) if p.is_symlink() else p for p in given]
     seen: dict[str, Path] = {}
     for p in paths:
         key = os.path.realpath(p)
@@ -394,4 +462,4 @@ def atomic_write_many(files: Mapping[str | os.PathLike, str | bytes], *, make_pa
         for tmp in temps:
             if tmp:
                 _unlink(tmp)
-    return paths
+    return given
