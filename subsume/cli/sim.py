@@ -44,7 +44,11 @@ def register(sub: Subcommands) -> None:
     )
     p.add_argument("--no-noise", action="store_true", help="switch all noise off (then --seed does nothing)")
     p.add_argument("--png", metavar="FILE.png", help="write a picture of the first ten trials' paths")
-    p.add_argument("--rrd", metavar="FILE.rrd", help="write a rerun recording of the trials (view: rerun FILE.rrd)")
+    p.add_argument(
+        "--rrd",
+        metavar="FILE.rrd",
+        help="write a rerun recording: every trial, or the first ten of more than 50 (view: rerun FILE.rrd)",
+    )
     p.add_argument(
         "--rays-at",
         type=A.nonneg_int,
