@@ -30,6 +30,7 @@ __all__ = [
     "check_keys",
     "finite",
     "is_name",
+    "name_problem",
     "number",
     "numbers",
     "real",
@@ -49,6 +50,26 @@ MAX_ADDRESS_BITS = 20  # state bits + input bits: at most 1 Mi words per layer t
 def is_name(value: Any) -> bool:
     """True for a string that is an ASCII identifier."""
     return isinstance(value, str) and IDENT_RE.match(value) is not None
+
+
+def name_problem(value: Any, what: str = "name") -> str | None:
+    """What is wrong with a stack's or a world's name, or None.
+
+    Such a name is shown in reports and becomes part of file names (``<name>-plan.png``), so
+    it is a name, not a path: no ``/`` or ``\\``, no ``..``, no NUL or other control
+    character, no leading ``-`` (an option to a later command) or ``.`` (a hidden file).
+    """
+    if not isinstance(value, str) or not value.strip():
+        return f"the {what} must be a non-empty string"
+    if len(value) > 200:
+        return f"the {what} is longer than 200 characters"
+    if any(c in value for c in "/\\") or ".." in value:
+        return f"the {what} {value!r} looks like a path: no '/', '\\' or '..'"
+    if any(ord(c) < 32 or ord(c) == 127 for c in value):
+        return f"the {what} {value!r} holds a control character"
+    if value[0] in "-.":
+        return f"the {what} {value!r} may not start with '{value[0]}'"
+    return None
 
 
 def check_keys(doc: YMap, allowed: Iterable[str], errors: list[SpecError], what: str = "") -> None:

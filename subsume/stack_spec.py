@@ -23,7 +23,7 @@ import yaml
 
 from subsume.layer import SpecDumper, TableLayer, fields_width
 from subsume.layer_spec import parse_ports
-from subsume.spec import as_spec, check_keys, is_name
+from subsume.spec import as_spec, check_keys, is_name, name_problem
 from subsume.stack import Stack
 from subsume.stack_parts import parse_actuators, parse_layers, parse_nodes, parse_wires
 from subsume.yamlio import SpecError, SpecErrors, Where, YMap, atomic_write, load_file, load_text
@@ -110,8 +110,9 @@ def parse_stack(doc: Any, file: str | None = None, base: str | os.PathLike | Non
         robot = None
     # a bare name (``robot: paper``) names a robot preset; anything else is a path from this file
     robot_path = (robot if is_name(robot) else str((base / robot).resolve())) if robot else None
-    if not isinstance(name, str) or not name.strip():
-        errors.append(doc.at("stack").error("the stack name must be a non-empty string", "stack"))
+    problem = name_problem(name, "stack name")
+    if problem:
+        errors.append(doc.at("stack").error(problem, "stack"))
         name = "stack"
     if errors:
         raise SpecErrors(errors)

@@ -25,7 +25,7 @@ from subsume.sim.world import (
     arena_walls,
     check_obstacles,
 )
-from subsume.spec import as_spec, check_keys, finite, numbers
+from subsume.spec import as_spec, check_keys, finite, name_problem, numbers
 from subsume.yamlio import SpecError, SpecErrors, Where, YList, YMap, load_file
 
 __all__ = ["build_world", "load_world", "parse_world"]
@@ -53,6 +53,10 @@ def parse_world(doc: Any, file: str | None = None, base: str | os.PathLike | Non
     check_keys(doc, WORLD_KEYS, errors)
     base = Path(base) if base is not None else (Path(file).parent if file else Path.cwd())
     name = str(doc.get("world", Path(file).stem if file else "world"))
+    problem = name_problem(name, "world name")
+    if problem:
+        errors.append(doc.at("world").error(problem, "world") if "world" in doc else top.error(problem))
+        name = "world"
     where_of: dict[str, Where] = {}
     topo = None
     if "wrl" in doc:
