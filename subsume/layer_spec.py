@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from subsume.layer import MOTOR_FIELDS, VALID_MODES, Field, TableLayer, bit_string, state_bits
-from subsume.spec import MAX_ADDRESS_BITS, MAX_STATES, WIDTH_MAX, WIDTH_MIN, as_spec, check_keys, is_name
+from subsume.spec import MAX_ADDRESS_BITS, MAX_STATES, MAX_WORD_BITS, WIDTH_MAX, WIDTH_MIN, as_spec, check_keys, is_name
 from subsume.yamlio import SpecError, SpecErrors, Where, YList, YMap, load_file
 
 __all__ = ["LAYER_KEYS", "build_layer", "load_layer", "parse_fields", "parse_layer", "parse_ports"]
@@ -125,6 +125,17 @@ def parse_layer(doc: Any, file: str | None = None, name: str | None = None) -> T
         )
         raise SpecErrors(errors)
     layer = TableLayer(lname, n_states, inputs, fields, valid, notes=str(notes), source=file)
+    if layer.word_bits > MAX_WORD_BITS:
+        where = doc.at("outputs") if "outputs" in doc else doc.where
+        raise SpecErrors(
+            [
+                where.error(
+                    f"a word of {layer.word_bits} bits (state {layer.n_state_bits} + outputs {layer.out_bits}) "
+                    f"is wider than a layer's word may be (at most {MAX_WORD_BITS})",
+                    "outputs",
+                )
+            ]
+        )
     table = doc.get("table")
     if table is None:
         errors.append(doc.where.error("missing table", "table"))

@@ -23,6 +23,7 @@ __all__ = [
     "MAX_ADDRESS_BITS",
     "MAX_HOLD",
     "MAX_STATES",
+    "MAX_WORD_BITS",
     "WIDTH_MAX",
     "WIDTH_MIN",
     "WIRE_RE",
@@ -45,6 +46,7 @@ WIDTH_MIN, WIDTH_MAX = 1, 16  # bits of a port or an output field
 MAX_STATES = 4096  # states of one layer
 MAX_HOLD = 65535  # ticks of a suppressor/inhibitor hold
 MAX_ADDRESS_BITS = 20  # state bits + input bits: at most 1 Mi words per layer table
+MAX_WORD_BITS = 63  # next state + outputs (+ valid): one signed 64-bit integer a word
 
 
 def is_name(value: Any) -> bool:

@@ -1,0 +1,29 @@
+"""Inputs past the model's limits are clear errors at their line, never an OverflowError."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from subsume.cli.main import main
+
+WIDE = """layer: wide
+states: 2
+inputs: [A]
+outputs: {a: 16, b: 16, c: 16, d: 16}
+table:
+  0: {any: {next: 1, a: 1, b: 0, c: 0, d: 0}}
+  1: {any: {next: 0, a: 0, b: 0, c: 0, d: 1}}
+"""
+
+
+@pytest.mark.parametrize("command", ["check", "table"])
+def test_a_word_wider_than_63_bits_is_refused(command: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    f = tmp_path / "wide.yaml"
+    f.write_text(WIDE)
+    assert main([command, str(f)]) == 2
+    err = capsys.readouterr().err
+    assert f"{f}:4:" in err and "65 bits" in err and "at most 63" in err
+    f.write_text(WIDE.replace("d: 16}", "d: 13}"))  # 62 bits: a layer
+    assert main([command, str(f)]) == 0
