@@ -27,3 +27,18 @@ def test_a_word_wider_than_63_bits_is_refused(command: str, tmp_path: Path, caps
     assert f"{f}:4:" in err and "65 bits" in err and "at most 63" in err
     f.write_text(WIDE.replace("d: 16}", "d: 13}"))  # 62 bits: a layer
     assert main([command, str(f)]) == 0
+
+
+@pytest.mark.parametrize("name", ["~", "yes", "null"])
+def test_a_map_node_named_null_or_bool_is_refused(name: str, tmp_path: Path) -> None:
+    from subsume.sim.world_spec import load_world
+    from subsume.yamlio import SpecErrors
+
+    f = tmp_path / "world.yaml"
+    f.write_text(
+        "arena: [2, 1]\nstarts: [[0.3, 0.5, 0]]\ngoal: {at: [1.7, 0.5]}\n"
+        f"map:\n  nodes: {{{name}: [0.5, 0.5], b: [1.5, 0.5]}}\n  edges: [[a, b]]\n"
+    )
+    with pytest.raises(SpecErrors, match="map node's name") as exc:
+        load_world(f)
+    assert f"{f}:5:" in str(exc.value)

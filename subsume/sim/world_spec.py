@@ -242,6 +242,10 @@ def _parse_map(spec: Any, where: Where, errors: list[SpecError]) -> nx.Graph | N
     g = nx.Graph()
     nodes = spec["nodes"]
     for n, v in nodes.items():
+        if not isinstance(n, (str, int)) or isinstance(n, bool):
+            # ``~`` is YAML's null, ``yes`` a bool: a node's name is text or a number
+            errors.append(nodes.key_at(n).error(f"a map node's name is text or a number, not {n!r}", str(n)))
+            continue
         xy = numbers(v, 2, finite_only=False)
         if xy is None or not all(math.isfinite(c) for c in xy):
             errors.append(nodes.at(n).error("a map node is [x, y] with finite numbers", str(n)))
