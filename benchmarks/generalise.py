@@ -73,7 +73,7 @@ def evolve_navigator(seed: int, work: Path, quick: bool, nav: Path = NAV) -> tup
             {
                 "layer": layer,
                 "generations": res.generations,
-                "validation": res.validation and res.validation["score"],
+                "validation": res.validation.score if res.validation else None,
                 "effective_states": res.effective_states,
             }
         )

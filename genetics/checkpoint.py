@@ -26,9 +26,11 @@ from subsume.yamlio import SpecError, atomic_write
 __all__ = [
     "CHECKPOINT_VERSION",
     "DETERMINISTIC_FIELDS",
+    "Champion",
     "HISTORY_FIELDS",
     "HistoryRow",
     "RunState",
+    "StageBest",
     "bits_to_hex",
     "hex_to_bits",
     "load_checkpoint",
@@ -81,6 +83,57 @@ HISTORY_FIELDS = tuple(f.name for f in fields(HistoryRow))
 DETERMINISTIC_FIELDS = HISTORY_FIELDS[: HISTORY_FIELDS.index("champion_validation") + 1]
 
 
+@dataclass(frozen=True)
+class Champion:
+    """The individual with the best validation score so far (ties: the earlier)."""
+
+    bits: str  # the chromosome, as bits_to_hex wrote it
+    score: float  # its validation fitness
+    terms: dict[str, float]  # its mean fitness terms on the validation set
+    stage: int
+    generation: int
+    total_generation: int
+
+    def to_json(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @classmethod
+    def from_json(cls, doc: Mapping[str, Any]) -> Champion:
+        return cls(**doc)
+
+
+@dataclass(frozen=True)
+class StageBest:
+    """How a curriculum stage ended: its best, after how many generations, and that best's terms."""
+
+    stage: str
+    generations: int
+    best: float
+    stopped_early: bool
+    terms: dict[str, float]
+
+    def to_json(self) -> dict[str, Any]:
+        """The record as the checkpoint and result.json store it (the terms beside the other keys)."""
+        return {
+            "stage": self.stage,
+            "generations": self.generations,
+            "best": self.best,
+            "stopped_early": self.stopped_early,
+            **self.terms,
+        }
+
+    @classmethod
+    def from_json(cls, doc: Mapping[str, Any]) -> StageBest:
+        known = ("stage", "generations", "best", "stopped_early")
+        return cls(
+            stage=str(doc["stage"]),
+            generations=int(doc["generations"]),
+            best=float(doc["best"]),
+            stopped_early=bool(doc["stopped_early"]),
+            terms={k: float(v) for k, v in doc.items() if k not in known},
+        )
+
+
 @dataclass
 class RunState:
     """Where a run is: the stage, the GA state, what has been recorded, the validation champion."""
@@ -88,11 +141,10 @@ class RunState:
     stage: int
     ga: GAState
     history: list[HistoryRow] = field(default_factory=list)
-    stage_bests: list[dict[str, Any]] = field(default_factory=list)
+    stage_bests: list[StageBest] = field(default_factory=list)
     done: bool = False
     elapsed: float = 0.0
-    # the individual with the best validation score so far: {"bits": hex, "score", "stage", "generation", ...}
-    champion: dict[str, Any] | None = None
+    champion: Champion | None = None  # with a validation set
 
 
 def save_checkpoint(path: str | os.PathLike, rs: RunState, meta: Mapping[str, Any]) -> Path:
@@ -105,10 +157,10 @@ def save_checkpoint(path: str | os.PathLike, rs: RunState, meta: Mapping[str, An
         "best_history": rs.ga.best_history,
         "evaluations": rs.ga.evaluations,
         "history": [row.to_json() for row in rs.history],
-        "stage_bests": rs.stage_bests,
+        "stage_bests": [s.to_json() for s in rs.stage_bests],
         "done": rs.done,
         "elapsed": rs.elapsed,
-        "champion": rs.champion,
+        "champion": rs.champion.to_json() if rs.champion is not None else None,
         **meta,
     }
     buf = io.BytesIO()
@@ -169,10 +221,10 @@ def load_checkpoint(path: str | os.PathLike) -> tuple[RunState, dict[str, Any]]:
             stage=int(info["stage"]),
             ga=ga,
             history=[HistoryRow.from_json(row) for row in info["history"]],
-            stage_bests=list(info["stage_bests"]),
+            stage_bests=[StageBest.from_json(s) for s in info["stage_bests"]],
             done=bool(info["done"]),
             elapsed=float(info["elapsed"]),
-            champion=info.get("champion"),
+            champion=Champion.from_json(info["champion"]) if info.get("champion") else None,
         )
     except SpecError:
         raise

@@ -30,7 +30,7 @@ from typing import Any
 import numpy as np
 
 from subsume.genetics.cache import FitnessCache
-from subsume.genetics.checkpoint import HistoryRow, RunState, bits_to_hex, hex_to_bits
+from subsume.genetics.checkpoint import Champion, HistoryRow, RunState, StageBest, bits_to_hex, hex_to_bits
 from subsume.genetics.ga import GA, diversity
 from subsume.genetics.outputs import effective_states_of, write_run_outputs
 from subsume.genetics.parallel import Backend, InProcess
@@ -62,14 +62,14 @@ class EvolveResult:
     layer: TableLayer
     stack: Stack
     history: list[HistoryRow]
-    stage_bests: list[dict[str, Any]]
+    stage_bests: list[StageBest]
     timing: Timing
     wall_seconds: float
     ga_seconds: float
     generations: int
     stopped_early: bool = False
     terms: dict[str, float] = field(default_factory=dict)
-    validation: dict[str, Any] | None = None  # the champion's validation score and terms
+    validation: Champion | None = None  # the validation champion (None without a validation set)
     effective_states: int | None = None
 
 
@@ -153,7 +153,7 @@ class Evolution:
             best_path=terms["path"],
             validation=validation[0] if validation else None,
             validation_reached=validation[1] if validation else None,
-            champion_validation=rs.champion["score"] if validation and rs.champion else None,
+            champion_validation=rs.champion.score if validation and rs.champion else None,
             new_evaluations=self.cache.reset_counter(),
             sim_s=round(self.timing.sim_seconds - sim0, 4),
             fitness_s=round(self.timing.fitness_seconds - fit0, 4),
@@ -171,15 +171,15 @@ class Evolution:
         assert self.validator is not None
         best = rs.ga.population[0]
         score, terms = self.validator.score(best)
-        if rs.champion is None or score > rs.champion["score"]:
-            rs.champion = {
-                "bits": bits_to_hex(best),
-                "score": score,
-                "terms": terms,
-                "stage": rs.stage,
-                "generation": rs.ga.generation,
-                "total_generation": total_generation,
-            }
+        if rs.champion is None or score > rs.champion.score:
+            rs.champion = Champion(
+                bits=bits_to_hex(best),
+                score=score,
+                terms=terms,
+                stage=rs.stage,
+                generation=rs.ga.generation,
+                total_generation=total_generation,
+            )
         return score, terms["reached"]
 
     def write_inputs(self) -> None:
@@ -236,13 +236,13 @@ class Evolution:
                 continue
             self._use(rs.stage, g)
             rs.stage_bests.append(
-                {
-                    "stage": stage.name,
-                    "generations": g,
-                    "best": float(rs.ga.fitness[0]),
-                    "stopped_early": g < stage.generations,
-                    **self.cache.terms_of(rs.ga.population[0]),
-                }
+                StageBest(
+                    stage=stage.name,
+                    generations=g,
+                    best=float(rs.ga.fitness[0]),
+                    stopped_early=g < stage.generations,
+                    terms=self.cache.terms_of(rs.ga.population[0]),
+                )
             )
             if rs.stage + 1 < len(self.schedule):
                 # the next stage starts from this population, scored on the next stage's scenarios
@@ -281,7 +281,7 @@ class Evolution:
 
     def champion(self, rs: RunState) -> np.ndarray:
         if rs.champion is not None:
-            return hex_to_bits(rs.champion["bits"], self.prep.encoding.length)
+            return hex_to_bits(rs.champion.bits, self.prep.encoding.length)
         return rs.ga.population[0]
 
     def _finish(self, rs: RunState) -> EvolveResult:
@@ -304,7 +304,7 @@ class Evolution:
             wall_seconds=wall,
             ga_seconds=ga_s,
             generations=sum(1 for r in rs.history if r.generation > 0),
-            stopped_early=any(s.get("stopped_early") for s in rs.stage_bests),
+            stopped_early=any(s.stopped_early for s in rs.stage_bests),
             terms=terms,
             validation=rs.champion,
             effective_states=effective_states_of(layer),
@@ -315,13 +315,13 @@ class Evolution:
                 "best_terms": terms,
                 "best_chromosome_sha256": hashlib.sha256(np.packbits(best).tobytes()).hexdigest(),
                 "champion": (
-                    {k: v for k, v in rs.champion.items() if k != "bits"}
+                    {k: v for k, v in rs.champion.to_json().items() if k != "bits"}
                     if rs.champion
                     else {"chosen_by": "last generation's best (no validation set)"}
                 ),
                 "effective_states": result.effective_states,
                 "states": layer.n_states,
-                "stage_bests": rs.stage_bests,
+                "stage_bests": [s.to_json() for s in rs.stage_bests],
                 "generations": result.generations,
                 "stopped_early": result.stopped_early,
                 "seed": self.seed,

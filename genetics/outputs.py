@@ -11,6 +11,7 @@ from typing import Any
 import numpy as np
 
 from subsume.errors import UserError
+from subsume.genetics.checkpoint import Champion
 from subsume.genetics.prepare import Prepared
 from subsume.genetics.rundir import RunDir
 from subsume.layer import TableLayer
@@ -65,7 +66,7 @@ def write_run_outputs(
     prep: Prepared,
     run: RunDir,
     seed: int,
-    champion: dict[str, Any] | None,
+    champion: Champion | None,
     best: np.ndarray,
     fitness: float,
     terms: dict[str, float],
@@ -73,8 +74,8 @@ def write_run_outputs(
     """layers/LAYER.yaml and stack.yaml of a run; the notes describe the evolved layer, not the input's."""
     cfg = prep.config
     chosen = (
-        f"the validation champion (generation {champion['total_generation']}, validation score "
-        f"{champion['score']:.4f}, reached {champion['terms']['reached']:.0%} of the validation "
+        f"the validation champion (generation {champion.total_generation}, validation score "
+        f"{champion.score:.4f}, reached {champion.terms['reached']:.0%} of the validation "
         f"scenarios)"
         if champion
         else "the last generation's best"

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import yaml
 
-from subsume.errors import MissingExtra, missing_extras
+from subsume.errors import UserError, missing_extras
 from subsume.genetics.checkpoint import HistoryRow, RunState
 from subsume.genetics.config import load_config
 from subsume.genetics.evolve import Evolution, EvolveResult
@@ -105,7 +105,10 @@ def evolve(
     if request.resume is None and not (request.stack and request.layer and request.config):
         raise SpecError("evolve needs STACK, --layer and --config (or --resume RUN_DIR)", key="evolve")
     if request.pictures and missing_extras(["viz"]):
-        raise MissingExtra("viz", "matplotlib")
+        raise UserError(
+            "the pictures (fitness.png, paths.png, best.rrd) need the 'viz' extra: "
+            "pip install 'subsume-afsm[viz]', or pass --no-pictures"
+        )
     lock: RunLock | None = None
     try:
         if request.resume is not None:

@@ -9,7 +9,15 @@ import pytest
 from support.genetics_helpers import PAPER_STACK, tiny_config
 
 from subsume.genetics.cache import FitnessCache
-from subsume.genetics.checkpoint import HISTORY_FIELDS, HistoryRow, RunState, bits_to_hex, hex_to_bits
+from subsume.genetics.checkpoint import (
+    HISTORY_FIELDS,
+    Champion,
+    HistoryRow,
+    RunState,
+    StageBest,
+    bits_to_hex,
+    hex_to_bits,
+)
 from subsume.genetics.ga import GA, GAParams, GAState
 from subsume.genetics.parallel import InProcess
 from subsume.genetics.prepare import prepare
@@ -64,7 +72,9 @@ def test_run_directory_round_trip_and_resume_check(tmp_path):
     pop = np.random.default_rng(1).integers(0, 2, size=(5, 37)).astype(np.uint8)
     rng = np.random.default_rng(2)
     ga = GAState(3, pop, np.linspace(1, 0, 5), rng.bit_generator.state, [0.1, 0.5, 0.9], 40)
-    champ = {"bits": bits_to_hex(pop[2]), "score": 0.7, "stage": 0, "generation": 2}
+    champ = Champion(
+        bits=bits_to_hex(pop[2]), score=0.7, terms={"reached": 0.5}, stage=0, generation=2, total_generation=4
+    )
     row = HistoryRow(
         stage=1,
         stage_name="a",
@@ -81,7 +91,14 @@ def test_run_directory_round_trip_and_resume_check(tmp_path):
         champion_validation=0.7,
     )
     plain = replace(row, validation=None, validation_reached=None, champion_validation=None)
-    rs = RunState(stage=1, ga=ga, history=[plain, row], stage_bests=[{"stage": "a"}], elapsed=12.5, champion=champ)
+    rs = RunState(
+        stage=1,
+        ga=ga,
+        history=[plain, row],
+        stage_bests=[StageBest(stage="a", generations=3, best=1.0, stopped_early=True, terms={"reached": 1.0})],
+        elapsed=12.5,
+        champion=champ,
+    )
     meta = {"seed": 1, "layer": "x", "stack_digest": "s", "config_digest": "c", "env_digest": "e", "length": 37}
     d.save_generation(rs, meta)
     header = (d / "history.csv").read_text().splitlines()[0].split(",")
@@ -92,7 +109,8 @@ def test_run_directory_round_trip_and_resume_check(tmp_path):
     assert back.history == [plain, row]  # typed rows, validation columns absent where there is no set
     assert np.array_equal(back.ga.population, pop) and np.array_equal(back.ga.fitness, ga.fitness)
     assert back.ga.rng_state == ga.rng_state and back.elapsed == 12.5 and back.stage == 1
-    assert np.array_equal(hex_to_bits(back.champion["bits"], 37), pop[2])
+    assert back.champion == champ and back.stage_bests == rs.stage_bests
+    assert np.array_equal(hex_to_bits(back.champion.bits, 37), pop[2])
     with pytest.raises(SpecError, match="config_digest differs"):
         d.resume({**meta, "config_digest": "other"})
     d.clear()

@@ -58,10 +58,10 @@ def test_resampled_training_set_resumes_exactly_and_validation_picks_the_champio
     assert all(r.new_evaluations >= 8 for r in rows[1:])
     assert all(r.validation is not None for r in rows)
     best_val = max(r.validation for r in rows if r.validation is not None)
-    assert full.validation is not None and full.validation["score"] == best_val == rows[-1].champion_validation
+    assert full.validation is not None and full.validation.score == best_val == rows[-1].champion_validation
     # the champion is the first generation that reached the best validation score
     first = next(r for r in rows if r.validation == best_val)
-    assert full.validation["total_generation"] == first.total_generation
+    assert full.validation.total_generation == first.total_generation
     # other GA seeds train on other worlds: the first generation's training scores differ
     other = Evolution(prep, 5, tmp_path / "other").run()
     assert other.history[0].best != rows[0].best

@@ -31,7 +31,9 @@ def register_evolve(sub: Subcommands) -> None:
     p.add_argument("--layer", help="the layer to evolve")
     p.add_argument("--config", help="the evolve config (YAML)")
     p.add_argument("--seed", type=types.seed, default=None, help="run seed (default: the config's seed, else 1)")
-    p.add_argument("--out", help="run directory (default: runs/NAME-LAYER-seedSEED)")
+    p.add_argument(
+        "-o", "--out", metavar="RUN_DIR", help="the run directory (a directory; default: runs/NAME-LAYER-seedSEED)"
+    )
     p.add_argument("--resume", metavar="RUN_DIR", help="continue an interrupted run from its last checkpoint")
     p.add_argument(
         "--fresh",
@@ -220,8 +222,8 @@ def _print_outcome(c: Any, outcome: Outcome) -> None:
     if r.validation:
         v = r.validation
         c.print(
-            f"champion: generation {v['total_generation']} by the validation set (score "
-            f"{v['score']:.4f}, reached {v['terms']['reached']:.0%} of its scenarios)"
+            f"champion: generation {v.total_generation} by the validation set (score "
+            f"{v.score:.4f}, reached {v.terms['reached']:.0%} of its scenarios)"
         )
     if r.effective_states is not None:
         c.print(
