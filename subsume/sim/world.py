@@ -44,6 +44,7 @@ from subsume.yamlio import SpecError, Where
 WORLD_KEYS = {"world", "notes", "arena", "walls", "obstacles", "starts", "goal", "map", "wrl", "top"}
 OBSTACLE_SHAPES = ("rect", "polygon", "segment")
 DEFAULT_TOLERANCE = 0.10
+MAX_POLYGON_VERTICES = 10_000  # one polygon: the self-intersection test is quadratic
 
 
 @dataclass(frozen=True, eq=False)
@@ -223,16 +224,55 @@ def segments_intersect(p1: np.ndarray, p2: np.ndarray, q1: np.ndarray, q2: np.nd
 
 
 def self_intersection(poly: np.ndarray) -> tuple[int, int] | None:
-    """The first pair of non-adjacent edges of a closed polygon that meet, if any."""
-    n = len(poly)
-    for i in range(n):
-        a1, a2 = poly[i], poly[(i + 1) % n]
-        for j in range(i + 1, n):
-            if j == i or (j + 1) % n == i or j == (i + 1) % n:
-                continue  # adjacent edges share a vertex by construction
-            if segments_intersect(a1, a2, poly[j], poly[(j + 1) % n]):
-                return i, j
+    """The first pair of non-adjacent edges of a closed polygon that meet, if any.
+
+    The pairs are those of :func:`segments_intersect`, in the same order (edge ``i``
+    ascending, then ``j``), with each edge tested against all later ones at once in numpy:
+    a polygon of :data:`MAX_POLYGON_VERTICES` takes about a second, not minutes."""
+    pts = np.asarray(poly, dtype=np.float64)
+    n = len(pts)
+    a, b = pts, np.roll(pts, -1, axis=0)  # edge k runs a[k] -> b[k]
+    lo, hi = np.minimum(a, b), np.maximum(a, b)
+    for i in range(n - 2):
+        # later edges that do not share a vertex with edge i (edge n-1 shares one with edge 0)
+        j = np.arange(i + 2, n - 1 if i == 0 else n)
+        if not len(j):
+            continue
+        # boxes first: two segments that meet have overlapping boxes
+        j = j[np.all((lo[j] <= hi[i]) & (lo[i] <= hi[j]), axis=1)]
+        if not len(j):
+            continue
+        p1, p2, q1, q2 = a[i], b[i], a[j], b[j]
+        d1, d2 = _orient_many(q1, q2, p1), _orient_many(q1, q2, p2)
+        d3, d4 = _orient_many(p1[None], p2[None], q1), _orient_many(p1[None], p2[None], q2)
+        proper = ((d1 > 0) != (d2 > 0)) & (d1 != 0) & (d2 != 0) & ((d3 > 0) != (d4 > 0)) & (d3 != 0) & (d4 != 0)
+        touch = (
+            _on_many(q1, q2, np.broadcast_to(p1, q1.shape), d1)
+            | _on_many(q1, q2, np.broadcast_to(p2, q1.shape), d2)
+            | _on_many(np.broadcast_to(p1, q1.shape), np.broadcast_to(p2, q1.shape), q1, d3)
+            | _on_many(np.broadcast_to(p1, q1.shape), np.broadcast_to(p2, q1.shape), q2, d4)
+        )
+        hit = np.flatnonzero(proper | touch)
+        if len(hit):
+            return i, int(j[hit[0]])
     return None
+
+
+def _orient_many(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """:func:`_orient` over rows (the same float operations, so the same values)."""
+    a, b, c = np.broadcast_arrays(a, b, c)
+    return (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
+
+
+def _on_many(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """Rows where c is collinear with a-b (``d == 0``) and inside its box."""
+    return (
+        (d == 0)
+        & (np.minimum(a[:, 0], b[:, 0]) <= c[:, 0])
+        & (c[:, 0] <= np.maximum(a[:, 0], b[:, 0]))
+        & (np.minimum(a[:, 1], b[:, 1]) <= c[:, 1])
+        & (c[:, 1] <= np.maximum(a[:, 1], b[:, 1]))
+    )
 
 
 def arena_walls(width: float, height: float) -> list[Obstacle]:
@@ -253,6 +293,9 @@ def check_obstacles(world: World, where_of: dict[str, Where], fallback: Where, e
             continue
         if ob.closed and len(ob.points) < 3:
             errors.append(at.error(f"a polygon needs at least 3 vertices, got {len(ob.points)}", ob.name))
+            continue
+        if len(ob.points) > MAX_POLYGON_VERTICES:
+            errors.append(at.error(f"{len(ob.points)} vertices: at most {MAX_POLYGON_VERTICES} a polygon", ob.name))
             continue
         if not ob.closed and np.allclose(ob.points[0], ob.points[-1]):
             errors.append(at.error("segment has zero length", ob.name))
