@@ -1,6 +1,6 @@
 """Counter-based noise: every random number is a pure function of (seed, tick, stream, index).
 
-A robot's noise must be the same whether it runs alone (:class:`subsume.sim.RobotEnv`)
+A robot's noise must be the same whether it runs alone (:class:`subsume.sim.robot_env.RobotEnv`)
 or as one of 2,000 in a batch, and must cost a few nanoseconds per laser reading. A
 stateful generator per robot gives neither cheaply, so each number is a splitmix64
 hash of its coordinates instead: ``key = mix(mix(seed) ^ tick)`` once per robot and
