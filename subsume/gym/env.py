@@ -22,6 +22,8 @@ from gymnasium import spaces
 
 from subsume.gym.core import Batch
 from subsume.gym.render import Canvas
+from subsume.sim.robot import Robot
+from subsume.sim.world import World
 
 __all__ = ["ENV_ID", "NavigateEnv", "action_space", "decode_actions", "observation_space"]
 
@@ -87,11 +89,11 @@ class NavigateEnv(gym.Env):
         self._started = False
 
     @property
-    def world(self):
+    def world(self) -> World:
         return self.sim.world
 
     @property
-    def robot(self):
+    def robot(self) -> Robot:
         return self.sim.robot
 
     def reset(

@@ -92,7 +92,7 @@ def pt_seg_d2(px: float, py: float, ax: float, ay: float, bx: float, by: float) 
 
 
 @njit(cache=True)
-def near_d2(points: np.ndarray, r: float, segs: np.ndarray, grid) -> np.ndarray:
+def near_d2(points: np.ndarray, r: float, segs: np.ndarray, grid: tuple) -> np.ndarray:
     """Per point, the squared distance to the nearest segment within ``r`` of it (inf if none)."""
     ox, oy, cs, nx, ny, cstart, citems = grid
     out = np.full(points.shape[0], np.inf)

@@ -13,7 +13,9 @@ return" as such), then clipped to ``[0, max_range]``.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -245,7 +247,7 @@ class Laser:
                 bits_out[rows, k] = bit
 
 
-def entry_point(fn, args: tuple):
+def entry_point(fn: Any, args: tuple) -> Callable[..., Any]:
     """``fn``'s compiled entry for exactly these argument types: a call skips numba's type dispatch.
 
     For a caller that calls a kernel many times with the same arrays (``RobotEnv``, B = 1),
@@ -314,7 +316,7 @@ def region_means(robot: Robot, rays: np.ndarray) -> dict[str, float]:
     }
 
 
-def pymunk_space(world: World, with_shapes: bool = False):  # -> pymunk.Space (, shapes)
+def pymunk_space(world: World, with_shapes: bool = False) -> Any:  # pymunk.Space, or (space, shapes)
     """A pymunk space holding the world's segments as static shapes (radius 0), in segment order."""
     import pymunk
 
@@ -327,7 +329,7 @@ def pymunk_space(world: World, with_shapes: bool = False):  # -> pymunk.Space (,
     return (space, shapes) if with_shapes else space
 
 
-def reference_scan(space, robot: Robot, pose: np.ndarray) -> np.ndarray:
+def reference_scan(space: Any, robot: Robot, pose: np.ndarray) -> np.ndarray:
     """Noiseless readings from one pymunk segment query per ray: the plain reference."""
     import pymunk
 

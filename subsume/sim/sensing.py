@@ -85,7 +85,7 @@ def _region_sum(buf: np.ndarray, start: int, count: int) -> float:
 
 
 @njit(cache=True)
-def new_scratch(n_rays: int, n_spans: int, n_segments: int):
+def new_scratch(n_rays: int, n_spans: int, n_segments: int) -> tuple:
     """The sense kernel's work arrays: readings, ray directions, noise words, segment stamps, cast scratch, draws."""
     return (
         np.empty(n_rays),
@@ -116,7 +116,7 @@ def _hilbert(side: int, i: int, j: int) -> int:
 
 
 @njit(cache=True)
-def visit_order(rows: np.ndarray, poses: np.ndarray, grid) -> np.ndarray:
+def visit_order(rows: np.ndarray, poses: np.ndarray, grid: tuple) -> np.ndarray:
     """``rows`` in the order their robots' cells come along a Hilbert curve over the grid.
 
     Robots near each other test mostly the same segments: cast one after another, those
