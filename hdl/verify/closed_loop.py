@@ -1,7 +1,7 @@
 """Run an episode with the stack's emitted Verilog in the simulator's loop (cocotb + Icarus).
 
 :func:`run_closed_loop` emits the stack, builds it with Icarus and runs
-:mod:`subsume.hdl.cocotb_benches.closed_loop`, which steps a :class:`subsume.sim.RobotEnv`
+:mod:`subsume.hdl.cocotb_benches.closed_loop`, which steps a :class:`subsume.sim.robot_env.RobotEnv`
 from the hardware's motor ports and a second one from :class:`subsume.engine.Machine`,
 comparing them at every step.
 """
