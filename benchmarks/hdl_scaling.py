@@ -51,13 +51,13 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))  # run from a checkout without installing
 
 from subsume import BatchMachine, Machine  # noqa: E402 - imported after the line that makes it possible
+from subsume.atomic import atomic_write  # noqa: E402 - imported after the line that makes it possible
 from subsume.firmware.avr import CLOCK_HZ as MCU_HZ  # noqa: E402 - imported after the line that makes it possible
 from subsume.firmware.avr import MCU, run_avr  # noqa: E402 - imported after the line that makes it possible
 from subsume.hdl.build.synth import synthesize  # noqa: E402 - imported after the line that makes it possible
 from subsume.hdl.gateware.top import RegisteredTop, StackTop  # noqa: E402 - imported after the line that makes it possible
 from subsume.hdl.verify.check import decision_latency  # noqa: E402 - imported after the line that makes it possible
 from subsume.hdl.verify.stacks import chain_stack  # noqa: E402 - imported after the line that makes it possible
-from subsume.yamlio import atomic_write  # noqa: E402 - imported after the line that makes it possible
 
 __all__ = [
     "FLOORS",

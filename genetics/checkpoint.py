@@ -20,8 +20,9 @@ from typing import Any
 
 import numpy as np
 
+from subsume.atomic import atomic_write
 from subsume.genetics.ga import GAState
-from subsume.yamlio import SpecError, atomic_write
+from subsume.yamlio import SpecError
 
 __all__ = [
     "CHECKPOINT_VERSION",

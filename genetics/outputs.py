@@ -10,6 +10,7 @@ from typing import Any
 
 import numpy as np
 
+from subsume.atomic import atomic_write_many
 from subsume.errors import UserError
 from subsume.genetics.checkpoint import Champion
 from subsume.genetics.prepare import Prepared
@@ -17,7 +18,6 @@ from subsume.genetics.rundir import RunDir
 from subsume.layer import TableLayer
 from subsume.stack import Stack
 from subsume.stack_spec import dump_stack, layer_refs_from, robot_ref
-from subsume.yamlio import atomic_write_many
 
 __all__ = [
     "EVOLVE_MARK",

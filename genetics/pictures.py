@@ -8,11 +8,11 @@ from pathlib import Path
 
 import numpy as np
 
+from subsume.atomic import atomic_write
 from subsume.genetics.checkpoint import HistoryRow
 from subsume.genetics.prepare import Prepared, stage_starts, stage_world
 from subsume.sim.episodes import Episodes, Recorder, run_episodes
 from subsume.stack import Stack
-from subsume.yamlio import atomic_write
 
 __all__ = ["SHOW_STREAM", "plot_fitness", "show_best"]
 

@@ -25,6 +25,7 @@ from typing import Any
 
 import yaml
 
+from subsume.atomic import atomic_write, atomic_write_many
 from subsume.genetics.checkpoint import (
     DETERMINISTIC_FIELDS,
     RunState,
@@ -33,7 +34,7 @@ from subsume.genetics.checkpoint import (
     save_checkpoint,
     write_history,
 )
-from subsume.yamlio import SpecError, atomic_write, atomic_write_many
+from subsume.yamlio import SpecError
 
 __all__ = ["RESUME_KEYS", "RunDir"]
 

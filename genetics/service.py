@@ -17,6 +17,7 @@ from pathlib import Path
 
 import yaml
 
+from subsume.atomic import atomic_write
 from subsume.errors import UserError, missing_extras
 from subsume.genetics.checkpoint import HistoryRow, RunState
 from subsume.genetics.config import load_config
@@ -27,7 +28,7 @@ from subsume.genetics.prepare import Prepared, prepare
 from subsume.genetics.rundir import RunDir
 from subsume.genetics.runlock import RunLock
 from subsume.sim.evaluation import Case, Entry, Table, evaluate
-from subsume.yamlio import SpecError, atomic_write
+from subsume.yamlio import SpecError
 
 __all__ = ["EvolveRequest", "Outcome", "Plan", "evolve", "resume_command"]
 

@@ -17,8 +17,8 @@ from typing import Any
 import numpy as np
 import yaml
 
+from subsume.atomic import atomic_write
 from subsume.spec import MAX_ADDRESS_BITS
-from subsume.yamlio import atomic_write
 
 __all__ = [
     "DIRECTIONS",

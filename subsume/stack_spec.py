@@ -21,12 +21,13 @@ from typing import Any
 import networkx as nx
 import yaml
 
+from subsume.atomic import atomic_write
 from subsume.layer import SpecDumper, TableLayer, fields_width
 from subsume.layer_spec import parse_ports
 from subsume.spec import as_spec, check_keys, is_name, name_problem
 from subsume.stack import Stack
 from subsume.stack_parts import parse_actuators, parse_layers, parse_nodes, parse_wires
-from subsume.yamlio import SpecError, SpecErrors, Where, YMap, atomic_write, load_file, load_text
+from subsume.yamlio import SpecError, SpecErrors, Where, YMap, load_file, load_text
 
 __all__ = [
     "STACK_KEYS",

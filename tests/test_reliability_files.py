@@ -1,4 +1,4 @@
-"""Bounded reads and all-or-nothing writes (subsume.yamlio), on real files."""
+"""Bounded reads (subsume.yamlio) and all-or-nothing writes (subsume.atomic), on real files."""
 
 from __future__ import annotations
 
@@ -8,15 +8,9 @@ import sys
 
 import pytest
 
+from subsume.atomic import atomic_write, atomic_write_many
 from subsume.errors import UserError
-from subsume.yamlio import (
-    MAX_DEPTH,
-    SpecError,
-    atomic_write,
-    atomic_write_many,
-    load_text,
-    read_bytes,
-)
+from subsume.yamlio import MAX_DEPTH, SpecError, load_text, read_bytes
 
 
 def test_read_bytes_refuses_more_than_the_cap(tmp_path):
@@ -58,7 +52,7 @@ def test_a_killed_writers_temp_file_is_removed_by_the_next_write(tmp_path):
     target = tmp_path / "out.txt"
     # a real process that dies (SIGKILL) in the middle of atomic_write, after its temp file exists
     code = (
-        "import os, signal, subsume.yamlio as y\n"
+        "import os, signal, subsume.atomic as y\n"
         "real = y._write_temp\n"
         "def die(path, data):\n    real(path, data)\n    os.kill(os.getpid(), signal.SIGKILL)\n"
         "y._write_temp = die\n"

@@ -1,6 +1,6 @@
 """Writes replace nothing but regular files, and reads of hostile YAML end in bounded time.
 
-Every output goes through ``subsume.yamlio.atomic_write``: a device, FIFO or directory
+Every output goes through ``subsume.atomic.atomic_write``: a device, FIFO or directory
 named as an output is an error and stays what it was; a symbolic link is written through
 (the link stays, its target gets the new text). YAML is parsed by libyaml after a pass
 that bounds the nesting depth and the number of values, so a file near the 16 MiB cap is
@@ -17,9 +17,9 @@ from pathlib import Path
 
 import pytest
 
+from subsume.atomic import atomic_write
 from subsume.cli.main import main
 from subsume.errors import UserError
-from subsume.yamlio import atomic_write
 
 HANG = 120  # s: a guard against a hang, not a speed check (the cases take seconds)
 

@@ -91,8 +91,8 @@ def layer_doc() -> dict:
 if __name__ == "__main__":
     import yaml
 
+    from subsume.atomic import atomic_write
     from subsume.layer_spec import load_layer
-    from subsume.yamlio import atomic_write
 
     doc = layer_doc()
     table = doc.pop("table")

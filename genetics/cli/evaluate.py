@@ -87,10 +87,10 @@ def _parse_starts(text: str) -> Any:
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
+    from subsume.atomic import atomic_write_many
     from subsume.cli.console import console, progress_bar
     from subsume.genetics.sets_config import world_files
     from subsume.sim.evaluation import evaluate, load_cases, markdown
-    from subsume.yamlio import atomic_write_many
 
     if not args.stacks and not args.baseline:
         raise UserError("evaluate needs stack files (or --baseline NAME)")

@@ -15,11 +15,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from subsume.atomic import atomic_write
 from subsume.errors import MissingExtra, UserError
 from subsume.hdl.build.emit import top_name
 from subsume.hdl.build.synth import DROP_SIM_INIT, tool
 from subsume.stack import Stack
-from subsume.yamlio import atomic_write
 
 __all__ = ["BOARDS", "BOARD_TARGETS", "BoardBuild", "build_board", "yowasp_env"]
 

@@ -25,11 +25,11 @@ from pathlib import Path
 import numpy as np
 from amaranth.back import rtlil, verilog
 
+from subsume.atomic import atomic_write
 from subsume.hdl.gateware.components import NodeHW, TableLayerHW
 from subsume.hdl.gateware.top import StackTop, module_name, top_ports
 from subsume.layer import TableLayer
 from subsume.stack import Stack
-from subsume.yamlio import atomic_write
 
 __all__ = [
     "emit",

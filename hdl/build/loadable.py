@@ -12,12 +12,12 @@ import json
 import os
 from pathlib import Path
 
+from subsume.atomic import atomic_write
 from subsume.errors import UserError
 from subsume.hdl.build.emit import emit, port_list, to_rtlil, to_verilog, top_name
 from subsume.hdl.gateware.loader import LoadableTop, divisor_for
 from subsume.hdl.host import protocol
 from subsume.stack import Stack
-from subsume.yamlio import atomic_write
 
 __all__ = ["emit_loadable", "loadable_ports"]
 

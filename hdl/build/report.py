@@ -13,12 +13,12 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
+from subsume.atomic import atomic_write_many
 from subsume.hdl.build.emit import layer_module_name, top_name
 from subsume.hdl.build.synth import TARGETS, SynthResult, synthesize
 from subsume.hdl.gateware.components import TableLayerHW
 from subsume.hdl.gateware.top import RegisteredTop, StackTop
 from subsume.stack import Stack
-from subsume.yamlio import atomic_write_many
 
 __all__ = ["StackSynthesis", "report_markdown", "synth_stack", "tool_versions", "write_reports"]
 

@@ -13,10 +13,10 @@ import os
 from collections.abc import Sequence
 from pathlib import Path
 
+from subsume.atomic import atomic_write
 from subsume.hdl.build.emit import emit, top_name
 from subsume.hdl.verify.cosim import CocotbResult, build, run_test
 from subsume.stack_spec import load_stack
-from subsume.yamlio import atomic_write
 
 
 def run_closed_loop(

@@ -25,13 +25,13 @@ from pathlib import Path
 from amaranth.back import rtlil
 from amaranth.lib import wiring
 
+from subsume.atomic import atomic_write
 from subsume.hdl.build.synth import executable
 from subsume.hdl.gateware.components import NodeHW, TableLayerHW, read_path
 from subsume.hdl.gateware.spec import LayerCheck, NodeCheck, StackCheck
 from subsume.hdl.gateware.top import StackTop
 from subsume.hdl.verify.spec_engine import SpecEngineReport, check_spec_against_engine
 from subsume.stack import Stack
-from subsume.yamlio import atomic_write
 
 __all__ = ["ProofReport", "ProofResult", "default_depth", "prove", "prove_hardware", "prove_stack"]
 

@@ -14,12 +14,12 @@ from pathlib import Path
 
 from amaranth.back import verilog
 
+from subsume.atomic import atomic_write
 from subsume.hdl.build.emit import top_name
 from subsume.hdl.gateware.loader import LoadableTop
 from subsume.hdl.host.protocol import hardware_words
 from subsume.hdl.verify.cosim import CocotbResult, build, run_test
 from subsume.stack_spec import load_stack
-from subsume.yamlio import atomic_write
 
 __all__ = ["run_load_loop"]
 

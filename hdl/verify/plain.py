@@ -25,11 +25,11 @@ import subprocess
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from subsume.atomic import atomic_write
 from subsume.hdl.build.emit import emit, top_name
 from subsume.hdl.gateware.names import verilog_name
 from subsume.hdl.verify.vectors import Vectors
 from subsume.stack import Stack
-from subsume.yamlio import atomic_write
 
 __all__ = ["GENERATIONS", "STYLES", "PlainResult", "bench_source", "run_bench", "run_plain"]
 

@@ -23,12 +23,12 @@ from typing import Any
 
 import numpy as np
 
+from subsume.atomic import atomic_write
 from subsume.engine import WON_BY, Machine, Message, Registers
 from subsume.hdl.gateware.components import layer_register_values, node_register_values
 from subsume.hdl.gateware.top import actuator_ports, chain_free_values
 from subsume.layer import unpack_fields
 from subsume.stack import Stack
-from subsume.yamlio import atomic_write
 
 __all__ = ["Recorder", "Vectors", "exhaustive_vectors", "random_sensors", "random_snapshot", "random_vectors"]
 

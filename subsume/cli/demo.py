@@ -172,7 +172,7 @@ class Demo:
         )
 
     def report(self, evaluation: list[dict], synth: dict, evaluation_md: Path, synth_md: Path) -> None:
-        from subsume.yamlio import atomic_write
+        from subsume.atomic import atomic_write
 
         out, run_dir = self.out, self.run_dir
         best = json.loads((run_dir / "result.json").read_text())

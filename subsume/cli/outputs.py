@@ -22,8 +22,8 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
+from subsume.atomic import atomic_write
 from subsume.errors import UserError, missing_extras
-from subsume.yamlio import atomic_write
 
 __all__ = ["MANIFEST", "OwnedDir", "check_outputs", "output_file", "require_viz"]
 

@@ -7,9 +7,10 @@ import json
 import sys
 from dataclasses import replace
 
+from subsume.atomic import atomic_write
 from subsume.cli.args import Subcommands
 from subsume.errors import UserError
-from subsume.yamlio import SpecError, atomic_write, load_file
+from subsume.yamlio import SpecError, load_file
 
 
 def register(sub: Subcommands) -> None:

@@ -18,8 +18,8 @@ import os
 from hashlib import blake2b
 from pathlib import Path
 
+from subsume.atomic import atomic_write
 from subsume.errors import UserError
-from subsume.yamlio import atomic_write
 
 __all__ = ["SOURCE_DIR", "STAMP", "cache_dirs", "drop_stale_kernels", "ensure_current", "sources_digest"]
 

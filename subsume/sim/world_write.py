@@ -9,8 +9,8 @@ from typing import Any
 import numpy as np
 import yaml
 
+from subsume.atomic import atomic_write
 from subsume.sim.world import World
-from subsume.yamlio import atomic_write
 
 __all__ = ["save_world", "world_to_dict", "world_yaml"]
 

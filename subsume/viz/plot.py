@@ -238,7 +238,7 @@ def save_png(fig: Any, path: str | os.PathLike) -> Path:
 
     import matplotlib.pyplot as plt
 
-    from subsume.yamlio import atomic_write
+    from subsume.atomic import atomic_write
 
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=130, bbox_inches="tight")  # keeps the legend below the axes
