@@ -114,9 +114,12 @@ def _sigterm_as_exit() -> None:
 
 def cmd_evolve(args: argparse.Namespace) -> int:
     from subsume.cli.console import console as make_console
+    from subsume.cli.outputs import require_viz
     from subsume.genetics.service import evolve, resume_command
 
     request = request_from(args)
+    if request.pictures:
+        require_viz("evolve's pictures (fitness.png, paths.png, best.rrd; --no-pictures leaves them out)")
     console = make_console()
     show = _Show(console, args.quiet)
     _sigterm_as_exit()
