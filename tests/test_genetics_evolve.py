@@ -234,3 +234,25 @@ def test_write_never_replaces_a_hand_made_file(tmp_path):
     assert r.returncode == 2 and "--force" in r.stderr and "avoider_evolved.yaml" in r.stderr
     assert evolve("b", "--write", "--force").returncode == 0
     assert (work / "stack.yaml").read_bytes() == before[work / "stack.yaml"]
+
+
+@pytest.mark.parametrize(
+    ("argv", "said"),
+    [
+        (["evolve", "--resume", "{run}", "--fresh"], "--fresh does not apply with --resume"),
+        (["evolve", "--resume", "{run}", "--out", "{run}"], "--out does not apply with --resume"),
+        (
+            ["evolve", str(PAPER_STACK), "--layer", "avoider", "--config", "x.yaml", "--force"],
+            "only applies with --write",
+        ),
+        (["evaluate", str(PAPER_STACK), "--world", "w.yaml", "--force"], "--force only applies with --save"),
+    ],
+    ids=["resume-fresh", "resume-out", "force-alone", "evaluate-force-alone"],
+)
+def test_a_flag_that_would_do_nothing_is_an_error(tmp_path, capsys, argv, said):
+    from subsume.cli.main import main
+
+    assert main([a.format(run=tmp_path) for a in argv]) == 2
+    err = capsys.readouterr().err
+    assert said in err and "Traceback" not in err
+    assert list(tmp_path.iterdir()) == []  # refused before anything was touched
