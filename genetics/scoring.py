@@ -151,11 +151,19 @@ def merge(results: list[ChunkResult]) -> ChunkResult:
     )
 
 
+def _weighted(w: np.ndarray, parts: list[np.ndarray]) -> np.ndarray:
+    # added in order, from 0 (as sum() would): the same bits for one world as for its own batch
+    out = np.zeros_like(parts[0], dtype=np.float64)
+    for wi, x in zip(w, parts):
+        out = out + wi * x
+    return out
+
+
 def _merge_parts(results: list[ChunkResult], sizes: list[int]) -> ChunkResult:
     w = np.asarray(sizes, dtype=np.float64) / max(sum(sizes), 1)
     return ChunkResult(
-        fitness=sum(wi * r.fitness for wi, r in zip(w, results)),  # type: ignore[arg-type]  # a sum of arrays
-        terms={k: sum(wi * r.terms[k] for wi, r in zip(w, results)) for k in TERMS},  # type: ignore[misc]  # arrays
+        fitness=_weighted(w, [r.fitness for r in results]),
+        terms={k: _weighted(w, [r.terms[k] for r in results]) for k in TERMS},
         sim_seconds=sum(r.sim_seconds for r in results),
         fitness_seconds=sum(r.fitness_seconds for r in results),
         robot_steps=sum(r.robot_steps for r in results),
