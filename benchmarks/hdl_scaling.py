@@ -463,7 +463,7 @@ def plot(rows: tuple[Row, ...] | list[Row], path: Path, batch: int) -> None:
     ax2.set_xticks(n, [str(k) for k in n])
     ax2.set_xlabel("layers")
     ax2.set_ylabel("decision latency (ns), worst placement seed")
-    ax2.set_title("one decision: every layer on one edge (FPGA) or in turn (MCU)")
+    ax2.set_title("one decision: all layers at once (FPGA) or in turn (MCU)")
     ax2.legend(fontsize=8)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)

@@ -1,6 +1,6 @@
 """The genetic algorithm: Vasconcelos (the lab's), roulette and tournament selection.
 
-Vasconcelos, after Kuri-Morales, as the lab runs it (``../shared/DESIGN.md``): the N
+Vasconcelos, after Kuri-Morales, as the lab runs it (its public code, StochasticRobotBehaviorsHMM_IO): the N
 parents are ranked best first; rank i is paired with rank N−i+1 (best with worst,
 second with second-worst, ...); each pair is crossed with probability Pc, every child
 is mutated; then parents and offspring, 2N in all, are sorted by fitness and the best

@@ -1,6 +1,6 @@
 """Evolution on a real Dask cluster: the ``dask scheduler`` and ``dask worker`` programs on
 127.0.0.1, a worker killed with SIGKILL mid-run, the scheduler killed mid-run, an address
-where nobody listens (issue 11 item 3). Every wait is bounded; every process is killed."""
+where nobody listens. Every wait is bounded; every process is killed."""
 
 from __future__ import annotations
 
@@ -14,6 +14,9 @@ from pathlib import Path
 
 import pytest
 from support.genetics_helpers import PAPER_STACK, ROOT, cli, deterministic_history, result, tiny_config
+
+# end to end: left out by ./run test, run by ./run test --all and CI
+pytestmark = pytest.mark.slow
 
 pytest.importorskip("distributed")
 

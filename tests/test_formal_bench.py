@@ -6,7 +6,11 @@ import json
 from dataclasses import replace
 from pathlib import Path
 
+import pytest
 from support.benchmarks import load_benchmark
+
+# end to end: left out by ./run test, run by ./run test --all and CI
+pytestmark = pytest.mark.slow
 
 
 def test_formal_benchmark_quick(tmp_path: Path) -> None:

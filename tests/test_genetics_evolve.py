@@ -48,6 +48,7 @@ def _evolve_args(cfg: Path, out: Path, *extra: str) -> list[str]:
     ]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM, signal.SIGINT], ids=["SIGKILL", "SIGTERM", "SIGINT"])
 def test_killed_run_resumes_to_the_uninterrupted_result(tmp_path, sig):
     cfg = tiny_config(tmp_path, population=24, generations=30, max_steps=60)
@@ -104,6 +105,7 @@ def test_resume_refuses_changed_inputs(tmp_path):
     assert r.returncode == 2 and "config_digest differs" in r.stderr and "Traceback" not in r.stderr
 
 
+@pytest.mark.slow
 def test_dask_local_cluster_equals_in_process(tmp_path):
     from distributed import Client, LocalCluster
 
@@ -126,6 +128,7 @@ def test_dask_local_cluster_equals_in_process(tmp_path):
     assert [r.mean for r in other.history] != [r.mean for r in ref.history]
 
 
+@pytest.mark.slow
 def test_workers_flag_equals_in_process(tmp_path):
     cfg = tiny_config(tmp_path, generations=2)
     cli(*_evolve_args(cfg, tmp_path / "a", "--quiet"))
@@ -179,7 +182,7 @@ def test_run_directory_pictures_and_write(tmp_path):
     evolved = load_stack(run / "stack.yaml")
     assert set(evolved.sensors) == {"FL", "FR", "L", "R"}
     assert evolved.layers["avoider"].n_states == 4
-    # the run's stack describes the evolved layer, not the hand-designed one it replaced (issue 8)
+    # the run's stack describes the evolved layer, not the hand-designed one it replaced
     hand = load_stack(PAPER_STACK).notes.strip().splitlines()[0]
     assert "evolved by `subsume evolve`" in evolved.notes and hand not in evolved.notes
     assert hand not in (run / "layers/avoider.yaml").read_text()
@@ -203,6 +206,7 @@ def test_unknown_layer_and_robot_inputs_are_spec_errors(tmp_path):
         prepare(PAPER_STACK, "avoider", cfg)
 
 
+@pytest.mark.slow
 def test_write_never_replaces_a_hand_made_file(tmp_path):
     work = tmp_path / "proj"
     (work / "layers").mkdir(parents=True)

@@ -13,6 +13,9 @@ from subsume.hdl.gateware.board import PacedStack, PacedStackModel
 from subsume.hdl.gateware.motor import MotorParams, linear_durations
 from subsume.stack_spec import load_stack
 
+# end to end: left out by ./run test, run by ./run test --all and CI
+pytestmark = pytest.mark.slow
+
 ROOT = Path(__file__).resolve().parent.parent
 
 

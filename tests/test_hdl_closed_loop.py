@@ -6,11 +6,15 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from subsume.hdl.verify.closed_loop import run_closed_loop
 from subsume.sim.episodes import run_episodes
 from subsume.sim.world_spec import load_world
 from subsume.stack_spec import load_stack
+
+# end to end: left out by ./run test, run by ./run test --all and CI
+pytestmark = pytest.mark.slow
 
 ROOT = Path(__file__).resolve().parent.parent
 

@@ -15,6 +15,9 @@ from subsume.hdl.verify.stacks import random_stack
 from subsume.hdl.verify.vectors import exhaustive_vectors, random_vectors
 from subsume.stack_spec import load_stack
 
+# end to end: left out by ./run test, run by ./run test --all and CI
+pytestmark = pytest.mark.slow
+
 ROOT = Path(__file__).resolve().parent.parent
 
 

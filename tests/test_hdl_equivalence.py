@@ -41,6 +41,7 @@ def test_examples_equal_machine(path: Path, rom: str) -> None:
         assert vectors.stats["held_ticks"] > 100, "the random ticks must exercise the hold counters"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("seed", [2, 3, 4, 7])
 def test_generated_stacks_with_hold_times(seed: int) -> None:
     """Random motor stacks: suppressor/inhibitor chains with holds 0..7, an inhibitor on a

@@ -30,6 +30,7 @@ def _failed_with_trace(res) -> None:
     assert res.vcd[0].read_text().startswith("$")  # a VCD header
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("rom", ["bram", "lut"])
 def test_three_layers_every_part_and_the_top_proved(tmp_path, rom):
     stack = load_stack(ROOT / "examples/three_layers.yaml")
@@ -48,6 +49,7 @@ def test_three_layers_every_part_and_the_top_proved(tmp_path, rom):
     ],
     ids=["paper", "chain4", "random5", "random11"],
 )
+@pytest.mark.slow
 def test_stacks_proved(tmp_path, make):
     res = _only(prove_stack(make(), tmp_path, parts=False))
     assert res.passed, res.log[-2000:]
@@ -70,6 +72,7 @@ def test_mutant_table_bit_fails_with_vcd(tmp_path):
     _failed_with_trace(prove(LayerCheck(lay, TableLayerHW(lay, words=words)), tmp_path / "layer", name="layer"))
 
 
+@pytest.mark.slow
 def test_mutant_hold_fails_with_vcd(tmp_path):
     stack = chain_stack(4, seed=1, hold=2, n_states=4)
     node = stack.nodes["s2"]
@@ -85,6 +88,7 @@ def test_mutant_hold_fails_with_vcd(tmp_path):
     )
 
 
+@pytest.mark.slow
 def test_mutant_swapped_priority_fails_with_vcd(tmp_path):
     # s2's two wires swapped: the layer below now dominates the one above
     stack = chain_stack(4, seed=4, hold=1, n_states=4)
@@ -102,6 +106,7 @@ def test_a_pass_is_an_induction_proof(tmp_path):
     assert "returned pass for induction" in res.log and "successful proof by k-induction" in res.log
 
 
+@pytest.mark.slow
 def test_cli_prove(tmp_path, capsys):
     from subsume.cli.main import main
 
@@ -111,6 +116,7 @@ def test_cli_prove(tmp_path, capsys):
     assert (tmp_path / "out" / "proof" / "stack.sby").exists()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("pipeline", [2])
 def test_pipelined_top_proved_and_its_mutant_refused(tmp_path, pipeline):
     # the pipelined mode's contract: the default mode's outputs, `pipeline` edges later

@@ -86,6 +86,7 @@ class LateBest(GoalFrontEnd):
         return m
 
 
+@pytest.mark.slow
 def test_proved_for_every_state_and_a_mutant_is_refused(tmp_path: Path) -> None:
     assert prove(GoalCheck(SMALL), tmp_path, name="goal", depth=3).passed
     bad = prove(GoalCheck(SMALL, hw=LateBest(SMALL)), tmp_path, name="goal_mutant", depth=3)

@@ -266,6 +266,7 @@ def test_subsume_load_refuses_a_design_of_another_geometry(capsys):
 # end to end in cocotb ------------------------------------------------------------------------
 
 
+@pytest.mark.slow
 def test_load_then_closed_loop_equals_python(tmp_path):
     from subsume.hdl.verify.loader import run_load_loop
     from subsume.sim.world_spec import load_world
@@ -319,6 +320,7 @@ def test_cli_rom_ram_needs_a_board(capsys):
     assert "--rom ram needs --board" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_cli_board_bitstream_with_the_loader(tmp_path):
     import json
 
@@ -336,6 +338,7 @@ def test_cli_board_bitstream_with_the_loader(tmp_path):
     assert summary["fmax_mhz"] > 12
 
 
+@pytest.mark.slow
 def test_board_logic_loaded_over_the_uart_equals_the_model():
     """The board's paced stack (motor driver included) behind the loader: built with empty
     tables, loaded bit by bit through uart_rx, then cycle for cycle equal to PacedStackModel

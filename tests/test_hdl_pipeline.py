@@ -20,6 +20,7 @@ from subsume.hdl.verify.vectors import exhaustive_vectors, random_vectors
     [lambda: chain_stack(8, seed=2, hold=3), lambda: stress_stack("deep16", 3), lambda: stress_stack("chain", 2)],
     ids=["chain8", "deep16", "chain"],
 )
+@pytest.mark.slow
 def test_networks_equal_machine(make, network: str) -> None:
     stack = make()
     vectors = exhaustive_vectors(stack) + random_vectors(stack, 1000, seed=1)

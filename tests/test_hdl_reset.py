@@ -22,6 +22,7 @@ from subsume.hdl.verify.vectors import random_vectors
 TICKS = 1500
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("rom", ["bram", "lut"])
 @pytest.mark.parametrize("kind", STRESS)
 def test_plain_benches_see_no_x_and_equal_machine(tmp_path: Path, kind: str, rom: str) -> None:

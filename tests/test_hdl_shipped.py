@@ -14,6 +14,9 @@ from subsume.hdl.gateware.top import StackTop
 from subsume.hdl.verify.shipped import prove_files_equal
 from subsume.stack_spec import load_stack
 
+# end to end: left out by ./run test, run by ./run test --all and CI
+pytestmark = pytest.mark.slow
+
 ROOT = Path(__file__).resolve().parent.parent
 
 

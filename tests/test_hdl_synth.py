@@ -6,11 +6,15 @@ import json
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from subsume.cli.main import main
 from subsume.hdl.build.synth import synthesize
 from subsume.hdl.gateware.components import TableLayerHW
 from subsume.hdl.verify.stacks import PAPER_SENSORS, random_layer
+
+# end to end: left out by ./run test, run by ./run test --all and CI
+pytestmark = pytest.mark.slow
 
 ROOT = Path(__file__).resolve().parent.parent
 

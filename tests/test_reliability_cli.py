@@ -1,4 +1,4 @@
-"""Every command against bad arguments, bad paths and hostile files (issue 12's probes).
+"""Every command against bad arguments, bad paths and hostile files (the first sweep of hostile probes).
 
 Each probe runs the real ``subsume`` entry point in this process and must end with exit
 status 2, an ``error:`` line on standard error and no traceback; files the user already
@@ -8,6 +8,7 @@ FIFO nobody writes, a directory, a 1.5 KB alias bomb, 20,000 nested brackets.
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 from pathlib import Path
@@ -254,7 +255,8 @@ def test_evaluate_save_keeps_a_users_table_and_writes_json_and_md_together(tmp_p
             ["evaluate", STACK, "--world", WORLD, "--trials", "1", "--max-steps", "5", "--save", str(out)], capsys
         )
         assert rc == 0, err
-    assert out.read_text().lstrip().startswith("[") and "| stack |" in out.with_suffix(".md").read_text()
+    doc = json.loads(out.read_text())
+    assert isinstance(doc, dict) and len(doc["rows"]) == 1 and "| controller |" in out.with_suffix(".md").read_text()
     assert not list(tmp_path.glob(".*.tmp"))
 
 

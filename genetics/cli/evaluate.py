@@ -129,13 +129,13 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         # both or neither: a failed write leaves the old pair, never a new JSON beside an old table
         atomic_write_many(
             {
-                json_path: json.dumps(doc, indent=2) + "\n",
+                json_path: json.dumps(doc, indent=2, allow_nan=False) + "\n",
                 md_path: f"{MD_MARK}{json_path.name} -->\n" + markdown(table) + "\n",
             },
             make_parents=False,
         )
     if args.json:
-        print(json.dumps(doc, indent=2))
+        print(json.dumps(doc, indent=2, allow_nan=False))
         return 0
     con = console()
     where = args.world if len(cases) == 1 else f"{len(cases)} worlds"

@@ -224,7 +224,8 @@ class Summary:
             "hits_per_trial": self.hits_per_trial,
             "backward_per_trial": self.backward_per_trial,
             "mean_steps": self.mean_steps,
-            "mean_steps_reached": self.mean_steps_reached,
+            # JSON has no NaN: no success means no mean
+            "mean_steps_reached": None if math.isnan(self.mean_steps_reached) else self.mean_steps_reached,
             "final_dist_m": self.final_dist_m,
         }
 
