@@ -143,7 +143,7 @@ class TableLayer:
             other.notes,
         ) and np.array_equal(self.words, other.words)
 
-    __hash__ = None  # type: ignore[assignment]
+    __hash__ = None  # type: ignore[assignment]  # unhashable on purpose: it holds an array
 
     def same_geometry(self, other: TableLayer) -> bool:
         """Same states, inputs, output fields and valid mode: the tables are interchangeable."""

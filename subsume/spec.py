@@ -116,7 +116,7 @@ def numbers(value: Any, n: int | None = None, *, finite_only: bool = True) -> li
     if not isinstance(value, (list, tuple)) or (n is not None and len(value) != n):
         return None
     out = [(finite if finite_only else real)(x) for x in value]
-    return None if any(x is None for x in out) else out  # type: ignore[return-value]
+    return None if any(x is None for x in out) else out  # type: ignore[return-value]  # no None left here
 
 
 def _range_text(integer: bool, lo: float | None, hi: float | None, lo_open: bool) -> str:

@@ -38,8 +38,8 @@ class FrozenMap(dict):
     def _refuse(self, *args: Any, **kwargs: Any) -> None:
         raise TypeError("this mapping is part of a frozen model: build a new one instead")
 
-    __setitem__ = __delitem__ = clear = pop = popitem = setdefault = update = _refuse  # type: ignore[assignment]
-    __ior__ = _refuse  # type: ignore[assignment]
+    __setitem__ = __delitem__ = clear = pop = popitem = setdefault = update = _refuse  # type: ignore[assignment]  # frozen: mutators raise
+    __ior__ = _refuse  # type: ignore[assignment]  # frozen: mutators raise
 
     def __reduce__(self) -> tuple:
         return FrozenMap, (dict(self),)
@@ -102,7 +102,7 @@ class Stack:
     # wiring queries -----------------------------------------------------------------
     def driver(self, sink: str, port: str = "") -> str:
         """The part that drives ``sink.port``."""
-        return self._drivers[(sink, port)]  # type: ignore[attr-defined]
+        return self._drivers[(sink, port)]  # type: ignore[attr-defined]  # set in __post_init__
 
     def node_order(self) -> list[str]:
         """S/I nodes in an order where every node comes after the nodes feeding it."""

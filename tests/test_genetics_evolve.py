@@ -137,6 +137,7 @@ def test_workers_flag_equals_in_process(tmp_path):
     assert result(tmp_path / "a")["best_chromosome_sha256"] == result(tmp_path / "b")["best_chromosome_sha256"]
 
 
+@pytest.mark.slow
 def test_run_directory_pictures_and_write(tmp_path):
     # a private copy of the paper stack: --write writes beside it
     work = tmp_path / "proj"

@@ -27,6 +27,7 @@ def _check(stack, rom: str, ticks: int = RANDOM_TICKS, seed: int = 1):
     return vectors, run_amaranth(StackTop(stack, rom=rom), vectors)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("rom", ["bram", "lut"])
 @pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.stem)
 def test_examples_equal_machine(path: Path, rom: str) -> None:
@@ -62,6 +63,7 @@ def test_core_random_stacks(seed: int) -> None:
     assert not mism, "\n".join(map(str, mism[:10]))
 
 
+@pytest.mark.slow
 def test_chain_stack_equal_machine() -> None:
     stack = chain_stack(4, seed=5, hold=3)
     vectors, mism = _check(stack, "bram", ticks=3000)

@@ -55,6 +55,7 @@ def test_stacks_proved(tmp_path, make):
     assert res.passed, res.log[-2000:]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("kind", ["suppress", "inhibit"])
 @pytest.mark.parametrize("hold", [0, 5])
 def test_node_every_counter_value(tmp_path, kind, hold):

@@ -93,6 +93,7 @@ def test_proved_for_every_state_and_a_mutant_is_refused(tmp_path: Path) -> None:
     assert not bad.passed and bad.status == "FAIL"
 
 
+@pytest.mark.slow
 def test_model_on_a_simulated_episode_gives_the_simulators_bits() -> None:
     stack = load_stack(ROOT / "examples" / "navigate" / "stack.yaml")
     robot, world = load_robot("nav"), generate("doors", 4)

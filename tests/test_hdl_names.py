@@ -68,6 +68,7 @@ def test_the_lists_are_the_standards() -> None:
     assert verilog_name("logic") == "\\logic " and verilog_name("motors_dir") == "motors_dir"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("k", range(CHUNKS))
 def test_reserved_words_as_names_compile_and_run(tmp_path: Path, k: int) -> None:
     words = WORDS[k::CHUNKS]

@@ -38,6 +38,7 @@ def test_networks_equal_machine(make, network: str) -> None:
     ],
     ids=["chain8", "random3", "loop", "deep16"],
 )
+@pytest.mark.slow
 def test_pipeline_is_the_default_mode_later(make, pipeline: int) -> None:
     """random3 wires a sensor straight to an actuator; loop has nodes off any chain; deep16
     has a chain whose output a layer reads back."""

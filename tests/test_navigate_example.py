@@ -26,6 +26,7 @@ def _make_follow():
 @pytest.mark.parametrize(
     "name", ["seek.yaml", "avoid.yaml", "avoid_over_seek.yaml", "stack.yaml", "stack_evolved.yaml"]
 )
+@pytest.mark.slow
 def test_stacks_load_on_their_robot(name):
     stack = load_stack(NAV / name)
     robot = resolve_robot(stack=stack)[0]
@@ -33,6 +34,7 @@ def test_stacks_load_on_their_robot(name):
     assert len(robot.input_columns(stack)) == len(stack.sensors)
 
 
+@pytest.mark.slow
 def test_follow_yaml_is_the_rule():
     mf = _make_follow()
     committed = load_layer(NAV / "layers/follow.yaml")

@@ -118,7 +118,7 @@ PROBES = [
     ("stack fifo", ["check", "{fifo}"], "not a regular file"),
     ("stack directory", ["check", "{dir}"], "directory"),
     ("alias bomb", ["check", "{bomb}"], "aliases expand"),
-    ("deep nesting", ["check", "{deep}"], "nested more than"),
+    ("deep nesting", ["check", "{deep}"], "nest"),  # ours past 64 levels, or libyaml's own limit while it reads ahead
     ("layer 40 inputs", ["table", "{wide}"], "inputs"),
     ("layer /dev/urandom", ["table", "/dev/urandom"], "not a regular file"),
     ("world /dev/zero", ["scan", "/dev/zero", "--pose", "1", "1", "0"], "not a regular file"),

@@ -80,7 +80,7 @@ def test_models_are_frozen_and_copies_share_nothing_mutable():
     with pytest.raises(TypeError):
         st.layers["seek"] = st.layers["avoid"]
     with pytest.raises(dataclasses.FrozenInstanceError):
-        st.name = "x"  # type: ignore[misc]
+        st.name = "x"  # type: ignore[misc]  # the point: a frozen field
     with pytest.raises(ValueError):
         st.layers["seek"].words[0] = 1
     other = st.with_layer("seek", st.layers["seek"].with_words(np.zeros(st.layers["seek"].n_words, np.int64)))
