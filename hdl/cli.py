@@ -19,10 +19,9 @@ from typing import Any
 from subsume.cli import args as types
 from subsume.errors import UserError
 
-__all__ = ["BAUD", "CLOCK_HZ", "DECISION_HZ", "FREQ_MHZ", "HDL_OUT", "SEED", "SYNTH_OUT", "register", "refuse_unused"]
+__all__ = ["BAUD", "CLOCK_HZ", "DECISION_HZ", "FREQ_MHZ", "SEED", "SYNTH_OUT", "register", "refuse_unused"]
 
-HDL_OUT = "build"  # hdl's default output directory
-SYNTH_OUT = "synth"  # synth's default output directories sit in here, beside (not inside) HDL_OUT
+SYNTH_OUT = "synth"  # the folder the docs give synth's outputs, beside (not inside) hdl's build/
 CLOCK_HZ = 12e6  # the iCEBreaker's clock
 BAUD = 115200
 DECISION_HZ = 10.0
@@ -43,8 +42,10 @@ def register(sub: Any) -> None:
     p.add_argument(
         "-o",
         "--out",
-        default=HDL_OUT,
-        help="output directory; a manifest in it lists what hdl wrote, and the next run replaces only those files",
+        required=True,
+        metavar="DIR",
+        help="the output directory (nothing is written where it was not asked for); a manifest in it lists "
+        "what hdl wrote, and the next run replaces only those files",
     )
     p.add_argument(
         "--force",
@@ -185,9 +186,10 @@ def register(sub: Any) -> None:
     p.add_argument(
         "-o",
         "--out",
-        default=None,
-        help=f"output directory: the reports (or the bitstream and board.json) and the tools' work files "
-        f"(default: {SYNTH_OUT}/<target>, or {SYNTH_OUT}/<board> with --board)",
+        required=True,
+        metavar="DIR",
+        help="the output directory: the reports (or the bitstream and board.json) and the tools' work files; "
+        f"give one apart from hdl's (e.g. {SYNTH_OUT}/<target>), so hdl --prove -o DIR still finds its own",
     )
     p.add_argument("--json", dest="json_path", help="report only: JSON report path (default: OUT/report.json)")
     p.add_argument("--md", dest="md_path", help="report only: Markdown report path (default: OUT/report.md)")
@@ -357,7 +359,7 @@ def _board(stack: Any, args: argparse.Namespace) -> int:
     built = build_board(
         stack,
         args.board,
-        Path(args.out or f"{SYNTH_OUT}/{args.board}"),
+        Path(args.out),
         motor=not args.no_motor,
         rom=args.rom,
         decision_hz=args.decision_hz or DECISION_HZ,
@@ -376,7 +378,7 @@ def _report(stack: Any, args: argparse.Namespace) -> int:
     from subsume.hdl.build.report import report_markdown, synth_stack, write_reports
 
     target = args.target or "ice40-up5k"
-    out = Path(args.out or f"{SYNTH_OUT}/{target}")
+    out = Path(args.out)
     report = synth_stack(
         stack,
         target,

@@ -9,7 +9,7 @@ import pytest
 
 from subsume.cli.main import main
 from subsume.hdl.build.hardware import Port, write_hardware
-from subsume.hdl.cli import HDL_OUT, SYNTH_OUT
+from subsume.hdl.cli import SYNTH_OUT
 from subsume.hdl.verify.check import check_hardware
 from subsume.stack_spec import load_stack
 
@@ -38,16 +38,23 @@ def test_an_option_that_does_nothing_is_refused(argv, named, tmp_path: Path, cap
     assert not (tmp_path / "out").exists() and not list(tmp_path.iterdir())
 
 
-def test_hdl_default_output_is_not_inside_synths(tmp_path: Path, capsys, monkeypatch) -> None:
-    # what synth leaves in its default directory must not make hdl refuse its own default
+@pytest.mark.parametrize("command", ["hdl", "synth"])
+def test_nothing_is_written_where_it_was_not_asked_for(command: str, tmp_path: Path, capsys, monkeypatch) -> None:
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(SystemExit) as exc:
+        main([command, STACK])
+    assert exc.value.code == 2 and "-o" in capsys.readouterr().err
+    assert not list(tmp_path.iterdir())
+
+
+def test_the_documented_folders_do_not_nest(tmp_path: Path, capsys, monkeypatch) -> None:
+    # what synth leaves in the docs' synth/<target> must not make hdl -o build/ refuse its own folder
     monkeypatch.chdir(tmp_path)
     report = Path(SYNTH_OUT) / "ice40-up5k" / "report.json"
     report.parent.mkdir(parents=True)
     report.write_text("{}\n")
-    assert not Path(SYNTH_OUT).resolve().is_relative_to(Path(HDL_OUT).resolve())
-    assert not Path(HDL_OUT).resolve().is_relative_to(Path(SYNTH_OUT).resolve())
-    assert main(["hdl", STACK]) == 0
-    assert (tmp_path / HDL_OUT / "paper_avoider.v").exists() and report.read_text() == "{}\n"
+    assert main(["hdl", STACK, "-o", "build"]) == 0
+    assert (tmp_path / "build" / "paper_avoider.v").exists() and report.read_text() == "{}\n"
 
 
 def test_check_hardware_reports_what_it_compared() -> None:

@@ -313,10 +313,10 @@ def test_cli_hdl_rom_ram(tmp_path):
         subprocess.run(["iverilog", g, "-o", str(tmp_path / "a.out"), str(out / "arrive_avoid_seek.v")], check=True)
 
 
-def test_cli_rom_ram_needs_a_board(capsys):
+def test_cli_rom_ram_needs_a_board(capsys, tmp_path):
     from subsume.cli.main import main
 
-    assert main(["synth", str(THREE), "--rom", "ram", "--no-layers"]) == 2
+    assert main(["synth", str(THREE), "--rom", "ram", "--no-layers", "-o", str(tmp_path / "out")]) == 2
     assert "--rom ram needs --board" in capsys.readouterr().err
 
 

@@ -189,7 +189,11 @@ PROBES = [
     ("schema into /proc", ["schema", "-o", "/proc/subsume-schema.json"], "/proc"),
     ("hdl -o a file", ["hdl", STACK, "-o", LAYER], "is a file"),
     ("synth -o a file", ["synth", STACK, "-o", LAYER], "is a file"),
-    ("synth json = md", ["synth", STACK, "--json", "{dir}/r.json", "--md", "{dir}/r.json"], "one file"),
+    (
+        "synth json = md",
+        ["synth", STACK, "-o", "{dir}/s", "--json", "{dir}/r.json", "--md", "{dir}/r.json"],
+        "one file",
+    ),
     ("evaluate save not json", ["evaluate", STACK, "--world", WORLD, "--save", "{dir}/notes.md"], ".json"),
     (
         "evaluate save missing dir",

@@ -32,7 +32,11 @@ def register_evolve(sub: Subcommands) -> None:
     p.add_argument("--config", help="the evolve config (YAML)")
     p.add_argument("--seed", type=types.seed, default=None, help="run seed (default: the config's seed, else 1)")
     p.add_argument(
-        "-o", "--out", metavar="RUN_DIR", help="the run directory (a directory; default: runs/NAME-LAYER-seedSEED)"
+        "-o",
+        "--out",
+        metavar="RUN_DIR",
+        help="the run directory (a directory; needed unless --resume names one: nothing is written where it was "
+        "not asked for)",
     )
     p.add_argument("--resume", metavar="RUN_DIR", help="continue an interrupted run from its last checkpoint")
     p.add_argument(
@@ -81,6 +85,8 @@ def request_from(args: argparse.Namespace) -> EvolveRequest:
         for flag, given in (("--force", args.force), ("--layers-dir", args.layers_dir is not None)):
             if given:
                 raise UserError(f"{flag} only applies with --write")
+    if not args.resume and not args.out:
+        raise UserError("give -o RUN_DIR, the run directory to write (or --resume RUN_DIR)")
     if args.resume and (args.fresh or args.out):
         raise UserError(
             f"{'--fresh' if args.fresh else '--out'} does not apply with --resume (the run keeps its directory)"
