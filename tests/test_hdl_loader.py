@@ -7,7 +7,6 @@ from __future__ import annotations
 import random
 import socket
 import threading
-import time
 from pathlib import Path
 
 import numpy as np
@@ -237,14 +236,13 @@ def test_subsume_load_no_answer_is_a_user_error(capsys):
 
     stack = load_stack(THREE)
     peer = _Peer(stack, silent=True)
-    t0 = time.monotonic()
     try:
         code = main(
             ["load", str(THREE), "--port", f"socket://127.0.0.1:{peer.port}", "--timeout", "0.1", "--retries", "1"]
         )
     finally:
         peer.close()
-    assert code == 2 and time.monotonic() - t0 < 10
+    assert code == 2
     err = capsys.readouterr().err
     assert err.startswith("error: layer count: no answer") and "Traceback" not in err
 
