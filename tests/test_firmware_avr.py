@@ -3,11 +3,11 @@ Machine's, and the cycles per decision grow with the layers (the processor walks
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+from support.benchmarks import load_benchmark
 from support.randstack import random_stack
 
 from subsume.firmware.avr import run_avr
@@ -35,14 +35,7 @@ def test_cycles_grow_with_the_layers_and_a_wrong_model_is_seen(tmp_path: Path) -
 
 
 def test_the_sequential_benchmark_measures_and_fits(tmp_path: Path) -> None:
-    import importlib.util
-
-    path = Path(__file__).resolve().parent.parent / "benchmarks" / "sequential.py"
-    spec = importlib.util.spec_from_file_location("sequential_benchmark", path)
-    assert spec and spec.loader
-    bench = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = bench  # dataclasses look their module up there
-    spec.loader.exec_module(bench)
+    bench = load_benchmark("sequential")
     res = bench.measure((1, 2, 4), seeds=1, ticks=30)
     assert [r.layers for r in res.rows] == [1, 2, 4] and all(r.matches_model for r in res.rows)
     assert res.rows[0].mean_cycles < res.rows[1].mean_cycles < res.rows[2].mean_cycles

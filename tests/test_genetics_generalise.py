@@ -3,31 +3,18 @@ with each other and with the simulator run one row at a time."""
 
 from __future__ import annotations
 
-import importlib.util
 import json
-import sys
 
 import numpy as np
 import pytest
-from support.genetics_helpers import ROOT
+from support.benchmarks import load_benchmark
 
 from subsume.sim.episodes import run_episodes
 from subsume.sim.evaluation import trial_seeds
 from subsume.sim.robot import resolve_robot
 from subsume.stack_spec import load_stack
 
-
-def _load(name: str):
-    # the benchmarks folder is not a package: the script is loaded by its path
-    spec = importlib.util.spec_from_file_location(f"bench_{name}", ROOT / "benchmarks" / f"{name}.py")
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module  # its dataclasses look their module up
-    spec.loader.exec_module(module)
-    return module
-
-
-bench = _load("generalise")
+bench = load_benchmark("generalise")
 
 
 @pytest.mark.slow
