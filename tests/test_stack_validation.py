@@ -213,6 +213,6 @@ def test_examples_are_valid(example, capsys):
     "path, kind", [("examples/paper/world.yaml", "a world file"), ("examples/paper/evolve.yaml", "an evolve config")]
 )
 def test_the_wrong_kind_of_file_is_named(path, kind, capsys):
-    assert main(["graph", str(ROOT / path), "-o", "unused.png"]) == 2
+    assert main(["graph", str(ROOT / path), "-o", "unused.dot"]) == 2  # DOT: the core alone draws it
     err = capsys.readouterr().err
     assert f"this is {kind}, not a stack file" in err and err.count("error:") == 1
